@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(iwdsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(IWDSIM_WERROR "Treat warnings as errors" OFF)
+option(IWDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_library(iwdsim_warnings INTERFACE)
+target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${IWDSIM_WERROR}>:-Werror>)
+if(IWDSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(SUNDIALS REQUIRED COMPONENTS arkode nvecserial)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(pugixml REQUIRED)
+
+include(cmake/iwdsim.cmake)
+add_subdirectory(src)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+option(IWDSIM_BENCH "Build benchmarks" ON)
+if(IWDSIM_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,43 @@
+# Two commands do everything on a fresh Debian 12 machine (README):
+#   make demo   install, build (release), run the paper's scenario, print where the report is
+#   make test   install, build (debug), run every test
+PRESET ?= release
+JOBS ?= $(shell nproc)
+DEMO_SCENARIO ?= scenarios/demo-8x8-open-loop.yaml
+DEMO_OUT ?= out/demo
+
+.PHONY: all deps build test test-asan bench demo format clean
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+build: deps
+	cmake --preset $(PRESET) -DIWDSIM_WERROR=ON
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: deps
+	cmake --preset debug -DIWDSIM_WERROR=ON
+	cmake --build --preset debug -j $(JOBS)
+	ctest --preset debug -j $(JOBS)
+
+test-asan: deps
+	cmake --preset asan -DIWDSIM_WERROR=ON -DIWDSIM_BENCH=OFF
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+bench: PRESET = release
+bench: build
+	./build/release/bench/bench_vehicle
+
+demo: PRESET = release
+demo: build
+	./build/release/src/iwdsim run $(DEMO_SCENARIO) -o $(DEMO_OUT)
+	@echo "outputs in $(DEMO_OUT)/ (summary.json, timeseries.csv, route.csv, report.html)"
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cxx')
+
+clean:
+	rm -rf build out

@@ -1,0 +1,8 @@
+file(GLOB _bench CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(src ${_bench})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE iwdsim_cli iwdsim_report iwdsim_io iwdsim_analysis
+    iwdsim_driver iwdsim_road iwdsim_core benchmark::benchmark iwdsim_warnings)
+  target_compile_definitions(${name} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,30 @@
+# iwdsim_library(NAME FOLDER DEPS...): one static library per source folder; every .cpp in the
+# folder belongs to it, so adding a model file needs no edit here.
+function(iwdsim_library name folder)
+  file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+  if(NOT _src)  # a folder that holds only headers so far
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE "${PROJECT_SOURCE_DIR}/src")
+    target_link_libraries(${name} INTERFACE ${ARGN})
+    return()
+  endif()
+  add_library(${name} STATIC ${_src})
+  target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
+  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE iwdsim_warnings)
+endfunction()
+
+# iwdsim_test_folder(FOLDER DEPS...): one GoogleTest executable per test folder.
+function(iwdsim_test_folder folder)
+  file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+  if(NOT _src)
+    return()
+  endif()
+  set(_exe test_${folder})
+  add_executable(${_exe} ${_src})
+  target_link_libraries(${_exe} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock iwdsim_warnings)
+  target_compile_definitions(${_exe} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IWDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" IWDSIM_EXE="$<TARGET_FILE:iwdsim>")
+  add_dependencies(${_exe} iwdsim)
+  gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600)
+endfunction()

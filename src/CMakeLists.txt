@@ -1,0 +1,12 @@
+# Layering: core (pure models, integrator) <- road, driver <- io, analysis <- report <- cli.
+iwdsim_library(iwdsim_core core SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+iwdsim_library(iwdsim_road road iwdsim_core)
+iwdsim_library(iwdsim_driver driver iwdsim_core iwdsim_road)
+iwdsim_library(iwdsim_analysis analysis iwdsim_core)
+iwdsim_library(iwdsim_io io iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis yaml-cpp
+  nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
+iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
+iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
+
+add_executable(iwdsim cli/main.cxx)
+target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)

@@ -1,0 +1,25 @@
+// Sub-commands of the iwdsim executable (SPEC §8). Each lives in its own cmd_*.cpp file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace iwdsim::cli {
+
+/// Exit statuses of every command (SPEC §8).
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitFailure = 1,     ///< I/O or internal failure
+  kExitBadInput = 2,    ///< wrong, missing or out-of-range input
+  kExitNumerical = 3,   ///< integration failed (step-size collapse, NaN)
+};
+
+/// Registers a sub-command; the callback it installs sets `status`.
+using Registrar = std::function<void(CLI::App& app, int& status)>;
+
+
+/// Runs `body`, turning InputError into the SPEC §8 error lines on stderr and exit status 2.
+int guarded(const std::function<int()>& body);
+
+}  // namespace iwdsim::cli

@@ -1,0 +1,18 @@
+// iwdsim command line (SPEC §8): one executable, one sub-command per file in src/cli.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"iwdsim — simulator of wheeled vehicles with individual electric wheel drive"};
+  app.require_subcommand(1);
+  int status = iwdsim::cli::kExitOk;
+  // sub-commands are registered here, one line each
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : iwdsim::cli::kExitBadInput;
+  }
+  return status;
+}
