@@ -1,0 +1,42 @@
+// Traction motor torque envelope, paper eq. (2) with the ω_max ramp of SPEC §2.1, and the
+// reduction gear with efficiency in the direction of power flow (SPEC §2).
+#pragma once
+
+#include <cmath>
+
+#include "core/vehicle_params.hpp"
+
+namespace iwdsim::core {
+
+/// Largest torque magnitude the motor can give at rotor speed |ω_m| [N·m] (eq. (2) with h = 1):
+/// M_max below the corner speed N_max/M_max, N_max/|ω| above it, ramping linearly to 0 over the
+/// last `cutoff_ramp_fraction` of ω_max (continuous, so that an adaptive integrator does not crawl).
+inline double motor_torque_limit_nm(const MotorDef& m, double omega_motor_radps) {
+  const double w = std::fabs(omega_motor_radps);
+  const double corner = m.max_power_w / m.max_torque_nm;
+  double t = w < corner ? m.max_torque_nm : m.max_power_w / w;
+  const double ramp_start = m.max_speed_radps * (1.0 - m.cutoff_ramp_fraction);
+  if (w >= m.max_speed_radps) return 0.0;
+  if (w > ramp_start) t *= (m.max_speed_radps - w) / (m.max_speed_radps - ramp_start);
+  return t;
+}
+
+/// Motor shaft torque for control h ∈ [−1, 1] [N·m]. h > 0 drives forward; h < 0 brakes
+/// regeneratively against the direction of rotation with the same envelope, its sign smoothed
+/// over `regen_omega_eps_radps` of wheel speed so that it fades to 0 at standstill instead of
+/// driving the vehicle backwards.
+inline double motor_torque_nm(const MotorDef& m, double gear_ratio, double h,
+                              double omega_wheel_radps) {
+  const double limit = motor_torque_limit_nm(m, gear_ratio * omega_wheel_radps);
+  if (h >= 0.0) return h * limit;
+  return h * limit * std::tanh(omega_wheel_radps / m.regen_omega_eps_radps);
+}
+
+/// Torque at the wheel from motor torque through the gear [N·m]: i_g·η·M when the motor drives
+/// the wheel (power M·ω ≥ 0), i_g·M/η when the wheel drives the motor (regeneration).
+inline double wheel_torque_nm(const GearDef& g, double motor_torque_nm, double omega_wheel_radps) {
+  const bool motoring = motor_torque_nm * omega_wheel_radps >= 0.0;
+  return g.ratio * motor_torque_nm * (motoring ? g.efficiency : 1.0 / g.efficiency);
+}
+
+}  // namespace iwdsim::core
