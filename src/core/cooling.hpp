@@ -1,0 +1,37 @@
+// Cooling loop of lumped well-stirred coolant nodes, paper eq. (3) (SPEC §4), with the
+// radiator by ε-NTU, cross-flow, both fluids unmixed (SPEC §4.1).
+#pragma once
+
+#include "core/vehicle_params.hpp"
+
+namespace iwdsim::core {
+
+/// ε of a cross-flow exchanger with both fluids unmixed:
+/// ε = 1 − exp((NTU^0.22 / Z)(exp(−Z NTU^0.78) − 1)), Z = C_min/C_max ∈ (0, 1].
+double effectiveness_crossflow_unmixed(double ntu, double z);
+
+/// Radiator heat-transfer capacity ε·C_min [W/K] at vehicle speed v [m/s] and coolant
+/// capacity rate C_c = ṁ c [W/K]: ṁ_air = ṁ_fan + ρ_air A_face k_ram |v|,
+/// UA = UA_ref (ṁ_air/ṁ_air,ref)^0.6.
+double radiator_eps_cmin_wpk(const CoolingDef& d, double air_density_kgpm3, double speed_mps,
+                             double coolant_capacity_rate_wpk);
+
+/// Derived constants of the loop (immutable).
+struct CoolingLoop {
+  int motors = 0;
+  double mdot_c_wpk = 0.0;        ///< C_c = ṁ c of the whole flow [W/K]
+  double cap_pipe41_jpk = 0.0;    ///< c ρ V_41 [J/K]
+  double cap_motor_jpk = 0.0;     ///< c ρ V_DM [J/K], per motor
+  double cap_pipe23_jpk = 0.0;    ///< c ρ V_23 [J/K]
+  double cap_radiator_jpk = 0.0;  ///< c ρ V_rad [J/K]
+};
+
+CoolingLoop make_cooling_loop(const CoolingDef& d, int motors);
+
+/// Right-hand side of eq. (3): temperatures [K] T1, T2[i], T3, T4 and heat into each motor's
+/// coolant q_motor[i] [W], radiator heat N_rad = εC_min (T3 − T_amb) [W]. Writes dT/dt [K/s].
+void cooling_derivatives(const CoolingLoop& loop, double t1, const double* t2, double t3, double t4,
+                         const double* q_motor_w, double q_rad_w, double* dt1, double* dt2,
+                         double* dt3, double* dt4);
+
+}  // namespace iwdsim::core

@@ -1,0 +1,182 @@
+// Time integration and frame stepping with SUNDIALS ARKODE ERKStep, Fehlberg 6-4-5 (SPEC §5).
+#include "core/simulator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace iwdsim::core {
+
+namespace {
+
+struct OdeData {
+  OdeFunction* f;
+};
+
+int ode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* d = static_cast<OdeData*>(user);
+  d->f->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int sim_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  return static_cast<Simulator*>(user)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+std::string flag_text(int flag) {
+  const char* name = ERKStepGetReturnFlagName(flag);
+  std::string s = name ? name : "unknown";
+  return s;
+}
+
+}  // namespace
+
+SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y,
+                          double rtol, double atol, double fixed_step_s) {
+  SUNContext ctx = nullptr;
+  SUNContext_Create(nullptr, &ctx);
+  N_Vector v = N_VNew_Serial(static_cast<sunindextype>(y.size()), ctx);
+  for (std::size_t i = 0; i < y.size(); ++i) NV_Ith_S(v, i) = y[i];
+  OdeData data{&f};
+  void* mem = ERKStepCreate(ode_rhs, t0, v, ctx);
+  ERKStepSetUserData(mem, &data);
+  ERKStepSetTableNum(mem, ARKODE_FEHLBERG_6_4_5);
+  ERKStepSStolerances(mem, rtol, atol);
+  ERKStepSetMaxNumSteps(mem, 10000000);
+  if (fixed_step_s > 0) ERKStepSetFixedStep(mem, fixed_step_s);
+  ERKStepSetStopTime(mem, t1);
+  double t = t0;
+  const int flag = ERKStepEvolve(mem, t1, v, &t, ARK_NORMAL);
+  SolverStats st;
+  long nst = 0, netf = 0, nfe = 0;
+  ERKStepGetNumSteps(mem, &nst);
+  ERKStepGetNumErrTestFails(mem, &netf);
+  ERKStepGetNumRhsEvals(mem, &nfe);
+  st.steps = nst;
+  st.rejected_steps = netf;
+  st.rhs_evals = nfe;
+  st.sim_s = t - t0;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = NV_Ith_S(v, i);
+  ERKStepFree(&mem);
+  N_VDestroy(v);
+  SUNContext_Free(&ctx);
+  if (flag < 0) throw std::runtime_error("integrate_ode failed: " + flag_text(flag));
+  return st;
+}
+
+struct Simulator::Arkode {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  void* mem = nullptr;
+  ~Arkode() {
+    if (mem) ERKStepFree(&mem);
+    if (y) N_VDestroy(y);
+    if (abstol) N_VDestroy(abstol);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettings settings,
+                     std::vector<double> initial_state)
+    : model_(model), route_(route), settings_(settings), y_(std::move(initial_state)) {
+  // Absolute tolerances by state group: velocities atol; positions and distance 100·atol (they
+  // grow to kilometres and are controlled by rtol); temperatures 100·atol [K]; energies
+  // 1e6·atol [J] (megajoule-sized integrals).
+  const StateLayout& l = model_.layout();
+  abstol_.assign(l.size, settings_.atol);
+  abstol_[kX] = abstol_[kY] = abstol_[kDistance] = 100.0 * settings_.atol;
+  if (l.thermal >= 0)
+    for (int i = l.thermal; i < l.energy; ++i) abstol_[i] = 100.0 * settings_.atol;
+  for (int i = l.energy; i < l.size; ++i) abstol_[i] = 1e6 * settings_.atol;
+  set_input(DriverInput{});
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::set_input(const DriverInput& input) {
+  model_.prepare_frame(input, route_, y_.data(), settings_.frame_s, fi_);
+}
+
+void Simulator::evaluate(Outputs& out, std::vector<double>* ydot) const {
+  std::vector<double> scratch;
+  std::vector<double>& d = ydot ? *ydot : scratch;
+  d.assign(y_.size(), 0.0);
+  model_.derivatives(fi_, y_.data(), d.data(), &out);
+}
+
+int Simulator::rhs(double, const double* y, double* ydot) {
+  model_.derivatives(fi_, y, ydot, nullptr);
+  for (std::size_t i = 0; i < y_.size(); ++i)
+    if (!std::isfinite(ydot[i])) return 1;  // recoverable: ARKODE retries with a smaller step
+  return 0;
+}
+
+void Simulator::ensure_integrator() {
+  if (ark_) return;
+  ark_ = std::make_unique<Arkode>();
+  SUNContext_Create(nullptr, &ark_->ctx);
+  const auto n = static_cast<sunindextype>(y_.size());
+  ark_->y = N_VNew_Serial(n, ark_->ctx);
+  ark_->abstol = N_VNew_Serial(n, ark_->ctx);
+  for (sunindextype i = 0; i < n; ++i) {
+    NV_Ith_S(ark_->y, i) = y_[i];
+    NV_Ith_S(ark_->abstol, i) = abstol_[i];
+  }
+  ark_->mem = ERKStepCreate(sim_rhs, t_, ark_->y, ark_->ctx);
+  ERKStepSetUserData(ark_->mem, this);
+  ERKStepSetTableNum(ark_->mem, ARKODE_FEHLBERG_6_4_5);
+  ERKStepSVtolerances(ark_->mem, settings_.rtol, ark_->abstol);
+  ERKStepSetMaxNumSteps(ark_->mem, settings_.max_steps_per_frame);
+}
+
+void Simulator::step_frame(const DriverInput& input) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  set_input(input);
+  ensure_integrator();
+  // Inputs change at frame boundaries, so the right-hand side is discontinuous there: restart
+  // the method from the current state (drops the cached stage derivative) but keep the last
+  // step size, so that no step-size estimation is paid for every frame.
+  for (std::size_t i = 0; i < y_.size(); ++i) NV_Ith_S(ark_->y, i) = y_[i];
+  ERKStepReset(ark_->mem, t_, ark_->y);
+  if (last_step_s_ > 0) ERKStepSetInitStep(ark_->mem, std::min(last_step_s_, settings_.frame_s));
+  const double t_end = t_ + settings_.frame_s;
+  ERKStepSetStopTime(ark_->mem, t_end);
+  long nst0 = 0, netf0 = 0, nfe0 = 0;
+  ERKStepGetNumSteps(ark_->mem, &nst0);
+  ERKStepGetNumErrTestFails(ark_->mem, &netf0);
+  ERKStepGetNumRhsEvals(ark_->mem, &nfe0);
+  double t_reached = t_;
+  const int flag = ERKStepEvolve(ark_->mem, t_end, ark_->y, &t_reached, ARK_NORMAL);
+  long nst = 0, netf = 0, nfe = 0;
+  ERKStepGetNumSteps(ark_->mem, &nst);
+  ERKStepGetNumErrTestFails(ark_->mem, &netf);
+  ERKStepGetNumRhsEvals(ark_->mem, &nfe);
+  stats_.steps += nst - nst0;
+  stats_.rejected_steps += netf - netf0;
+  stats_.rhs_evals += nfe - nfe0;
+  double h_last = 0.0;
+  ERKStepGetLastStep(ark_->mem, &h_last);
+  // The step cut short by the stop time is not a good guess for the next frame.
+  double h_cur = 0.0;
+  ERKStepGetCurrentStep(ark_->mem, &h_cur);
+  last_step_s_ = std::max(h_last, h_cur);
+  bool finite = true;
+  for (std::size_t i = 0; i < y_.size(); ++i) finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
+  if (flag < 0 || !finite) {
+    std::vector<double> bad(y_.size());
+    for (std::size_t i = 0; i < y_.size(); ++i) bad[i] = NV_Ith_S(ark_->y, i);
+    throw NumericalError("integration failed (" + flag_text(flag) + ")", t_reached, bad, input);
+  }
+  for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = NV_Ith_S(ark_->y, i);
+  t_ = t_end;
+  stats_.sim_s = t_;
+  ++stats_.frames;
+  stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+}  // namespace iwdsim::core

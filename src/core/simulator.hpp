@@ -1,0 +1,101 @@
+// Time integration and frame stepping (SPEC §5): one ODE of every state, advanced by the
+// Runge–Kutta–Fehlberg 4(5) method of SUNDIALS ARKODE (Fehlberg 6-4-5 table) with adaptive step
+// size inside frames during which the driver inputs are held. Batch runs and the real-time
+// simulator both step through Simulator::step_frame, so the same inputs give the same trajectory.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/route.hpp"
+#include "core/vehicle_model.hpp"
+
+namespace iwdsim::core {
+
+/// Integrator settings (scenario key `solver`).
+struct SolverSettings {
+  double rtol = 1.0e-6;   ///< relative tolerance, (0, 0.1]
+  double atol = 1.0e-8;   ///< absolute tolerance of velocities [m/s, rad/s]; others scaled, > 0
+  double frame_s = 0.01;  ///< frame length: inputs held constant over it [s], > 0
+  long max_steps_per_frame = 20000;  ///< more steps than this in one frame is a failure
+};
+
+/// Integrator statistics (summary.json `solver`).
+struct SolverStats {
+  long steps = 0;
+  long rejected_steps = 0;  ///< error-test failures
+  long rhs_evals = 0;
+  double wall_s = 0.0;      ///< wall time spent inside step_frame [s]
+  double sim_s = 0.0;       ///< simulated time [s]
+  long frames = 0;
+  double realtime_factor() const { return wall_s > 0 ? sim_s / wall_s : 0.0; }
+};
+
+/// The integration failed: step-size collapse, too much work in a frame, or a non-finite state.
+class NumericalError : public std::runtime_error {
+ public:
+  NumericalError(const std::string& what, double time_s, std::vector<double> y, DriverInput in)
+      : std::runtime_error(what), t_s(time_s), state(std::move(y)), input(in) {}
+  double t_s;
+  std::vector<double> state;
+  DriverInput input;
+};
+
+/// The integrator on a general ODE (used by the convergence test and by Simulator):
+/// dy/dt = f(t, y) integrated from t0 to t1 by ARKODE ERK with the Fehlberg 6-4-5 table.
+/// With `fixed_step_s` > 0 the step is fixed (no error control) — for order-of-accuracy tests.
+struct OdeFunction {
+  virtual ~OdeFunction() = default;
+  virtual void rhs(double t, const double* y, double* ydot) = 0;
+};
+SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y, double rtol,
+                          double atol, double fixed_step_s = 0.0);
+
+/// Owns the integrator for one vehicle on one route.
+class Simulator {
+ public:
+  /// `model` and `route` must outlive the simulator.
+  Simulator(const VehicleModel& model, const Route& route, SolverSettings settings,
+            std::vector<double> initial_state);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Advances one frame with `input` held; throws NumericalError on failure.
+  void step_frame(const DriverInput& input);
+
+  double time_s() const { return t_; }
+  const std::vector<double>& state() const { return y_; }
+  const VehicleModel& model() const { return model_; }
+  const Route& route() const { return route_; }
+  const SolverSettings& settings() const { return settings_; }
+  const FrameInputs& frame_inputs() const { return fi_; }
+  /// Prepares the held inputs for `input` at the current state without stepping (used before
+  /// the first frame and to evaluate outputs for recording).
+  void set_input(const DriverInput& input);
+  /// Quantities at the current state under the current frame's inputs.
+  void evaluate(Outputs& out, std::vector<double>* ydot = nullptr) const;
+  SolverStats stats() const { return stats_; }
+
+  /// Called by ARKODE; public for the C callback.
+  int rhs(double t, const double* y, double* ydot);
+
+ private:
+  void ensure_integrator();
+
+  const VehicleModel& model_;
+  const Route& route_;
+  SolverSettings settings_;
+  std::vector<double> y_;
+  std::vector<double> abstol_;
+  double t_ = 0.0;
+  FrameInputs fi_;
+  SolverStats stats_;
+  double last_step_s_ = 0.0;
+  struct Arkode;
+  std::unique_ptr<Arkode> ark_;
+};
+
+}  // namespace iwdsim::core

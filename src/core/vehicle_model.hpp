@@ -1,0 +1,156 @@
+// The whole vehicle as one ODE: body (paper eq. (1), SPEC §1), wheels and drive (eq. (2), §2),
+// tyres (§3), cooling loop (eq. (3), §4) and energy bookkeeping. Parameters are immutable here;
+// state is a flat array described by StateLayout; inputs are held per frame (FrameInputs).
+// Frames: ISO 8855 body axes (x forward, y left, z up), positions relative to the centre of mass.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/cooling.hpp"
+#include "core/route.hpp"
+#include "core/steering.hpp"
+#include "core/vehicle_params.hpp"
+
+namespace iwdsim::core {
+
+inline constexpr int kMaxWheels = 12;  ///< 6 axles × 2
+
+/// Driver commands, normalised; the same type for every driver (auto, open loop, replay, human).
+struct DriverInput {
+  double h = 0.0;                ///< motor control h ∈ [−1, 1]; < 0 brakes regeneratively
+  double steer_wheel_rad = 0.0;  ///< steering-wheel angle δ_sw [rad], positive turns left
+  double brake = 0.0;            ///< friction brake demand ∈ [0, 1]
+};
+
+/// Conditions around the vehicle.
+struct Environment {
+  double ambient_c = 40.0;  ///< ambient air temperature [°C]
+};
+
+/// Indices of the body states (SPEC §1).
+enum BodyState : int { kVx = 0, kVy, kYawRate, kX, kY, kYaw, kDistance, kBodyStates };
+
+/// Energy integrals carried as ODE states [J] (for the balance in summary.json).
+enum EnergyState : int {
+  kEMotorMech = 0,  ///< ∫ Σ T_m ω_m dt (signed)
+  kEMotorTraction,  ///< ∫ Σ max(T_m ω_m, 0) dt
+  kEMotorRegen,     ///< ∫ Σ max(−T_m ω_m, 0) dt
+  kEMotorLoss,      ///< ∫ Σ P_loss dt
+  kEMotorElec,      ///< ∫ Σ (T_m ω_m + P_loss) dt
+  kEGearLoss,       ///< ∫ Σ (T_m ω_m − T_w ω) dt
+  kERolling,        ///< ∫ Σ M_f ω dt
+  kEAero,           ///< ∫ P_w v_x dt
+  kESlip,           ///< ∫ −Σ F·V_s dt (dissipated in the contact patches)
+  kETurning,        ///< ∫ Σ M_c r dt
+  kEGrade,          ///< ∫ m g sin α v_x dt (potential energy gained)
+  kEBrake,          ///< ∫ Σ M_b ω dt (friction brakes)
+  kEHeatRejected,   ///< ∫ N_rad dt (radiator)
+  kEnergyStates
+};
+
+/// Where each group of states lives in the flat state vector.
+struct StateLayout {
+  int wheels = kBodyStates;  ///< first wheel speed ω_i [rad/s]
+  int n_wheels = 0;
+  int n_motors = 0;
+  int thermal = -1;          ///< T1, T2[0..n_motors), T3, T4 [K]; −1 without cooling
+  int winding = -1;          ///< T_winding[i], T_stator[i] pairs [K]; −1 without winding model
+  int energy = 0;            ///< first EnergyState
+  int size = 0;
+};
+
+/// One wheel, derived from the axle list.
+struct WheelInfo {
+  std::string name;      ///< "1L", "1R", … (axle number from the front, side)
+  int axle = 0;          ///< axle index (0 = front)
+  bool left = true;
+  double x_m = 0.0;      ///< contact point ahead of the centre of mass [m]
+  double y_m = 0.0;      ///< contact point left of the centre of mass [m]
+  int motor = -1;        ///< motor index, −1 if not driven
+  double brake_max_nm = 0.0;
+};
+
+/// Road seen by one wheel over a frame: a chord of the route between two arc lengths, so the
+/// right-hand side needs no route evaluation while the wheel stays inside it.
+struct RoadChord {
+  double s0_m = 0.0, s1_m = 0.0;
+  RoadPoint p0, p1;
+};
+
+/// Everything held constant over a frame (zero-order hold, SPEC §5).
+struct FrameInputs {
+  DriverInput driver;
+  std::array<double, kMaxWheels> steer_rad{};
+  std::array<double, kMaxWheels> cos_steer{};
+  std::array<double, kMaxWheels> sin_steer{};
+  std::array<RoadChord, kMaxWheels + 1> road{};  ///< per wheel, and [n] at the centre of mass
+  const Route* route = nullptr;
+};
+
+/// Per-wheel quantities of one evaluation, for recording (not needed to step).
+struct WheelOutputs {
+  double fz_n = 0, fx_n = 0, fy_n = 0;  ///< load and tyre forces in wheel axes [N]
+  double slip = 0, slip_x = 0;          ///< combined and longitudinal slip [-]
+  double h = 0;                         ///< control after the slip limiter
+  double motor_torque_nm = 0, motor_speed_radps = 0, motor_loss_w = 0, motor_copper_loss_w = 0;
+  double mu = 0, f = 0;                 ///< road under the wheel
+  double steer_rad = 0;
+};
+
+/// Whole-vehicle quantities of one evaluation.
+struct Outputs {
+  std::array<WheelOutputs, kMaxWheels> wheel{};
+  double q_rad_w = 0;        ///< radiator heat N_rad [W]
+  double ax_mps2 = 0, ay_mps2 = 0;  ///< acceleration of the centre of mass, body axes [m/s²]
+  double grade = 0;
+  int lifted_wheels = 0;
+};
+
+/// Immutable vehicle model built once from a definition; all methods are const.
+class VehicleModel {
+ public:
+  /// Throws std::invalid_argument listing the problems of validate(def).
+  VehicleModel(const VehicleDef& def, Environment env);
+
+  const VehicleDef& def() const { return def_; }
+  const Environment& environment() const { return env_; }
+  const StateLayout& layout() const { return layout_; }
+  const std::vector<WheelInfo>& wheels() const { return wheels_; }
+  const SteeringGeometry& steering() const { return steering_; }
+  const CoolingLoop& cooling() const { return cooling_; }
+  double wheel_inertia_kgm2() const { return j_wheel_; }  ///< J_w = J_wheel + i_g² J_rotor
+
+  /// State at rest at the start of the route moving straight at `speed_mps` with free-rolling
+  /// wheels, coolant (and windings) at the initial temperature.
+  std::vector<double> initial_state(double speed_mps) const;
+
+  /// Fills the frame's held inputs: wheel angles from the steering law and road chords covering
+  /// where each wheel can be within `frame_s`.
+  void prepare_frame(const DriverInput& in, const Route& route, const double* y, double frame_s,
+                     FrameInputs& fi) const;
+
+  /// Right-hand side dy/dt. `out` may be null (the integrator's hot path).
+  void derivatives(const FrameInputs& fi, const double* y, double* ydot, Outputs* out) const;
+
+  /// Kinetic energy of body (translation and yaw) and wheels [J].
+  double kinetic_energy_j(const double* y) const;
+  /// Heat stored in coolant and motor nodes relative to 0 K [J].
+  double thermal_energy_j(const double* y) const;
+
+ private:
+  RoadPoint road_at(const FrameInputs& fi, int k, double s_m) const;
+
+  VehicleDef def_;
+  Environment env_;
+  StateLayout layout_;
+  std::vector<WheelInfo> wheels_;
+  SteeringGeometry steering_;
+  CoolingLoop cooling_;
+  std::vector<int> wheel_of_motor_;
+  double j_wheel_ = 0.0;
+  double t_ambient_k_ = 0.0;
+};
+
+}  // namespace iwdsim::core
