@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int status = iwdsim::cli::kExitOk;
   // sub-commands are registered here, one line each
+  iwdsim::cli::register_run(app, status);
+  iwdsim::cli::register_check(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,126 @@
+// `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (SPEC §8).
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <optional>
+#include <unistd.h>
+
+#include "cli/commands.hpp"
+#include "core/units.hpp"
+#include "io/batch.hpp"
+#include "io/diagnostics.hpp"
+#include "io/scenario.hpp"
+
+namespace iwdsim::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out = "out";
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+};
+
+io::Overrides parse_sets(const std::vector<std::string>& sets) {
+  io::Overrides o;
+  io::Diagnostics diag;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      diag.add({"--set", s, 0, "'" + s + "'", "key.path=value"});
+      continue;
+    }
+    o.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  diag.throw_if_any();
+  return o;
+}
+
+void print_numerical_failure(const core::NumericalError& e, const io::Scenario& s) {
+  fmt::print(stderr, "error: numerical failure at t = {:.6f} s: {}\n", e.t_s, e.what());
+  const auto& y = e.state;
+  if (y.size() >= core::kBodyStates)
+    fmt::print(stderr,
+               "  state: vx = {:.6g} m/s, vy = {:.6g} m/s, yaw rate = {:.6g} rad/s, x = {:.6g} m, "
+               "y = {:.6g} m, yaw = {:.6g} rad, s = {:.6g} m\n",
+               y[core::kVx], y[core::kVy], y[core::kYawRate], y[core::kX], y[core::kY],
+               y[core::kYaw], y[core::kDistance]);
+  std::string w;
+  for (std::size_t i = core::kBodyStates; i < y.size() && i < core::kBodyStates + 2 * s.vehicle.axles.size(); ++i)
+    w += fmt::format(" {:.6g}", y[i]);
+  fmt::print(stderr, "  wheel speeds [rad/s]:{}\n", w);
+  fmt::print(stderr, "  last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
+             e.input.h, e.input.steer_wheel_rad, e.input.brake);
+  fmt::print(stderr, "  no output was written\n");
+}
+
+int do_run(const RunArgs& a) {
+  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+  io::BatchOptions opt;
+  const bool tty = isatty(fileno(stderr));
+  opt.progress = [tty](const io::Progress& p) {
+    fmt::print(stderr, "{}  t = {:8.1f} s   s = {:9.1f} m   {:5.1f} %{}", tty ? "\r" : "", p.t_s,
+               p.distance_m, 100.0 * p.fraction, tty ? "" : "\n");
+  };
+  io::BatchResult r;
+  try {
+    r = io::run_batch(s, a.out, opt);
+  } catch (const core::NumericalError& e) {
+    print_numerical_failure(e, s);
+    return kExitNumerical;
+  }
+  if (tty) fmt::print(stderr, "\r{:60}\r", "");
+  const auto& j = r.summary;
+  fmt::print("iwdsim run {}\n", a.scenario);
+  fmt::print("  vehicle        {}\n", s.vehicle.name);
+  fmt::print("  route          {}\n", s.route_description);
+  fmt::print("  stopped        {} after {:.1f} s, {:.1f} m\n", j["stop_reason"].get<std::string>(),
+             j["duration_s"].get<double>(), j["distance_m"].get<double>());
+  fmt::print("  speed          average {:.2f} km/h, max {:.2f} km/h\n",
+             j["average_speed_kmh"].get<double>(), j["max_speed_kmh"].get<double>());
+  const auto& e = j["energy"];
+  fmt::print("  energy         motors {:.3f} kWh mech, {:.3f} kWh electric, regen {:.3f} kWh, "
+             "losses {:.3f} kWh, {:.3f} kWh/km\n",
+             e["motor_mech_kwh"].get<double>(), e["motor_elec_kwh"].get<double>(),
+             e["regen_kwh"].get<double>(), e["loss_kwh"].get<double>(), e["kwh_per_km"].get<double>());
+  fmt::print("  energy balance relative error {:.2e}\n", e["balance_error"].get<double>());
+  if (!j["coolant"].is_null())
+    fmt::print("  coolant        max motor outlet {:.2f} °C, max radiator {:.2f} °C\n",
+               j["coolant"]["max_motor_outlet_c"].get<double>(),
+               j["coolant"]["max_radiator_c"].get<double>());
+  const auto& so = j["solver"];
+  fmt::print("  solver         {} steps ({} rejected), {} rhs evaluations, {:.3f} s wall, "
+             "{:.0f}x real time\n",
+             so["steps"].get<long>(), so["rejected_steps"].get<long>(), so["rhs_evals"].get<long>(),
+             so["wall_s"].get<double>(), so["realtime_factor"].get<double>());
+  fmt::print("  outputs        {}/\n", a.out);
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, int& status) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* c = app.add_subcommand("run", "Run a scenario in batch and write its outputs");
+  c->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  c->add_option("-o,--out", args->out, "Output directory (default: out)");
+  c->add_option("--seed", args->seed, "Seed of the generated route (overrides the scenario)");
+  c->add_option("--set", args->sets, "Override a key: key.path=value (repeatable)");
+  c->callback([args, &status] { status = guarded([&] { return do_run(*args); }); });
+}
+
+void register_check(CLI::App& app, int& status) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("check", "Validate a vehicle, road or scenario file");
+  c->add_option("file", *file, "YAML file")->required();
+  c->callback([file, &status] {
+    status = guarded([&] {
+      const std::string what = io::check_file(*file);
+      fmt::print("{}: ok ({})\n", *file, what);
+      return kExitOk;
+    });
+  });
+}
+
+}  // namespace iwdsim::cli

@@ -1,0 +1,267 @@
+// Batch runs: frame loop, recorder and summary (SPEC §5, §8).
+#include "io/batch.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/motor.hpp"
+#include "core/units.hpp"
+#include "io/csv.hpp"
+
+namespace iwdsim::io {
+
+namespace fs = std::filesystem;
+using core::kEnergyStates;
+
+EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<double>& y0,
+                             const std::vector<double>& y1) {
+  const int e = m.layout().energy;
+  auto d = [&](int k) { return y1[e + k] - y0[e + k]; };
+  EnergyBalance b;
+  b.motor_mech_j = d(core::kEMotorMech);
+  b.kinetic_change_j = m.kinetic_energy_j(y1.data()) - m.kinetic_energy_j(y0.data());
+  b.gear_j = d(core::kEGearLoss);
+  b.rolling_j = d(core::kERolling);
+  b.aero_j = d(core::kEAero);
+  b.slip_j = d(core::kESlip);
+  b.turning_j = d(core::kETurning);
+  b.grade_j = d(core::kEGrade);
+  b.brake_j = d(core::kEBrake);
+  const double sinks[] = {b.kinetic_change_j, b.gear_j, b.rolling_j, b.aero_j, b.slip_j,
+                          b.turning_j, b.grade_j, b.brake_j};
+  double out = 0, throughput = std::fabs(b.motor_mech_j);
+  for (double x : sinks) {
+    out += x;
+    throughput += std::fabs(x);
+  }
+  b.residual_j = b.motor_mech_j - out;
+  b.relative_error = throughput > 0 ? b.residual_j / (0.5 * throughput) : 0.0;
+  return b;
+}
+
+namespace {
+
+struct MotorStats {
+  double peak_torque = 0, sum_t2 = 0, peak_power = 0, max_speed = 0;
+  double t_const_torque = 0, t_const_power = 0, t_regen = 0, t_limit = 0, t_total = 0;
+};
+
+std::string num(double x) { return fmt::format("{:.10g}", x); }
+
+}  // namespace
+
+BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  fs::create_directories(out_dir);
+  const core::VehicleModel model(s.vehicle, s.environment);
+  const core::StateLayout& L = model.layout();
+  const auto& wheels = model.wheels();
+  core::Simulator sim(model, *s.route, s.solver, model.initial_state(s.initial_speed_mps));
+  auto driver = make_driver(s);
+  const std::vector<double> y0 = sim.state();
+
+  const double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
+  const double stop_time = s.stop.time_s;
+  if (!std::isfinite(stop_distance) && !std::isfinite(stop_time))
+    throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
+
+  // Recorder.
+  std::unique_ptr<AtomicFile> ts;
+  long frames_per_row = 0;
+  if (s.output.rate_hz > 0) {
+    frames_per_row = std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s));
+    ts = std::make_unique<AtomicFile>(out_dir / "timeseries.csv");
+    std::string h = "t_s,s_m,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,speed_kmh,h,steer_wheel_rad,brake";
+    for (const auto& w : wheels) {
+      const std::string& n = w.name;
+      h += fmt::format(",omega_{0}_radps,motor_torque_{0}_nm,motor_speed_{0}_rpm,fz_{0}_n,fx_{0}_n,"
+                       "fy_{0}_n,slip_{0},motor_loss_{0}_w",
+                       n);
+    }
+    if (L.thermal >= 0) {
+      h += ",t1_c";
+      for (const auto& w : wheels)
+        if (w.motor >= 0) h += ",t2_" + w.name + "_c";
+      h += ",t3_c,t4_c,q_rad_w";
+      if (L.winding >= 0)
+        for (const auto& w : wheels)
+          if (w.motor >= 0) h += ",t_winding_" + w.name + "_c,t_stator_" + w.name + "_c";
+    }
+    ts->stream() << h << "\n";
+  }
+  core::Outputs out;
+  std::string line;
+  auto record = [&](const core::DriverInput& in) {
+    const auto& y = sim.state();
+    sim.evaluate(out);
+    line.clear();
+    const double v = std::hypot(y[core::kVx], y[core::kVy]);
+    for (double x : {sim.time_s(), y[core::kDistance], y[core::kX], y[core::kY], y[core::kYaw],
+                     y[core::kVx], y[core::kVy], y[core::kYawRate], core::mps_to_kmh(v), in.h,
+                     in.steer_wheel_rad, in.brake}) {
+      if (!line.empty()) line += ',';
+      line += num(x);
+    }
+    for (std::size_t i = 0; i < wheels.size(); ++i) {
+      const auto& w = out.wheel[i];
+      for (double x : {y[L.wheels + i], w.motor_torque_nm, core::radps_to_rpm(w.motor_speed_radps),
+                       w.fz_n, w.fx_n, w.fy_n, w.slip, w.motor_loss_w}) {
+        line += ',';
+        line += num(x);
+      }
+    }
+    if (L.thermal >= 0) {
+      for (int k = 0; k < L.n_motors + 3; ++k) line += "," + num(core::k_to_c(y[L.thermal + k]));
+      line += "," + num(out.q_rad_w);
+      if (L.winding >= 0)
+        for (int k = 0; k < 2 * L.n_motors; ++k) line += "," + num(core::k_to_c(y[L.winding + k]));
+    }
+    ts->stream() << line << "\n";
+  };
+
+  std::vector<MotorStats> ms(L.n_motors);
+  double max_speed = 0, max_outlet_k = 0, max_radiator_k = 0;
+  auto accumulate = [&](double dt) {
+    sim.evaluate(out);
+    const auto& y = sim.state();
+    max_speed = std::max(max_speed, std::hypot(y[core::kVx], y[core::kVy]));
+    for (std::size_t i = 0; i < wheels.size(); ++i) {
+      const int k = wheels[i].motor;
+      if (k < 0) continue;
+      const auto& w = out.wheel[i];
+      MotorStats& m = ms[k];
+      const double t = w.motor_torque_nm, om = w.motor_speed_radps;
+      m.peak_torque = std::max(m.peak_torque, std::fabs(t));
+      m.sum_t2 += t * t * dt;
+      m.peak_power = std::max(m.peak_power, std::fabs(t * om));
+      m.max_speed = std::max(m.max_speed, std::fabs(om));
+      m.t_total += dt;
+      const double corner = s.vehicle.motor.max_power_w / s.vehicle.motor.max_torque_nm;
+      if (std::fabs(t) > 1.0) (std::fabs(om) < corner ? m.t_const_torque : m.t_const_power) += dt;
+      if (t * om < 0) m.t_regen += dt;
+      if (std::fabs(t) >= 0.98 * core::motor_torque_limit_nm(s.vehicle.motor, om) && std::fabs(t) > 1.0)
+        m.t_limit += dt;
+    }
+    if (L.thermal >= 0) {
+      for (int k = 0; k < L.n_motors; ++k) max_outlet_k = std::max(max_outlet_k, y[L.thermal + 1 + k]);
+      max_radiator_k = std::max(max_radiator_k, y[L.thermal + L.n_motors + 2]);
+    }
+  };
+
+  long frame = 0;
+  auto last_progress = wall0;
+  std::string stop_reason;
+  core::DriverInput in;
+  while (true) {
+    const auto& y = sim.state();
+    if (y[core::kDistance] >= stop_distance) {
+      stop_reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
+      break;
+    }
+    if (sim.time_s() >= stop_time - 1e-9) {
+      stop_reason = "time reached";
+      break;
+    }
+    in = driver->command(sim);
+    sim.set_input(in);
+    if (ts && frame % frames_per_row == 0) record(in);
+    sim.step_frame(in);
+    ++frame;
+    accumulate(s.solver.frame_s);
+    if (opt.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - wall0 > std::chrono::seconds(1) && now - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = now;
+        double frac = std::isfinite(stop_distance) ? sim.state()[core::kDistance] / stop_distance : 0.0;
+        if (std::isfinite(stop_time)) frac = std::max(frac, sim.time_s() / stop_time);
+        opt.progress({sim.time_s(), sim.state()[core::kDistance], frac});
+      }
+    }
+  }
+  if (ts) {
+    sim.set_input(in);
+    record(in);  // the final state
+  }
+
+  const std::vector<double>& y1 = sim.state();
+  const EnergyBalance eb = energy_balance(model, y0, y1);
+  const int e = L.energy;
+  const double kwh = 1.0 / 3.6e6;
+  const double distance = y1[core::kDistance];
+  const double duration = sim.time_s();
+  core::SolverStats st = sim.stats();
+
+  nlohmann::ordered_json j;
+  j["scenario"] = s.file;
+  j["vehicle"] = {{"name", s.vehicle.name},
+                  {"wheels", static_cast<int>(wheels.size())},
+                  {"motors", L.n_motors},
+                  {"motor_max_torque_nm", s.vehicle.motor.max_torque_nm},
+                  {"motor_max_power_kw", s.vehicle.motor.max_power_w / 1e3},
+                  {"motor_max_speed_rpm", core::radps_to_rpm(s.vehicle.motor.max_speed_radps)},
+                  {"gear_ratio", s.vehicle.gear.ratio}};
+  j["route"] = s.route_description;
+  j["seed"] = s.seed;
+  j["stop_reason"] = stop_reason;
+  j["distance_m"] = distance;
+  j["duration_s"] = duration;
+  j["average_speed_kmh"] = duration > 0 ? core::mps_to_kmh(distance / duration) : 0.0;
+  j["max_speed_kmh"] = core::mps_to_kmh(max_speed);
+  const double mech = (y1[e + core::kEMotorMech] - y0[e + core::kEMotorMech]) * kwh;
+  j["energy"] = {
+      {"motor_mech_kwh", mech},
+      {"motor_elec_kwh", (y1[e + core::kEMotorElec] - y0[e + core::kEMotorElec]) * kwh},
+      {"traction_kwh", (y1[e + core::kEMotorTraction] - y0[e + core::kEMotorTraction]) * kwh},
+      {"regen_kwh", (y1[e + core::kEMotorRegen] - y0[e + core::kEMotorRegen]) * kwh},
+      {"loss_kwh", (y1[e + core::kEMotorLoss] - y0[e + core::kEMotorLoss]) * kwh},
+      {"kwh_per_km",
+       distance > 0 ? (y1[e + core::kEMotorElec] - y0[e + core::kEMotorElec]) * kwh / (distance / 1e3) : 0.0},
+      {"balance_error", eb.relative_error},
+      {"balance",
+       {{"kinetic_change_kwh", eb.kinetic_change_j * kwh},
+        {"gear_loss_kwh", eb.gear_j * kwh},
+        {"rolling_kwh", eb.rolling_j * kwh},
+        {"aero_kwh", eb.aero_j * kwh},
+        {"slip_kwh", eb.slip_j * kwh},
+        {"turning_kwh", eb.turning_j * kwh},
+        {"grade_kwh", eb.grade_j * kwh},
+        {"friction_brake_kwh", eb.brake_j * kwh},
+        {"residual_kwh", eb.residual_j * kwh}}}};
+  nlohmann::ordered_json motors = nlohmann::ordered_json::object();
+  for (const auto& w : wheels) {
+    if (w.motor < 0) continue;
+    const MotorStats& m = ms[w.motor];
+    const double T = std::max(m.t_total, 1e-12);
+    motors[w.name] = {{"peak_torque_nm", m.peak_torque},
+                      {"rms_torque_nm", std::sqrt(m.sum_t2 / T)},
+                      {"peak_power_kw", m.peak_power / 1e3},
+                      {"max_speed_rpm", core::radps_to_rpm(m.max_speed)},
+                      {"share_constant_torque", m.t_const_torque / T},
+                      {"share_constant_power", m.t_const_power / T},
+                      {"share_regen", m.t_regen / T},
+                      {"share_at_limit", m.t_limit / T}};
+  }
+  j["motors"] = motors;
+  if (L.thermal >= 0)
+    j["coolant"] = {{"max_motor_outlet_c", core::k_to_c(max_outlet_k)},
+                    {"max_radiator_c", core::k_to_c(max_radiator_k)},
+                    {"heat_rejected_kwh",
+                     (y1[e + core::kEHeatRejected] - y0[e + core::kEHeatRejected]) * kwh}};
+  else
+    j["coolant"] = nullptr;
+  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  j["solver"] = {{"steps", st.steps},
+                 {"rejected_steps", st.rejected_steps},
+                 {"rhs_evals", st.rhs_evals},
+                 {"frames", st.frames},
+                 {"wall_s", st.wall_s},
+                 {"realtime_factor", st.wall_s > 0 ? duration / st.wall_s : 0.0}};
+
+  if (ts) ts->commit();
+  write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");
+  return {j, st, out_dir};
+}
+
+}  // namespace iwdsim::io

@@ -1,0 +1,46 @@
+// Reading and writing the numeric CSV files of SPEC §6.3 and §8 (header line, then numbers).
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "io/diagnostics.hpp"
+
+namespace iwdsim::io {
+
+/// A numeric CSV table: named columns, rows of numbers, with the file line of each row.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<int> row_lines;  ///< 1-based file line of each row
+  /// Column index by name, −1 if absent.
+  int column(const std::string& name) const;
+};
+
+/// Reads a numeric CSV; unreadable files, ragged rows and non-numbers become diagnostics
+/// (file, line, column, what was found).
+CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag);
+
+/// Writes a file atomically: the content goes to `file.tmp`, which is renamed when complete.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path file);
+  ~AtomicFile();  ///< removes the temporary file unless commit() was called
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ofstream& stream() { return out_; }
+  /// Flushes, closes and renames; throws std::runtime_error on I/O failure.
+  void commit();
+
+ private:
+  std::filesystem::path file_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes `text` to `file` atomically.
+void write_file_atomic(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace iwdsim::io

@@ -1,0 +1,69 @@
+// Scenario YAML files (SPEC §8): vehicle, route, driver, environment, solver, stop, output.
+// Vehicles and roads may be inline or file paths, resolved relative to the scenario file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/driver.hpp"
+#include "core/route.hpp"
+#include "core/simulator.hpp"
+#include "core/vehicle_params.hpp"
+
+namespace iwdsim::io {
+
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+/// When a run ends (whichever comes first).
+struct StopSpec {
+  double distance_m = std::numeric_limits<double>::infinity();
+  double time_s = std::numeric_limits<double>::infinity();
+};
+
+/// What a run records.
+struct OutputSpec {
+  double rate_hz = 50.0;  ///< timeseries.csv rows per second; 0 = no time series
+};
+
+/// Driver description; the driver object is made by make_driver().
+struct DriverSpec {
+  std::string type = "open_loop";  ///< open_loop | replay
+  std::vector<std::pair<double, double>> h, steer_wheel_rad, brake;  ///< open_loop tables
+  std::vector<double> replay_t_s;
+  std::vector<core::DriverInput> replay_inputs;
+};
+
+/// A validated scenario, ready to run.
+struct Scenario {
+  std::string file;
+  core::VehicleDef vehicle;
+  std::shared_ptr<const core::Route> route;
+  std::string route_description;
+  std::uint64_t seed = 1;
+  DriverSpec driver;
+  core::Environment environment;
+  core::SolverSettings solver;
+  StopSpec stop;
+  OutputSpec output;
+  double initial_speed_mps = 0.0;
+};
+
+/// Loads and validates a scenario; throws InputError with every problem found.
+/// `seed` (from --seed) replaces the route's seed.
+Scenario load_scenario(const std::filesystem::path& file, const Overrides& overrides,
+                       std::optional<std::uint64_t> seed = std::nullopt);
+
+/// Validates any iwdsim YAML file (scenario, vehicle or road, told apart by their keys);
+/// returns a one-line description of what it is. Throws InputError.
+std::string check_file(const std::filesystem::path& file);
+
+/// Makes the driver of a scenario.
+std::unique_ptr<core::Driver> make_driver(const Scenario& s);
+
+}  // namespace iwdsim::io
