@@ -10,7 +10,9 @@ option(IWDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion $<$<BOOL:${IWDSIM_WERROR}>:-Werror>)
+  -Wno-sign-conversion $<$<BOOL:${IWDSIM_WERROR}>:-Werror>
+  # GCC 12 reports false -Wrestrict on std::string concatenation at -O3 (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(IWDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -8,6 +8,9 @@
 
 namespace iwdsim::core {
 
+/// Smooth sign of x with width eps: x/√(x² + eps²) ∈ (−1, 1), C∞, cheaper than tanh(x/eps).
+inline double smooth_sign(double x, double eps) { return x / std::sqrt(x * x + eps * eps); }
+
 /// Largest torque magnitude the motor can give at rotor speed |ω_m| [N·m] (eq. (2) with h = 1):
 /// M_max below the corner speed N_max/M_max, N_max/|ω| above it, ramping linearly to 0 over the
 /// last `cutoff_ramp_fraction` of ω_max (continuous, so that an adaptive integrator does not crawl).
@@ -29,7 +32,7 @@ inline double motor_torque_nm(const MotorDef& m, double gear_ratio, double h,
                               double omega_wheel_radps) {
   const double limit = motor_torque_limit_nm(m, gear_ratio * omega_wheel_radps);
   if (h >= 0.0) return h * limit;
-  return h * limit * std::tanh(omega_wheel_radps / m.regen_omega_eps_radps);
+  return h * limit * smooth_sign(omega_wheel_radps, m.regen_omega_eps_radps);
 }
 
 /// Torque at the wheel from motor torque through the gear [N·m]: i_g·η·M when the motor drives

@@ -27,6 +27,65 @@ int sim_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return static_cast<Simulator*>(user)->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
+// Vector kernels for the short dense state vectors of a vehicle (tens of entries). ARKODE's ERK
+// method spends most of its own time in these four operations; these plain loops, which the
+// compiler vectorises, replace the serial N_Vector's generic ones through the N_Vector ops table
+// (the extension point SUNDIALS provides for user vector kernels).
+sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
+
+int fast_linear_combination(int nv, realtype* c, N_Vector* x, N_Vector z) {
+  const sunindextype n = len(z);
+  double* __restrict zd = NV_DATA_S(z);
+  const double* x0 = NV_DATA_S(x[0]);
+  if (x[0] == z) {
+    if (c[0] != 1.0)
+      for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
+  }
+  for (int j = 1; j < nv; ++j) {
+    const double* xj = NV_DATA_S(x[j]);
+    const double cj = c[j];
+    for (sunindextype i = 0; i < n; ++i) zd[i] += cj * xj[i];
+  }
+  return 0;
+}
+
+void fast_linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+  const sunindextype n = len(z);
+  const double* xd = NV_DATA_S(x);
+  const double* yd = NV_DATA_S(y);
+  double* zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+
+void fast_scale(realtype c, N_Vector x, N_Vector z) {
+  const sunindextype n = len(z);
+  const double* xd = NV_DATA_S(x);
+  double* zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+}
+
+realtype fast_wrms_norm(N_Vector x, N_Vector w) {
+  const sunindextype n = len(x);
+  const double* xd = NV_DATA_S(x);
+  const double* wd = NV_DATA_S(w);
+  double sum = 0.0;
+  for (sunindextype i = 0; i < n; ++i) {
+    const double p = xd[i] * wd[i];
+    sum += p * p;
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+void install_fast_kernels(N_Vector v) {
+  N_VEnableFusedOps_Serial(v, SUNTRUE);
+  v->ops->nvlinearcombination = fast_linear_combination;
+  v->ops->nvlinearsum = fast_linear_sum;
+  v->ops->nvscale = fast_scale;
+  v->ops->nvwrmsnorm = fast_wrms_norm;
+}
+
 std::string flag_text(int flag) {
   const char* name = ERKStepGetReturnFlagName(flag);
   std::string s = name ? name : "unknown";
@@ -40,6 +99,7 @@ SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<doub
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
   N_Vector v = N_VNew_Serial(static_cast<sunindextype>(y.size()), ctx);
+  install_fast_kernels(v);
   for (std::size_t i = 0; i < y.size(); ++i) NV_Ith_S(v, i) = y[i];
   OdeData data{&f};
   void* mem = ERKStepCreate(ode_rhs, t0, v, ctx);
@@ -123,6 +183,7 @@ void Simulator::ensure_integrator() {
   const auto n = static_cast<sunindextype>(y_.size());
   ark_->y = N_VNew_Serial(n, ark_->ctx);
   ark_->abstol = N_VNew_Serial(n, ark_->ctx);
+  install_fast_kernels(ark_->y);
   for (sunindextype i = 0; i < n; ++i) {
     NV_Ith_S(ark_->y, i) = y_[i];
     NV_Ith_S(ark_->abstol, i) = abstol_[i];

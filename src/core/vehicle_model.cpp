@@ -138,6 +138,11 @@ void VehicleModel::prepare_frame(const DriverInput& in, const Route& route, cons
     fi.cos_steer[i] = std::cos(d);
     fi.sin_steer[i] = std::sin(d);
   }
+  // Radiator capacity at the frame-start speed: the air flow is held over the frame like the
+  // inputs (the coolant's time constants are seconds, the frame 10 ms).
+  if (layout_.thermal >= 0)
+    fi.radiator_eps_cmin_wpk = radiator_eps_cmin_wpk(def_.cooling, def_.aero.air_density_kgpm3,
+                                                     y[kVx], cooling_.mdot_c_wpk);
   // Chords long enough for the distance the vehicle can cover in this frame.
   const double v = std::hypot(y[kVx], y[kVy]);
   const double reach = 2.0 * v * frame_s + 0.05;
@@ -172,7 +177,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
 
   // 1. Tyre forces per unit load from the slip kinematics (SPEC §3.1–3.2).
   std::array<double, kMaxWheels> x{}, yw{}, gx{}, gy{}, fxw{}, fyw{}, mu{}, f{}, vs{}, slip_x{},
-      slip{}, normal{};
+      slip{}, normal{}, u_w{}, w_w{};
   for (int i = 0; i < n; ++i) {
     const WheelInfo& w = wheels_[i];
     x[i] = w.x_m;
@@ -183,6 +188,8 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     const double vcx = vx - r * w.y_m, vcy = vy + r * w.x_m;  // contact point, body axes
     const double c = fi.cos_steer[i], s = fi.sin_steer[i];
     const double u = c * vcx + s * vcy, wv = -s * vcx + c * vcy;  // wheel axes
+    u_w[i] = u;
+    w_w[i] = wv;
     const double omega = y[layout_.wheels + i];
     const TyreForcePerLoad t = tyre_force_per_load(tyre, rp.mu, u, wv, omega * rd);
     fxw[i] = t.fx_per_n;
@@ -230,9 +237,11 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
       q_motor[w.motor] = loss.total_w;
       q_copper[w.motor] = loss.copper_w;
     }
-    const double m_roll = f[i] * nz * rd * std::tanh(omega / tyre.rolling_omega_eps_radps);
+    const double m_roll = f[i] * nz * rd * smooth_sign(omega, tyre.rolling_omega_eps_radps);
     const double m_brake =
-        fi.driver.brake * w.brake_max_nm * std::tanh(omega / d.motor.regen_omega_eps_radps);
+        fi.driver.brake > 0.0
+            ? fi.driver.brake * w.brake_max_nm * smooth_sign(omega, d.motor.regen_omega_eps_radps)
+            : 0.0;
     ydot[layout_.wheels + i] = (t_wheel - fx_w * rd - m_roll - m_brake) / j_wheel_;
     const double m_turn = turning_moment_nm(tyre, mu[i], nz, vs[i], r);
     sum_fx += fx_b;
@@ -242,10 +251,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     p_brake += m_brake * omega;
     p_turn += m_turn * r;
     // F·V_s with V_s = (u − ωr, w): dissipated power is its negative.
-    const double c = fi.cos_steer[i], s = fi.sin_steer[i];
-    const double vcx = vx - r * w.y_m, vcy = vy + r * w.x_m;
-    const double u = c * vcx + s * vcy, wv = -s * vcx + c * vcy;
-    p_slip -= fx_w * (u - omega * rd) + fy_w * wv;
+    p_slip -= fx_w * (u_w[i] - omega * rd) + fy_w * w_w[i];
     if (out) {
       WheelOutputs& o = out->wheel[i];
       o.fz_n = nz;
@@ -284,8 +290,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     const double* th = y + layout_.thermal;
     double* dth = ydot + layout_.thermal;
     const double t3 = th[nm + 1];
-    q_rad = radiator_eps_cmin_wpk(d.cooling, d.aero.air_density_kgpm3, vx, cooling_.mdot_c_wpk) *
-            (t3 - t_ambient_k_);
+    q_rad = fi.radiator_eps_cmin_wpk * (t3 - t_ambient_k_);
     std::array<double, kMaxWheels> q_coolant{};
     if (layout_.winding >= 0) {
       const CoolingDef& cd = d.cooling;

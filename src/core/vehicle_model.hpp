@@ -87,6 +87,7 @@ struct FrameInputs {
   std::array<double, kMaxWheels> sin_steer{};
   std::array<RoadChord, kMaxWheels + 1> road{};  ///< per wheel, and [n] at the centre of mass
   const Route* route = nullptr;
+  double radiator_eps_cmin_wpk = 0.0;  ///< ε·C_min of the radiator at the frame-start speed [W/K]
 };
 
 /// Per-wheel quantities of one evaluation, for recording (not needed to step).
