@@ -38,7 +38,9 @@ void BM_Paper8x8OpenLoop200s(benchmark::State& state) {
     last = sim.stats();
     benchmark::DoNotOptimize(sim.state().data());
   }
-  state.counters["realtime_factor"] = last.realtime_factor();
+  // Simulated seconds per wall second, averaged over all iterations.
+  state.counters["realtime_factor"] =
+      benchmark::Counter(200.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["rhs_evals"] = static_cast<double>(last.rhs_evals);
   state.counters["steps"] = static_cast<double>(last.steps);
   state.counters["rhs_evals_per_frame"] = static_cast<double>(last.rhs_evals) / 20000.0;
