@@ -99,11 +99,12 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     line.clear();
     const double v = std::hypot(y[core::kVx], y[core::kVy]);
     for (double x : {sim.time_s(), y[core::kDistance], y[core::kX], y[core::kY], y[core::kYaw],
-                     y[core::kVx], y[core::kVy], y[core::kYawRate], core::mps_to_kmh(v), in.h,
-                     in.steer_wheel_rad, in.brake}) {
+                     y[core::kVx], y[core::kVy], y[core::kYawRate], core::mps_to_kmh(v)}) {
       if (!line.empty()) line += ',';
       line += num(x);
     }
+    // Inputs in shortest round-trip form, so that a replay reproduces them bit for bit.
+    line += fmt::format(",{},{},{}", in.h, in.steer_wheel_rad, in.brake);
     for (std::size_t i = 0; i < wheels.size(); ++i) {
       const auto& w = out.wheel[i];
       for (double x : {y[L.wheels + i], w.motor_torque_nm, core::radps_to_rpm(w.motor_speed_radps),

@@ -22,7 +22,9 @@ std::unique_ptr<core::TableRoute> read_route_csv(const std::filesystem::path& fi
   }
   std::vector<double> s;
   std::vector<core::RoadPoint> pts;
-  if (local.empty()) {
+  bool columns_ok = true;
+  for (int k = 0; k < 5; ++k) columns_ok = columns_ok && idx[k] >= 0;
+  if (columns_ok) {
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
       const auto& row = t.rows[r];
       const int ln = t.row_lines[r];

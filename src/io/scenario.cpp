@@ -140,7 +140,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   if (!m.has("vehicle")) m.problem("vehicle", "no value (missing key)", "a vehicle file path or mapping");
   SubDoc vdoc = sub_document(m, "vehicle", doc.dir, overrides, diag);
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
-    MapReader v(vdoc.file.root, vdoc.file.name, vdoc.from_file ? "" : "vehicle", diag);
+    MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
     s.vehicle = read_vehicle(v);
   }
   {

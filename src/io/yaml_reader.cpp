@@ -332,7 +332,8 @@ void MapReader::finish() {
     if (!read_.count(k)) {
       std::string known;
       for (const auto& r : read_) known += (known.empty() ? "" : ", ") + r;
-      diag_->add({file_, key_path(k), mark_line(it->first), "unknown key '" + k + "'",
+      const int ln = mark_line(it->first);
+      diag_->add({ln == 0 ? std::string("--set") : file_, key_path(k), ln, "unknown key '" + k + "'",
                   known.empty() ? std::string("no keys here") : "one of: " + known});
     }
   }
