@@ -245,11 +245,18 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
                       {"share_at_limit", m.t_limit / T}};
   }
   j["motors"] = motors;
-  if (L.thermal >= 0)
+  if (L.thermal >= 0) {
+    // Heat balance: motor heat = heat stored in coolant and motor nodes + heat rejected.
+    const double loss_j = y1[e + core::kEMotorLoss] - y0[e + core::kEMotorLoss];
+    const double stored_j = model.thermal_energy_j(y1.data()) - model.thermal_energy_j(y0.data());
+    const double rejected_j = y1[e + core::kEHeatRejected] - y0[e + core::kEHeatRejected];
+    const double scale = 0.5 * (std::fabs(loss_j) + std::fabs(stored_j) + std::fabs(rejected_j));
     j["coolant"] = {{"max_motor_outlet_c", core::k_to_c(max_outlet_k)},
                     {"max_radiator_c", core::k_to_c(max_radiator_k)},
-                    {"heat_rejected_kwh",
-                     (y1[e + core::kEHeatRejected] - y0[e + core::kEHeatRejected]) * kwh}};
+                    {"heat_rejected_kwh", rejected_j * kwh},
+                    {"heat_stored_kwh", stored_j * kwh},
+                    {"heat_balance_error", scale > 0 ? (loss_j - stored_j - rejected_j) / scale : 0.0}};
+  }
   else
     j["coolant"] = nullptr;
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

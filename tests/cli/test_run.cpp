@@ -55,6 +55,13 @@ TEST(Run, WritesOutputsAndEnergyBalanceClosesFor8x8And4x4) {
                 v.c_str(), err, j["energy"]["regen_kwh"].get<double>(),
                 j["energy"]["balance"]["friction_brake_kwh"].get<double>());
     EXPECT_LT(std::fabs(err), 5e-7);  // issue asks 0.5 %; residual 3.6e-8
+    const double heat_err = j["coolant"]["heat_balance_error"];
+    std::printf("%s: heat balance error %.2e (losses %.3f kWh, rejected %.3f kWh)\n", v.c_str(),
+                heat_err, j["energy"]["loss_kwh"].get<double>(),
+                j["coolant"]["heat_rejected_kwh"].get<double>());
+    // Residual ~1e-14: linear invariants are kept exactly by Runge–Kutta methods, so this checks
+    // that the loop equations conserve heat (capacities, flows, radiator), not the step error.
+    EXPECT_LT(std::fabs(heat_err), 1e-10);
     EXPECT_GT(j["energy"]["regen_kwh"].get<double>(), 0.0);
     EXPECT_GT(j["energy"]["balance"]["friction_brake_kwh"].get<double>(), 0.0);
     EXPECT_GT(j["energy"]["balance"]["slip_kwh"].get<double>(), 0.0);
