@@ -6,6 +6,7 @@
 #include <sundials/sundials_context.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <string>
 
@@ -87,8 +88,9 @@ void install_fast_kernels(N_Vector v) {
 }
 
 std::string flag_text(int flag) {
-  const char* name = ERKStepGetReturnFlagName(flag);
+  char* name = ERKStepGetReturnFlagName(flag);  // malloc'd by SUNDIALS
   std::string s = name ? name : "unknown";
+  std::free(name);
   return s;
 }
 
