@@ -1,0 +1,42 @@
+// Writes the duty analysis into summary.json (keys of SPEC §8 plus `analysis`, `vehicle`, …) and
+// requirements.csv (one row per unit and window), atomically (issue 5; SPEC §8).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/duty.hpp"
+
+namespace iwdsim::io {
+
+/// Writes `content` to `path` through a temporary name in the same folder and a rename, so a
+/// reader never sees a half-written file. Throws std::runtime_error on failure.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+/// The motor object of summary.json `motors.<name>` (units in key names).
+nlohmann::json unit_to_json(const analysis::UnitResults& u);
+
+/// The whole analysis: motors, axles, histograms, running average, cooling, energy, envelope.
+nlohmann::json to_json(const analysis::Results& r, const analysis::Config& c);
+
+/// Fills a summary object: sets `motors`, `vehicle`, `analysis`, `running_average`,
+/// `requirements`; adds analysis keys to `energy` and `coolant` without overwriting keys that
+/// are already there (the runner's base keys of SPEC §8 win); sets the base keys that are
+/// missing (distance_m, duration_s, average/max speed, energy.*, coolant.*) from the analysis.
+void merge_into_summary(nlohmann::json& summary, const analysis::Results& r,
+                        const analysis::Config& c);
+
+/// requirements.csv as text: header `unit,kind,window_label,window_s,window_full,rms_torque_nm,
+/// mean_loss_w,t_end_s`; for every motor (kind `motor`) and axle (kind `axle`) one `peak` row
+/// (window 0: max |T| and max P_loss, the limit of a vanishing window), one row per moving
+/// window (maximum over the run of the window's RMS torque and mean loss) and one `run` row
+/// (whole-run RMS and mean). Rows whose window never filled have window_full = 0.
+std::string requirements_csv(const analysis::Results& r, const analysis::Config& c);
+
+/// Writes requirements_csv() to `path` atomically.
+void write_requirements_csv(const std::filesystem::path& path, const analysis::Results& r,
+                            const analysis::Config& c);
+
+}  // namespace iwdsim::io
