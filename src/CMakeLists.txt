@@ -6,6 +6,7 @@ iwdsim_library(iwdsim_analysis analysis iwdsim_core)
 iwdsim_library(iwdsim_io io iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis yaml-cpp
   nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
+include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in
 iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
 
 add_executable(iwdsim cli/main.cxx)

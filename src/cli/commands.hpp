@@ -19,6 +19,9 @@ enum ExitStatus : int {
 using Registrar = std::function<void(CLI::App& app, int& status)>;
 
 
+/// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
+void register_report(CLI::App& app, int& status);
+
 /// Runs `body`, turning InputError into the SPEC §8 error lines on stderr and exit status 2.
 int guarded(const std::function<int()>& body);
 

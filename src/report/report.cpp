@@ -1,0 +1,404 @@
+// Builds report.html from a run directory: decimated plot series (min/max per bucket, so peaks
+// survive), requirement tables, inlined echarts and report.js (issue 5; SPEC §8).
+#include "report/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "io/analysis_output.hpp"
+#include "io/diagnostics.hpp"
+#include "report/assets.hpp"
+
+namespace iwdsim::report {
+namespace {
+
+using nlohmann::json;
+
+double sig(double x, int digits) {
+  if (x == 0.0 || !std::isfinite(x)) return std::isfinite(x) ? x : 0.0;
+  const double p = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
+  return std::round(x * p) / p;
+}
+
+[[noreturn]] void bad_input(const std::filesystem::path& file, const std::string& found,
+                            const std::string& allowed) {
+  io::Diagnostics d;
+  d.add({file.string(), "", 0, found, allowed});
+  d.throw_if_any();
+  throw std::logic_error("unreachable");
+}
+
+/// Keeps, per time bucket, the samples with the smallest and the largest value, so that a
+/// plotted series of any length has at most 2 points per bucket and keeps every peak.
+class MinMaxDecimator {
+ public:
+  MinMaxDecimator(double t0, double t1, std::size_t buckets)
+      : t0_(t0), width_((t1 > t0 ? t1 - t0 : 1.0) / static_cast<double>(buckets)), b_(buckets) {}
+  void add(double t, double v) {
+    if (!std::isfinite(v)) return;
+    const auto i = static_cast<std::size_t>(std::clamp((t - t0_) / width_, 0.0, static_cast<double>(b_.size() - 1)));
+    Cell& c = b_[i];
+    if (!c.used || v < c.vmin) { c.vmin = v; c.tmin = t; }
+    if (!c.used || v > c.vmax) { c.vmax = v; c.tmax = t; }
+    c.used = true;
+  }
+  /// {"t": [...], "v": [...]} in time order.
+  json to_json(int digits) const {
+    json t = json::array(), v = json::array();
+    for (const Cell& c : b_) {
+      if (!c.used) continue;
+      const bool min_first = c.tmin <= c.tmax;
+      const double ta = min_first ? c.tmin : c.tmax, va = min_first ? c.vmin : c.vmax;
+      const double tb = min_first ? c.tmax : c.tmin, vb = min_first ? c.vmax : c.vmin;
+      t.push_back(sig(ta, 7));
+      v.push_back(sig(va, digits));
+      if (tb != ta) {
+        t.push_back(sig(tb, 7));
+        v.push_back(sig(vb, digits));
+      }
+    }
+    return {{"t", std::move(t)}, {"v", std::move(v)}};
+  }
+
+ private:
+  struct Cell {
+    bool used = false;
+    double vmin = 0, vmax = 0, tmin = 0, tmax = 0;
+  };
+  double t0_, width_;
+  std::vector<Cell> b_;
+};
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream is(line);
+  while (std::getline(is, cur, ',')) {
+    while (!cur.empty() && (cur.back() == '\r' || cur.back() == ' ')) cur.pop_back();
+    while (!cur.empty() && cur.front() == ' ') cur.erase(cur.begin());
+    out.push_back(cur);
+  }
+  return out;
+}
+
+/// Parses the numeric fields of one CSV line into `vals` (NaN where empty or not a number).
+void parse_numbers(const std::string& line, std::vector<double>& vals) {
+  vals.clear();
+  const char* p = line.c_str();
+  while (true) {
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    vals.push_back(end == p ? std::numeric_limits<double>::quiet_NaN() : v);
+    const char* comma = std::strchr(end, ',');
+    if (!comma) break;
+    p = comma + 1;
+  }
+}
+
+struct Column {
+  std::string key;    ///< series name in the report
+  std::size_t index;  ///< column in the CSV
+  int digits;
+};
+
+/// Reads timeseries.csv once, streaming, into min/max-decimated series.
+json read_timeseries(const std::filesystem::path& file, double duration_hint, std::size_t buckets) {
+  std::ifstream in(file);
+  if (!in) return json{{"present", false}};
+  std::string line;
+  if (!std::getline(in, line)) return json{{"present", false}};
+  const auto header = split_csv(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  if (!col.count("t_s")) bad_input(file, "no t_s column", "timeseries.csv of SPEC §8");
+  std::vector<std::string> wheels;
+  for (const auto& h : header)
+    if (h.rfind("motor_torque_", 0) == 0 && h.size() > 16 && h.substr(h.size() - 3) == "_nm")
+      wheels.push_back(h.substr(13, h.size() - 16));
+  std::vector<Column> cols;
+  const auto want = [&](const std::string& key, const std::string& name, int digits) {
+    if (col.count(name)) cols.push_back({key, col[name], digits});
+  };
+  want("speed_kmh", "speed_kmh", 4);
+  for (const auto& w : wheels) want("torque_" + w, "motor_torque_" + w + "_nm", 4);
+  for (const auto& w : wheels) want("rpm_" + w, "motor_speed_" + w + "_rpm", 4);
+  want("t1_c", "t1_c", 5);
+  for (const auto& w : wheels) want("t2_" + w + "_c", "t2_" + w + "_c", 5);
+  want("t3_c", "t3_c", 5);
+  want("t4_c", "t4_c", 5);
+  want("q_rad_w", "q_rad_w", 4);
+  const std::size_t it = col["t_s"];
+  const bool has_s = col.count("s_m") > 0;
+  const std::size_t is = has_s ? col["s_m"] : 0;
+
+  double t_end = duration_hint;
+  if (!(t_end > 0.0)) {  // no duration in the summary: one extra pass for the time range
+    std::string l;
+    std::vector<double> v;
+    while (std::getline(in, l)) {
+      parse_numbers(l, v);
+      if (it < v.size() && std::isfinite(v[it])) t_end = v[it];
+    }
+    in.clear();
+    in.seekg(0);
+    std::getline(in, l);
+  }
+  std::vector<MinMaxDecimator> dec(cols.size(), MinMaxDecimator(0.0, t_end, buckets));
+  MinMaxDecimator avg(0.0, t_end, buckets);
+  std::vector<double> v;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    parse_numbers(line, v);
+    if (it >= v.size() || !std::isfinite(v[it])) continue;
+    ++rows;
+    const double t = v[it];
+    for (std::size_t c = 0; c < cols.size(); ++c)
+      if (cols[c].index < v.size()) dec[c].add(t, v[cols[c].index]);
+    if (has_s && is < v.size() && t > 0.0) avg.add(t, 3.6 * v[is] / t);
+  }
+  json series = json::object();
+  for (std::size_t c = 0; c < cols.size(); ++c) series[cols[c].key] = dec[c].to_json(cols[c].digits);
+  if (has_s) series["running_avg_kmh"] = avg.to_json(5);
+  return {{"present", rows > 0}, {"rows", rows}, {"wheels", wheels}, {"series", std::move(series)}};
+}
+
+/// Reads route.csv: a strided plan view coloured by μ and f, and a min/max curvature profile.
+json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
+  std::ifstream in(file);
+  if (!in) return json{{"present", false}};
+  std::string line;
+  if (!std::getline(in, line)) return json{{"present", false}};
+  const auto header = split_csv(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  for (const char* k : {"s_m", "curvature_per_m", "mu", "f"})
+    if (!col.count(k)) bad_input(file, std::string("no ") + k + " column", "route.csv of SPEC §8");
+  const bool has_xy = col.count("x_m") && col.count("y_m");
+  std::vector<std::vector<double>> rows;
+  std::vector<double> v;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    parse_numbers(line, v);
+    rows.push_back(v);
+  }
+  if (rows.empty()) return json{{"present", false}};
+  const auto at = [&](const std::vector<double>& r, const char* k) {
+    const std::size_t i = col.at(k);
+    return i < r.size() ? r[i] : std::numeric_limits<double>::quiet_NaN();
+  };
+  const std::size_t stride = std::max<std::size_t>(1, (rows.size() + opt.route_points - 1) / opt.route_points);
+  json x = json::array(), y = json::array(), mu = json::array(), f = json::array(), s = json::array();
+  for (std::size_t i = 0; i < rows.size(); i += stride) {
+    if (i + stride >= rows.size()) i = rows.size() - 1;  // always keep the end point
+    s.push_back(sig(at(rows[i], "s_m"), 7));
+    if (has_xy) {
+      x.push_back(sig(at(rows[i], "x_m"), 6));
+      y.push_back(sig(at(rows[i], "y_m"), 6));
+    }
+    mu.push_back(sig(at(rows[i], "mu"), 3));
+    f.push_back(sig(at(rows[i], "f"), 3));
+  }
+  const double s_end = at(rows.back(), "s_m"), s0 = at(rows.front(), "s_m");
+  MinMaxDecimator k(s0, s_end, opt.profile_buckets);
+  for (const auto& r : rows) k.add(at(r, "s_m"), at(r, "curvature_per_m"));
+  return {{"present", true}, {"has_xy", has_xy}, {"s", s}, {"x", x}, {"y", y}, {"mu", mu}, {"f", f},
+          {"curvature", k.to_json(4)}, {"length_m", s_end}};
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '&': o += "&amp;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+/// A number from the summary for a table cell ("–" when absent or null).
+std::string num(const json& j, const std::vector<std::string>& path, int decimals) {
+  const json* p = &j;
+  for (const auto& k : path) {
+    if (!p->is_object() || !p->contains(k)) return "–";
+    p = &(*p)[k];
+  }
+  if (p->is_boolean()) return p->get<bool>() ? "yes" : "no";
+  if (!p->is_number()) return "–";
+  return fmt::format("{:.{}f}", p->get<double>(), decimals);
+}
+
+std::string tables(const json& s) {
+  std::string h;
+  const json motors = s.value("motors", json::object());
+  std::vector<std::string> names;
+  for (auto it = motors.begin(); it != motors.end(); ++it) names.push_back(it.key());
+  if (s.contains("vehicle") && s["vehicle"].contains("wheels")) {
+    names.clear();
+    for (const auto& w : s["vehicle"]["wheels"]) names.push_back(w.get<std::string>());
+  }
+  const json axles = s.contains("analysis") ? s["analysis"].value("axles", json::object()) : json::object();
+
+  h += "<h3>Key figures</h3><table class=\"kv\" id=\"table-key\">";
+  const auto kv = [&](const std::string& label, const std::string& value) {
+    h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
+  };
+  kv("distance [km]", s.contains("distance_m") ? fmt::format("{:.3f}", s["distance_m"].get<double>() / 1e3) : "–");
+  kv("duration [s]", num(s, {"duration_s"}, 1));
+  kv("average speed [km/h]", num(s, {"average_speed_kmh"}, 2));
+  kv("max speed [km/h]", num(s, {"max_speed_kmh"}, 2));
+  kv("running average settled at [m] (±" + num(s, {"running_average", "tolerance"}, 2) + ")",
+     num(s, {"running_average", "settled_distance_m"}, 0));
+  kv("net electrical energy per km [kWh/km]", num(s, {"energy", "kwh_per_km"}, 3));
+  kv("traction / regeneration / motor loss [kWh]",
+     num(s, {"energy", "traction_kwh"}, 3) + " / " + num(s, {"energy", "regen_mech_kwh"}, 3) + " / " +
+         num(s, {"energy", "motor_loss_kwh"}, 3));
+  kv("share of spent energy: traction / loss",
+     num(s, {"energy", "shares", "traction_of_spent"}, 3) + " / " + num(s, {"energy", "shares", "loss_of_spent"}, 3));
+  h += "</table>";
+
+  h += "<h3>Per motor and axle</h3><table id=\"table-motors\"><tr><th>unit</th><th>peak |T| [N·m]</th>"
+       "<th>max T [N·m]</th><th>min T [N·m]</th><th>RMS T [N·m]</th><th>peak P [kW]</th>"
+       "<th>peak regen P [kW]</th><th>max speed [rpm]</th><th>mean loss [kW]</th>"
+       "<th>sustained loss [kW]</th><th>const. torque</th><th>const. power</th><th>regen</th>"
+       "<th>at limit</th><th>idle</th></tr>";
+  const auto unit_row = [&](const std::string& name, const json& u) {
+    h += "<tr><td>" + esc(name) + "</td>";
+    for (const char* k : {"peak_torque_nm", "max_torque_nm", "min_torque_nm", "rms_torque_nm"})
+      h += "<td>" + num(u, {k}, 0) + "</td>";
+    for (const char* k : {"peak_power_kw", "peak_regen_power_kw"}) h += "<td>" + num(u, {k}, 1) + "</td>";
+    h += "<td>" + num(u, {"max_speed_rpm"}, 0) + "</td>";
+    h += "<td>" + num(u, {"mean_loss_kw"}, 2) + "</td><td>" + num(u, {"sustained_loss_kw"}, 2) + "</td>";
+    for (const char* k : {"constant_torque", "constant_power", "regen", "at_limit", "idle"})
+      h += "<td>" + num(u, {"time_shares", k}, 3) + "</td>";
+    h += "</tr>";
+  };
+  for (const auto& n : names)
+    if (motors.contains(n)) unit_row(n, motors[n]);
+  for (auto it = axles.begin(); it != axles.end(); ++it) unit_row(it.key(), it.value());
+  h += "</table>";
+
+  // Short-term ratings: rows = windows, columns = units
+  const auto window_table = [&](const std::string& id, const std::string& title, const char* key, int decimals) {
+    h += "<h3>" + title + "</h3><table id=\"" + id + "\"><tr><th>window</th>";
+    for (const auto& n : names) h += "<th>" + esc(n) + "</th>";
+    for (auto it = axles.begin(); it != axles.end(); ++it) h += "<th>" + esc(it.key()) + "</th>";
+    h += "</tr>";
+    const json first = names.empty() || !motors.contains(names[0]) ? json::object() : motors[names[0]];
+    const json wins = first.value("windows", json::array());
+    for (std::size_t w = 0; w < wins.size(); ++w) {
+      const double ws = wins[w].value("window_s", 0.0);
+      const bool full = wins[w].value("full", false);
+      h += "<tr><th>" + (ws >= 60 ? fmt::format("{:g} min", ws / 60) : fmt::format("{:g} s", ws)) +
+           (full ? "" : " *") + "</th>";
+      const auto cell = [&](const json& u) {
+        const json uw = u.value("windows", json::array());
+        h += "<td>" + (w < uw.size() ? num(uw[w], {key}, decimals) : std::string("–")) + "</td>";
+      };
+      for (const auto& n : names)
+        if (motors.contains(n)) cell(motors[n]);
+      for (auto it = axles.begin(); it != axles.end(); ++it) cell(it.value());
+      h += "</tr>";
+    }
+    h += "</table>";
+  };
+  window_table("table-window-torque", "Short-term ratings: maximum moving-window RMS torque [N·m]",
+               "max_rms_torque_nm", 0);
+  window_table("table-window-loss", "Maximum moving-window mean loss [kW]", "max_mean_loss_kw", 2);
+  h += "<p class=\"note\">* the run was shorter than the window: the value is the whole-run figure.</p>";
+
+  h += "<h3>Cooling</h3><table class=\"kv\" id=\"table-cooling\">";
+  kv("max motor outlet T2 [°C]", num(s, {"coolant", "max_motor_outlet_c"}, 2));
+  kv("max T1 / T3 / T4 [°C]", num(s, {"coolant", "max_node_c", "t1"}, 2) + " / " +
+                                   num(s, {"coolant", "max_node_c", "t3"}, 2) + " / " +
+                                   num(s, {"coolant", "max_node_c", "t4"}, 2));
+  kv("heat rejected [kWh]", num(s, {"coolant", "heat_rejected_kwh"}, 3));
+  kv("sustained heat Q<sub>sust</sub> [kW] (window " + num(s, {"coolant", "sustained_window_s"}, 0) +
+         " s, full: " + num(s, {"coolant", "sustained_window_full"}, 0) + ")",
+     num(s, {"coolant", "sustained_heat_kw"}, 2));
+  kv("required ε·C<sub>min</sub> for outlet ≤ " + num(s, {"coolant", "target_outlet_c"}, 0) + " °C at ambient " +
+         num(s, {"coolant", "ambient_c"}, 0) + " °C [W/K]",
+     num(s, {"coolant", "required_eps_cmin_wpk"}, 0));
+  kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]", num(s, {"coolant", "run_eps_cmin_wpk"}, 0));
+  h += "</table>";
+  return h;
+}
+
+std::string script_safe(std::string s) {
+  // "</" would end the <script> element early.
+  for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3) s.replace(p, 2, "<\\/");
+  return s;
+}
+
+}  // namespace
+
+std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
+  const auto summary_path = run_dir / "summary.json";
+  std::ifstream in(summary_path);
+  if (!in) bad_input(summary_path, "no such file", "a run directory written by `iwdsim run`");
+  json summary;
+  try {
+    in >> summary;
+  } catch (const json::exception& e) {
+    bad_input(summary_path, std::string("invalid JSON: ") + e.what(), "summary.json of SPEC §8");
+  }
+  const double duration = summary.value("duration_s", 0.0);
+  json data;
+  data["summary"] = summary;
+  data["route"] = read_route(run_dir / "route.csv", opt);
+  data["timeseries"] = read_timeseries(run_dir / "timeseries.csv", duration, opt.time_buckets);
+
+  std::string html;
+  html.reserve(assets::echarts_js().size() + 2'000'000);
+  html += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
+          "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:\">\n"
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+          "<title>iwdsim report</title>\n<style>";
+  html += assets::report_css();
+  html += "</style></head><body>\n<header><h1>iwdsim — operating modes of the wheel motors</h1>"
+          "<p>Run directory report: route, speed, motor torques and speeds, coolant, operating points, "
+          "and the requirements they imply (definitions in docs/report.md).</p></header>\n<main>\n";
+  const auto fig = [&](const std::string& id, const std::string& title, const std::string& paper,
+                       const std::string& extra = "") {
+    html += "<section class=\"figure\" id=\"fig-" + id + "\"><h2>" + title + " <span class=\"paper\">" +
+            paper + "</span></h2>" + extra + "<div class=\"chart\" id=\"chart-" + id + "\"></div></section>\n";
+  };
+  fig("route-mu", "Route plan view coloured by μ<sub>max</sub>", "paper Figure 5");
+  fig("route-f", "Route plan view coloured by rolling resistance f", "paper Figure 5");
+  fig("curvature", "Curvature, μ and f along the route", "paper Figure 5");
+  fig("speed", "Speed and running average speed", "paper Figure 7");
+  fig("torque", "Motor torques", "paper Figure 8", "<p class=\"hint\">Click a wheel in the legend to hide or show it; drag or scroll to zoom.</p>");
+  fig("rotor", "Rotor speeds", "paper Figure 9");
+  fig("coolant", "Coolant temperatures of the loop nodes", "paper Figure 10");
+  fig("heatmap", "Operating points over the torque envelope (time per cell)", "eq. (2)",
+      "<label>motor <select id=\"heatmap-unit\"></select></label>");
+  html += "<section id=\"tables\"><h2>Requirements</h2>" + tables(summary) + "</section>\n</main>\n";
+  html += "<script type=\"application/json\" id=\"iwdsim-data\">" + script_safe(data.dump()) + "</script>\n";
+  html += "<script>";
+  html += assets::echarts_js();
+  html += "</script>\n<script>";
+  html += assets::report_js();
+  html += "</script>\n</body></html>\n";
+  return html;
+}
+
+void write_report(const std::filesystem::path& run_dir, const ReportOptions& options) {
+  io::write_file_atomic(run_dir / "report.html", build_report(run_dir, options));
+}
+
+}  // namespace iwdsim::report

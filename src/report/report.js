@@ -1,0 +1,196 @@
+// Draws the charts of report.html with echarts from the JSON block #iwdsim-data (issue 5).
+// Sets window.__iwdsimReport = {ready, charts: [{id, points}], errors} when every chart has drawn.
+(function () {
+  'use strict';
+  const tStart = performance.now();
+  const data = JSON.parse(document.getElementById('iwdsim-data').textContent);
+  const S = data.summary || {};
+  const TS = data.timeseries || {};
+  const R = data.route || {};
+  const state = { ready: false, charts: [], errors: [], timing_ms: { parse: performance.now() - tStart } };
+  window.__iwdsimReport = state;
+  const charts = [];
+  const base = {
+    animation: false,
+    grid: { left: 70, right: 70, top: 40, bottom: 70 },
+    tooltip: { trigger: 'axis', axisPointer: { type: 'cross' } },
+  };
+  const zoom = [{ type: 'inside', xAxisIndex: 0 }, { type: 'slider', xAxisIndex: 0, height: 20, bottom: 10, showDataShadow: false }];
+  const pairs = (ser) => ser.t.map((t, i) => [t, ser.v[i]]);
+  const noData = (id, why) => {
+    const el = document.getElementById('chart-' + id);
+    el.classList.add('empty');
+    el.textContent = why;
+    state.charts.push({ id, points: 0, empty: why });
+  };
+
+  function make(id, option, points) {
+    const el = document.getElementById('chart-' + id);
+    const chart = echarts.init(el, null, { renderer: 'canvas' });
+    chart.setOption(Object.assign({}, base, option));
+    charts.push(chart);
+    state.charts.push({ id, points });
+    return chart;
+  }
+
+  function routeMap(id, key, label, colors) {
+    if (!R.present || !R.has_xy) return noData(id, 'route.csv has no plan-view geometry');
+    const pts = R.x.map((x, i) => [x, R.y[i], R[key][i], R.s[i]]);
+    const xs = R.x, ys = R.y;
+    const cx = (Math.min(...xs) + Math.max(...xs)) / 2, cy = (Math.min(...ys) + Math.max(...ys)) / 2;
+    const half = 0.55 * Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1);
+    const vals = R[key];
+    make(id, {
+      grid: { left: 70, right: 110, top: 30, bottom: 50 },
+      tooltip: { trigger: 'item', formatter: (p) => `s ${p.value[3].toFixed(0)} m<br>${label} ${p.value[2]}` },
+      xAxis: { type: 'value', name: 'x [m]', min: Math.floor(cx - half), max: Math.ceil(cx + half) },
+      yAxis: { type: 'value', name: 'y [m]', min: Math.floor(cy - half), max: Math.ceil(cy + half) },
+      visualMap: { type: 'continuous', dimension: 2, min: Math.min(...vals), max: Math.max(...vals),
+        text: [label, ''], right: 10, top: 'middle', calculable: true, precision: 3, inRange: { color: colors } },
+      dataZoom: [{ type: 'inside', xAxisIndex: 0 }, { type: 'inside', yAxisIndex: 0 }],
+      series: [{ type: 'scatter', symbolSize: 4, large: true, largeThreshold: 500, data: pts }],
+    }, pts.length);
+  }
+
+  function curvature() {
+    if (!R.present) return noData('curvature', 'no route.csv in the run directory');
+    const k = pairs(R.curvature);
+    make('curvature', {
+      legend: { top: 5 },
+      xAxis: { type: 'value', name: 's [m]' },
+      yAxis: [{ type: 'value', name: 'k [1/m]' }, { type: 'value', name: 'μ, f [-]', min: 0, max: 1 }],
+      dataZoom: zoom,
+      series: [
+        { name: 'curvature k', type: 'line', showSymbol: false, data: k },
+        { name: 'μ_max', type: 'line', yAxisIndex: 1, showSymbol: false, data: R.s.map((s, i) => [s, R.mu[i]]) },
+        { name: 'f', type: 'line', yAxisIndex: 1, showSymbol: false, data: R.s.map((s, i) => [s, R.f[i]]) },
+      ],
+    }, k.length + 2 * R.s.length);
+  }
+
+  function timeChart(id, yName, series, extra) {
+    let n = 0;
+    const ser = series.map((s) => { n += s.data.length; return Object.assign({ type: 'line', showSymbol: false }, s); });
+    make(id, Object.assign({
+      legend: { top: 5, type: 'scroll', selector: [{ type: 'all', title: 'all' }, { type: 'inverse', title: 'invert' }] },
+      xAxis: { type: 'value', name: 't [s]' },
+      yAxis: { type: 'value', name: yName, scale: true },
+      dataZoom: zoom,
+      series: ser,
+    }, extra || {}), n);
+  }
+
+  function speed() {
+    const ra = S.running_average;
+    const series = [];
+    if (TS.present && TS.series.speed_kmh) series.push({ name: 'speed', data: pairs(TS.series.speed_kmh) });
+    if (TS.present && TS.series.running_avg_kmh) {
+      series.push({ name: 'running average s/t', data: pairs(TS.series.running_avg_kmh) });
+    } else if (ra && ra.t_s) {
+      series.push({ name: 'running average s/t', data: ra.t_s.map((t, i) => [t, ra.avg_kmh[i]]) });
+    }
+    if (!series.length) return noData('speed', 'no time series and no running average recorded');
+    if (ra && ra.final_kmh) {
+      series[series.length - 1].markLine = { symbol: 'none', data: [{ yAxis: ra.final_kmh, name: 'final' }],
+        label: { formatter: `final ${ra.final_kmh.toFixed(1)} km/h` } };
+    }
+    timeChart('speed', 'v [km/h]', series);
+  }
+
+  function perWheel(id, prefix, yName) {
+    if (!TS.present) return noData(id, 'no timeseries.csv (output.rate_hz = 0): see the tables');
+    const series = TS.wheels.filter((w) => TS.series[prefix + w]).map((w) => ({ name: w, data: pairs(TS.series[prefix + w]) }));
+    timeChart(id, yName, series);
+  }
+
+  function coolant() {
+    if (!TS.present) return noData('coolant', 'no timeseries.csv (output.rate_hz = 0): see the tables');
+    const keys = ['t1_c'].concat(TS.wheels.map((w) => 't2_' + w + '_c'), ['t3_c', 't4_c']);
+    const names = { t1_c: 'T1 radiator → motors', t3_c: 'T3 motors → radiator', t4_c: 'T4 radiator' };
+    const series = keys.filter((k) => TS.series[k]).map((k) => ({ name: names[k] || 'T2 ' + k.slice(3, -2), data: pairs(TS.series[k]) }));
+    const c = S.coolant || {};
+    if (series.length && c.target_outlet_c !== undefined) {
+      series[0].markLine = { symbol: 'none', lineStyle: { type: 'dashed' },
+        data: [{ yAxis: c.target_outlet_c, name: 'target' }, { yAxis: c.ambient_c, name: 'ambient' }],
+        label: { formatter: (p) => `${p.name} ${p.value} °C` } };
+    }
+    timeChart('coolant', 'T [°C]', series);
+  }
+
+  function heatmap() {
+    const H = S.analysis && S.analysis.histogram;
+    const V = S.vehicle;
+    if (!H || !V) return noData('heatmap', 'summary.json has no analysis.histogram / vehicle');
+    const sel = document.getElementById('heatmap-unit');
+    const units = ['all'].concat(Object.keys(H.per_motor));
+    for (const u of units) {
+      const o = document.createElement('option');
+      o.value = u; o.textContent = u === 'all' ? 'mean of all motors' : u;
+      sel.appendChild(o);
+    }
+    const ds = H.speed_max_rpm / H.speed_bins, dt = 2 * H.torque_max_nm / H.torque_bins;
+    const cells = (u) => {
+      const src = u === 'all' ? H.all : H.per_motor[u];
+      const out = [];
+      for (let i = 0; i < H.speed_bins; ++i) for (let j = 0; j < H.torque_bins; ++j) {
+        const s = src[i * H.torque_bins + j];
+        if (s > 0) out.push([(i + 0.5) * ds, -H.torque_max_nm + (j + 0.5) * dt, s]);
+      }
+      return out;
+    };
+    const env = V.envelope;
+    const up = env.speed_rpm.map((w, i) => [w, env.torque_nm[i]]);
+    const down = env.speed_rpm.map((w, i) => [w, -env.torque_nm[i]]);
+    const maxOf = (c) => c.reduce((m, x) => Math.max(m, x[2]), 0);
+    const render = (params, api) => {
+      const a = api.coord([api.value(0) - ds / 2, api.value(1) + dt / 2]);
+      const b = api.coord([api.value(0) + ds / 2, api.value(1) - dt / 2]);
+      return { type: 'rect', shape: { x: a[0], y: a[1], width: b[0] - a[0], height: b[1] - a[1] },
+        style: { fill: api.visual('color') } };
+    };
+    let c0 = cells('all');
+    const chart = make('heatmap', {
+      grid: { left: 70, right: 120, top: 40, bottom: 70 },
+      tooltip: { trigger: 'item', formatter: (p) => p.seriesType === 'custom'
+        ? `${p.value[0].toFixed(0)} rpm, ${p.value[1].toFixed(0)} N·m: ${p.value[2].toFixed(2)} s` : `${p.seriesName}` },
+      legend: { top: 5, data: ['envelope'] },
+      xAxis: { type: 'value', name: 'rotor speed [rpm]', min: 0, max: H.speed_max_rpm },
+      yAxis: { type: 'value', name: 'torque · sign ω [N·m]', min: -H.torque_max_nm, max: H.torque_max_nm },
+      visualMap: { type: 'continuous', dimension: 2, min: 0, max: maxOf(c0) || 1, right: 10, top: 'middle',
+        text: ['s', ''], calculable: true, seriesIndex: 0,
+        inRange: { color: ['#f7fbff', '#6baed6', '#2171b5', '#08306b', '#e6550d'] } },
+      dataZoom: [{ type: 'inside', xAxisIndex: 0 }, { type: 'inside', yAxisIndex: 0 }],
+      series: [
+        { type: 'custom', name: 'time', renderItem: render, encode: { x: 0, y: 1 }, data: c0 },
+        { type: 'line', name: 'envelope', showSymbol: false, data: up, lineStyle: { color: '#c00', width: 2 }, color: '#c00' },
+        { type: 'line', name: 'envelope ', showSymbol: false, data: down, lineStyle: { color: '#c00', width: 2 }, color: '#c00',
+          markLine: { symbol: 'none', lineStyle: { type: 'dashed', color: '#888' },
+            data: [{ xAxis: V.motor.corner_speed_rpm, name: 'corner' }],
+            label: { formatter: `corner ${V.motor.corner_speed_rpm.toFixed(0)} rpm` } } },
+      ],
+    }, c0.length + up.length);
+    sel.addEventListener('change', () => {
+      c0 = cells(sel.value);
+      chart.setOption({ visualMap: { max: maxOf(c0) || 1 }, series: [{ data: c0 }] });
+    });
+  }
+
+  const steps = [
+    () => routeMap('route-mu', 'mu', 'μ_max', ['#d73027', '#fee08b', '#1a9850']),
+    () => routeMap('route-f', 'f', 'f', ['#1a9850', '#fee08b', '#d73027']),
+    curvature, speed,
+    () => perWheel('torque', 'torque_', 'T [N·m]'),
+    () => perWheel('rotor', 'rpm_', 'n [rpm]'),
+    coolant, heatmap,
+  ];
+  for (const step of steps) {
+    const t = performance.now();
+    try { step(); } catch (e) { state.errors.push(String(e && e.stack || e)); console.error(e); }
+    const last = state.charts[state.charts.length - 1];
+    if (last) state.timing_ms[last.id] = Math.round(performance.now() - t);
+  }
+  state.timing_ms.script_start = Math.round(tStart);
+  window.addEventListener('resize', () => charts.forEach((c) => c.resize()));
+  // Charts render synchronously with animation off; mark ready on the next frame.
+  requestAnimationFrame(() => requestAnimationFrame(() => { state.ready = true; document.body.dataset.ready = '1'; }));
+})();
