@@ -33,23 +33,27 @@
     return chart;
   }
 
+  // Plan view coloured by a road property: the points are split into colour classes, one fast
+  // ("large") scatter series each, so 1500 points draw in a few ms; the legend names the classes.
   function routeMap(id, key, label, colors) {
     if (!R.present || !R.has_xy) return noData(id, 'route.csv has no plan-view geometry');
-    const pts = R.x.map((x, i) => [x, R.y[i], R[key][i], R.s[i]]);
-    const xs = R.x, ys = R.y;
+    const xs = R.x, ys = R.y, vals = R[key];
     const cx = (Math.min(...xs) + Math.max(...xs)) / 2, cy = (Math.min(...ys) + Math.max(...ys)) / 2;
     const half = 0.55 * Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1);
-    const vals = R[key];
+    const lo = Math.min(...vals), hi = Math.max(...vals);
+    const nc = colors.length, w = (hi - lo) / nc || 1;
+    const classes = colors.map((c, i) => ({ name: `${label} ${(lo + i * w).toFixed(3)}–${(lo + (i + 1) * w).toFixed(3)}`,
+      type: 'scatter', symbolSize: 4, large: true, largeThreshold: 0, itemStyle: { color: c }, data: [] }));
+    vals.forEach((v, i) => classes[Math.min(nc - 1, Math.floor((v - lo) / w))].data.push([xs[i], ys[i], v, R.s[i]]));
     make(id, {
-      grid: { left: 70, right: 110, top: 30, bottom: 50 },
-      tooltip: { trigger: 'item', formatter: (p) => `s ${p.value[3].toFixed(0)} m<br>${label} ${p.value[2]}` },
+      grid: { left: 70, right: 190, top: 30, bottom: 50 },
+      tooltip: { trigger: 'axis', axisPointer: { type: 'cross' } },
+      legend: { orient: 'vertical', right: 5, top: 'middle' },
       xAxis: { type: 'value', name: 'x [m]', min: Math.floor(cx - half), max: Math.ceil(cx + half) },
       yAxis: { type: 'value', name: 'y [m]', min: Math.floor(cy - half), max: Math.ceil(cy + half) },
-      visualMap: { type: 'continuous', dimension: 2, min: Math.min(...vals), max: Math.max(...vals),
-        text: [label, ''], right: 10, top: 'middle', calculable: true, precision: 3, inRange: { color: colors } },
       dataZoom: [{ type: 'inside', xAxisIndex: 0 }, { type: 'inside', yAxisIndex: 0 }],
-      series: [{ type: 'scatter', symbolSize: 4, large: true, largeThreshold: 500, data: pts }],
-    }, pts.length);
+      series: classes,
+    }, xs.length);
   }
 
   function curvature() {
@@ -176,8 +180,8 @@
   }
 
   const steps = [
-    () => routeMap('route-mu', 'mu', 'μ_max', ['#d73027', '#fee08b', '#1a9850']),
-    () => routeMap('route-f', 'f', 'f', ['#1a9850', '#fee08b', '#d73027']),
+    () => routeMap('route-mu', 'mu', 'μ', ['#a50026', '#f46d43', '#fdae61', '#fee08b', '#a6d96a', '#1a9850']),
+    () => routeMap('route-f', 'f', 'f', ['#1a9850', '#a6d96a', '#fee08b', '#fdae61', '#f46d43', '#a50026']),
     curvature, speed,
     () => perWheel('torque', 'torque_', 'T [N·m]'),
     () => perWheel('rotor', 'rpm_', 'n [rpm]'),

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include <sys/wait.h>
+
 #include "report/report.hpp"
 #include "synthetic_run.hpp"
 
