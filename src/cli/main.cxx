@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   // sub-commands are registered here, one line each
   iwdsim::cli::register_run(app, status);
   iwdsim::cli::register_check(app, status);
+  iwdsim::cli::register_report(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
