@@ -25,6 +25,12 @@ function(iwdsim_test_folder folder)
   target_compile_definitions(${_exe} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IWDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" IWDSIM_EXE="$<TARGET_FILE:iwdsim>")
   add_dependencies(${_exe} iwdsim)
+  # The report tests share one synthetic run directory and time a browser: run them one at a
+  # time, with nothing else running beside them.
+  set(_serial FALSE)
+  if(folder STREQUAL "report")
+    set(_serial TRUE)
+  endif()
   gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial})
 endfunction()

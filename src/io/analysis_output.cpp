@@ -1,6 +1,7 @@
 // Writes the duty analysis into summary.json and requirements.csv, atomically (issue 5; SPEC §8).
 // SI inside; practical units (kW, kWh, rpm, km/h) only in the output names.
 #include "io/analysis_output.hpp"
+#include "io/csv.hpp"
 
 #include <fmt/format.h>
 
@@ -38,20 +39,6 @@ void set_if_missing(json& obj, const char* key, json value) {
 
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-}
 
 json unit_to_json(const analysis::UnitResults& u) {
   json j;

@@ -2,6 +2,8 @@
 // requirements.csv (one row per unit and window), atomically (issue 5; SPEC §8).
 #pragma once
 
+#include "io/csv.hpp"  // write_file_atomic
+
 #include <filesystem>
 #include <string>
 
@@ -11,9 +13,6 @@
 
 namespace iwdsim::io {
 
-/// Writes `content` to `path` through a temporary name in the same folder and a rename, so a
-/// reader never sees a half-written file. Throws std::runtime_error on failure.
-void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
 /// The motor object of summary.json `motors.<name>` (units in key names).
 nlohmann::json unit_to_json(const analysis::UnitResults& u);
