@@ -10,6 +10,7 @@
 #include "io/batch.hpp"
 #include "io/diagnostics.hpp"
 #include "io/scenario.hpp"
+#include "report/report.hpp"
 
 namespace iwdsim::cli {
 
@@ -70,6 +71,7 @@ int do_run(const RunArgs& a) {
     print_numerical_failure(e, s);
     return kExitNumerical;
   }
+  report::write_report(a.out);
   if (tty) fmt::print(stderr, "\r{:60}\r", "");
   const auto& j = r.summary;
   fmt::print("iwdsim run {}\n", a.scenario);
@@ -94,7 +96,8 @@ int do_run(const RunArgs& a) {
              "{:.0f}x real time\n",
              so["steps"].get<long>(), so["rejected_steps"].get<long>(), so["rhs_evals"].get<long>(),
              so["wall_s"].get<double>(), so["realtime_factor"].get<double>());
-  fmt::print("  outputs        {}/\n", a.out);
+  fmt::print("  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html)\n",
+             a.out);
   return kExitOk;
 }
 

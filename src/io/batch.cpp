@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "analysis/duty.hpp"
 #include "core/motor.hpp"
+#include "io/analysis_output.hpp"
 #include "core/units.hpp"
 #include "io/csv.hpp"
 
@@ -43,10 +45,6 @@ EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<doub
 
 namespace {
 
-struct MotorStats {
-  double peak_torque = 0, sum_t2 = 0, peak_power = 0, max_speed = 0;
-  double t_const_torque = 0, t_const_power = 0, t_regen = 0, t_limit = 0, t_total = 0;
-};
 
 std::string num(double x) { return fmt::format("{:.10g}", x); }
 
@@ -122,33 +120,40 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     ts->stream() << line << "\n";
   };
 
-  std::vector<MotorStats> ms(L.n_motors);
+  // The analysis sees every frame at full rate, whatever output.rate_hz says.
+  analysis::DutyAnalyzer analyzer(analysis::make_config(s.vehicle, s.environment.ambient_c));
+  analysis::FrameSample sample;
+  sample.motors.resize(L.n_motors);
+  sample.t2_c.resize(L.n_motors);
   double max_speed = 0, max_outlet_k = 0, max_radiator_k = 0;
   auto accumulate = [&](double dt) {
     sim.evaluate(out);
     const auto& y = sim.state();
-    max_speed = std::max(max_speed, std::hypot(y[core::kVx], y[core::kVy]));
+    const double v = std::hypot(y[core::kVx], y[core::kVy]);
+    max_speed = std::max(max_speed, v);
+    sample.t_s = sim.time_s();
+    sample.dt_s = dt;
+    sample.speed_mps = v;
+    sample.distance_m = y[core::kDistance];
     for (std::size_t i = 0; i < wheels.size(); ++i) {
       const int k = wheels[i].motor;
       if (k < 0) continue;
       const auto& w = out.wheel[i];
-      MotorStats& m = ms[k];
-      const double t = w.motor_torque_nm, om = w.motor_speed_radps;
-      m.peak_torque = std::max(m.peak_torque, std::fabs(t));
-      m.sum_t2 += t * t * dt;
-      m.peak_power = std::max(m.peak_power, std::fabs(t * om));
-      m.max_speed = std::max(m.max_speed, std::fabs(om));
-      m.t_total += dt;
-      const double corner = s.vehicle.motor.max_power_w / s.vehicle.motor.max_torque_nm;
-      if (std::fabs(t) > 1.0) (std::fabs(om) < corner ? m.t_const_torque : m.t_const_power) += dt;
-      if (t * om < 0) m.t_regen += dt;
-      if (std::fabs(t) >= 0.98 * core::motor_torque_limit_nm(s.vehicle.motor, om) && std::fabs(t) > 1.0)
-        m.t_limit += dt;
+      sample.motors[k] = {w.motor_torque_nm, w.motor_speed_radps, w.motor_loss_w,
+                          w.motor_torque_nm * w.motor_speed_radps + w.motor_loss_w};
     }
     if (L.thermal >= 0) {
-      for (int k = 0; k < L.n_motors; ++k) max_outlet_k = std::max(max_outlet_k, y[L.thermal + 1 + k]);
+      sample.t1_c = core::k_to_c(y[L.thermal]);
+      for (int k = 0; k < L.n_motors; ++k) {
+        sample.t2_c[k] = core::k_to_c(y[L.thermal + 1 + k]);
+        max_outlet_k = std::max(max_outlet_k, y[L.thermal + 1 + k]);
+      }
+      sample.t3_c = core::k_to_c(y[L.thermal + L.n_motors + 1]);
+      sample.t4_c = core::k_to_c(y[L.thermal + L.n_motors + 2]);
+      sample.q_rad_w = out.q_rad_w;
       max_radiator_k = std::max(max_radiator_k, y[L.thermal + L.n_motors + 2]);
     }
+    analyzer.add(sample);
   };
 
   long frame = 0;
@@ -194,15 +199,8 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   const double duration = sim.time_s();
   core::SolverStats st = sim.stats();
 
-  nlohmann::ordered_json j;
+  nlohmann::json j;
   j["scenario"] = s.file;
-  j["vehicle"] = {{"name", s.vehicle.name},
-                  {"wheels", static_cast<int>(wheels.size())},
-                  {"motors", L.n_motors},
-                  {"motor_max_torque_nm", s.vehicle.motor.max_torque_nm},
-                  {"motor_max_power_kw", s.vehicle.motor.max_power_w / 1e3},
-                  {"motor_max_speed_rpm", core::radps_to_rpm(s.vehicle.motor.max_speed_radps)},
-                  {"gear_ratio", s.vehicle.gear.ratio}};
   j["route"] = s.route_description;
   j["seed"] = s.seed;
   j["stop_reason"] = stop_reason;
@@ -230,21 +228,6 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
         {"grade_kwh", eb.grade_j * kwh},
         {"friction_brake_kwh", eb.brake_j * kwh},
         {"residual_kwh", eb.residual_j * kwh}}}};
-  nlohmann::ordered_json motors = nlohmann::ordered_json::object();
-  for (const auto& w : wheels) {
-    if (w.motor < 0) continue;
-    const MotorStats& m = ms[w.motor];
-    const double T = std::max(m.t_total, 1e-12);
-    motors[w.name] = {{"peak_torque_nm", m.peak_torque},
-                      {"rms_torque_nm", std::sqrt(m.sum_t2 / T)},
-                      {"peak_power_kw", m.peak_power / 1e3},
-                      {"max_speed_rpm", core::radps_to_rpm(m.max_speed)},
-                      {"share_constant_torque", m.t_const_torque / T},
-                      {"share_constant_power", m.t_const_power / T},
-                      {"share_regen", m.t_regen / T},
-                      {"share_at_limit", m.t_limit / T}};
-  }
-  j["motors"] = motors;
   if (L.thermal >= 0) {
     // Heat balance: motor heat = heat stored in coolant and motor nodes + heat rejected.
     const double loss_j = y1[e + core::kEMotorLoss] - y0[e + core::kEMotorLoss];
@@ -267,7 +250,13 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
                  {"wall_s", st.wall_s},
                  {"realtime_factor", st.wall_s > 0 ? duration / st.wall_s : 0.0}};
 
+  // Motors, per-axle figures, windows, histograms, running average, cooling requirement.
+  const analysis::Results results = analyzer.finish();
+  merge_into_summary(j, results, analyzer.config());
+  j["vehicle"]["name"] = s.vehicle.name;
+
   if (ts) ts->commit();
+  write_requirements_csv(out_dir / "requirements.csv", results, analyzer.config());
   write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");
   return {j, st, out_dir};
 }

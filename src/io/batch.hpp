@@ -22,7 +22,7 @@ struct BatchOptions {
 
 /// Result of a run: the summary as written, and the solver statistics.
 struct BatchResult {
-  nlohmann::ordered_json summary;
+  nlohmann::json summary;
   core::SolverStats stats;
   std::filesystem::path out_dir;
 };
