@@ -1,0 +1,200 @@
+// Random functions of arc length: harmonic sums with stratified frequencies, marginal transforms
+// (SPEC §6.1).
+#include "road/random_function.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+namespace iwdsim::road {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// Uniform on [0, 1) from 53 random bits: the same on every platform (std distributions are not).
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+double alpha_of(const CorrelationDef& c) {
+  return 1.0 / c.correlation_length_m;
+}
+double beta_of(const CorrelationDef& c) {
+  return c.model == CorrelationModel::exponential_cosine ? 2.0 * kPi / c.wavelength_m : 0.0;
+}
+
+// ω with spectral_cdf(ω) = p, for p in [0, spectral_cdf(ω_c)].
+double inverse_spectral_cdf(const CorrelationDef& c, double p, double omega_max) {
+  const double a = alpha_of(c);
+  if (c.model == CorrelationModel::exponential)
+    return std::min(omega_max, a * std::tan(0.5 * kPi * p));
+  double lo = 0.0, hi = omega_max;  // F is increasing: bisection to full precision
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (spectral_cdf(c, mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+constexpr double kTableG0 = -8.0;
+constexpr double kTableStep = 1.0 / 128.0;
+constexpr int kTableSize = 2049;  // g in [−8, 8]
+
+}  // namespace
+
+double spectral_cdf(const CorrelationDef& c, double w) {
+  const double a = alpha_of(c), b = beta_of(c);
+  if (c.model == CorrelationModel::exponential) return 2.0 / kPi * std::atan(w / a);
+  return (std::atan((w - b) / a) + std::atan((w + b) / a)) / kPi;
+}
+
+double cutoff_radpm(const CorrelationDef& c) {
+  return 2.0 * kPi / c.cutoff_wavelength_m;
+}
+
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
+  return splitmix64(splitmix64(seed) ^ (0xD1B54A32D192ED03ULL * (stream + 1)));
+}
+
+HarmonicProcess::HarmonicProcess(const CorrelationDef& c, int harmonics, std::uint64_t seed,
+                                 std::uint64_t stream) {
+  if (harmonics < 1) throw std::invalid_argument("HarmonicProcess: harmonics must be >= 1");
+  std::mt19937_64 rng(stream_seed(seed, stream));
+  const double wc = cutoff_radpm(c);
+  const double p_max = spectral_cdf(c, wc);
+  const std::size_t n = static_cast<std::size_t>(harmonics);
+  nu_.resize(n);
+  phase_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double u = uniform01(rng);
+    const double p = p_max * (static_cast<double>(j) + u) / static_cast<double>(n);
+    nu_[j] = inverse_spectral_cdf(c, p, wc) / (2.0 * kPi);
+    phase_[j] = uniform01(rng);
+  }
+  amplitude_ = std::sqrt(2.0 / static_cast<double>(n));
+}
+
+double HarmonicProcess::operator()(double s) const {
+  const std::size_t n = nu_.size();
+  const double* nu = nu_.data();
+  const double* ph = phase_.data();
+  double sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) sum += cos_turns(nu[j] * s + ph[j]);
+  return amplitude_ * sum;
+}
+
+std::vector<double> HarmonicProcess::frequencies_radpm() const {
+  std::vector<double> w(nu_.size());
+  for (std::size_t j = 0; j < w.size(); ++j) w[j] = 2.0 * kPi * nu_[j];
+  return w;
+}
+
+double normal_cdf(double g) {
+  return 0.5 * std::erfc(-g / std::numbers::sqrt2);
+}
+
+MarginalTransform::MarginalTransform(const BoundedDef& def) : def_(def) {
+  if (def_.marginal != Marginal::beta) return;
+  // Beta CDF on a fine x grid by Simpson's rule on each cell, normalised by its end value.
+  const int m = 8192;
+  const double a = def_.beta_a, b = def_.beta_b;
+  auto density = [a, b](double x) { return std::pow(x, a - 1.0) * std::pow(1.0 - x, b - 1.0); };
+  std::vector<double> cdf(m + 1, 0.0);
+  const double h = 1.0 / m;
+  for (int i = 0; i < m; ++i) {
+    const double x0 = i * h;
+    cdf[i + 1] = cdf[i] + h / 6.0 * (density(x0) + 4.0 * density(x0 + 0.5 * h) + density(x0 + h));
+  }
+  for (double& v : cdf) v /= cdf[m];
+  table_.resize(kTableSize);
+  for (int i = 0; i < kTableSize; ++i) {
+    const double p = normal_cdf(kTableG0 + i * kTableStep);
+    const auto it = std::lower_bound(cdf.begin(), cdf.end(), p);
+    const long k = std::clamp<long>(it - cdf.begin(), 1, m);
+    const double w = (p - cdf[k - 1]) / std::max(cdf[k] - cdf[k - 1], 1e-300);
+    const double x = (static_cast<double>(k - 1) + std::clamp(w, 0.0, 1.0)) * h;
+    table_[i] = def_.min + (def_.max - def_.min) * x;
+  }
+}
+
+double MarginalTransform::operator()(double g) const {
+  if (table_.empty()) return def_.min + (def_.max - def_.min) * normal_cdf(g);
+  const double q = (g - kTableG0) / kTableStep;
+  if (!(q > 0.0)) return table_.front();
+  if (q >= kTableSize - 1) return table_.back();
+  const auto i = static_cast<std::size_t>(q);
+  const double w = q - static_cast<double>(i);
+  return table_[i] + w * (table_[i + 1] - table_[i]);
+}
+
+double MarginalTransform::mean() const {
+  const double u =
+      def_.marginal == Marginal::beta ? def_.beta_a / (def_.beta_a + def_.beta_b) : 0.5;
+  return def_.min + (def_.max - def_.min) * u;
+}
+
+double MarginalTransform::variance() const {
+  const double w = def_.max - def_.min;
+  if (def_.marginal != Marginal::beta) return w * w / 12.0;
+  const double a = def_.beta_a, b = def_.beta_b;
+  return w * w * a * b / ((a + b) * (a + b) * (a + b + 1.0));
+}
+
+double gaussian_correlation_for(const MarginalTransform& t1, const MarginalTransform& t2,
+                                double target) {
+  if (target == 0.0) return 0.0;
+  // Normalised Hermite coefficients d_n = E[T(Z) He_n(Z)] / sqrt(n!); then
+  // cov(T1(G1), T2(G2)) = Σ_{n>=1} d1_n d2_n ρ^n (Mehler's formula).
+  constexpr int kTerms = 40;
+  constexpr int kCells = 4000;
+  constexpr double kG = 9.0;
+  std::vector<double> d1(kTerms + 1, 0.0), d2(kTerms + 1, 0.0);
+  const double h = 2.0 * kG / kCells;
+  std::vector<double> he(kTerms + 1);
+  for (int i = 0; i <= kCells; ++i) {
+    const double g = -kG + i * h;
+    const double simpson = (i == 0 || i == kCells) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    const double w = simpson * h / 3.0 * std::exp(-0.5 * g * g) / std::sqrt(2.0 * kPi);
+    he[0] = 1.0;
+    he[1] = g;
+    for (int n = 1; n < kTerms; ++n)
+      he[n + 1] = (g * he[n] - std::sqrt(static_cast<double>(n)) * he[n - 1]) /
+                  std::sqrt(static_cast<double>(n + 1));
+    const double v1 = t1(g), v2 = t2(g);
+    for (int n = 1; n <= kTerms; ++n) {
+      d1[n] += w * v1 * he[n];
+      d2[n] += w * v2 * he[n];
+    }
+  }
+  double var1 = 0.0, var2 = 0.0;
+  for (int n = 1; n <= kTerms; ++n) {
+    var1 += d1[n] * d1[n];
+    var2 += d2[n] * d2[n];
+  }
+  auto corr = [&](double rho) {
+    double c = 0.0, p = 1.0;
+    for (int n = 1; n <= kTerms; ++n) {
+      p *= rho;
+      c += d1[n] * d2[n] * p;
+    }
+    return c / std::sqrt(var1 * var2);
+  };
+  double lo = -1.0, hi = 1.0;  // corr(ρ) increases with ρ for monotone transforms
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (corr(mid) < target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace iwdsim::road

@@ -1,0 +1,58 @@
+// Route geometry: plan position, heading and elevation of the centre line by integration of
+// k(s) and grade(s) (SPEC §6): ψ = ∫k ds, x = ∫cos ψ ds, y = ∫sin ψ ds, z = ∫grade/√(1+grade²) ds.
+#pragma once
+
+#include <vector>
+
+#include "core/route.hpp"
+
+namespace iwdsim::road {
+
+/// A point of the centre line. Frame: x, y plan (ISO 8855 ground frame, start of the route at the
+/// origin heading along +x), z up; heading ψ counter-clockwise from +x.
+struct PlanPoint {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  double heading_rad = 0.0;
+};
+
+/// Integrates a route's k(s) and grade(s) once, on nodes every `kStep_m`, with the classical
+/// Runge–Kutta method (error below 1 mm over 10 km for road-like curvature), and interpolates
+/// between nodes by cubic Hermite polynomials using the exact derivatives at the nodes.
+/// The nodes are extended lazily up to the largest s asked for, so endless routes work (memory
+/// 48 bytes per metre reached). Because of that, `at` and `project` are not const and an instance
+/// must not be shared between threads without a lock. The route must outlive this object.
+/// Below s = 0 the centre line continues straight along the start heading.
+class RouteGeometry {
+ public:
+  static constexpr double kStep_m = 1.0;  ///< node spacing [m]
+  explicit RouteGeometry(const core::Route& route);
+
+  /// Centre-line point at arc length `s_m` [m].
+  PlanPoint at(double s_m);
+
+  /// Nearest point of the centre line to the plan point (x, y) [m].
+  struct Projection {
+    double s_m;        ///< arc length of the nearest centre-line point [m]
+    double lateral_m;  ///< signed distance of (x, y) from the centre line, left positive [m]
+  };
+  /// Searches within ±`window_m` [m] of `s_guess_m` (the nearest local minimum of distance there),
+  /// refined by Newton steps on (P − C(s))·T(s) = 0 to < 1e-9 m.
+  Projection project(double x_m, double y_m, double s_guess_m, double window_m = 50.0);
+
+  /// Arc length up to which nodes exist now [m].
+  double integrated_to_m() const { return (static_cast<double>(nodes_.size()) - 1) * kStep_m; }
+
+ private:
+  struct Node {
+    double psi, x, y, z;  // state
+    double k, dz;         // derivatives ψ' and z' at the node
+  };
+  void extend_to(double s_m);
+  double dz_of(double s_m) const;
+  const core::Route& route_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace iwdsim::road
