@@ -21,7 +21,7 @@ double RouteGeometry::dz_of(double s) const {
 void RouteGeometry::extend_to(double s_m) {
   if (!std::isfinite(s_m)) throw std::invalid_argument("RouteGeometry: s must be finite");
   const auto needed = static_cast<std::size_t>(std::ceil(s_m / kStep_m)) + 1;
-  if (needed > nodes_.size()) nodes_.reserve(std::max(needed, 2 * nodes_.size()));
+  if (needed > nodes_.capacity()) nodes_.reserve(std::max(needed, 2 * nodes_.capacity()));
   const double h = kStep_m;
   while (nodes_.size() < needed) {
     const Node& a = nodes_.back();
@@ -83,7 +83,7 @@ RouteGeometry::Projection RouteGeometry::project(double x, double y, double s_gu
   extend_to(hi_s + kStep_m);
   const auto lo = static_cast<std::size_t>(std::floor(lo_s / kStep_m));
   const auto hi = static_cast<std::size_t>(std::ceil(hi_s / kStep_m));
-  // Nearest node to the guess among the local minima of distance: walk from the guess node.
+  // Nearest node within the window, then Newton refinement on the interpolated centre line.
   auto d2 = [&](std::size_t i) {
     const double dx = x - nodes_[i].x, dy = y - nodes_[i].y;
     return dx * dx + dy * dy;

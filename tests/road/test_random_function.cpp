@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "road/random_function.hpp"
+#include "spectral_truth.hpp"
 
 namespace iwdsim::road {
 namespace {
@@ -25,26 +26,7 @@ TEST(CosTurns, MatchesStdCosOverTheRangeOfRouteArguments) {
   EXPECT_LT(max_err, 1e-10);  // printed ~1e-11 (mostly the rounding of 2πt in std::cos)
 }
 
-// Ensemble correlation of a unit process, truth by Simpson quadrature of the one-sided spectral
-// density p(ω) on [0, ω_c], normalised: ρ(τ) = ∫ cos ωτ p dω / ∫ p dω.
-double truth_correlation(const CorrelationDef& c, double tau) {
-  const double a = 1.0 / c.correlation_length_m;
-  const double b = c.model == CorrelationModel::exponential_cosine ? 2 * kPi / c.wavelength_m : 0;
-  const double wc = 2 * kPi / c.cutoff_wavelength_m;
-  auto p = [&](double w) {
-    return a / (a * a + (w - b) * (w - b)) + a / (a * a + (w + b) * (w + b));
-  };
-  const int n = 400000;
-  const double h = wc / n;
-  double num = 0, den = 0;
-  for (int i = 0; i <= n; ++i) {
-    const double w = i * h;
-    const double sw = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
-    num += sw * p(w) * std::cos(w * tau);
-    den += sw * p(w);
-  }
-  return num / den;
-}
+using testing::truth_correlation;
 
 struct EnsembleCase {
   const char* name;
