@@ -10,3 +10,5 @@ iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
 
 add_executable(iwdsim cli/main.cxx)
 target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)
+# Road presets and other data are found in the source tree unless IWDSIM_DATA_DIR is set.
+target_compile_definitions(iwdsim_io PRIVATE IWDSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,6 +18,9 @@ enum ExitStatus : int {
 /// Registers a sub-command; the callback it installs sets `status`.
 using Registrar = std::function<void(CLI::App& app, int& status)>;
 
+/// `iwdsim route`: typical route from road statistics to CSV / OpenDRIVE (cmd_route.cpp).
+void register_route(CLI::App& app, int& status);
+
 
 /// Runs `body`, turning InputError into the SPEC §8 error lines on stderr and exit status 2.
 int guarded(const std::function<int()>& body);

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int status = iwdsim::cli::kExitOk;
   // sub-commands are registered here, one line each
+  iwdsim::cli::register_route(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

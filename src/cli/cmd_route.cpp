@@ -1,0 +1,119 @@
+// `iwdsim route`: generates a typical route from a road type and writes it as route CSV and
+// optionally OpenDRIVE, printing the realised statistics beside their targets (SPEC §6, §8).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "io/diagnostics.hpp"
+#include "io/road_file.hpp"
+#include "io/route_export.hpp"
+#include "road/route_geometry.hpp"
+#include "road/statistical_route.hpp"
+
+namespace iwdsim::cli {
+
+namespace {
+
+struct RouteOptions {
+  std::string road, road_file, out, xodr;
+  double length_m = 0.0, spacing_m = 1.0;
+  std::uint64_t seed = 1;
+};
+
+// Sample statistics of one route function.
+struct Sample {
+  double sum = 0, sum2 = 0, min = INFINITY, max = -INFINITY;
+  long n = 0;
+  void add(double v) {
+    sum += v, sum2 += v * v, ++n;
+    min = std::min(min, v), max = std::max(max, v);
+  }
+  double mean() const { return sum / static_cast<double>(n); }
+  double std() const {
+    return std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean() * mean()));
+  }
+};
+
+int run_route(const RouteOptions& o) {
+  io::Diagnostics diag;
+  if (o.road.empty() == o.road_file.empty())
+    diag.add({"command line", "--road", 0,
+              o.road.empty() ? "neither --road nor --road-file" : "both --road and --road-file",
+              "exactly one of --road PRESET or --road-file ROAD.yaml"});
+  if (!(o.length_m > 0.0) || !std::isfinite(o.length_m))
+    diag.add({"command line", "--length-m", 0, fmt::format("{}", o.length_m), "a number > 0"});
+  if (!(o.spacing_m > 0.0) || !std::isfinite(o.spacing_m))
+    diag.add({"command line", "--spacing-m", 0, fmt::format("{}", o.spacing_m), "a number > 0"});
+  diag.throw_if_any();
+  const std::string which = o.road.empty() ? o.road_file : o.road;
+  const road::RoadDef def = io::load_road(which, std::filesystem::current_path(), diag);
+  diag.throw_if_any();
+
+  const road::StatisticalRoute route(def, o.seed, o.length_m);
+  road::RouteGeometry geometry(route);
+  io::write_route_csv(o.out, route, geometry, o.length_m, o.spacing_m);
+  std::optional<io::XodrFit> fit;
+  if (!o.xodr.empty()) fit = io::write_route_xodr(o.xodr, route, geometry, o.length_m, def.surface);
+
+  Sample k, g, mu, f;
+  double c_muf = 0;
+  for (double s = 0.0; s <= o.length_m; s += o.spacing_m) {
+    const core::RoadPoint p = route.at(s);
+    k.add(p.curvature_per_m), g.add(p.grade), mu.add(p.mu), f.add(p.f);
+    c_muf += p.mu * p.f;
+  }
+  const double r_muf = (c_muf / static_cast<double>(mu.n) - mu.mean() * f.mean()) /
+                       std::max(mu.std() * f.std(), 1e-300);
+  const road::ExpectedStats t = road::expected_stats(def);
+  const road::PlanPoint end = geometry.at(o.length_m);
+  fmt::print("route: road {}, seed {}, {:g} m, {} rows -> {}\n", def.name, o.seed, o.length_m, k.n,
+             o.out);
+  fmt::print("{:<18} {:>12} {:>12} {:>12} {:>12}   {:>12} {:>12}\n", "function", "mean", "target",
+             "std", "target", "min", "max");
+  auto line = [](const char* name, const Sample& s, double tm, double ts) {
+    fmt::print("{:<18} {:>12.5g} {:>12.5g} {:>12.5g} {:>12.5g}   {:>12.5g} {:>12.5g}\n", name,
+               s.mean(), tm, s.std(), ts, s.min, s.max);
+  };
+  line("curvature_per_m", k, 0.0, t.k_std_per_m);
+  line("grade", g, 0.0, t.grade_std);
+  line("mu", mu, t.mu_mean, t.mu_std);
+  line("f", f, t.f_mean, t.f_std);
+  fmt::print(
+      "limits: |k| <= {:.5g} 1/m (R_min {:g} m), |grade| <= {:g}, mu in [{:g}, {:g}], f in "
+      "[{:g}, {:g}]\n",
+      1.0 / def.curvature.min_radius_m, def.curvature.min_radius_m, def.grade.max_abs_grade,
+      def.mu.min, def.mu.max, def.f.min, def.f.max);
+  fmt::print("corr(mu, f) {:.3f} (target {:.3f}); end point x {:.1f} m, y {:.1f} m, z {:.1f} m\n",
+             r_muf, def.mu_f_correlation, end.x_m, end.y_m, end.z_m);
+  fmt::print(
+      "(targets are ensemble values; one route differs by its sampling error, which "
+      "shrinks with length)\n");
+  if (fit)
+    fmt::print(
+        "opendrive: {} plan-view records -> {}; max position error {:.3g} m (bound {:g} m)\n",
+        fit->records, o.xodr, fit->max_position_error_m, fit->tolerance_m);
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_route(CLI::App& app, int& status) {
+  auto opts = std::make_shared<RouteOptions>();
+  CLI::App* cmd = app.add_subcommand("route", "Generate a typical route from road statistics");
+  auto* road = cmd->add_option("--road", opts->road, "road preset name (see roads/)");
+  auto* file = cmd->add_option("--road-file", opts->road_file, "road description YAML file");
+  road->excludes(file);
+  cmd->add_option("--length-m", opts->length_m, "route length [m]")->required();
+  cmd->add_option("--seed", opts->seed, "random seed (the route is reproducible from it)");
+  cmd->add_option("-o,--output", opts->out, "route CSV file to write")->required();
+  cmd->add_option("--xodr", opts->xodr, "also write the geometry as OpenDRIVE");
+  cmd->add_option("--spacing-m", opts->spacing_m, "row spacing of the CSV [m] (default 1)");
+  cmd->callback([opts, &status] { status = guarded([&] { return run_route(*opts); }); });
+}
+
+}  // namespace iwdsim::cli

@@ -1,0 +1,32 @@
+// Road description files: every statistic of a road type in one YAML file (SPEC §6.2), read and
+// validated with SPEC §8 error lines; presets live in the `roads/` folder of the data directory.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/yaml_reader.hpp"
+#include "road/road_def.hpp"
+
+namespace iwdsim::io {
+
+/// Reads a road description from a mapping (a road file's root, or an inline `road:` mapping of
+/// a scenario). Every problem is recorded in the reader's diagnostics; unknown keys are reported
+/// by this function (it calls finish() on every mapping it reads). Keys: see docs/routes.md.
+road::RoadDef read_road(MapReader& m);
+
+/// Directory that holds `roads/` (and other data): $IWDSIM_DATA_DIR if set, else the source tree
+/// this binary was built from, else the executable's directory and its parents.
+std::filesystem::path data_dir();
+/// Names of the road presets in data_dir()/roads, sorted.
+std::vector<std::string> road_presets();
+
+/// Loads a road: a bare name (no '/' and no ".yaml" suffix) is a preset in data_dir()/roads,
+/// anything else a file path, resolved against `base_dir` when relative. Problems (unknown preset
+/// — with the list of known ones —, missing file, bad values) are recorded in `diag`; the caller
+/// decides when to throw (diag.throw_if_any()).
+road::RoadDef load_road(const std::string& preset_or_path, const std::filesystem::path& base_dir,
+                        Diagnostics& diag);
+
+}  // namespace iwdsim::io

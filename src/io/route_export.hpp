@@ -1,0 +1,68 @@
+// Route export: SPEC §6.3 route CSV with geometry columns, and OpenDRIVE (.xodr) plan view
+// (line/arc/spiral records fitted to k(s)), elevation profile and lane material friction.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/route.hpp"
+#include "road/route_geometry.hpp"
+
+namespace iwdsim::io {
+
+/// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
+/// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (SPEC §6.3). Written to FILE.tmp and
+/// renamed, so no half-written file is left. `length_m` finite > 0, `spacing_m` > 0 [m].
+/// Throws std::runtime_error on an I/O failure.
+void write_route_csv(const std::filesystem::path& file, const core::Route& route,
+                     road::RouteGeometry& geometry, double length_m, double spacing_m);
+
+/// How closely the OpenDRIVE plan view follows the route's centre line.
+struct XodrFit {
+  int records = 0;  ///< planView geometry records written
+  /// Enforced bound [m]: on every record, max|Δk|·ℓ²/2 <= tolerance_m, with Δk the deviation of
+  /// the route's k(s) at the 1 m nodes from the record's linear curvature and ℓ its length.
+  double tolerance_m = 0.0;
+  /// Largest distance [m] between the records' centre line and RouteGeometry, measured every
+  /// 0.25 m along the whole route (also written into the file as userData).
+  double max_position_error_m = 0.0;
+};
+
+/// Writes an OpenDRIVE 1.6 file with one road of `length_m` [m]: plan view as line / arc / spiral
+/// records (each starting exactly on the integrated centre line, so errors do not accumulate),
+/// elevation as cubic records every 10 m (Hermite in z and dz/ds), and one driving lane each side
+/// (3.5 m) whose material friction is μ(s) every 10 m, with the road's surface label.
+/// Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure.
+XodrFit write_route_xodr(const std::filesystem::path& file, const core::Route& route,
+                         road::RouteGeometry& geometry, double length_m,
+                         const std::string& surface = "asphalt", double tolerance_m = 0.02);
+
+/// A road read back from an OpenDRIVE file (only what write_route_xodr writes).
+struct XodrRoad {
+  struct Geometry {
+    double s_m, x_m, y_m, hdg_rad, length_m, curv_start_per_m, curv_end_per_m;
+  };
+  struct Elevation {
+    double s_m, a, b, c, d;
+  };
+  struct Material {
+    double s_m, friction;
+    std::string surface;
+  };
+  double length_m = 0.0;
+  std::vector<Geometry> plan;
+  std::vector<Elevation> elevation;
+  std::vector<Material> materials;  ///< of lane −1 (right), s from the road start
+  /// Centre-line point at `s_m`: heading is exact (quadratic in s on a spiral), position by
+  /// 8-point Gauss–Legendre quadrature per 2 m (error < 1e-9 m).
+  road::PlanPoint at(double s_m) const;
+  /// Friction of the material record in force at `s_m`.
+  double friction_at(double s_m) const;
+};
+
+/// Reads an OpenDRIVE file written by write_route_xodr; throws std::runtime_error if the file is
+/// missing or not OpenDRIVE.
+XodrRoad read_route_xodr(const std::filesystem::path& file);
+
+}  // namespace iwdsim::io
