@@ -172,10 +172,10 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
     ++fit.records;
   }
 
-  // Elevation: cubic Hermite records every 10 m.
+  // Elevation: cubic Hermite records every 5 m.
   auto elev = rd.append_child("elevationProfile");
-  for (double s0 = 0.0; s0 < length_m - 1e-9; s0 += 10.0) {
-    const double s1 = std::min(s0 + 10.0, length_m), h = s1 - s0;
+  for (double s0 = 0.0; s0 < length_m - 1e-9; s0 += 5.0) {
+    const double s1 = std::min(s0 + 5.0, length_m), h = s1 - s0;
     const double z0 = geometry.at(s0).z_m, z1 = geometry.at(s1).z_m;
     const double g0 = route.at(s0).grade, g1 = route.at(s1).grade;
     const double d0 = g0 / std::sqrt(1 + g0 * g0), d1 = g1 / std::sqrt(1 + g1 * g1);

@@ -31,7 +31,7 @@ struct XodrFit {
 
 /// Writes an OpenDRIVE 1.6 file with one road of `length_m` [m]: plan view as line / arc / spiral
 /// records (each starting exactly on the integrated centre line, so errors do not accumulate),
-/// elevation as cubic records every 10 m (Hermite in z and dz/ds), and one driving lane each side
+/// elevation as cubic records every 5 m (Hermite in z and dz/ds), and one driving lane each side
 /// (3.5 m) whose material friction is μ(s) every 10 m, with the road's surface label.
 /// Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure.
 XodrFit write_route_xodr(const std::filesystem::path& file, const core::Route& route,

@@ -1,0 +1,84 @@
+// `iwdsim route` (SPEC §8): writes the route files, prints statistics; bad input → exit 2 with
+// SPEC §8 error lines.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const fs::path d = fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route";
+  fs::create_directories(d);
+  const std::string cmd = std::string(IWDSIM_EXE) + " " + args + " >" + (d / "out").string() +
+                          " 2>" + (d / "err").string();
+  const int rc = std::system(cmd.c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(d / "out"), slurp(d / "err")};
+}
+
+std::string dir() {
+  return (fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route").string();
+}
+
+TEST(CmdRoute, WritesCsvAndXodrAndPrintsStatisticsBesideTargets) {
+  fs::remove(dir() + "/r.csv");
+  const CliRun r = run("route --road soil-compacted --length-m 2000 --seed 4 -o " + dir() +
+                    "/r.csv --xodr " + dir() + "/r.xodr");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir() + "/r.csv"));
+  EXPECT_TRUE(fs::exists(dir() + "/r.xodr"));
+  EXPECT_NE(r.out.find("target"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("curvature_per_m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("max position error"), std::string::npos) << r.out;
+}
+
+TEST(CmdRoute, BadRoadFileExitsTwoWithSpecErrorLines) {
+  const std::string bad = dir() + "/bad.yaml";
+  std::ofstream(bad) << "name: bad\ncurvature:\n  sigma_k_per_m: -0.01\n  min_radius_m: 30\n"
+                        "  correlation: { model: spline, correlation_length_m: 80, "
+                        "cutoff_wavelength_m: 25 }\nfriction:\n  mu_min: 0.9\n  mu_max: 0.3\n";
+  const CliRun r = run("route --road-file " + bad + " --length-m 100 -o " + dir() + "/x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("error: " + bad +
+                       ":3: curvature.sigma_k_per_m: found -0.01; allowed a "
+                       "number >= 0"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("curvature.correlation.model: found 'spline'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("friction.mu_max: found 0.3 (not above mu_min = 0.9)"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("resistance: found no value (missing key)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() + "/x.csv"));
+}
+
+TEST(CmdRoute, UnknownPresetAndBadLengthExitTwo) {
+  CliRun r = run("route --road moon-dust --length-m 100 -o " + dir() + "/x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown preset 'moon-dust'"), std::string::npos) << r.err;
+  r = run("route --road gravel --length-m -5 -o " + dir() + "/x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--length-m: found -5; allowed a number > 0"), std::string::npos) << r.err;
+  r = run("route --length-m 100 -o " + dir() + "/x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("neither --road nor --road-file"), std::string::npos) << r.err;
+}
+
+}  // namespace

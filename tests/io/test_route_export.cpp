@@ -1,0 +1,123 @@
+// Route export (SPEC §6.3): CSV columns and atomic write, determinism of the file from the seed,
+// OpenDRIVE round trip within the stated position bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/road_file.hpp"
+#include "io/route_export.hpp"
+#include "road/statistical_route.hpp"
+
+namespace iwdsim::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path d = fs::path(IWDSIM_BINARY_DIR) / "test_route_export";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+road::RoadDef preset(const std::string& name) {
+  Diagnostics diag;
+  road::RoadDef r = load_road(name, ".", diag);
+  EXPECT_TRUE(diag.empty()) << diag.to_string();
+  return r;
+}
+
+TEST(RouteCsv, HasTheSpecColumnsOneRowPerSpacingAndTheEnd) {
+  const road::StatisticalRoute route(preset("soil-compacted"), 5, 100.5);
+  road::RouteGeometry geo(route);
+  const fs::path f = temp_dir() / "r.csv";
+  write_route_csv(f, route, geo, 100.5, 1.0);
+  EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
+  std::istringstream in(slurp(f));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad");
+  int rows = 0;
+  double last_s = -1;
+  while (std::getline(in, line)) {
+    double v[9];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2],
+                          &v[3], &v[4], &v[5], &v[6], &v[7], &v[8]),
+              9);
+    const auto p = route.at(v[0]);
+    const auto g = geo.at(v[0]);
+    EXPECT_EQ(v[1], p.curvature_per_m);  // shortest round-trip decimal: exact
+    EXPECT_EQ(v[3], p.mu);
+    EXPECT_EQ(v[5], g.x_m);
+    last_s = v[0];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 102);  // 0…100 and 100.5
+  EXPECT_EQ(last_s, 100.5);
+}
+
+TEST(RouteCsv, SameSeedSameBytesDifferentSeedDifferentBytes) {
+  const road::RoadDef road = preset("offroad-track");
+  auto write = [&](std::uint64_t seed, const char* name) {
+    const road::StatisticalRoute route(road, seed, 2000.0);
+    road::RouteGeometry geo(route);
+    write_route_csv(temp_dir() / name, route, geo, 2000.0, 1.0);
+    return slurp(temp_dir() / name);
+  };
+  const std::string a = write(17, "a.csv"), b = write(17, "b.csv"), c = write(18, "c.csv");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
+  for (const char* name : {"soil-compacted", "offroad-track", "highway-dry"}) {
+    const road::RoadDef road = preset(name);
+    const road::StatisticalRoute route(road, 23, 3000.0);
+    road::RouteGeometry geo(route);
+    const fs::path f = temp_dir() / "r.xodr";
+    const XodrFit fit = write_route_xodr(f, route, geo, 3000.0, road.surface, 0.02);
+    EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
+    const XodrRoad back = read_route_xodr(f);
+    ASSERT_EQ(static_cast<int>(back.plan.size()), fit.records);
+    EXPECT_EQ(back.length_m, 3000.0);
+    double max_pos = 0, max_z = 0, max_mu = 0;
+    for (double s = 0.1; s <= 3000.0; s += 0.5) {
+      const auto a = back.at(s), b = geo.at(s);
+      max_pos = std::max(max_pos, std::hypot(a.x_m - b.x_m, a.y_m - b.y_m));
+      max_z = std::max(max_z, std::abs(a.z_m - b.z_m));
+    }
+    for (const auto& m : back.materials) {
+      max_mu = std::max(max_mu, std::abs(m.friction - route.at(m.s_m).mu));
+      EXPECT_EQ(m.surface, road.surface);
+    }
+    std::printf(
+        "%-15s %5d records: max position error %.3g m (writer measured %.3g, bound %.3g), "
+        "max z error %.3g m, max friction error %.3g\n",
+        name, fit.records, max_pos, fit.max_position_error_m, fit.tolerance_m, max_z, max_mu);
+    EXPECT_LE(max_pos, fit.tolerance_m);
+    EXPECT_LE(fit.max_position_error_m, fit.tolerance_m);
+    EXPECT_LT(max_z, 1e-3);  // cubic Hermite over 10 m
+    EXPECT_EQ(max_mu, 0.0);  // written with round-trip precision
+    EXPECT_EQ(back.materials.size(), 300u);
+  }
+}
+
+TEST(RouteXodr, ReadingANonOpenDriveFileIsAnError) {
+  const fs::path f = temp_dir() / "not.xodr";
+  std::ofstream(f) << "<html/>";
+  EXPECT_THROW(read_route_xodr(f), std::runtime_error);
+  EXPECT_THROW(read_route_xodr(temp_dir() / "missing.xodr"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace iwdsim::io
