@@ -84,13 +84,27 @@ HarmonicProcess::HarmonicProcess(const CorrelationDef& c, int harmonics, std::ui
   amplitude_ = std::sqrt(2.0 / static_cast<double>(n));
 }
 
-double HarmonicProcess::operator()(double s) const {
+// On x86-64 an AVX2 clone is chosen at load time where the CPU has it (4 doubles per operation
+// instead of 2). FMA stays off, so every clone gives bit-identical results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IWDSIM_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define IWDSIM_VECTOR_CLONES
+#endif
+
+IWDSIM_VECTOR_CLONES double HarmonicProcess::operator()(double s) const {
   const std::size_t n = nu_.size();
   const double* nu = nu_.data();
   const double* ph = phase_.data();
-  double sum = 0.0;
-  for (std::size_t j = 0; j < n; ++j) sum += cos_turns(nu[j] * s + ph[j]);
-  return amplitude_ * sum;
+  // Eight independent partial sums in a fixed order: the compiler may vectorise them (a single
+  // sum may not be reordered under strict IEEE rules), and the result stays bit-reproducible.
+  double acc[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  std::size_t j = 0;
+  for (; j + 8 <= n; j += 8)
+    for (std::size_t l = 0; l < 8; ++l) acc[l] += cos_turns(nu[j + l] * s + ph[j + l]);
+  for (; j < n; ++j) acc[0] += cos_turns(nu[j] * s + ph[j]);
+  return amplitude_ *
+         (((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7])));
 }
 
 std::vector<double> HarmonicProcess::frequencies_radpm() const {
