@@ -34,6 +34,30 @@ std::string num(double v) {
   return fmt::format("{}", v);
 }
 
+// Walks along one plan-view record in steps of `step` [m], calling visit(s, x, y) at u = 0, step,
+// 2·step, … ℓ; positions by 4-point Gauss–Legendre quadrature of cos ψ, sin ψ on each step
+// (ψ quadratic in u), so the cost is linear in the record length.
+template <class Visit>
+void walk_record(const XodrRoad::Geometry& g, double step, Visit visit) {
+  static constexpr double kX[2] = {0.3399810435848563, 0.8611363115940526};
+  static constexpr double kW[2] = {0.6521451548625461, 0.3478548451374538};
+  const double c = (g.curv_end_per_m - g.curv_start_per_m) / g.length_m;
+  auto psi = [&](double v) { return g.hdg_rad + g.curv_start_per_m * v + 0.5 * c * v * v; };
+  double x = g.x_m, y = g.y_m, u = 0.0;
+  visit(g.s_m, x, y);
+  while (u < g.length_m - 1e-12) {
+    const double h = std::min(step, g.length_m - u), mid = u + 0.5 * h;
+    for (int i = 0; i < 2; ++i)
+      for (double sign : {-1.0, 1.0}) {
+        const double a = psi(mid + sign * kX[i] * 0.5 * h);
+        x += 0.5 * h * kW[i] * std::cos(a);
+        y += 0.5 * h * kW[i] * std::sin(a);
+      }
+    u += h;
+    visit(g.s_m + u, x, y);
+  }
+}
+
 // The road as write_route_xodr writes it: plan view, elevation, materials of lane −1.
 XodrRoad parse_road(const pugi::xml_node& rd) {
   XodrRoad r;
@@ -107,8 +131,23 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
   for (double s : s_nodes) k_nodes.push_back(route.at(s).curvature_per_m);
 
   // Greedy segmentation: extend a record while the linear curvature between its end nodes keeps
-  // max|Δk|·ℓ²/2 <= tolerance at every interior node; at most 500 m per record.
-  std::vector<std::pair<std::size_t, std::size_t>> segs;
+  // max|Δk|·ℓ²/2 <= tolerance at every interior node; at most 500 m per record. Then the record
+  // is checked against the centre line every 0.25 m and shortened until it keeps the tolerance,
+  // so the bound holds on the samples whatever k(s) does between nodes.
+  auto record = [&](std::size_t a, std::size_t b) {
+    const road::PlanPoint p = geometry.at(s_nodes[a]);
+    return XodrRoad::Geometry{s_nodes[a], p.x_m,     p.y_m, p.heading_rad, s_nodes[b] - s_nodes[a],
+                              k_nodes[a], k_nodes[b]};
+  };
+  auto record_error = [&](const XodrRoad::Geometry& g) {
+    double e = 0.0;
+    walk_record(g, 0.25, [&](double s, double x, double y) {
+      const road::PlanPoint b = geometry.at(s);
+      e = std::max(e, std::hypot(x - b.x_m, y - b.y_m));
+    });
+    return e;
+  };
+  std::vector<XodrRoad::Geometry> records;
   for (std::size_t a = 0; a + 1 < s_nodes.size();) {
     std::size_t b = a + 1;
     while (b + 1 < s_nodes.size() && s_nodes[b + 1] - s_nodes[a] <= 500.0) {
@@ -122,7 +161,8 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
       if (dk * len * len / 2.0 > tolerance_m) break;
       b = c;
     }
-    segs.emplace_back(a, b);
+    while (b > a + 1 && record_error(record(a, b)) > tolerance_m) b = a + (b - a) / 2;
+    records.push_back(record(a, b));
     a = b;
   }
 
@@ -150,24 +190,21 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
   XodrFit fit;
   fit.tolerance_m = tolerance_m;
   auto plan = rd.append_child("planView");
-  for (const auto& [a, b] : segs) {
-    const double s0 = s_nodes[a], len = s_nodes[b] - s_nodes[a];
-    const double k0 = k_nodes[a], k1 = k_nodes[b];
-    const road::PlanPoint p = geometry.at(s0);
+  for (const XodrRoad::Geometry& r : records) {
     auto g = plan.append_child("geometry");
-    g.append_attribute("s") = num(s0).c_str();
-    g.append_attribute("x") = num(p.x_m).c_str();
-    g.append_attribute("y") = num(p.y_m).c_str();
-    g.append_attribute("hdg") = num(p.heading_rad).c_str();
-    g.append_attribute("length") = num(len).c_str();
-    if (k0 == 0.0 && k1 == 0.0) {
+    g.append_attribute("s") = num(r.s_m).c_str();
+    g.append_attribute("x") = num(r.x_m).c_str();
+    g.append_attribute("y") = num(r.y_m).c_str();
+    g.append_attribute("hdg") = num(r.hdg_rad).c_str();
+    g.append_attribute("length") = num(r.length_m).c_str();
+    if (r.curv_start_per_m == 0.0 && r.curv_end_per_m == 0.0) {
       g.append_child("line");
-    } else if (k0 == k1) {
-      g.append_child("arc").append_attribute("curvature") = num(k0).c_str();
+    } else if (r.curv_start_per_m == r.curv_end_per_m) {
+      g.append_child("arc").append_attribute("curvature") = num(r.curv_start_per_m).c_str();
     } else {
       auto sp = g.append_child("spiral");
-      sp.append_attribute("curvStart") = num(k0).c_str();
-      sp.append_attribute("curvEnd") = num(k1).c_str();
+      sp.append_attribute("curvStart") = num(r.curv_start_per_m).c_str();
+      sp.append_attribute("curvEnd") = num(r.curv_end_per_m).c_str();
     }
     ++fit.records;
   }
@@ -217,11 +254,8 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
 
   // Measure the plan-view error by reading back what was built, every 0.25 m.
   const XodrRoad back = parse_road(rd);
-  for (double s = 0.0; s <= length_m; s += 0.25) {
-    const road::PlanPoint a = back.at(s), b = geometry.at(s);
-    fit.max_position_error_m =
-        std::max(fit.max_position_error_m, std::hypot(a.x_m - b.x_m, a.y_m - b.y_m));
-  }
+  for (const XodrRoad::Geometry& g : back.plan)
+    fit.max_position_error_m = std::max(fit.max_position_error_m, record_error(g));
   auto ud = rd.append_child("userData");
   ud.append_attribute("code") = "iwdsim:planViewError";
   ud.append_attribute("value") =

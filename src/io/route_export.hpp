@@ -21,11 +21,14 @@ void write_route_csv(const std::filesystem::path& file, const core::Route& route
 /// How closely the OpenDRIVE plan view follows the route's centre line.
 struct XodrFit {
   int records = 0;  ///< planView geometry records written
-  /// Enforced bound [m]: on every record, max|Δk|·ℓ²/2 <= tolerance_m, with Δk the deviation of
-  /// the route's k(s) at the 1 m nodes from the record's linear curvature and ℓ its length.
+  /// Enforced bound [m]: every record is chosen so that max|Δk|·ℓ²/2 <= tolerance_m (Δk the
+  /// deviation of the route's k(s) at the 1 m nodes from the record's linear curvature, ℓ its
+  /// length) and then shortened until its distance from RouteGeometry, sampled every 0.25 m,
+  /// is <= tolerance_m.
   double tolerance_m = 0.0;
   /// Largest distance [m] between the records' centre line and RouteGeometry, measured every
-  /// 0.25 m along the whole route (also written into the file as userData).
+  /// 0.25 m along every record as read back from the document (also written into the file as
+  /// userData).
   double max_position_error_m = 0.0;
 };
 

@@ -41,7 +41,7 @@ std::string dir() {
 TEST(CmdRoute, WritesCsvAndXodrAndPrintsStatisticsBesideTargets) {
   fs::remove(dir() + "/r.csv");
   const CliRun r = run("route --road soil-compacted --length-m 2000 --seed 4 -o " + dir() +
-                    "/r.csv --xodr " + dir() + "/r.xodr");
+                       "/r.csv --xodr " + dir() + "/r.xodr");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir() + "/r.csv"));
   EXPECT_TRUE(fs::exists(dir() + "/r.xodr"));

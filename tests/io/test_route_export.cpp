@@ -112,6 +112,32 @@ TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
   }
 }
 
+// k(s) = A sin(πs) vanishes at every 1 m node, so the node criterion alone would write one 500 m
+// line; the heading drifts by A/π on average and the error would reach metres. The sampled check
+// must shorten the records until the bound holds.
+class BetweenNodesRoute final : public core::Route {
+ public:
+  core::RoadPoint at(double s) const override { return {0.05 * std::sin(M_PI * s), 0, 0.5, 0.02}; }
+  double length_m() const override { return 1000.0; }
+};
+
+TEST(RouteXodr, RecordsAreShortenedWhenCurvatureVariesBetweenNodes) {
+  const BetweenNodesRoute route;
+  road::RouteGeometry geo(route);
+  const fs::path f = temp_dir() / "between.xodr";
+  const XodrFit fit = write_route_xodr(f, route, geo, 1000.0, "asphalt", 0.02);
+  const XodrRoad back = read_route_xodr(f);
+  double max_pos = 0;
+  for (double s = 0.05; s <= 1000.0; s += 0.5) {
+    const auto a = back.at(s), b = geo.at(s);
+    max_pos = std::max(max_pos, std::hypot(a.x_m - b.x_m, a.y_m - b.y_m));
+  }
+  std::printf("between-nodes route: %d records, max position error %.3g m (bound %.3g)\n",
+              fit.records, max_pos, fit.tolerance_m);
+  EXPECT_GT(fit.records, 2);
+  EXPECT_LE(max_pos, fit.tolerance_m);
+}
+
 TEST(RouteXodr, ReadingANonOpenDriveFileIsAnError) {
   const fs::path f = temp_dir() / "not.xodr";
   std::ofstream(f) << "<html/>";
