@@ -33,19 +33,6 @@ double beta_of(const CorrelationDef& c) {
   return c.model == CorrelationModel::exponential_cosine ? 2.0 * kPi / c.wavelength_m : 0.0;
 }
 
-// ω with spectral_cdf(ω) = p, for p in [0, spectral_cdf(ω_c)].
-double inverse_spectral_cdf(const CorrelationDef& c, double p, double omega_max) {
-  const double a = alpha_of(c);
-  if (c.model == CorrelationModel::exponential)
-    return std::min(omega_max, a * std::tan(0.5 * kPi * p));
-  double lo = 0.0, hi = omega_max;  // F is increasing: bisection to full precision
-  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (spectral_cdf(c, mid) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 constexpr double kTableG0 = -8.0;
 constexpr double kTableStep = 1.0 / 128.0;
 constexpr int kTableSize = 2049;  // g in [−8, 8]
@@ -56,6 +43,18 @@ double spectral_cdf(const CorrelationDef& c, double w) {
   const double a = alpha_of(c), b = beta_of(c);
   if (c.model == CorrelationModel::exponential) return 2.0 / kPi * std::atan(w / a);
   return (std::atan((w - b) / a) + std::atan((w + b) / a)) / kPi;
+}
+
+double inverse_spectral_cdf(const CorrelationDef& c, double p) {
+  const double a = alpha_of(c);
+  if (c.model == CorrelationModel::exponential) return a * std::tan(0.5 * kPi * p);
+  // tan(πF) = 2αω / (α² + β² − ω²), so with θ = πF:  sinθ·ω² + 2α cosθ·ω − sinθ(α² + β²) = 0.
+  // Positive root, written without cancellation on either side of θ = π/2.
+  const double b = beta_of(c), th = kPi * p, sn = std::sin(th), cs = std::cos(th);
+  const double q = a * a + b * b;
+  const double root = std::sqrt(a * a * cs * cs + sn * sn * q);
+  if (cs >= 0.0) return sn * q / (a * cs + root);
+  return (root - a * cs) / sn;
 }
 
 double cutoff_radpm(const CorrelationDef& c) {
@@ -78,7 +77,7 @@ HarmonicProcess::HarmonicProcess(const CorrelationDef& c, int harmonics, std::ui
   for (std::size_t j = 0; j < n; ++j) {
     const double u = uniform01(rng);
     const double p = p_max * (static_cast<double>(j) + u) / static_cast<double>(n);
-    nu_[j] = inverse_spectral_cdf(c, p, wc) / (2.0 * kPi);
+    nu_[j] = std::min(inverse_spectral_cdf(c, p), wc) / (2.0 * kPi);
     phase_[j] = uniform01(rng);
   }
   amplitude_ = std::sqrt(2.0 / static_cast<double>(n));

@@ -13,6 +13,9 @@ namespace iwdsim::road {
 /// [rad/m], before the cut-off: exponential: (2/π) atan(ω/α); exponential-cosine:
 /// (1/π)[atan((ω−β)/α) + atan((ω+β)/α)].
 double spectral_cdf(const CorrelationDef& c, double omega_radpm);
+/// Inverse of spectral_cdf in closed form: the ω >= 0 [rad/m] with spectral_cdf(ω) = p, p in [0,
+/// 1).
+double inverse_spectral_cdf(const CorrelationDef& c, double p);
 /// Cut-off frequency ω_c = 2π / cutoff_wavelength_m [rad/m].
 double cutoff_radpm(const CorrelationDef& c);
 

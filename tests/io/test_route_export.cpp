@@ -79,6 +79,21 @@ TEST(RouteCsv, SameSeedSameBytesDifferentSeedDifferentBytes) {
   EXPECT_NE(a, c);
 }
 
+// Determinism guard (as Box2D's): the bytes of a route file for a fixed seed. Not a physics
+// test: if this changes, every generated route changed, and the calibration of sigma_k against
+// the paper's 34.7 km/h must be redone. (Checked equal for Debug -O0 scalar and Release -O3 AVX2
+// builds; another libm may round atan/tan/erfc differently.)
+TEST(RouteCsv, FileForAFixedSeedHasTheRecordedHash) {
+  const road::StatisticalRoute route(preset("soil-compacted"), 1, 1000.0);
+  road::RouteGeometry geo(route);
+  write_route_csv(temp_dir() / "hash.csv", route, geo, 1000.0, 1.0);
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (unsigned char ch : slurp(temp_dir() / "hash.csv")) h = (h ^ ch) * 0x100000001b3ULL;
+  std::printf("FNV-1a of soil-compacted seed 1, 1000 m: 0x%016llx\n",
+              static_cast<unsigned long long>(h));
+  EXPECT_EQ(h, 0x3f7d06e48d02bf0bULL);
+}
+
 TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
   for (const char* name : {"soil-compacted", "offroad-track", "highway-dry"}) {
     const road::RoadDef road = preset(name);

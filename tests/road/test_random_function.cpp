@@ -84,6 +84,34 @@ INSTANTIATE_TEST_SUITE_P(
         EnsembleCase{"friction_exponential", {CorrelationModel::exponential, 50, INFINITY, 10}}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
+TEST(SpectralCdf, ClosedFormInverseInvertsAndTheCdfIsTheIntegralOfTheDensity) {
+  const CorrelationDef ec{CorrelationModel::exponential_cosine, 80, 300, 25};
+  const CorrelationDef ex{CorrelationModel::exponential, 50, INFINITY, 10};
+  double max_inv = 0, max_int = 0;
+  for (const auto& c : {ec, ex}) {
+    for (int i = 0; i < 999; ++i) {
+      const double p = (i + 0.5) / 1000.0;
+      max_inv = std::max(max_inv, std::abs(spectral_cdf(c, inverse_spectral_cdf(c, p)) - p));
+    }
+    // F(ω) against Simpson's rule of the one-sided density on [0, 0.3 rad/m].
+    const double a = 1.0 / c.correlation_length_m;
+    const double b = c.model == CorrelationModel::exponential_cosine ? 2 * kPi / c.wavelength_m : 0;
+    auto dens = [&](double w) {
+      return (a / (a * a + (w - b) * (w - b)) + a / (a * a + (w + b) * (w + b))) / kPi;
+    };
+    const int n = 20000;
+    const double h = 0.3 / n;
+    double integral = 0;
+    for (int i = 0; i <= n; ++i)
+      integral += ((i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2)) * dens(i * h);
+    max_int = std::max(max_int, std::abs(integral * h / 3 - spectral_cdf(c, 0.3)));
+  }
+  std::printf("max |F(F^-1(p)) - p| = %.3g, max |F - integral of density| = %.3g\n", max_inv,
+              max_int);
+  EXPECT_LT(max_inv, 1e-12);
+  EXPECT_LT(max_int, 1e-9);
+}
+
 TEST(HarmonicProcess, FrequenciesRespectTheCutOffAndAreStratified) {
   const CorrelationDef c{CorrelationModel::exponential_cosine, 80, 300, 25};
   const double wc = 2 * kPi / 25.0;
