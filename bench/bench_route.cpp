@@ -33,6 +33,17 @@ void BM_RouteAt(benchmark::State& state) {
 }
 BENCHMARK(BM_RouteAt)->Arg(16)->Arg(32)->Arg(64);
 
+// The soil-compacted preset as shipped (no grade process, μ and f independent).
+void BM_RouteAtSoilPreset(benchmark::State& state) {
+  const iwdsim::road::StatisticalRoute route(soil(), 1, INFINITY);
+  double s = 12345.678;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(route.at(s));
+    s += 0.37;
+  }
+}
+BENCHMARK(BM_RouteAtSoilPreset);
+
 // Route construction from a seed (drawing 4·64 harmonics).
 void BM_MakeRoute(benchmark::State& state) {
   const iwdsim::road::RoadDef road = soil();
