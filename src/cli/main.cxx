@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   iwdsim::cli::register_run(app, status);
   iwdsim::cli::register_check(app, status);
   iwdsim::cli::register_report(app, status);
+  iwdsim::cli::register_route(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
