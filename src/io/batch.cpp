@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <deque>
 #include <cmath>
 
 #include "analysis/duty.hpp"
@@ -11,6 +12,8 @@
 #include "io/analysis_output.hpp"
 #include "core/units.hpp"
 #include "io/csv.hpp"
+#include "io/route_export.hpp"
+#include "road/route_geometry.hpp"
 
 namespace iwdsim::io {
 
@@ -60,7 +63,8 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   auto driver = make_driver(s);
   const std::vector<double> y0 = sim.state();
 
-  const double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
+  double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
+  if (s.stop.convergence) stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
   const double stop_time = s.stop.time_s;
   if (!std::isfinite(stop_distance) && !std::isfinite(stop_time))
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
@@ -156,14 +160,47 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     analyzer.add(sample);
   };
 
+  // Running average speed v̄ = s/t sampled every 10 m, for the convergence stop.
+  std::deque<std::pair<double, double>> running;  // (distance, v̄)
+  double next_sample_m = 0.0;
+  double converged_at_m = -1.0;
+  auto converged = [&]() {
+    if (!s.stop.convergence) return false;
+    const ConvergenceSpec& c = *s.stop.convergence;
+    const double d = sim.state()[core::kDistance], t = sim.time_s();
+    if (d < next_sample_m || t <= 0) return false;
+    next_sample_m = d + 10.0;
+    running.emplace_back(d, d / t * 3.6);
+    while (!running.empty() && running.front().first < d - c.window_m) running.pop_front();
+    if (d < c.min_distance_m || d < c.window_m) return false;
+    double lo = 1e300, hi = -1e300;
+    for (const auto& p : running) {
+      lo = std::min(lo, p.second);
+      hi = std::max(hi, p.second);
+    }
+    if (hi - lo < c.tolerance_kmh) {
+      converged_at_m = d;
+      return true;
+    }
+    return false;
+  };
+
   long frame = 0;
   auto last_progress = wall0;
   std::string stop_reason;
   core::DriverInput in;
   while (true) {
     const auto& y = sim.state();
+    if (converged()) {
+      stop_reason = fmt::format("running average speed settled within {:g} km/h over {:g} m",
+                                s.stop.convergence->tolerance_kmh, s.stop.convergence->window_m);
+      break;
+    }
     if (y[core::kDistance] >= stop_distance) {
-      stop_reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
+      if (s.stop.convergence && stop_distance >= s.stop.convergence->max_distance_m)
+        stop_reason = "running average speed did not settle before convergence.max_distance_m";
+      else
+        stop_reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
       break;
     }
     if (sim.time_s() >= stop_time - 1e-9) {
@@ -204,6 +241,12 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   j["route"] = s.route_description;
   j["seed"] = s.seed;
   j["stop_reason"] = stop_reason;
+  if (s.stop.convergence) {
+    j["convergence"] = {{"converged", converged_at_m >= 0},
+                        {"distance_m", converged_at_m >= 0 ? converged_at_m : distance},
+                        {"window_m", s.stop.convergence->window_m},
+                        {"tolerance_kmh", s.stop.convergence->tolerance_kmh}};
+  }
   j["distance_m"] = distance;
   j["duration_s"] = duration;
   j["average_speed_kmh"] = duration > 0 ? core::mps_to_kmh(distance / duration) : 0.0;
@@ -255,6 +298,12 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   merge_into_summary(j, results, analyzer.config());
   j["vehicle"]["name"] = s.vehicle.name;
 
+  // The route as driven: geometry and road functions every metre, for the report and other tools.
+  {
+    road::RouteGeometry geometry(*s.route);
+    const double length = std::min(s.route->length_m(), std::max(distance, 1.0) + 20.0);
+    write_route_csv(out_dir / "route.csv", *s.route, geometry, length, 1.0);
+  }
   if (ts) ts->commit();
   write_requirements_csv(out_dir / "requirements.csv", results, analyzer.config());
   write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");

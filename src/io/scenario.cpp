@@ -5,7 +5,10 @@
 
 #include <cmath>
 
+#include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
+#include "io/road_file.hpp"
+#include "road/statistical_route.hpp"
 #include "io/csv.hpp"
 #include "io/route_csv.hpp"
 #include "io/vehicle_file.hpp"
@@ -88,7 +91,6 @@ void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
 
 std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base, Scenario& s,
                                               std::optional<std::uint64_t> seed) {
-  (void)seed;
   const int kinds = r.has("constant") + r.has("file") + r.has("road");
   if (kinds != 1) {
     r.problem("", kinds == 0 ? "no route kind" : "more than one route kind",
@@ -114,8 +116,31 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     s.route_description = "route file " + f;
     return route;
   }
-  r.problem("road", "a generated road", "constant or file (road presets come with the route generator)");
-  return nullptr;
+  // A typical route generated from a road type (SPEC §6.1): a preset name, a road file or an
+  // inline road mapping; without length_m the route is endless (generated as the vehicle goes).
+  road::RoadDef def;
+  std::string road_name;
+  const YAML::Node rn = r.node("road");
+  if (rn.IsMap()) {
+    MapReader inline_road(rn, r.file(), r.key_path("road"), r.diagnostics());
+    def = io::read_road(inline_road);
+    road_name = def.name;
+  } else if (rn.IsScalar()) {
+    road_name = rn.Scalar();
+    def = io::load_road(road_name, base, r.diagnostics());
+  } else {
+    r.problem("road", describe_node(rn), "a road preset name, a road file path or a road mapping");
+    return nullptr;
+  }
+  double length = std::numeric_limits<double>::infinity();
+  if (r.has("length_m")) length = r.number("length_m", Range::positive());
+  const int file_seed = r.integer("seed", 0, 2147483647, 1);
+  s.seed = seed ? *seed : static_cast<std::uint64_t>(file_seed);
+  if (!r.diagnostics().empty()) return nullptr;
+  s.route_description = fmt::format("{} road, {}, seed {}", road_name,
+                                    std::isfinite(length) ? fmt::format("{:g} m", length) : std::string("endless"),
+                                    s.seed);
+  return road::make_statistical_route(def, s.seed, length);
 }
 
 }  // namespace
@@ -150,8 +175,22 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader d = m.map("driver", true);
-    s.driver.type = d.string("type", "open_loop", {"open_loop", "replay"});
-    if (s.driver.type == "open_loop") {
+    s.driver.type = d.string("type", "open_loop", {"auto", "open_loop", "replay"});
+    if (s.driver.type == "auto") {
+      const std::string q = d.string("qualification", "average", {"novice", "average", "expert"});
+      driver::AutoDriverParams p = driver::auto_driver_preset(q);
+      p.reaction_s = d.number("reaction_s", Range::closed(0, 3), p.reaction_s);
+      p.preview_s = d.number("preview_s", Range::open_closed(0, 10), p.preview_s);
+      p.preview_min_m = d.number("preview_min_m", Range::positive(), p.preview_min_m);
+      p.k_mu = d.number("k_mu", Range::open_closed(0, 1), p.k_mu);
+      p.ay_max_mps2 = d.number("ay_max_mps2", Range::open_closed(0, 15), p.ay_max_mps2);
+      p.a_dec_mps2 = d.number("a_dec_mps2", Range::open_closed(0, 10), p.a_dec_mps2);
+      p.v_max_kmh = d.number("v_max_kmh", Range::open_closed(0, 250), p.v_max_kmh);
+      p.kp_per_mps = d.number("kp_per_mps", Range::non_negative(), p.kp_per_mps);
+      p.ki_per_m = d.number("ki_per_m", Range::non_negative(), p.ki_per_m);
+      p.brake_gain = d.number("brake_gain", Range::non_negative(), p.brake_gain);
+      s.driver.auto_params = p;
+    } else if (s.driver.type == "open_loop") {
       s.driver.h = time_table(d, "h", Range::closed(-1, 1));
       s.driver.steer_wheel_rad = time_table(d, "steer_wheel_rad", Range::closed(-20, 20));
       s.driver.brake = time_table(d, "brake", Range::closed(0, 1));
@@ -178,8 +217,18 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     MapReader st = m.map("stop", true);
     if (st.has("distance_m")) s.stop.distance_m = st.number("distance_m", Range::positive());
     if (st.has("time_s")) s.stop.time_s = st.number("time_s", Range::positive());
-    if (!st.has("distance_m") && !st.has("time_s") && m.has("stop"))
-      st.problem("", "no stop condition", "distance_m and/or time_s");
+    if (st.has("convergence")) {
+      MapReader c = st.map("convergence");
+      ConvergenceSpec cv;
+      cv.window_m = c.number("window_m", Range::positive(), cv.window_m);
+      cv.tolerance_kmh = c.number("tolerance_kmh", Range::positive(), cv.tolerance_kmh);
+      cv.min_distance_m = c.number("min_distance_m", Range::non_negative(), cv.min_distance_m);
+      cv.max_distance_m = c.number("max_distance_m", Range::positive(), cv.max_distance_m);
+      c.finish();
+      s.stop.convergence = cv;
+    }
+    if (!st.has("distance_m") && !st.has("time_s") && !st.has("convergence") && m.has("stop"))
+      st.problem("", "no stop condition", "distance_m, time_s and/or convergence");
     st.finish();
   }
   {
@@ -199,8 +248,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     s.initial_speed_mps = i.number("speed_kmh", Range::closed(0, 200), 0.0) / 3.6;
     i.finish();
   }
-  if (seed) s.seed = *seed;
-  else s.seed = static_cast<std::uint64_t>(m.integer("seed", 0, 2147483647, 1));
+  if (seed) s.seed = *seed;  // --seed (the route's own seed otherwise)
   m.finish();
   diag.throw_if_any();
   return s;
@@ -221,12 +269,20 @@ std::string check_file(const fs::path& file) {
     diag.throw_if_any();
     return fmt::format("vehicle {}: {} axles, {:g} kg", v.name, v.axles.size(), v.mass_kg);
   }
-  diag.add({doc.name, "", 1, "neither a scenario (driver:) nor a vehicle (axles:)",
+  if (doc.root.IsMap() && (doc.root["curvature"].IsDefined() || doc.root["friction"].IsDefined())) {
+    MapReader m(doc.root, doc.name, "", diag);
+    const road::RoadDef r = read_road(m);
+    diag.throw_if_any();
+    return fmt::format("road {}", r.name);
+  }
+  diag.add({doc.name, "", 1, "neither a scenario (driver:), a vehicle (axles:) nor a road (curvature:)",
             "a scenario, vehicle or road file"});
   throw InputError(diag);
 }
 
 std::unique_ptr<core::Driver> make_driver(const Scenario& s) {
+  if (s.driver.type == "auto")
+    return std::make_unique<driver::AutoDriver>(s.driver.auto_params, *s.route);
   if (s.driver.type == "replay")
     return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
   return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),

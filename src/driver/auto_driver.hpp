@@ -1,0 +1,68 @@
+// Automatic driver (SPEC §7): preview (pure-pursuit) steering on the route centre line mapped
+// through the multi-axle steering law; speed choice from curvature, friction and lateral
+// acceleration limits ahead, smoothed backwards by the braking deceleration; PI control of h with
+// a reaction delay; friction brakes only where the regenerative envelope is not enough.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "core/driver.hpp"
+#include "core/route.hpp"
+#include "road/route_geometry.hpp"
+
+namespace iwdsim::driver {
+
+/// Driver parameters. Presets by qualification (SPEC §7); every field can be overridden.
+struct AutoDriverParams {
+  std::string qualification = "average";
+  double reaction_s = 0.4;       ///< τ: delay between perception and the controls [s], >= 0
+  double preview_s = 1.0;        ///< preview time of the steering target [s], > 0
+  double preview_min_m = 4.0;    ///< shortest preview distance [m], > 0
+  double k_mu = 0.55;            ///< share of the road friction used in curves [-], (0, 1]
+  double ay_max_mps2 = 2.5;      ///< lateral acceleration the driver accepts [m/s²], > 0
+  double a_dec_mps2 = 1.5;       ///< braking deceleration used to slow for what is ahead [m/s²], > 0
+  double v_max_kmh = 90.0;       ///< highest speed the driver chooses [km/h], > 0
+  double kp_per_mps = 0.5;       ///< proportional gain of h on speed error [1/(m/s)], >= 0
+  double ki_per_m = 0.1;         ///< integral gain [1/m], >= 0
+  double brake_gain = 1.0;       ///< friction brake per unit of demand beyond full regeneration [-]
+};
+
+/// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.
+AutoDriverParams auto_driver_preset(const std::string& qualification);
+
+class AutoDriver final : public core::Driver {
+ public:
+  /// `route` must outlive the driver.
+  AutoDriver(AutoDriverParams p, const core::Route& route);
+  core::DriverInput command(const core::Simulator& sim) override;
+  std::string describe() const override { return "auto " + p_.qualification; }
+
+  /// Speed limit the driver plans for at the centre-of-mass position now [m/s]: the local limit
+  /// v_lim(s) smoothed backwards by a_dec (what the speed controller aims at, before delay).
+  double planned_speed_mps() const { return planned_mps_; }
+  /// Local limit v_lim(s) at the vehicle's position [m/s] (without the backward smoothing).
+  double local_limit_mps() const { return local_limit_mps_; }
+  /// Signed lateral distance of the centre of mass from the centre line [m], left positive.
+  double lateral_offset_m() const { return lateral_m_; }
+  /// Arc length of the vehicle's projection on the centre line [m].
+  double route_s_m() const { return s_route_; }
+
+ private:
+  double local_limit(double s_m) const;
+  double planned_speed(double s_m);
+
+  AutoDriverParams p_;
+  const core::Route& route_;
+  road::RouteGeometry geometry_;
+  // Local speed limits on a 1 m grid from grid_s0_ on (cache of route look-ups).
+  std::deque<double> grid_;
+  long grid_s0_ = 0;
+  std::deque<core::DriverInput> delay_;
+  double integral_ = 0.0;
+  double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace iwdsim::driver
