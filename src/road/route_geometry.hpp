@@ -23,7 +23,8 @@ struct PlanPoint {
 /// The nodes are extended lazily up to the largest s asked for, so endless routes work (memory
 /// 48 bytes per metre reached). Because of that, `at` and `project` are not const and an instance
 /// must not be shared between threads without a lock. The route must outlive this object.
-/// Below s = 0 the centre line continues straight along the start heading.
+/// Below s = 0 the centre line continues straight along the start heading; beyond the end of a
+/// finite route it follows the route's held end values (an arc of the end curvature).
 class RouteGeometry {
  public:
   static constexpr double kStep_m = 1.0;  ///< node spacing [m]
@@ -37,8 +38,9 @@ class RouteGeometry {
     double s_m;        ///< arc length of the nearest centre-line point [m]
     double lateral_m;  ///< signed distance of (x, y) from the centre line, left positive [m]
   };
-  /// Searches within ±`window_m` [m] of `s_guess_m` (the nearest local minimum of distance there),
-  /// refined by Newton steps on (P − C(s))·T(s) = 0 to < 1e-9 m.
+  /// Takes the closest 1 m node within ±`window_m` [m] of `s_guess_m` and refines it by Newton
+  /// steps on (P − C(s))·T(s) = 0 to < 1e-9 m. Where the road passes twice within the window
+  /// (hairpins), the closer branch wins: keep the guess good and the window small.
   Projection project(double x_m, double y_m, double s_guess_m, double window_m = 50.0);
 
   /// Arc length up to which nodes exist now [m].
