@@ -19,11 +19,14 @@ struct CliRun {
   std::string out, err;
 };
 
+// Output files are named after the running test, so that ctest -j may run the tests at once.
 CliRun run(const std::string& args) {
   const fs::path d = fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route";
   fs::create_directories(d);
-  const std::string cmd = std::string(IWDSIM_EXE) + " " + args + " >" + (d / "out").string() +
-                          " 2>" + (d / "err").string();
+  const std::string tag = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path out = d / (tag + ".out"), err = d / (tag + ".err");
+  const std::string cmd =
+      std::string(IWDSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int rc = std::system(cmd.c_str());
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
@@ -31,11 +34,15 @@ CliRun run(const std::string& args) {
     ss << in.rdbuf();
     return ss.str();
   };
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(d / "out"), slurp(d / "err")};
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
 }
 
 std::string dir() {
   return (fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route").string();
+}
+// A CSV name of the running test's own.
+std::string test_csv() {
+  return dir() + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".csv";
 }
 
 TEST(CmdRoute, WritesCsvAndXodrAndPrintsStatisticsBesideTargets) {
@@ -55,7 +62,8 @@ TEST(CmdRoute, BadRoadFileExitsTwoWithSpecErrorLines) {
   std::ofstream(bad) << "name: bad\ncurvature:\n  sigma_k_per_m: -0.01\n  min_radius_m: 30\n"
                         "  correlation: { model: spline, correlation_length_m: 80, "
                         "cutoff_wavelength_m: 25 }\nfriction:\n  mu_min: 0.9\n  mu_max: 0.3\n";
-  const CliRun r = run("route --road-file " + bad + " --length-m 100 -o " + dir() + "/x.csv");
+  fs::remove(test_csv());
+  const CliRun r = run("route --road-file " + bad + " --length-m 100 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: " + bad +
                        ":3: curvature.sigma_k_per_m: found -0.01; allowed a "
@@ -66,17 +74,17 @@ TEST(CmdRoute, BadRoadFileExitsTwoWithSpecErrorLines) {
   EXPECT_NE(r.err.find("friction.mu_max: found 0.3 (not above mu_min = 0.9)"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("resistance: found no value (missing key)"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir() + "/x.csv"));
+  EXPECT_FALSE(fs::exists(test_csv()));
 }
 
 TEST(CmdRoute, UnknownPresetAndBadLengthExitTwo) {
-  CliRun r = run("route --road moon-dust --length-m 100 -o " + dir() + "/x.csv");
+  CliRun r = run("route --road moon-dust --length-m 100 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown preset 'moon-dust'"), std::string::npos) << r.err;
-  r = run("route --road gravel --length-m -5 -o " + dir() + "/x.csv");
+  r = run("route --road gravel --length-m -5 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--length-m: found -5; allowed a number > 0"), std::string::npos) << r.err;
-  r = run("route --length-m 100 -o " + dir() + "/x.csv");
+  r = run("route --length-m 100 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("neither --road nor --road-file"), std::string::npos) << r.err;
 }
