@@ -54,7 +54,8 @@ void BM_Paper8x8Rhs(benchmark::State& state) {
   std::vector<double> y = model.initial_state(15.0);
   std::vector<double> ydot(y.size());
   core::FrameInputs fi;
-  model.prepare_frame({0.5, 1.0, 0.0}, route, y.data(), 0.01, fi);
+  core::RoadGrid road(route);
+  model.prepare_frame({0.5, 1.0, 0.0}, road, y.data(), 0.01, fi);
   y[core::kYawRate] = 0.1;
   for (auto _ : state) {
     model.derivatives(fi, y.data(), ydot.data(), nullptr);

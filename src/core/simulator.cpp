@@ -5,6 +5,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -145,7 +146,7 @@ struct Simulator::Arkode {
 
 Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettings settings,
                      std::vector<double> initial_state)
-    : model_(model), route_(route), settings_(settings), y_(std::move(initial_state)) {
+    : model_(model), route_(route), settings_(settings), y_(std::move(initial_state)), road_(route) {
   // Absolute tolerances by state group: velocities atol; positions and distance 100·atol (they
   // grow to kilometres and are controlled by rtol); temperatures 100·atol [K]; energies
   // 1e6·atol [J] (megajoule-sized integrals).
@@ -156,12 +157,14 @@ Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettin
     for (int i = l.thermal; i < l.energy; ++i) abstol_[i] = 100.0 * settings_.atol;
   for (int i = l.energy; i < l.size; ++i) abstol_[i] = 1e6 * settings_.atol;
   set_input(DriverInput{});
+  prepared_ = false;
 }
 
 Simulator::~Simulator() = default;
 
 void Simulator::set_input(const DriverInput& input) {
-  model_.prepare_frame(input, route_, y_.data(), settings_.frame_s, fi_);
+  model_.prepare_frame(input, road_, y_.data(), settings_.frame_s, fi_);
+  prepared_ = true;
 }
 
 void Simulator::evaluate(Outputs& out, std::vector<double>* ydot) const {
@@ -199,7 +202,11 @@ void Simulator::ensure_integrator() {
 
 void Simulator::step_frame(const DriverInput& input) {
   const auto wall0 = std::chrono::steady_clock::now();
-  set_input(input);
+  const DriverInput& held = fi_.driver;
+  if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
+      held.steer_wheel_rad != input.steer_wheel_rad || held.brake != std::clamp(input.brake, 0.0, 1.0))
+    set_input(input);
+  prepared_ = false;
   ensure_integrator();
   // Inputs change at frame boundaries, so the right-hand side is discontinuous there: restart
   // the method from the current state (drops the cached stage derivative) but keep the last

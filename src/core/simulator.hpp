@@ -91,7 +91,9 @@ class Simulator {
   std::vector<double> y_;
   std::vector<double> abstol_;
   double t_ = 0.0;
+  RoadGrid road_;
   FrameInputs fi_;
+  bool prepared_ = false;  // fi_ holds the inputs of the next frame already
   SolverStats stats_;
   double last_step_s_ = 0.0;
   struct Arkode;

@@ -23,13 +23,6 @@ double smoothstep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
-RoadPoint lerp(const RoadChord& c, double s) {
-  const double w = (s - c.s0_m) / (c.s1_m - c.s0_m);
-  auto l = [w](double a, double b) { return a + w * (b - a); };
-  return {l(c.p0.curvature_per_m, c.p1.curvature_per_m), l(c.p0.grade, c.p1.grade),
-          l(c.p0.mu, c.p1.mu), l(c.p0.f, c.p1.f)};
-}
-
 }  // namespace
 
 VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), env_(env) {
@@ -124,12 +117,12 @@ std::vector<double> VehicleModel::initial_state(double speed_mps) const {
   return y;
 }
 
-void VehicleModel::prepare_frame(const DriverInput& in, const Route& route, const double* y,
+void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const double* y,
                                  double frame_s, FrameInputs& fi) const {
   fi.driver = in;
   fi.driver.h = std::clamp(in.h, -1.0, 1.0);
   fi.driver.brake = std::clamp(in.brake, 0.0, 1.0);
-  fi.route = &route;
+  fi.road = &road;
   const auto axles = steer_angles(steering_, in.steer_wheel_rad);
   for (int i = 0; i < layout_.n_wheels; ++i) {
     const WheelInfo& w = wheels_[i];
@@ -143,24 +136,16 @@ void VehicleModel::prepare_frame(const DriverInput& in, const Route& route, cons
   if (layout_.thermal >= 0)
     fi.radiator_eps_cmin_wpk = radiator_eps_cmin_wpk(def_.cooling, def_.aero.air_density_kgpm3,
                                                      y[kVx], cooling_.mdot_c_wpk);
-  // Chords long enough for the distance the vehicle can cover in this frame.
+  // The road under every wheel for as far as the vehicle can go in this frame.
   const double v = std::hypot(y[kVx], y[kVy]);
-  const double reach = 2.0 * v * frame_s + 0.05;
-  for (int k = 0; k <= layout_.n_wheels; ++k) {
-    const double s = y[kDistance] + (k < layout_.n_wheels ? wheels_[k].x_m : 0.0);
-    RoadChord& c = fi.road[k];
-    c.s0_m = s - 0.01;
-    c.s1_m = s + reach;
-    c.p0 = route.at(c.s0_m);
-    c.p1 = route.at(c.s1_m);
+  double x_lo = 0.0, x_hi = 0.0;
+  for (const WheelInfo& w : wheels_) {
+    x_lo = std::min(x_lo, w.x_m);
+    x_hi = std::max(x_hi, w.x_m);
   }
+  road.cover(y[kDistance] + x_lo - 1.0, y[kDistance] + x_hi + 2.0 * v * frame_s + 1.0);
 }
 
-RoadPoint VehicleModel::road_at(const FrameInputs& fi, int k, double s) const {
-  const RoadChord& c = fi.road[k];
-  if (s >= c.s0_m && s <= c.s1_m) return lerp(c, s);
-  return fi.route->at(s);
-}
 
 void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* ydot,
                                Outputs* out) const {
@@ -171,7 +156,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const double rd = tyre.rolling_radius_m;
   const double m = d.mass_kg;
 
-  const RoadPoint road_cg = road_at(fi, n, s_cg);
+  const RoadPoint road_cg = fi.road->at(s_cg);
   const double cos_a = 1.0 / std::sqrt(1.0 + road_cg.grade * road_cg.grade);
   const double sin_a = road_cg.grade * cos_a;
 
@@ -182,7 +167,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     const WheelInfo& w = wheels_[i];
     x[i] = w.x_m;
     yw[i] = w.y_m;
-    const RoadPoint rp = road_at(fi, i, s_cg + w.x_m);
+    const RoadPoint rp = fi.road->at(s_cg + w.x_m);
     mu[i] = rp.mu;
     f[i] = rp.f;
     const double vcx = vx - r * w.y_m, vcy = vy + r * w.x_m;  // contact point, body axes

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/cooling.hpp"
+#include "core/road_grid.hpp"
 #include "core/route.hpp"
 #include "core/steering.hpp"
 #include "core/vehicle_params.hpp"
@@ -72,21 +73,13 @@ struct WheelInfo {
   double brake_max_nm = 0.0;
 };
 
-/// Road seen by one wheel over a frame: a chord of the route between two arc lengths, so the
-/// right-hand side needs no route evaluation while the wheel stays inside it.
-struct RoadChord {
-  double s0_m = 0.0, s1_m = 0.0;
-  RoadPoint p0, p1;
-};
-
 /// Everything held constant over a frame (zero-order hold, SPEC §5).
 struct FrameInputs {
   DriverInput driver;
   std::array<double, kMaxWheels> steer_rad{};
   std::array<double, kMaxWheels> cos_steer{};
   std::array<double, kMaxWheels> sin_steer{};
-  std::array<RoadChord, kMaxWheels + 1> road{};  ///< per wheel, and [n] at the centre of mass
-  const Route* route = nullptr;
+  const RoadGrid* road = nullptr;  ///< road under the wheels, covering the frame's reach
   double radiator_eps_cmin_wpk = 0.0;  ///< ε·C_min of the radiator at the frame-start speed [W/K]
 };
 
@@ -127,9 +120,9 @@ class VehicleModel {
   /// wheels, coolant (and windings) at the initial temperature.
   std::vector<double> initial_state(double speed_mps) const;
 
-  /// Fills the frame's held inputs: wheel angles from the steering law and road chords covering
-  /// where each wheel can be within `frame_s`.
-  void prepare_frame(const DriverInput& in, const Route& route, const double* y, double frame_s,
+  /// Fills the frame's held inputs: wheel angles from the steering law, radiator capacity, and
+  /// extends `road` to cover where the wheels can be within `frame_s`.
+  void prepare_frame(const DriverInput& in, RoadGrid& road, const double* y, double frame_s,
                      FrameInputs& fi) const;
 
   /// Right-hand side dy/dt. `out` may be null (the integrator's hot path).
@@ -141,7 +134,6 @@ class VehicleModel {
   double thermal_energy_j(const double* y) const;
 
  private:
-  RoadPoint road_at(const FrameInputs& fi, int k, double s_m) const;
 
   VehicleDef def_;
   Environment env_;

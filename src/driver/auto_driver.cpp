@@ -128,8 +128,14 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   const std::size_t n_delay = static_cast<std::size_t>(std::lround(p_.reaction_s / frame));
   delay_.push_back(cmd);
   if (delay_.size() <= n_delay) return core::DriverInput{0.0, 0.0, 0.0};
-  const core::DriverInput out = delay_.front();
+  core::DriverInput out = delay_.front();
   delay_.pop_front();
+  // Hands and feet move at a finite rate.
+  const double dp = p_.pedal_rate_per_s * frame, ds = p_.steer_rate_radps * frame;
+  out.h = std::clamp(out.h, last_.h - dp, last_.h + dp);
+  out.brake = std::clamp(out.brake, last_.brake - dp, last_.brake + dp);
+  out.steer_wheel_rad = std::clamp(out.steer_wheel_rad, last_.steer_wheel_rad - ds, last_.steer_wheel_rad + ds);
+  last_ = out;
   return out;
 }
 

@@ -27,6 +27,8 @@ struct AutoDriverParams {
   double kp_per_mps = 0.5;       ///< proportional gain of h on speed error [1/(m/s)], >= 0
   double ki_per_m = 0.1;         ///< integral gain [1/m], >= 0
   double brake_gain = 1.0;       ///< friction brake per unit of demand beyond full regeneration [-]
+  double pedal_rate_per_s = 2.0; ///< fastest change of h and of brake a foot makes [1/s], > 0
+  double steer_rate_radps = 6.0; ///< fastest steering-wheel speed [rad/s], > 0
 };
 
 /// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.
@@ -60,6 +62,7 @@ class AutoDriver final : public core::Driver {
   std::deque<double> grid_;
   long grid_s0_ = 0;
   std::deque<core::DriverInput> delay_;
+  core::DriverInput last_{};
   double integral_ = 0.0;
   double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
   bool started_ = false;
