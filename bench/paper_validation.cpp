@@ -1,0 +1,57 @@
+// The paper's experiment over seeds 1–10 for each driver qualification (issue: driver and
+// cooling): mean and spread of the average speed and of the peak motor-outlet coolant
+// temperature, beside the paper's 34.7 km/h and <= 65 °C. Prints a Markdown table.
+//   build/release/bench/paper_validation [scenario] [seeds]
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/batch.hpp"
+#include "io/scenario.hpp"
+
+using namespace iwdsim;
+
+int main(int argc, char** argv) {
+  const std::string file =
+      argc > 1 ? argv[1] : std::string(IWDSIM_SOURCE_DIR) + "/scenarios/paper-8x8-soil.yaml";
+  const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
+  const auto out = std::filesystem::temp_directory_path() / "iwdsim-paper-validation";
+  fmt::print("| driver | average speed km/h: mean ± sd (min–max) | peak motor outlet °C: mean ± sd "
+             "(min–max) | energy kWh/km | wall s per run |\n|---|---|---|---|---|\n");
+  for (const char* q : {"novice", "average", "expert"}) {
+    std::vector<double> v, t, e;
+    double wall = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const io::Scenario s = io::load_scenario(
+          file, {{"driver.qualification", q}, {"output.rate_hz", "0"}}, static_cast<std::uint64_t>(seed));
+      const auto r = io::run_batch(s, out);
+      v.push_back(r.summary["average_speed_kmh"].get<double>());
+      t.push_back(r.summary["coolant"]["max_motor_outlet_c"].get<double>());
+      e.push_back(r.summary["energy"]["kwh_per_km"].get<double>());
+      wall += r.stats.wall_s;
+    }
+    auto stats = [](const std::vector<double>& x) {
+      double m = 0, sd = 0, lo = 1e300, hi = -1e300;
+      for (double a : x) {
+        m += a;
+        lo = std::min(lo, a);
+        hi = std::max(hi, a);
+      }
+      m /= static_cast<double>(x.size());
+      for (double a : x) sd += (a - m) * (a - m);
+      sd = std::sqrt(sd / static_cast<double>(x.size() > 1 ? x.size() - 1 : 1));
+      return fmt::format("{:.2f} ± {:.2f} ({:.2f}–{:.2f})", m, sd, lo, hi);
+    };
+    double em = 0;
+    for (double a : e) em += a / static_cast<double>(e.size());
+    fmt::print("| {} | {} | {} | {:.2f} | {:.2f} |\n", q, stats(v), stats(t), em,
+               wall / static_cast<double>(seeds));
+  }
+  std::filesystem::remove_all(out);
+  return 0;
+}
