@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/vehicle_model.hpp"
 
@@ -17,6 +18,10 @@ class Driver {
   virtual DriverInput command(const Simulator& sim) = 0;
   /// Short description for the summary ("open_loop", "auto average", …).
   virtual std::string describe() const = 0;
+  /// Names (with units) of extra quantities the driver records each frame, e.g. its planned speed.
+  virtual std::vector<std::string> channel_names() const { return {}; }
+  /// Values of those quantities after the last command(), in channel_names() order.
+  virtual void channels(double* /*out*/) const {}
 };
 
 }  // namespace iwdsim::core

@@ -40,6 +40,16 @@ class AutoDriver final : public core::Driver {
   AutoDriver(AutoDriverParams p, const core::Route& route);
   core::DriverInput command(const core::Simulator& sim) override;
   std::string describe() const override { return "auto " + p_.qualification; }
+  std::vector<std::string> channel_names() const override {
+    return {"driver_planned_speed_kmh", "driver_local_limit_kmh", "driver_lateral_offset_m",
+            "driver_route_s_m"};
+  }
+  void channels(double* out) const override {
+    out[0] = planned_mps_ * 3.6;
+    out[1] = local_limit_mps_ * 3.6;
+    out[2] = lateral_m_;
+    out[3] = s_route_;
+  }
 
   /// Speed limit the driver plans for at the centre-of-mass position now [m/s]: the local limit
   /// v_lim(s) smoothed backwards by a_dec (what the speed controller aims at, before delay).
@@ -58,14 +68,22 @@ class AutoDriver final : public core::Driver {
   AutoDriverParams p_;
   const core::Route& route_;
   road::RouteGeometry geometry_;
-  // Local speed limits on a 1 m grid from grid_s0_ on (cache of route look-ups).
-  std::deque<double> grid_;
+  // Road ahead on a 1 m grid from grid_s0_ on (cache of route look-ups).
+  struct GridPoint {
+    double v_lim_mps;  // local limit v_lim(s)
+    double g_mu_mps2;  // k_μ μ(s) g: the friction budget the driver uses
+    double k_abs;      // |k(s)|
+  };
+  std::deque<GridPoint> grid_;
+  std::vector<double> profile_;  // scratch: backward speed profile over the grid
   long grid_s0_ = 0;
   std::deque<core::DriverInput> delay_;
   core::DriverInput last_{};
   double integral_ = 0.0;
   double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
   bool started_ = false;
+  bool started_speed_ = false;
+  double v_prev_ = 0.0;
 };
 
 }  // namespace iwdsim::driver

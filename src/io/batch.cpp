@@ -91,10 +91,12 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
         for (const auto& w : wheels)
           if (w.motor >= 0) h += ",t_winding_" + w.name + "_c,t_stator_" + w.name + "_c";
     }
+    for (const auto& c : driver->channel_names()) h += "," + c;
     ts->stream() << h << "\n";
   }
   core::Outputs out;
   std::string line;
+  std::vector<double> channels(driver->channel_names().size());
   auto record = [&](const core::DriverInput& in) {
     const auto& y = sim.state();
     sim.evaluate(out);
@@ -121,6 +123,8 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
       if (L.winding >= 0)
         for (int k = 0; k < 2 * L.n_motors; ++k) line += "," + num(core::k_to_c(y[L.winding + k]));
     }
+    driver->channels(channels.data());
+    for (double x : channels) line += "," + num(x);
     ts->stream() << line << "\n";
   };
 
