@@ -3,10 +3,10 @@
 #   make test   install, build (debug), run every test
 PRESET ?= release
 JOBS ?= $(shell nproc)
-DEMO_SCENARIO ?= scenarios/demo-8x8-open-loop.yaml
+DEMO_SCENARIO ?= scenarios/paper-8x8-soil.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps build test test-asan bench demo format clean
+.PHONY: all deps build test test-asan bench validation demo format clean
 
 all: build
 
@@ -30,11 +30,17 @@ test-asan: deps
 bench: PRESET = release
 bench: build
 	./build/release/bench/bench_vehicle
+	./build/release/bench/bench_route
 
 demo: PRESET = release
 demo: build
 	./build/release/src/iwdsim run $(DEMO_SCENARIO) -o $(DEMO_OUT)
-	@echo "outputs in $(DEMO_OUT)/ (summary.json, timeseries.csv, route.csv, report.html)"
+	@echo
+	@echo "report: $(abspath $(DEMO_OUT))/report.html (open it in a browser; it needs no network)"
+
+validation: PRESET = release
+validation: build
+	./build/release/bench/paper_validation
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cxx')

@@ -39,8 +39,13 @@ fs::path paper_run_dir() {
   const fs::path dir = out_root() / "paper-run";
   static bool made = false;
   if (!made) {
+    // The paper's scenario (scenarios/paper-8x8-soil.yaml), run by the iwdsim executable.
     fs::remove_all(dir);
-    iwdsim::testing::write_synthetic_run(dir, {2000.0, 0.01, 50.0, 1});
+    const std::string cmd = std::string("'") + IWDSIM_EXE + "' run '" + IWDSIM_SOURCE_DIR +
+                            "/scenarios/paper-8x8-soil.yaml' -o '" + dir.string() + "' > '" +
+                            (out_root() / "paper-run.log").string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    EXPECT_EQ(rc, 0) << slurp(out_root() / "paper-run.log");
     made = true;
   }
   return dir;
