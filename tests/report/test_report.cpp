@@ -41,6 +41,7 @@ fs::path paper_run_dir() {
   if (!made) {
     // The paper's scenario (scenarios/paper-8x8-soil.yaml), run by the iwdsim executable.
     fs::remove_all(dir);
+    fs::create_directories(out_root());
     const std::string cmd = std::string("'") + IWDSIM_EXE + "' run '" + IWDSIM_SOURCE_DIR +
                             "/scenarios/paper-8x8-soil.yaml' -o '" + dir.string() + "' > '" +
                             (out_root() / "paper-run.log").string() + "' 2>&1";
