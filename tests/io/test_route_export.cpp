@@ -91,7 +91,7 @@ TEST(RouteCsv, FileForAFixedSeedHasTheRecordedHash) {
   for (unsigned char ch : slurp(temp_dir() / "hash.csv")) h = (h ^ ch) * 0x100000001b3ULL;
   std::printf("FNV-1a of soil-compacted seed 1, 1000 m: 0x%016llx\n",
               static_cast<unsigned long long>(h));
-  EXPECT_EQ(h, 0xbd8109e7247eeb10ULL);  // sigma_k 0.024 (calibrated)
+  EXPECT_EQ(h, 0xd07af0810898e978ULL);  // sigma_k 0.026 (calibrated)
 }
 
 TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
