@@ -205,12 +205,13 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     MotorLoss loss;
     if (w.motor >= 0) {
       h_i = h;
-      // Slip limiter: when the motor pushes the wheel towards more slip (drive with positive,
-      // braking with negative longitudinal slip) and the wheel's combined slip passes the
-      // threshold, h_i is cut smoothly — traction control and anti-lock that also leave the
-      // friction a curve needs (combined slip includes the lateral part).
+      // Slip limiter (SPEC §2.2): when the motor pushes the wheel towards more slip (drive with
+      // positive, braking with negative longitudinal slip) and the longitudinal slip passes the
+      // threshold, h_i is cut smoothly — traction control and anti-lock. (A limiter on the
+      // combined slip was tried: it halved the speed of turning manoeuvres without keeping the
+      // driver closer to the road.)
       if (d.slip_limiter.enabled && h != 0.0 && (h > 0) == (slip_x[i] > 0)) {
-        const double excess = slip[i] - d.slip_limiter.slip_threshold;
+        const double excess = std::fabs(slip_x[i]) - d.slip_limiter.slip_threshold;
         h_i = h * (1.0 - smoothstep(excess / d.slip_limiter.slip_band));
       }
       t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);

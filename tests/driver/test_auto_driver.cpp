@@ -63,7 +63,7 @@ TEST(AutoDriver, StaysOnEveryPresetRoad) {
     std::printf("%-16s  %8.2f  %15.3f  %10.3f (%.2f)  %18.3f\n", preset, r.avg_kmh, r.max_lateral_m,
                 r.max_lateral_use, 0.55, r.max_over_plan_mps);
     // What holds now. Not yet met (issue 4 stays open, see docs/validation.md): on the winding
-    // roads single wheels use up to 0.88 of the friction laterally (k_μ = 0.55 asked), the
+    // roads single wheels use up to 0.90 of the friction laterally (k_μ = 0.55 asked), the
     // off-road track takes the vehicle 3.6 m off the centre line, and the speed overshoots the
     // plan by up to 3 m/s where the plan falls steeply before a curve.
     if (std::string(preset) != "offroad-track") {
