@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper-8x8-soil.yaml
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps build test test-asan bench validation demo format clean
+.PHONY: all deps build test test-asan bench validation demo format format-check clean
 
 all: build
 
@@ -17,7 +17,7 @@ build: deps
 	cmake --preset $(PRESET) -DIWDSIM_WERROR=ON
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
-test: deps
+test: deps format-check
 	cmake --preset debug -DIWDSIM_WERROR=ON
 	cmake --build --preset debug -j $(JOBS)
 	ctest --preset debug -j $(JOBS)
@@ -44,6 +44,10 @@ validation: build
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cxx')
+
+# Layout is part of the tests: clang-format (from install-deps) must have nothing to change.
+format-check: deps
+	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp' '*.cxx')
 
 clean:
 	rm -rf build out

@@ -32,15 +32,16 @@ int main(int argc, char** argv) {
     }
   }
   const auto out = std::filesystem::temp_directory_path() / "iwdsim-paper-validation";
-  fmt::print("| driver | average speed km/h: mean ± sd (min–max) | peak motor outlet °C: mean ± sd "
-             "(min–max) | energy kWh/km | wall s per run |\n|---|---|---|---|---|\n");
+  fmt::print(
+      "| driver | average speed km/h: mean ± sd (min–max) | peak motor outlet °C: mean ± sd "
+      "(min–max) | energy kWh/km | wall s per run |\n|---|---|---|---|---|\n");
   for (const std::string& q : quals) {
     std::vector<double> v, t, e;
     double wall = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const io::Scenario s = io::load_scenario(
-          file, {{"driver.qualification", q}, {"output.rate_hz", "0"}},
-          static_cast<std::uint64_t>(seed));
+      const io::Scenario s =
+          io::load_scenario(file, {{"driver.qualification", q}, {"output.rate_hz", "0"}},
+                            static_cast<std::uint64_t>(seed));
       const auto r = io::run_batch(s, out);
       v.push_back(r.summary["average_speed_kmh"].get<double>());
       t.push_back(r.summary["coolant"]["max_motor_outlet_c"].get<double>());

@@ -1,5 +1,6 @@
 // Streaming operating-mode analysis: exact moving-window integrals of piecewise-constant frame
-// samples from prefix sums in a window-bounded ring, region shares, histogram (issue 5; SPEC §2, §4).
+// samples from prefix sums in a window-bounded ring, region shares, histogram (issue 5; SPEC §2,
+// §4).
 #include "analysis/duty.hpp"
 
 #include <algorithm>
@@ -59,7 +60,7 @@ class PrefixRing {
 /// Per-window state: where its start falls in the ring, and the maxima found so far.
 struct WindowState {
   double w_s = 0.0;
-  std::uint64_t start_row = 0;   ///< row m with t_m <= t_end − W < t_{m+1}
+  std::uint64_t start_row = 0;  ///< row m with t_m <= t_end − W < t_{m+1}
   bool ever_full = false;
   std::vector<double> max_mean;  ///< per quantity
   std::vector<double> t_at_max;
@@ -194,12 +195,14 @@ struct DutyAnalyzer::Impl {
     buckets.reserve(static_cast<std::size_t>(cap));
   }
 
-  void add_to_histogram(Histogram& h, double w_abs, double t_signed, double dt, bool& outside) const {
+  void add_to_histogram(Histogram& h, double w_abs, double t_signed, double dt,
+                        bool& outside) const {
     const double fs = w_abs / h.speed_max_radps;
     const double ft = (t_signed + h.torque_max_nm) / (2.0 * h.torque_max_nm);
     outside = fs > 1.0 + 1e-9 || ft < -1e-9 || ft > 1.0 + 1e-9;
     const int i = std::clamp(static_cast<int>(std::floor(fs * h.speed_bins)), 0, h.speed_bins - 1);
-    const int j = std::clamp(static_cast<int>(std::floor(ft * h.torque_bins)), 0, h.torque_bins - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::floor(ft * h.torque_bins)), 0, h.torque_bins - 1);
     h.seconds[static_cast<std::size_t>(i * h.torque_bins + j)] += dt;
     if (outside) h.out_of_frame_s += dt;
   }
@@ -409,8 +412,8 @@ struct DutyAnalyzer::Impl {
     const WindowState& sw = windows[sustained_idx];
     c.sustained_window_full = sw.ever_full;
     const double total_loss_integral = pk ? pk[1 + 2 * n_units] : 0.0;
-    c.sustained_heat_w = sw.ever_full ? sw.max_mean[2 * n_units]
-                                      : (T > 0.0 ? total_loss_integral / T : 0.0);
+    c.sustained_heat_w =
+        sw.ever_full ? sw.max_mean[2 * n_units] : (T > 0.0 ? total_loss_integral / T : 0.0);
     for (std::size_t m = 0; m < n_motors; ++m)
       c.sustained_motor_heat_w = std::max(c.sustained_motor_heat_w, out[m].sustained_loss_w);
     c.required_eps_cmin_wpk = required_eps_cmin(c.sustained_heat_w, c.sustained_motor_heat_w);
@@ -459,8 +462,14 @@ struct DutyAnalyzer::Impl {
 
 DutyAnalyzer::DutyAnalyzer(const Config& config) : impl_(std::make_unique<Impl>(config)) {}
 DutyAnalyzer::~DutyAnalyzer() = default;
-void DutyAnalyzer::add(const FrameSample& sample) { impl_->add(sample); }
-Results DutyAnalyzer::finish() const { return impl_->finish(); }
-const Config& DutyAnalyzer::config() const { return impl_->cfg; }
+void DutyAnalyzer::add(const FrameSample& sample) {
+  impl_->add(sample);
+}
+Results DutyAnalyzer::finish() const {
+  return impl_->finish();
+}
+const Config& DutyAnalyzer::config() const {
+  return impl_->cfg;
+}
 
 }  // namespace iwdsim::analysis

@@ -11,8 +11,9 @@
 namespace iwdsim::cli {
 
 void register_report(CLI::App& app, int& status) {
-  auto* cmd = app.add_subcommand("report", "rebuild report.html from a run directory (summary.json, "
-                                           "timeseries.csv, route.csv)");
+  auto* cmd = app.add_subcommand("report",
+                                 "rebuild report.html from a run directory (summary.json, "
+                                 "timeseries.csv, route.csv)");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("DIR", *dir, "run directory written by `iwdsim run`")->required();
   cmd->callback([dir, &status] {

@@ -1,9 +1,9 @@
 // `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (SPEC §8).
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <optional>
-#include <unistd.h>
 
 #include "cli/commands.hpp"
 #include "core/units.hpp"
@@ -48,7 +48,8 @@ void print_numerical_failure(const core::NumericalError& e, const io::Scenario& 
                y[core::kVx], y[core::kVy], y[core::kYawRate], y[core::kX], y[core::kY],
                y[core::kYaw], y[core::kDistance]);
   std::string w;
-  for (std::size_t i = core::kBodyStates; i < y.size() && i < core::kBodyStates + 2 * s.vehicle.axles.size(); ++i)
+  for (std::size_t i = core::kBodyStates;
+       i < y.size() && i < core::kBodyStates + 2 * s.vehicle.axles.size(); ++i)
     w += fmt::format(" {:.6g}", y[i]);
   fmt::print(stderr, "  wheel speeds [rad/s]:{}\n", w);
   fmt::print(stderr, "  last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
@@ -82,20 +83,22 @@ int do_run(const RunArgs& a) {
   fmt::print("  speed          average {:.2f} km/h, max {:.2f} km/h\n",
              j["average_speed_kmh"].get<double>(), j["max_speed_kmh"].get<double>());
   const auto& e = j["energy"];
-  fmt::print("  energy         motors {:.3f} kWh mech, {:.3f} kWh electric, regen {:.3f} kWh, "
-             "losses {:.3f} kWh, {:.3f} kWh/km\n",
-             e["motor_mech_kwh"].get<double>(), e["motor_elec_kwh"].get<double>(),
-             e["regen_kwh"].get<double>(), e["loss_kwh"].get<double>(), e["kwh_per_km"].get<double>());
+  fmt::print(
+      "  energy         motors {:.3f} kWh mech, {:.3f} kWh electric, regen {:.3f} kWh, "
+      "losses {:.3f} kWh, {:.3f} kWh/km\n",
+      e["motor_mech_kwh"].get<double>(), e["motor_elec_kwh"].get<double>(),
+      e["regen_kwh"].get<double>(), e["loss_kwh"].get<double>(), e["kwh_per_km"].get<double>());
   fmt::print("  energy balance relative error {:.2e}\n", e["balance_error"].get<double>());
   if (!j["coolant"].is_null())
     fmt::print("  coolant        max motor outlet {:.2f} °C, max radiator {:.2f} °C\n",
                j["coolant"]["max_motor_outlet_c"].get<double>(),
                j["coolant"]["max_radiator_c"].get<double>());
   const auto& so = j["solver"];
-  fmt::print("  solver         {} steps ({} rejected), {} rhs evaluations, {:.3f} s wall, "
-             "{:.0f}x real time\n",
-             so["steps"].get<long>(), so["rejected_steps"].get<long>(), so["rhs_evals"].get<long>(),
-             so["wall_s"].get<double>(), so["realtime_factor"].get<double>());
+  fmt::print(
+      "  solver         {} steps ({} rejected), {} rhs evaluations, {:.3f} s wall, "
+      "{:.0f}x real time\n",
+      so["steps"].get<long>(), so["rejected_steps"].get<long>(), so["rhs_evals"].get<long>(),
+      so["wall_s"].get<double>(), so["realtime_factor"].get<double>());
   fmt::print("  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html)\n",
              a.out);
   return kExitOk;

@@ -10,9 +10,9 @@ namespace iwdsim::cli {
 /// Exit statuses of every command (SPEC §8).
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitFailure = 1,     ///< I/O or internal failure
-  kExitBadInput = 2,    ///< wrong, missing or out-of-range input
-  kExitNumerical = 3,   ///< integration failed (step-size collapse, NaN)
+  kExitFailure = 1,    ///< I/O or internal failure
+  kExitBadInput = 2,   ///< wrong, missing or out-of-range input
+  kExitNumerical = 3,  ///< integration failed (step-size collapse, NaN)
 };
 
 /// Registers a sub-command; the callback it installs sets `status`.
@@ -20,7 +20,6 @@ using Registrar = std::function<void(CLI::App& app, int& status)>;
 
 /// `iwdsim route`: typical route from road statistics to CSV / OpenDRIVE (cmd_route.cpp).
 void register_route(CLI::App& app, int& status);
-
 
 void register_run(CLI::App& app, int& status);
 void register_check(CLI::App& app, int& status);

@@ -16,8 +16,8 @@ double effectiveness_crossflow_unmixed(double ntu, double z) {
 
 double radiator_eps_cmin_wpk(const CoolingDef& d, double air_density_kgpm3, double speed_mps,
                              double c_coolant) {
-  const double mdot_air =
-      d.fan_air_flow_kgps + air_density_kgpm3 * d.face_area_m2 * d.ram_factor * std::fabs(speed_mps);
+  const double mdot_air = d.fan_air_flow_kgps +
+                          air_density_kgpm3 * d.face_area_m2 * d.ram_factor * std::fabs(speed_mps);
   if (mdot_air <= 0.0) return 0.0;
   const double c_air = mdot_air * d.air_cp_jpkgk;
   const double c_min = std::min(c_air, c_coolant), c_max = std::max(c_air, c_coolant);

@@ -50,8 +50,10 @@ int solve_normal_loads(std::size_t n, const double* x, const double* y, const do
     if (!solve3(a, b, c)) {
       // Rollover: keep the last loads, scaled so that they still carry the weight.
       double sum = 0.0;
-      for (std::size_t i = 0; i < n; ++i) sum += normal[i] = active[i] ? std::fmax(normal[i], 0.0) : 0.0;
-      for (std::size_t i = 0; i < n; ++i) normal[i] = sum > 0 ? normal[i] * weight_n / sum : weight_n / double(n);
+      for (std::size_t i = 0; i < n; ++i)
+        sum += normal[i] = active[i] ? std::fmax(normal[i], 0.0) : 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        normal[i] = sum > 0 ? normal[i] * weight_n / sum : weight_n / double(n);
       return lifted;
     }
     bool changed = false;

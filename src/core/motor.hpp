@@ -9,11 +9,14 @@
 namespace iwdsim::core {
 
 /// Smooth sign of x with width eps: x/√(x² + eps²) ∈ (−1, 1), C∞, cheaper than tanh(x/eps).
-inline double smooth_sign(double x, double eps) { return x / std::sqrt(x * x + eps * eps); }
+inline double smooth_sign(double x, double eps) {
+  return x / std::sqrt(x * x + eps * eps);
+}
 
 /// Largest torque magnitude the motor can give at rotor speed |ω_m| [N·m] (eq. (2) with h = 1):
 /// M_max below the corner speed N_max/M_max, N_max/|ω| above it, ramping linearly to 0 over the
-/// last `cutoff_ramp_fraction` of ω_max (continuous, so that an adaptive integrator does not crawl).
+/// last `cutoff_ramp_fraction` of ω_max (continuous, so that an adaptive integrator does not
+/// crawl).
 inline double motor_torque_limit_nm(const MotorDef& m, double omega_motor_radps) {
   const double w = std::fabs(omega_motor_radps);
   const double corner = m.max_power_w / m.max_torque_nm;

@@ -13,10 +13,10 @@ struct MotorLoss {
 };
 
 /// Losses at shaft torque T [N·m] and rotor speed ω [rad/s]:
-/// P = k_c T² + k_i |ω|^1.5 + k_w |ω|³ + a·P_0 + k_p |T ω|, where a = min(1, |ω|/1 rad/s + |T|/1 N·m)
-/// makes the fixed loss vanish when the drive is idle at standstill (P_loss = 0 there).
-/// With a loss map, the map value (bilinear in |T|, |ω|, clamped at the edges); copper share
-/// then k_c T² capped at the total.
+/// P = k_c T² + k_i |ω|^1.5 + k_w |ω|³ + a·P_0 + k_p |T ω|, where a = min(1, |ω|/1 rad/s + |T|/1
+/// N·m) makes the fixed loss vanish when the drive is idle at standstill (P_loss = 0 there). With a
+/// loss map, the map value (bilinear in |T|, |ω|, clamped at the edges); copper share then k_c T²
+/// capped at the total.
 MotorLoss motor_loss(const MotorLossDef& d, double torque_nm, double omega_radps);
 
 /// Electrical power drawn by the motor [W] (negative when generating): P_el = T ω + P_loss.

@@ -3,7 +3,9 @@
 
 namespace iwdsim::core {
 
-RoadPoint RoadGrid::outside(double s_m) const { return route_->at(s_m); }
+RoadPoint RoadGrid::outside(double s_m) const {
+  return route_->at(s_m);
+}
 
 void RoadGrid::cover(double s_lo, double s_hi) {
   const long lo = static_cast<long>(std::floor(s_lo / kStep_m));

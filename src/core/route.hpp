@@ -1,5 +1,6 @@
 // Route: road functions of arc length along the centre line (SPEC §6).
-// A route gives curvature k(s), grade(s) = tan α, maximum friction μ(s) and rolling resistance f(s).
+// A route gives curvature k(s), grade(s) = tan α, maximum friction μ(s) and rolling resistance
+// f(s).
 #pragma once
 
 #include <limits>

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace iwdsim::core {
@@ -33,7 +33,9 @@ int sim_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
 // method spends most of its own time in these four operations; these plain loops, which the
 // compiler vectorises, replace the serial N_Vector's generic ones through the N_Vector ops table
 // (the extension point SUNDIALS provides for user vector kernels).
-sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
+sunindextype len(N_Vector v) {
+  return NV_LENGTH_S(v);
+}
 
 int fast_linear_combination(int nv, realtype* c, N_Vector* x, N_Vector z) {
   const sunindextype n = len(z);
@@ -97,8 +99,8 @@ std::string flag_text(int flag) {
 
 }  // namespace
 
-SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y,
-                          double rtol, double atol, double fixed_step_s) {
+SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y, double rtol,
+                          double atol, double fixed_step_s) {
   SUNContext ctx = nullptr;
   SUNContext_Create(nullptr, &ctx);
   N_Vector v = N_VNew_Serial(static_cast<sunindextype>(y.size()), ctx);
@@ -146,7 +148,11 @@ struct Simulator::Arkode {
 
 Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettings settings,
                      std::vector<double> initial_state)
-    : model_(model), route_(route), settings_(settings), y_(std::move(initial_state)), road_(route) {
+    : model_(model),
+      route_(route),
+      settings_(settings),
+      y_(std::move(initial_state)),
+      road_(route) {
   // Absolute tolerances by state group: velocities atol; positions and distance 100·atol (they
   // grow to kilometres and are controlled by rtol); temperatures 100·atol [K]; energies
   // 1e6·atol [J] (megajoule-sized integrals).
@@ -204,7 +210,8 @@ void Simulator::step_frame(const DriverInput& input) {
   const auto wall0 = std::chrono::steady_clock::now();
   const DriverInput& held = fi_.driver;
   if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
-      held.steer_wheel_rad != input.steer_wheel_rad || held.brake != std::clamp(input.brake, 0.0, 1.0))
+      held.steer_wheel_rad != input.steer_wheel_rad ||
+      held.brake != std::clamp(input.brake, 0.0, 1.0))
     set_input(input);
   prepared_ = false;
   ensure_integrator();
@@ -236,7 +243,8 @@ void Simulator::step_frame(const DriverInput& input) {
   ERKStepGetCurrentStep(ark_->mem, &h_cur);
   last_step_s_ = std::max(h_last, h_cur);
   bool finite = true;
-  for (std::size_t i = 0; i < y_.size(); ++i) finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
+  for (std::size_t i = 0; i < y_.size(); ++i)
+    finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
   if (flag < 0 || !finite) {
     std::vector<double> bad(y_.size());
     for (std::size_t i = 0; i < y_.size(); ++i) bad[i] = NV_Ith_S(ark_->y, i);

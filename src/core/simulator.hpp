@@ -27,8 +27,8 @@ struct SolverStats {
   long steps = 0;
   long rejected_steps = 0;  ///< error-test failures
   long rhs_evals = 0;
-  double wall_s = 0.0;      ///< wall time spent inside step_frame [s]
-  double sim_s = 0.0;       ///< simulated time [s]
+  double wall_s = 0.0;  ///< wall time spent inside step_frame [s]
+  double sim_s = 0.0;   ///< simulated time [s]
   long frames = 0;
   double realtime_factor() const { return wall_s > 0 ? sim_s / wall_s : 0.0; }
 };

@@ -8,13 +8,13 @@ namespace iwdsim::core {
 
 /// Geometry the steering law needs, positions measured ahead of the rear axle [m].
 struct SteeringGeometry {
-  double ratio = 10.0;                  ///< steering-wheel angle / mean angle of first steered axle
-  double pole_x_m = 0.0;                ///< x_p [m]
-  int first_steered = 0;                ///< index of the first (front-most) steered axle
-  std::vector<double> axle_x_m;         ///< axle positions [m]
-  std::vector<double> track_m;          ///< axle tracks [m]
-  std::vector<bool> steered;            ///< which axles steer
-  std::vector<double> max_steer_rad;    ///< limit of each axle's mean angle [rad]
+  double ratio = 10.0;                ///< steering-wheel angle / mean angle of first steered axle
+  double pole_x_m = 0.0;              ///< x_p [m]
+  int first_steered = 0;              ///< index of the first (front-most) steered axle
+  std::vector<double> axle_x_m;       ///< axle positions [m]
+  std::vector<double> track_m;        ///< axle tracks [m]
+  std::vector<bool> steered;          ///< which axles steer
+  std::vector<double> max_steer_rad;  ///< limit of each axle's mean angle [rad]
 };
 
 /// Road-wheel angles of one axle [rad], positive turning left (ISO 8855).

@@ -11,10 +11,10 @@ namespace iwdsim::core {
 
 /// Tyre force per unit normal load and slip of one contact patch.
 struct TyreForcePerLoad {
-  double fx_per_n = 0.0;  ///< longitudinal force / N in wheel axes [-]
-  double fy_per_n = 0.0;  ///< lateral force / N in wheel axes [-]
-  double slip = 0.0;      ///< σ = |V_s| / V_ref [-]
-  double slip_x = 0.0;    ///< longitudinal slip (ω r_d − u)/V_ref, > 0 in drive [-]
+  double fx_per_n = 0.0;    ///< longitudinal force / N in wheel axes [-]
+  double fy_per_n = 0.0;    ///< lateral force / N in wheel axes [-]
+  double slip = 0.0;        ///< σ = |V_s| / V_ref [-]
+  double slip_x = 0.0;      ///< longitudinal slip (ω r_d − u)/V_ref, > 0 in drive [-]
   double v_slip_mps = 0.0;  ///< |V_s| [m/s]
 };
 
@@ -36,8 +36,8 @@ inline double slip_curve(const TyreDef& t, double sigma) {
 }
 
 /// Force per load for contact-point velocity (u, w) in wheel axes [m/s] and wheel peripheral
-/// speed ω·r_d [m/s] on a road with maximum friction μ_max: F = −μ_max φ(σ)/σ (a_x V_sx, a_y V_sy)/V_ref,
-/// V_s = (u − ω r_d, w), V_ref = max(|u|, |ω r_d|, v_min). Continuous through V_s = 0.
+/// speed ω·r_d [m/s] on a road with maximum friction μ_max: F = −μ_max φ(σ)/σ (a_x V_sx, a_y
+/// V_sy)/V_ref, V_s = (u − ω r_d, w), V_ref = max(|u|, |ω r_d|, v_min). Continuous through V_s = 0.
 inline TyreForcePerLoad tyre_force_per_load(const TyreDef& t, double mu_max, double u_mps,
                                             double w_mps, double omega_r_mps) {
   TyreForcePerLoad out;

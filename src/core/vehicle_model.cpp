@@ -82,9 +82,11 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
   }
   (void)sum_x;
   if (steering_.axle_x_m[steering_.first_steered] == steering_.pole_x_m)
-    throw std::invalid_argument("invalid vehicle: the first steered axle stands on the steering pole");
+    throw std::invalid_argument(
+        "invalid vehicle: the first steered axle stands on the steering pole");
 
-  j_wheel_ = def_.wheel_inertia_kgm2 + def_.gear.ratio * def_.gear.ratio * def_.motor.rotor_inertia_kgm2;
+  j_wheel_ =
+      def_.wheel_inertia_kgm2 + def_.gear.ratio * def_.gear.ratio * def_.motor.rotor_inertia_kgm2;
   t_ambient_k_ = c_to_k(env_.ambient_c);
 
   layout_.n_wheels = static_cast<int>(wheels_.size());
@@ -145,7 +147,6 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
   }
   road.cover(y[kDistance] + x_lo - 1.0, y[kDistance] + x_hi + 2.0 * v * frame_s + 1.0);
 }
-
 
 void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* ydot,
                                Outputs* out) const {

@@ -56,20 +56,20 @@ struct StateLayout {
   int wheels = kBodyStates;  ///< first wheel speed ω_i [rad/s]
   int n_wheels = 0;
   int n_motors = 0;
-  int thermal = -1;          ///< T1, T2[0..n_motors), T3, T4 [K]; −1 without cooling
-  int winding = -1;          ///< T_winding[i], T_stator[i] pairs [K]; −1 without winding model
-  int energy = 0;            ///< first EnergyState
+  int thermal = -1;  ///< T1, T2[0..n_motors), T3, T4 [K]; −1 without cooling
+  int winding = -1;  ///< T_winding[i], T_stator[i] pairs [K]; −1 without winding model
+  int energy = 0;    ///< first EnergyState
   int size = 0;
 };
 
 /// One wheel, derived from the axle list.
 struct WheelInfo {
-  std::string name;      ///< "1L", "1R", … (axle number from the front, side)
-  int axle = 0;          ///< axle index (0 = front)
+  std::string name;  ///< "1L", "1R", … (axle number from the front, side)
+  int axle = 0;      ///< axle index (0 = front)
   bool left = true;
-  double x_m = 0.0;      ///< contact point ahead of the centre of mass [m]
-  double y_m = 0.0;      ///< contact point left of the centre of mass [m]
-  int motor = -1;        ///< motor index, −1 if not driven
+  double x_m = 0.0;  ///< contact point ahead of the centre of mass [m]
+  double y_m = 0.0;  ///< contact point left of the centre of mass [m]
+  int motor = -1;    ///< motor index, −1 if not driven
   double brake_max_nm = 0.0;
 };
 
@@ -79,7 +79,7 @@ struct FrameInputs {
   std::array<double, kMaxWheels> steer_rad{};
   std::array<double, kMaxWheels> cos_steer{};
   std::array<double, kMaxWheels> sin_steer{};
-  const RoadGrid* road = nullptr;  ///< road under the wheels, covering the frame's reach
+  const RoadGrid* road = nullptr;      ///< road under the wheels, covering the frame's reach
   double radiator_eps_cmin_wpk = 0.0;  ///< ε·C_min of the radiator at the frame-start speed [W/K]
 };
 
@@ -89,14 +89,14 @@ struct WheelOutputs {
   double slip = 0, slip_x = 0;          ///< combined and longitudinal slip [-]
   double h = 0;                         ///< control after the slip limiter
   double motor_torque_nm = 0, motor_speed_radps = 0, motor_loss_w = 0, motor_copper_loss_w = 0;
-  double mu = 0, f = 0;                 ///< road under the wheel
+  double mu = 0, f = 0;  ///< road under the wheel
   double steer_rad = 0;
 };
 
 /// Whole-vehicle quantities of one evaluation.
 struct Outputs {
   std::array<WheelOutputs, kMaxWheels> wheel{};
-  double q_rad_w = 0;        ///< radiator heat N_rad [W]
+  double q_rad_w = 0;               ///< radiator heat N_rad [W]
   double ax_mps2 = 0, ay_mps2 = 0;  ///< acceleration of the centre of mass, body axes [m/s²]
   double grade = 0;
   int lifted_wheels = 0;
@@ -134,7 +134,6 @@ class VehicleModel {
   double thermal_energy_j(const double* y) const;
 
  private:
-
   VehicleDef def_;
   Environment env_;
   StateLayout layout_;

@@ -32,7 +32,8 @@ std::vector<std::string> validate(const VehicleDef& v) {
   }
   if (!any_steered) p.push_back("at least one axle must be steered");
   if (!any_unsteered && !v.steering.pole_given)
-    p.push_back("with every axle steered the steering pole must be given (steering.pole_x_from_rear_m)");
+    p.push_back(
+        "with every axle steered the steering pole must be given (steering.pole_x_from_rear_m)");
   if (!any_driven) p.push_back("at least one axle must be driven");
   const MotorDef& m = v.motor;
   if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm))

@@ -74,8 +74,8 @@ double AutoDriver::planned_speed(double s) {
       continue;
     }
     const core::RoadPoint rp = route_.at(sg);
-    grid_.push_back({local_limit(sg), p_.k_mu * rp.mu * core::kGravity_mps2,
-                     std::fabs(rp.curvature_per_m)});
+    grid_.push_back(
+        {local_limit(sg), p_.k_mu * rp.mu * core::kGravity_mps2, std::fabs(rp.curvature_per_m)});
   }
   constexpr double kMinDecel = 0.1;  // some braking is always possible [m/s²]
   const std::size_t n = grid_.size();
@@ -85,9 +85,9 @@ double AutoDriver::planned_speed(double s) {
     const GridPoint& g = grid_[i];
     const double vn = profile_[i + 1];
     const double a_lat = vn * vn * g.k_abs;
-    const double a = std::min(p_.a_dec_mps2,
-                              std::sqrt(std::max(g.g_mu_mps2 * g.g_mu_mps2 - a_lat * a_lat,
-                                                 kMinDecel * kMinDecel)));
+    const double a = std::min(
+        p_.a_dec_mps2,
+        std::sqrt(std::max(g.g_mu_mps2 * g.g_mu_mps2 - a_lat * a_lat, kMinDecel * kMinDecel)));
     profile_[i] = std::min(g.v_lim_mps, std::sqrt(vn * vn + 2.0 * a));
   }
   const double u = std::clamp(s - static_cast<double>(grid_s0_), 0.0, static_cast<double>(n - 1));
@@ -104,7 +104,8 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   const double yaw = y[core::kYaw];
   const double v = std::max(std::hypot(y[core::kVx], y[core::kVy]), 0.0);
   // Where the vehicle is on the route.
-  const auto pr = geometry_.project(y[core::kX], y[core::kY], started_ ? s_route_ : y[core::kDistance]);
+  const auto pr =
+      geometry_.project(y[core::kX], y[core::kY], started_ ? s_route_ : y[core::kDistance]);
   started_ = true;
   s_route_ = pr.s_m;
   lateral_m_ = pr.lateral_m;
@@ -161,8 +162,8 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   const core::RoadPoint here = route_.at(y[core::kDistance]);
   const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
   const double a_lat = v * v * std::fabs(here.curvature_per_m);
-  const double a_long = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0)) +
-                        here.f * core::kGravity_mps2;
+  const double a_long =
+      std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0)) + here.f * core::kGravity_mps2;
   const core::VehicleDef& vd = m.def();
   const double omega_m = vd.gear.ratio * std::max(v, 0.1) / vd.tyre.rolling_radius_m;
   const double f_env = m.layout().n_motors * vd.gear.ratio * vd.gear.efficiency *
@@ -182,7 +183,8 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   const double dp = p_.pedal_rate_per_s * frame, ds = p_.steer_rate_radps * frame;
   out.h = std::clamp(out.h, last_.h - dp, last_.h + dp);
   out.brake = std::clamp(out.brake, last_.brake - dp, last_.brake + dp);
-  out.steer_wheel_rad = std::clamp(out.steer_wheel_rad, last_.steer_wheel_rad - ds, last_.steer_wheel_rad + ds);
+  out.steer_wheel_rad =
+      std::clamp(out.steer_wheel_rad, last_.steer_wheel_rad - ds, last_.steer_wheel_rad + ds);
   last_ = out;
   return out;
 }

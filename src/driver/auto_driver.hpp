@@ -17,18 +17,18 @@ namespace iwdsim::driver {
 /// Driver parameters. Presets by qualification (SPEC §7); every field can be overridden.
 struct AutoDriverParams {
   std::string qualification = "average";
-  double reaction_s = 0.4;       ///< τ: delay between perception and the controls [s], >= 0
-  double preview_s = 1.0;        ///< preview time of the steering target [s], > 0
-  double preview_min_m = 4.0;    ///< shortest preview distance [m], > 0
-  double k_mu = 0.55;            ///< share of the road friction used in curves [-], (0, 1]
-  double ay_max_mps2 = 2.5;      ///< lateral acceleration the driver accepts [m/s²], > 0
-  double a_dec_mps2 = 1.5;       ///< braking deceleration used to slow for what is ahead [m/s²], > 0
-  double v_max_kmh = 90.0;       ///< highest speed the driver chooses [km/h], > 0
-  double kp_per_mps = 0.5;       ///< proportional gain of h on speed error [1/(m/s)], >= 0
-  double ki_per_m = 0.1;         ///< integral gain [1/m], >= 0
-  double brake_gain = 1.0;       ///< friction brake per unit of demand beyond full regeneration [-]
-  double pedal_rate_per_s = 2.0; ///< fastest change of h and of brake a foot makes [1/s], > 0
-  double steer_rate_radps = 6.0; ///< fastest steering-wheel speed [rad/s], > 0
+  double reaction_s = 0.4;     ///< τ: delay between perception and the controls [s], >= 0
+  double preview_s = 1.0;      ///< preview time of the steering target [s], > 0
+  double preview_min_m = 4.0;  ///< shortest preview distance [m], > 0
+  double k_mu = 0.55;          ///< share of the road friction used in curves [-], (0, 1]
+  double ay_max_mps2 = 2.5;    ///< lateral acceleration the driver accepts [m/s²], > 0
+  double a_dec_mps2 = 1.5;     ///< braking deceleration used to slow for what is ahead [m/s²], > 0
+  double v_max_kmh = 90.0;     ///< highest speed the driver chooses [km/h], > 0
+  double kp_per_mps = 0.5;     ///< proportional gain of h on speed error [1/(m/s)], >= 0
+  double ki_per_m = 0.1;       ///< integral gain [1/m], >= 0
+  double brake_gain = 1.0;     ///< friction brake per unit of demand beyond full regeneration [-]
+  double pedal_rate_per_s = 2.0;  ///< fastest change of h and of brake a foot makes [1/s], > 0
+  double steer_rate_radps = 6.0;  ///< fastest steering-wheel speed [rad/s], > 0
 };
 
 /// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.

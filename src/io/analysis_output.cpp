@@ -21,11 +21,14 @@ constexpr double kJ_per_kWh = 3.6e6;
 /// Rounds to `digits` significant digits so the JSON stays small and readable.
 double sig(double x, int digits = 6) {
   if (x == 0.0 || !std::isfinite(x)) return x;
-  const double p = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
+  const double p =
+      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
   return std::round(x * p) / p;
 }
 
-json maybe(double x) { return x < 0.0 ? json(nullptr) : json(sig(x)); }
+json maybe(double x) {
+  return x < 0.0 ? json(nullptr) : json(sig(x));
+}
 
 json histogram_cells(const analysis::Histogram& h) {
   json a = json::array();
@@ -38,7 +41,6 @@ void set_if_missing(json& obj, const char* key, json value) {
 }
 
 }  // namespace
-
 
 json unit_to_json(const analysis::UnitResults& u) {
   json j;
@@ -81,11 +83,12 @@ json to_json(const analysis::Results& r, const analysis::Config& c) {
   json j;
   j["frames"] = r.frames;
   j["windows_s"] = c.windows_s;
-  j["definitions"] = {{"idle_torque_fraction", c.idle_torque_fraction},
-                      {"at_limit_fraction", c.at_limit_fraction},
-                      {"corner_speed_rpm", sig(core::radps_to_rpm(c.motor.max_power_w / c.motor.max_torque_nm))},
-                      {"sustained_window_s", c.sustained_window_s},
-                      {"settle_tolerance", c.settle_tolerance}};
+  j["definitions"] = {
+      {"idle_torque_fraction", c.idle_torque_fraction},
+      {"at_limit_fraction", c.at_limit_fraction},
+      {"corner_speed_rpm", sig(core::radps_to_rpm(c.motor.max_power_w / c.motor.max_torque_nm))},
+      {"sustained_window_s", c.sustained_window_s},
+      {"settle_tolerance", c.settle_tolerance}};
   json motors = json::object(), axles = json::object();
   for (const auto& u : r.motors) motors[u.name] = unit_to_json(u);
   for (const auto& u : r.axles) axles[u.name] = unit_to_json(u);
@@ -96,7 +99,8 @@ json to_json(const analysis::Results& r, const analysis::Config& c) {
   hist["torque_max_nm"] = r.histogram_all.torque_max_nm;
   hist["speed_bins"] = r.histogram_all.speed_bins;
   hist["torque_bins"] = r.histogram_all.torque_bins;
-  hist["layout"] = "seconds[i_speed * torque_bins + j_torque]; torque is T·sign(ω), positive = motoring";
+  hist["layout"] =
+      "seconds[i_speed * torque_bins + j_torque]; torque is T·sign(ω), positive = motoring";
   hist["all"] = histogram_cells(r.histogram_all);
   hist["all_out_of_frame_s"] = sig(r.histogram_all.out_of_frame_s);
   json per = json::object();
@@ -114,7 +118,8 @@ json running_average_json(const analysis::RunningAverage& ra) {
   j["tolerance"] = ra.tolerance;
   j["settled_distance_m"] = maybe(ra.settled_distance_m);
   j["settled"] = ra.settled;
-  json t = json::array(), s = json::array(), a = json::array(), lo = json::array(), hi = json::array();
+  json t = json::array(), s = json::array(), a = json::array(), lo = json::array(),
+       hi = json::array();
   for (std::size_t i = 0; i < ra.t_s.size(); ++i) {
     t.push_back(sig(ra.t_s[i], 7));
     s.push_back(sig(ra.s_m[i], 7));
@@ -136,15 +141,16 @@ json vehicle_json(const analysis::Config& c) {
     env_w.push_back(sig(core::radps_to_rpm(w)));
     env_t.push_back(sig(t));
   }
-  return {{"wheels", c.wheel_names},
-          {"motor",
-           {{"max_torque_nm", c.motor.max_torque_nm},
-            {"max_power_kw", c.motor.max_power_w / 1e3},
-            {"max_speed_rpm", sig(core::radps_to_rpm(c.motor.max_speed_radps))},
-            {"corner_speed_rpm", sig(core::radps_to_rpm(c.motor.max_power_w / c.motor.max_torque_nm))},
-            {"cutoff_ramp_fraction", c.motor.cutoff_ramp_fraction}}},
-          {"gear", {{"ratio", c.gear.ratio}, {"efficiency", c.gear.efficiency}}},
-          {"envelope", {{"speed_rpm", env_w}, {"torque_nm", env_t}}}};
+  return {
+      {"wheels", c.wheel_names},
+      {"motor",
+       {{"max_torque_nm", c.motor.max_torque_nm},
+        {"max_power_kw", c.motor.max_power_w / 1e3},
+        {"max_speed_rpm", sig(core::radps_to_rpm(c.motor.max_speed_radps))},
+        {"corner_speed_rpm", sig(core::radps_to_rpm(c.motor.max_power_w / c.motor.max_torque_nm))},
+        {"cutoff_ramp_fraction", c.motor.cutoff_ramp_fraction}}},
+      {"gear", {{"ratio", c.gear.ratio}, {"efficiency", c.gear.efficiency}}},
+      {"envelope", {{"speed_rpm", env_w}, {"torque_nm", env_t}}}};
 }
 
 }  // namespace
@@ -172,7 +178,8 @@ void merge_into_summary(json& summary, const analysis::Results& r, const analysi
   set_if_missing(e, "motor_elec_kwh", sig(r.elec_net_j / kJ_per_kWh));
   set_if_missing(e, "regen_kwh", sig(rg / kJ_per_kWh));
   set_if_missing(e, "loss_kwh", sig(loss / kJ_per_kWh));
-  set_if_missing(e, "kwh_per_km", km > 0 ? json(sig(r.elec_net_j / kJ_per_kWh / km)) : json(nullptr));
+  set_if_missing(e, "kwh_per_km",
+                 km > 0 ? json(sig(r.elec_net_j / kJ_per_kWh / km)) : json(nullptr));
   set_if_missing(e, "balance_error", in > 0 ? sig((tr - rg + loss - r.elec_net_j) / in, 3) : 0.0);
   e["traction_kwh"] = sig(tr / kJ_per_kWh);
   e["regen_mech_kwh"] = sig(rg / kJ_per_kWh);
@@ -240,7 +247,9 @@ void merge_into_summary(json& summary, const analysis::Results& r, const analysi
       l = std::max(l, u.windows[w].max_mean_loss_w);
       full = full && u.windows[w].full;
     }
-    win.push_back({{"window_s", c.windows_s[w]}, {"full", full}, {"max_rms_torque_nm", sig(t)},
+    win.push_back({{"window_s", c.windows_s[w]},
+                   {"full", full},
+                   {"max_rms_torque_nm", sig(t)},
                    {"max_mean_loss_kw", sig(l / 1e3)}});
   }
   req["windows"] = std::move(win);
@@ -257,7 +266,8 @@ std::string requirements_csv(const analysis::Results& r, const analysis::Config&
   };
   const auto rows = [&](const analysis::UnitResults& u) {
     const char* kind = u.is_axle ? "axle" : "motor";
-    s += fmt::format("{},{},peak,0,1,{:.6g},{:.6g},\n", u.name, kind, u.peak_torque_nm, u.peak_loss_w);
+    s += fmt::format("{},{},peak,0,1,{:.6g},{:.6g},\n", u.name, kind, u.peak_torque_nm,
+                     u.peak_loss_w);
     for (std::size_t w = 0; w < u.windows.size() && w < c.windows_s.size(); ++w) {
       const auto& f = u.windows[w];
       s += fmt::format("{},{},{},{:g},{},{:.6g},{:.6g},{:.6g}\n", u.name, kind, label(f.window_s),

@@ -13,7 +13,6 @@
 
 namespace iwdsim::io {
 
-
 /// The motor object of summary.json `motors.<name>` (units in key names).
 nlohmann::json unit_to_json(const analysis::UnitResults& u);
 

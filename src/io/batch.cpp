@@ -4,13 +4,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
 
 #include "analysis/duty.hpp"
 #include "core/motor.hpp"
-#include "io/analysis_output.hpp"
 #include "core/units.hpp"
+#include "io/analysis_output.hpp"
 #include "io/csv.hpp"
 #include "io/route_export.hpp"
 #include "road/route_geometry.hpp"
@@ -34,8 +34,8 @@ EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<doub
   b.turning_j = d(core::kETurning);
   b.grade_j = d(core::kEGrade);
   b.brake_j = d(core::kEBrake);
-  const double sinks[] = {b.kinetic_change_j, b.gear_j, b.rolling_j, b.aero_j, b.slip_j,
-                          b.turning_j, b.grade_j, b.brake_j};
+  const double sinks[] = {b.kinetic_change_j, b.gear_j,    b.rolling_j, b.aero_j,
+                          b.slip_j,           b.turning_j, b.grade_j,   b.brake_j};
   double out = 0, throughput = std::fabs(b.motor_mech_j);
   for (double x : sinks) {
     out += x;
@@ -48,8 +48,9 @@ EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<doub
 
 namespace {
 
-
-std::string num(double x) { return fmt::format("{:.10g}", x); }
+std::string num(double x) {
+  return fmt::format("{:.10g}", x);
+}
 
 }  // namespace
 
@@ -64,7 +65,8 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   const std::vector<double> y0 = sim.state();
 
   double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
-  if (s.stop.convergence) stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
+  if (s.stop.convergence)
+    stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
   const double stop_time = s.stop.time_s;
   if (!std::isfinite(stop_distance) && !std::isfinite(stop_time))
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
@@ -75,12 +77,14 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   if (s.output.rate_hz > 0) {
     frames_per_row = std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s));
     ts = std::make_unique<AtomicFile>(out_dir / "timeseries.csv");
-    std::string h = "t_s,s_m,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,speed_kmh,h,steer_wheel_rad,brake";
+    std::string h =
+        "t_s,s_m,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,speed_kmh,h,steer_wheel_rad,brake";
     for (const auto& w : wheels) {
       const std::string& n = w.name;
-      h += fmt::format(",omega_{0}_radps,motor_torque_{0}_nm,motor_speed_{0}_rpm,fz_{0}_n,fx_{0}_n,"
-                       "fy_{0}_n,slip_{0},motor_loss_{0}_w",
-                       n);
+      h += fmt::format(
+          ",omega_{0}_radps,motor_torque_{0}_nm,motor_speed_{0}_rpm,fz_{0}_n,fx_{0}_n,"
+          "fy_{0}_n,slip_{0},motor_loss_{0}_w",
+          n);
     }
     if (L.thermal >= 0) {
       h += ",t1_c";
@@ -204,7 +208,8 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
       if (s.stop.convergence && stop_distance >= s.stop.convergence->max_distance_m)
         stop_reason = "running average speed did not settle before convergence.max_distance_m";
       else
-        stop_reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
+        stop_reason =
+            s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
       break;
     }
     if (sim.time_s() >= stop_time - 1e-9) {
@@ -219,9 +224,11 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     accumulate(s.solver.frame_s);
     if (opt.progress) {
       const auto now = std::chrono::steady_clock::now();
-      if (now - wall0 > std::chrono::seconds(1) && now - last_progress > std::chrono::milliseconds(500)) {
+      if (now - wall0 > std::chrono::seconds(1) &&
+          now - last_progress > std::chrono::milliseconds(500)) {
         last_progress = now;
-        double frac = std::isfinite(stop_distance) ? sim.state()[core::kDistance] / stop_distance : 0.0;
+        double frac =
+            std::isfinite(stop_distance) ? sim.state()[core::kDistance] / stop_distance : 0.0;
         if (std::isfinite(stop_time)) frac = std::max(frac, sim.time_s() / stop_time);
         opt.progress({sim.time_s(), sim.state()[core::kDistance], frac});
       }
@@ -262,8 +269,9 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
       {"traction_kwh", (y1[e + core::kEMotorTraction] - y0[e + core::kEMotorTraction]) * kwh},
       {"regen_kwh", (y1[e + core::kEMotorRegen] - y0[e + core::kEMotorRegen]) * kwh},
       {"loss_kwh", (y1[e + core::kEMotorLoss] - y0[e + core::kEMotorLoss]) * kwh},
-      {"kwh_per_km",
-       distance > 0 ? (y1[e + core::kEMotorElec] - y0[e + core::kEMotorElec]) * kwh / (distance / 1e3) : 0.0},
+      {"kwh_per_km", distance > 0 ? (y1[e + core::kEMotorElec] - y0[e + core::kEMotorElec]) * kwh /
+                                        (distance / 1e3)
+                                  : 0.0},
       {"balance_error", eb.relative_error},
       {"balance",
        {{"kinetic_change_kwh", eb.kinetic_change_j * kwh},
@@ -281,21 +289,19 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     const double stored_j = model.thermal_energy_j(y1.data()) - model.thermal_energy_j(y0.data());
     const double rejected_j = y1[e + core::kEHeatRejected] - y0[e + core::kEHeatRejected];
     const double scale = 0.5 * (std::fabs(loss_j) + std::fabs(stored_j) + std::fabs(rejected_j));
-    j["coolant"] = {{"max_motor_outlet_c", core::k_to_c(max_outlet_k)},
-                    {"max_radiator_c", core::k_to_c(max_radiator_k)},
-                    {"heat_rejected_kwh", rejected_j * kwh},
-                    {"heat_stored_kwh", stored_j * kwh},
-                    {"heat_balance_error", scale > 0 ? (loss_j - stored_j - rejected_j) / scale : 0.0}};
-  }
-  else
+    j["coolant"] = {
+        {"max_motor_outlet_c", core::k_to_c(max_outlet_k)},
+        {"max_radiator_c", core::k_to_c(max_radiator_k)},
+        {"heat_rejected_kwh", rejected_j * kwh},
+        {"heat_stored_kwh", stored_j * kwh},
+        {"heat_balance_error", scale > 0 ? (loss_j - stored_j - rejected_j) / scale : 0.0}};
+  } else
     j["coolant"] = nullptr;
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  j["solver"] = {{"steps", st.steps},
-                 {"rejected_steps", st.rejected_steps},
-                 {"rhs_evals", st.rhs_evals},
-                 {"frames", st.frames},
-                 {"wall_s", st.wall_s},
-                 {"realtime_factor", st.wall_s > 0 ? duration / st.wall_s : 0.0}};
+  j["solver"] = {
+      {"steps", st.steps},         {"rejected_steps", st.rejected_steps},
+      {"rhs_evals", st.rhs_evals}, {"frames", st.frames},
+      {"wall_s", st.wall_s},       {"realtime_factor", st.wall_s > 0 ? duration / st.wall_s : 0.0}};
 
   // Motors, per-axle figures, windows, histograms, running average, cooling requirement.
   const analysis::Results results = analyzer.finish();

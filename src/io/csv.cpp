@@ -65,7 +65,8 @@ CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string& c = cells[i];
       const auto r = std::from_chars(c.data(), c.data() + c.size(), row[i]);
-      if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() || !std::isfinite(row[i])) {
+      if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() ||
+          !std::isfinite(row[i])) {
         diag.add({file.string(), t.header[i], ln, "'" + c + "'", "a finite number"});
         ok = false;
       }

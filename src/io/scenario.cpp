@@ -7,12 +7,12 @@
 
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
-#include "io/road_file.hpp"
-#include "road/statistical_route.hpp"
 #include "io/csv.hpp"
+#include "io/road_file.hpp"
 #include "io/route_csv.hpp"
 #include "io/vehicle_file.hpp"
 #include "io/yaml_reader.hpp"
+#include "road/statistical_route.hpp"
 
 namespace iwdsim::io {
 
@@ -50,7 +50,8 @@ SubDoc sub_document(MapReader& parent, const std::string& key, const fs::path& b
   return d;
 }
 
-std::vector<std::pair<double, double>> time_table(MapReader& m, const std::string& key, Range range) {
+std::vector<std::pair<double, double>> time_table(MapReader& m, const std::string& key,
+                                                  Range range) {
   std::vector<std::pair<double, double>> out;
   const auto rows = m.table(key, 2, 1, false);
   for (const auto& r : rows) {
@@ -137,9 +138,9 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
   const int file_seed = r.integer("seed", 0, 2147483647, 1);
   s.seed = seed ? *seed : static_cast<std::uint64_t>(file_seed);
   if (!r.diagnostics().empty()) return nullptr;
-  s.route_description = fmt::format("{} road, {}, seed {}", road_name,
-                                    std::isfinite(length) ? fmt::format("{:g} m", length) : std::string("endless"),
-                                    s.seed);
+  s.route_description = fmt::format(
+      "{} road, {}, seed {}", road_name,
+      std::isfinite(length) ? fmt::format("{:g} m", length) : std::string("endless"), s.seed);
   return road::make_statistical_route(def, s.seed, length);
 }
 
@@ -162,7 +163,8 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     diag.add({doc.name, "", 1, describe_node(doc.root), "a scenario mapping"});
     throw InputError(diag);
   }
-  if (!m.has("vehicle")) m.problem("vehicle", "no value (missing key)", "a vehicle file path or mapping");
+  if (!m.has("vehicle"))
+    m.problem("vehicle", "no value (missing key)", "a vehicle file path or mapping");
   SubDoc vdoc = sub_document(m, "vehicle", doc.dir, overrides, diag);
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
@@ -209,8 +211,8 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     s.solver.rtol = so.number("rtol", Range::open_closed(0, 0.1), s.solver.rtol);
     s.solver.atol = so.number("atol", Range::positive(), s.solver.atol);
     s.solver.frame_s = so.number("frame_s", Range::open_closed(0, 1), s.solver.frame_s);
-    s.solver.max_steps_per_frame =
-        so.integer("max_steps_per_frame", 1, 100000000, static_cast<int>(s.solver.max_steps_per_frame));
+    s.solver.max_steps_per_frame = so.integer("max_steps_per_frame", 1, 100000000,
+                                              static_cast<int>(s.solver.max_steps_per_frame));
     so.finish();
   }
   {
@@ -237,9 +239,10 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     if (s.output.rate_hz > 0 && std::isfinite(s.solver.frame_s)) {
       const double frames_per_row = 1.0 / (s.output.rate_hz * s.solver.frame_s);
       if (std::fabs(frames_per_row - std::round(frames_per_row)) > 1e-9 || frames_per_row < 0.5)
-        o.problem("rate_hz", fmt::format("{:g}", s.output.rate_hz),
-                  fmt::format("a rate whose period is a whole number of frames of {:g} s (e.g. {:g})",
-                              s.solver.frame_s, 1.0 / (2 * s.solver.frame_s)));
+        o.problem(
+            "rate_hz", fmt::format("{:g}", s.output.rate_hz),
+            fmt::format("a rate whose period is a whole number of frames of {:g} s (e.g. {:g})",
+                        s.solver.frame_s, 1.0 / (2 * s.solver.frame_s)));
     }
     o.finish();
   }
@@ -275,7 +278,8 @@ std::string check_file(const fs::path& file) {
     diag.throw_if_any();
     return fmt::format("road {}", r.name);
   }
-  diag.add({doc.name, "", 1, "neither a scenario (driver:), a vehicle (axles:) nor a road (curvature:)",
+  diag.add({doc.name, "", 1,
+            "neither a scenario (driver:), a vehicle (axles:) nor a road (curvature:)",
             "a scenario, vehicle or road file"});
   throw InputError(diag);
 }

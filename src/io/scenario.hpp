@@ -24,9 +24,9 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 /// Stop when the running average speed has settled (the paper's Figure 7 argument): its range
 /// over the last `window_m` of distance is below `tolerance_kmh`.
 struct ConvergenceSpec {
-  double window_m = 1000.0;       ///< distance window over which the average must hold [m]
-  double tolerance_kmh = 0.5;     ///< allowed max − min of the running average in the window [km/h]
-  double min_distance_m = 2000.0; ///< never stop before this distance [m]
+  double window_m = 1000.0;    ///< distance window over which the average must hold [m]
+  double tolerance_kmh = 0.5;  ///< allowed max − min of the running average in the window [km/h]
+  double min_distance_m = 2000.0;    ///< never stop before this distance [m]
   double max_distance_m = 100000.0;  ///< give up (and say so) after this distance [m]
 };
 
@@ -44,8 +44,8 @@ struct OutputSpec {
 
 /// Driver description; the driver object is made by make_driver().
 struct DriverSpec {
-  std::string type = "open_loop";  ///< auto | open_loop | replay
-  driver::AutoDriverParams auto_params;  ///< auto
+  std::string type = "open_loop";                                    ///< auto | open_loop | replay
+  driver::AutoDriverParams auto_params;                              ///< auto
   std::vector<std::pair<double, double>> h, steer_wheel_rad, brake;  ///< open_loop tables
   std::vector<double> replay_t_s;
   std::vector<core::DriverInput> replay_inputs;

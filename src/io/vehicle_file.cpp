@@ -46,7 +46,8 @@ core::VehicleDef read_vehicle(MapReader& m) {
     v.tyre.rolling_radius_m = t.number("rolling_radius_m", Range::positive());
     v.tyre.width_m = t.number("width_m", Range::positive(), td.width_m);
     v.tyre.patch_length_m = t.number("patch_length_m", Range::positive(), td.patch_length_m);
-    const std::string curve = t.string("slip_curve", "exponential", {"exponential", "magic_formula"});
+    const std::string curve =
+        t.string("slip_curve", "exponential", {"exponential", "magic_formula"});
     v.tyre.slip_curve = curve == "magic_formula" ? core::TyreDef::SlipCurve::kMagicFormula
                                                  : core::TyreDef::SlipCurve::kExponential;
     v.tyre.sigma0 = t.number("sigma0", Range::open_closed(0, 1), td.sigma0);
@@ -56,7 +57,8 @@ core::VehicleDef read_vehicle(MapReader& m) {
     v.tyre.ellipse_ax = t.number("ellipse_ax", Range::open_closed(0, 1.5), td.ellipse_ax);
     v.tyre.ellipse_ay = t.number("ellipse_ay", Range::open_closed(0, 1.5), td.ellipse_ay);
     v.tyre.turning_moment = t.boolean("turning_moment", td.turning_moment);
-    v.tyre.turning_m0_factor = t.number("turning_m0_factor", Range::non_negative(), td.turning_m0_factor);
+    v.tyre.turning_m0_factor =
+        t.number("turning_m0_factor", Range::non_negative(), td.turning_m0_factor);
     v.tyre.turning_c = t.number("turning_c", Range::positive(), td.turning_c);
     v.tyre.rolling_omega_eps_radps =
         t.number("rolling_omega_eps_radps", Range::positive(), td.rolling_omega_eps_radps);
@@ -70,7 +72,8 @@ core::VehicleDef read_vehicle(MapReader& m) {
     v.motor.max_speed_radps = rpm_to_radps(mo.number("max_speed_rpm", Range::positive()));
     v.motor.cutoff_ramp_fraction =
         mo.number("cutoff_ramp_fraction", Range::open_closed(0, 0.5), md.cutoff_ramp_fraction);
-    v.motor.rotor_inertia_kgm2 = mo.number("rotor_inertia_kgm2", Range::non_negative(), md.rotor_inertia_kgm2);
+    v.motor.rotor_inertia_kgm2 =
+        mo.number("rotor_inertia_kgm2", Range::non_negative(), md.rotor_inertia_kgm2);
     v.motor.regen_omega_eps_radps =
         mo.number("regen_omega_eps_radps", Range::positive(), md.regen_omega_eps_radps);
     MapReader l = mo.map("loss");
@@ -120,7 +123,8 @@ core::VehicleDef read_vehicle(MapReader& m) {
     v.slip_limiter.enabled = s.boolean("enabled", d.slip_limiter.enabled);
     v.slip_limiter.slip_threshold =
         s.number("slip_threshold", {0.0, 1.0, true, true}, d.slip_limiter.slip_threshold);
-    v.slip_limiter.slip_band = s.number("slip_band", Range::open_closed(0, 1), d.slip_limiter.slip_band);
+    v.slip_limiter.slip_band =
+        s.number("slip_band", Range::open_closed(0, 1), d.slip_limiter.slip_band);
     s.finish();
   }
   {
@@ -135,7 +139,8 @@ core::VehicleDef read_vehicle(MapReader& m) {
   {
     MapReader a = m.map("aero");
     v.aero.cda_m2 = a.number("cda_m2", Range::non_negative(), d.aero.cda_m2);
-    v.aero.air_density_kgpm3 = a.number("air_density_kgpm3", Range::positive(), d.aero.air_density_kgpm3);
+    v.aero.air_density_kgpm3 =
+        a.number("air_density_kgpm3", Range::positive(), d.aero.air_density_kgpm3);
     a.finish();
   }
   {
@@ -148,26 +153,33 @@ core::VehicleDef read_vehicle(MapReader& m) {
     o.volume_pipe_41_l = c.number("volume_pipe_41_l", Range::positive(), cd.volume_pipe_41_l);
     o.volume_pipe_23_l = c.number("volume_pipe_23_l", Range::positive(), cd.volume_pipe_23_l);
     o.volume_radiator_l = c.number("volume_radiator_l", Range::positive(), cd.volume_radiator_l);
-    o.coolant_density_kgpm3 = c.number("coolant_density_kgpm3", Range::positive(), cd.coolant_density_kgpm3);
+    o.coolant_density_kgpm3 =
+        c.number("coolant_density_kgpm3", Range::positive(), cd.coolant_density_kgpm3);
     o.coolant_cp_jpkgk = c.number("coolant_cp_jpkgk", Range::positive(), cd.coolant_cp_jpkgk);
     o.ua_ref_wpk = c.number("ua_ref_wpk", Range::positive(), cd.ua_ref_wpk);
     o.air_flow_ref_kgps = c.number("air_flow_ref_kgps", Range::positive(), cd.air_flow_ref_kgps);
-    o.fan_air_flow_kgps = c.number("fan_air_flow_kgps", Range::non_negative(), cd.fan_air_flow_kgps);
+    o.fan_air_flow_kgps =
+        c.number("fan_air_flow_kgps", Range::non_negative(), cd.fan_air_flow_kgps);
     o.face_area_m2 = c.number("face_area_m2", Range::positive(), cd.face_area_m2);
     o.ram_factor = c.number("ram_factor", Range::non_negative(), cd.ram_factor);
     o.air_cp_jpkgk = c.number("air_cp_jpkgk", Range::positive(), cd.air_cp_jpkgk);
     if (c.has("initial_c")) o.initial_c = c.number("initial_c", Range::closed(-60, 150));
     o.winding_model = c.boolean("winding_model", cd.winding_model);
-    o.winding_capacity_jpk = c.number("winding_capacity_jpk", Range::positive(), cd.winding_capacity_jpk);
-    o.stator_capacity_jpk = c.number("stator_capacity_jpk", Range::positive(), cd.stator_capacity_jpk);
-    o.r_winding_stator_kpw = c.number("r_winding_stator_kpw", Range::positive(), cd.r_winding_stator_kpw);
-    o.r_stator_coolant_kpw = c.number("r_stator_coolant_kpw", Range::positive(), cd.r_stator_coolant_kpw);
+    o.winding_capacity_jpk =
+        c.number("winding_capacity_jpk", Range::positive(), cd.winding_capacity_jpk);
+    o.stator_capacity_jpk =
+        c.number("stator_capacity_jpk", Range::positive(), cd.stator_capacity_jpk);
+    o.r_winding_stator_kpw =
+        c.number("r_winding_stator_kpw", Range::positive(), cd.r_winding_stator_kpw);
+    o.r_stator_coolant_kpw =
+        c.number("r_stator_coolant_kpw", Range::positive(), cd.r_stator_coolant_kpw);
     o.winding_limit_c = c.number("winding_limit_c", Range::closed(50, 300), cd.winding_limit_c);
     c.finish();
   }
   m.finish();
   if (m.diagnostics().empty())
-    for (const auto& p : core::validate(v)) m.diagnostics().add({m.file(), m.path(), m.line(), p, "a consistent vehicle"});
+    for (const auto& p : core::validate(v))
+      m.diagnostics().add({m.file(), m.path(), m.line(), p, "a consistent vehicle"});
   return v;
 }
 

@@ -12,7 +12,9 @@ namespace iwdsim::io {
 
 namespace {
 
-std::string fmt_num(double x) { return fmt::format("{:g}", x); }
+std::string fmt_num(double x) {
+  return fmt::format("{:g}", x);
+}
 
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -21,8 +23,14 @@ bool parse_double(const std::string& s, double& out) {
   if (*b == '+') ++b;
   auto r = std::from_chars(b, e, out);
   if (r.ec != std::errc() || r.ptr != e) {
-    if (s == ".inf" || s == "+.inf") { out = INFINITY; return true; }
-    if (s == "-.inf") { out = -INFINITY; return true; }
+    if (s == ".inf" || s == "+.inf") {
+      out = INFINITY;
+      return true;
+    }
+    if (s == "-.inf") {
+      out = -INFINITY;
+      return true;
+    }
     return false;
   }
   return true;
@@ -46,7 +54,8 @@ bool Range::contains(double x) const {
 std::string Range::describe() const {
   const bool has_min = min > -1e299, has_max = max < 1e299;
   if (!has_min && !has_max) return "a finite number";
-  if (has_min && !has_max) return fmt::format("a number {} {}", min_open ? ">" : ">=", fmt_num(min));
+  if (has_min && !has_max)
+    return fmt::format("a number {} {}", min_open ? ">" : ">=", fmt_num(min));
   if (!has_min) return fmt::format("a number {} {}", max_open ? "<" : "<=", fmt_num(max));
   return fmt::format("a number in {}{}, {}{}", min_open ? "(" : "[", fmt_num(min), fmt_num(max),
                      max_open ? ")" : "]");
@@ -121,7 +130,8 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
     if (!ok) continue;
     YAML::Node parent = chain.back();
     if (parent.IsScalar()) {
-      diag.add({"--set", key, 0, "a value where a mapping was expected", "a path through mappings"});
+      diag.add(
+          {"--set", key, 0, "a value where a mapping was expected", "a path through mappings"});
       continue;
     }
     parent[parts.back()] = value_node;
@@ -144,7 +154,9 @@ std::string MapReader::key_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-int MapReader::line() const { return mark_line(node_); }
+int MapReader::line() const {
+  return mark_line(node_);
+}
 
 int MapReader::line_of(const std::string& key) const {
   if (!node_.IsMap()) return line();
@@ -157,8 +169,8 @@ int MapReader::line_of(const std::string& key) const {
 void MapReader::problem(const std::string& key, const std::string& found,
                         const std::string& allowed) {
   const int ln = line_of(key);
-  diag_->add({ln == 0 && has(key) ? std::string("--set") : file_, key_path(key), ln, found,
-              allowed});
+  diag_->add(
+      {ln == 0 && has(key) ? std::string("--set") : file_, key_path(key), ln, found, allowed});
 }
 
 YAML::Node MapReader::node(const std::string& key) {
@@ -257,8 +269,8 @@ std::vector<double> MapReader::numbers(const std::string& key, Range range, std:
                                        std::size_t max_size,
                                        std::optional<std::vector<double>> def) {
   read_.insert(key);
-  const std::string allowed = fmt::format("a list of {} to {} items, each {}", min_size, max_size,
-                                          range.describe());
+  const std::string allowed =
+      fmt::format("a list of {} to {} items, each {}", min_size, max_size, range.describe());
   if (!has(key)) {
     if (def) return *def;
     problem(key, "no value (missing key)", allowed);
@@ -333,7 +345,8 @@ void MapReader::finish() {
       std::string known;
       for (const auto& r : read_) known += (known.empty() ? "" : ", ") + r;
       const int ln = mark_line(it->first);
-      diag_->add({ln == 0 ? std::string("--set") : file_, key_path(k), ln, "unknown key '" + k + "'",
+      diag_->add({ln == 0 ? std::string("--set") : file_, key_path(k), ln,
+                  "unknown key '" + k + "'",
                   known.empty() ? std::string("no keys here") : "one of: " + known});
     }
   }

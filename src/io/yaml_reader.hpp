@@ -31,7 +31,7 @@ struct Range {
 /// A YAML document read from a file (or a string, for tests).
 struct YamlFile {
   YAML::Node root;
-  std::string name;  ///< file name as shown in diagnostics
+  std::string name;           ///< file name as shown in diagnostics
   std::filesystem::path dir;  ///< directory that relative paths in the file are resolved against
 };
 

@@ -27,7 +27,8 @@ using nlohmann::json;
 
 double sig(double x, int digits) {
   if (x == 0.0 || !std::isfinite(x)) return std::isfinite(x) ? x : 0.0;
-  const double p = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
+  const double p =
+      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
   return std::round(x * p) / p;
 }
 
@@ -47,10 +48,17 @@ class MinMaxDecimator {
       : t0_(t0), width_((t1 > t0 ? t1 - t0 : 1.0) / static_cast<double>(buckets)), b_(buckets) {}
   void add(double t, double v) {
     if (!std::isfinite(v)) return;
-    const auto i = static_cast<std::size_t>(std::clamp((t - t0_) / width_, 0.0, static_cast<double>(b_.size() - 1)));
+    const auto i = static_cast<std::size_t>(
+        std::clamp((t - t0_) / width_, 0.0, static_cast<double>(b_.size() - 1)));
     Cell& c = b_[i];
-    if (!c.used || v < c.vmin) { c.vmin = v; c.tmin = t; }
-    if (!c.used || v > c.vmax) { c.vmax = v; c.tmax = t; }
+    if (!c.used || v < c.vmin) {
+      c.vmin = v;
+      c.tmin = t;
+    }
+    if (!c.used || v > c.vmax) {
+      c.vmax = v;
+      c.tmax = t;
+    }
     c.used = true;
   }
   /// {"t": [...], "v": [...]} in time order.
@@ -169,7 +177,8 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
     if (has_s && is < v.size() && t > 0.0) avg.add(t, 3.6 * v[is] / t);
   }
   json series = json::object();
-  for (std::size_t c = 0; c < cols.size(); ++c) series[cols[c].key] = dec[c].to_json(cols[c].digits);
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    series[cols[c].key] = dec[c].to_json(cols[c].digits);
   if (has_s) series["running_avg_kmh"] = avg.to_json(5);
   return {{"present", rows > 0}, {"rows", rows}, {"wheels", wheels}, {"series", std::move(series)}};
 }
@@ -198,8 +207,10 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
     const std::size_t i = col.at(k);
     return i < r.size() ? r[i] : std::numeric_limits<double>::quiet_NaN();
   };
-  const std::size_t stride = std::max<std::size_t>(1, (rows.size() + opt.route_points - 1) / opt.route_points);
-  json x = json::array(), y = json::array(), mu = json::array(), f = json::array(), s = json::array();
+  const std::size_t stride =
+      std::max<std::size_t>(1, (rows.size() + opt.route_points - 1) / opt.route_points);
+  json x = json::array(), y = json::array(), mu = json::array(), f = json::array(),
+       s = json::array();
   for (std::size_t i = 0; i < rows.size(); i += stride) {
     if (i + stride >= rows.size()) i = rows.size() - 1;  // always keep the end point
     s.push_back(sig(at(rows[i], "s_m"), 7));
@@ -213,19 +224,29 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
   const double s_end = at(rows.back(), "s_m"), s0 = at(rows.front(), "s_m");
   MinMaxDecimator k(s0, s_end, opt.profile_buckets);
   for (const auto& r : rows) k.add(at(r, "s_m"), at(r, "curvature_per_m"));
-  return {{"present", true}, {"has_xy", has_xy}, {"s", s}, {"x", x}, {"y", y}, {"mu", mu}, {"f", f},
-          {"curvature", k.to_json(4)}, {"length_m", s_end}};
+  return {{"present", true},  {"has_xy", has_xy}, {"s", s}, {"x", x},
+          {"y", y},           {"mu", mu},         {"f", f}, {"curvature", k.to_json(4)},
+          {"length_m", s_end}};
 }
 
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -252,13 +273,15 @@ std::string tables(const json& s) {
     names.clear();
     for (const auto& w : s["vehicle"]["wheels"]) names.push_back(w.get<std::string>());
   }
-  const json axles = s.contains("analysis") ? s["analysis"].value("axles", json::object()) : json::object();
+  const json axles =
+      s.contains("analysis") ? s["analysis"].value("axles", json::object()) : json::object();
 
   h += "<h3>Key figures</h3><table class=\"kv\" id=\"table-key\">";
   const auto kv = [&](const std::string& label, const std::string& value) {
     h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
   };
-  kv("distance [km]", s.contains("distance_m") ? fmt::format("{:.3f}", s["distance_m"].get<double>() / 1e3) : "–");
+  kv("distance [km]",
+     s.contains("distance_m") ? fmt::format("{:.3f}", s["distance_m"].get<double>() / 1e3) : "–");
   kv("duration [s]", num(s, {"duration_s"}, 1));
   kv("average speed [km/h]", num(s, {"average_speed_kmh"}, 2));
   kv("max speed [km/h]", num(s, {"max_speed_kmh"}, 2));
@@ -266,13 +289,15 @@ std::string tables(const json& s) {
      num(s, {"running_average", "settled_distance_m"}, 0));
   kv("net electrical energy per km [kWh/km]", num(s, {"energy", "kwh_per_km"}, 3));
   kv("traction / regeneration / motor loss [kWh]",
-     num(s, {"energy", "traction_kwh"}, 3) + " / " + num(s, {"energy", "regen_mech_kwh"}, 3) + " / " +
-         num(s, {"energy", "motor_loss_kwh"}, 3));
+     num(s, {"energy", "traction_kwh"}, 3) + " / " + num(s, {"energy", "regen_mech_kwh"}, 3) +
+         " / " + num(s, {"energy", "motor_loss_kwh"}, 3));
   kv("share of spent energy: traction / loss",
-     num(s, {"energy", "shares", "traction_of_spent"}, 3) + " / " + num(s, {"energy", "shares", "loss_of_spent"}, 3));
+     num(s, {"energy", "shares", "traction_of_spent"}, 3) + " / " +
+         num(s, {"energy", "shares", "loss_of_spent"}, 3));
   h += "</table>";
 
-  h += "<h3>Per motor and axle</h3><table id=\"table-motors\"><tr><th>unit</th><th>peak |T| [N·m]</th>"
+  h += "<h3>Per motor and axle</h3><table id=\"table-motors\"><tr><th>unit</th><th>peak |T| "
+       "[N·m]</th>"
        "<th>max T [N·m]</th><th>min T [N·m]</th><th>RMS T [N·m]</th><th>peak P [kW]</th>"
        "<th>peak regen P [kW]</th><th>max speed [rpm]</th><th>mean loss [kW]</th>"
        "<th>sustained loss [kW]</th><th>const. torque</th><th>const. power</th><th>regen</th>"
@@ -281,9 +306,11 @@ std::string tables(const json& s) {
     h += "<tr><td>" + esc(name) + "</td>";
     for (const char* k : {"peak_torque_nm", "max_torque_nm", "min_torque_nm", "rms_torque_nm"})
       h += "<td>" + num(u, {k}, 0) + "</td>";
-    for (const char* k : {"peak_power_kw", "peak_regen_power_kw"}) h += "<td>" + num(u, {k}, 1) + "</td>";
+    for (const char* k : {"peak_power_kw", "peak_regen_power_kw"})
+      h += "<td>" + num(u, {k}, 1) + "</td>";
     h += "<td>" + num(u, {"max_speed_rpm"}, 0) + "</td>";
-    h += "<td>" + num(u, {"mean_loss_kw"}, 2) + "</td><td>" + num(u, {"sustained_loss_kw"}, 2) + "</td>";
+    h += "<td>" + num(u, {"mean_loss_kw"}, 2) + "</td><td>" + num(u, {"sustained_loss_kw"}, 2) +
+         "</td>";
     for (const char* k : {"constant_torque", "constant_power", "regen", "at_limit", "idle"})
       h += "<td>" + num(u, {"time_shares", k}, 3) + "</td>";
     h += "</tr>";
@@ -294,12 +321,14 @@ std::string tables(const json& s) {
   h += "</table>";
 
   // Short-term ratings: rows = windows, columns = units
-  const auto window_table = [&](const std::string& id, const std::string& title, const char* key, int decimals) {
+  const auto window_table = [&](const std::string& id, const std::string& title, const char* key,
+                                int decimals) {
     h += "<h3>" + title + "</h3><table id=\"" + id + "\"><tr><th>window</th>";
     for (const auto& n : names) h += "<th>" + esc(n) + "</th>";
     for (auto it = axles.begin(); it != axles.end(); ++it) h += "<th>" + esc(it.key()) + "</th>";
     h += "</tr>";
-    const json first = names.empty() || !motors.contains(names[0]) ? json::object() : motors[names[0]];
+    const json first =
+        names.empty() || !motors.contains(names[0]) ? json::object() : motors[names[0]];
     const json wins = first.value("windows", json::array());
     for (std::size_t w = 0; w < wins.size(); ++w) {
       const double ws = wins[w].value("window_s", 0.0);
@@ -320,28 +349,32 @@ std::string tables(const json& s) {
   window_table("table-window-torque", "Short-term ratings: maximum moving-window RMS torque [N·m]",
                "max_rms_torque_nm", 0);
   window_table("table-window-loss", "Maximum moving-window mean loss [kW]", "max_mean_loss_kw", 2);
-  h += "<p class=\"note\">* the run was shorter than the window: the value is the whole-run figure.</p>";
+  h += "<p class=\"note\">* the run was shorter than the window: the value is the whole-run "
+       "figure.</p>";
 
   h += "<h3>Cooling</h3><table class=\"kv\" id=\"table-cooling\">";
   kv("max motor outlet T2 [°C]", num(s, {"coolant", "max_motor_outlet_c"}, 2));
   kv("max T1 / T3 / T4 [°C]", num(s, {"coolant", "max_node_c", "t1"}, 2) + " / " +
-                                   num(s, {"coolant", "max_node_c", "t3"}, 2) + " / " +
-                                   num(s, {"coolant", "max_node_c", "t4"}, 2));
+                                  num(s, {"coolant", "max_node_c", "t3"}, 2) + " / " +
+                                  num(s, {"coolant", "max_node_c", "t4"}, 2));
   kv("heat rejected [kWh]", num(s, {"coolant", "heat_rejected_kwh"}, 3));
-  kv("sustained heat Q<sub>sust</sub> [kW] (window " + num(s, {"coolant", "sustained_window_s"}, 0) +
+  kv("sustained heat Q<sub>sust</sub> [kW] (window " +
+         num(s, {"coolant", "sustained_window_s"}, 0) +
          " s, full: " + num(s, {"coolant", "sustained_window_full"}, 0) + ")",
      num(s, {"coolant", "sustained_heat_kw"}, 2));
-  kv("required ε·C<sub>min</sub> for outlet ≤ " + num(s, {"coolant", "target_outlet_c"}, 0) + " °C at ambient " +
-         num(s, {"coolant", "ambient_c"}, 0) + " °C [W/K]",
+  kv("required ε·C<sub>min</sub> for outlet ≤ " + num(s, {"coolant", "target_outlet_c"}, 0) +
+         " °C at ambient " + num(s, {"coolant", "ambient_c"}, 0) + " °C [W/K]",
      num(s, {"coolant", "required_eps_cmin_wpk"}, 0));
-  kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]", num(s, {"coolant", "run_eps_cmin_wpk"}, 0));
+  kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]",
+     num(s, {"coolant", "run_eps_cmin_wpk"}, 0));
   h += "</table>";
   return h;
 }
 
 std::string script_safe(std::string s) {
   // "</" would end the <script> element early.
-  for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3) s.replace(p, 2, "<\\/");
+  for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3)
+    s.replace(p, 2, "<\\/");
   return s;
 }
 
@@ -365,31 +398,38 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
 
   std::string html;
   html.reserve(assets::echarts_js().size() + 2'000'000);
-  html += "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
-          "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:\">\n"
-          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-          "<title>iwdsim report</title>\n<style>";
+  html +=
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+      "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
+      "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      "<title>iwdsim report</title>\n<style>";
   html += assets::report_css();
-  html += "</style></head><body>\n<header><h1>iwdsim — operating modes of the wheel motors</h1>"
-          "<p>Run directory report: route, speed, motor torques and speeds, coolant, operating points, "
-          "and the requirements they imply (definitions in docs/report.md).</p></header>\n<main>\n";
+  html +=
+      "</style></head><body>\n<header><h1>iwdsim — operating modes of the wheel motors</h1>"
+      "<p>Run directory report: route, speed, motor torques and speeds, coolant, operating points, "
+      "and the requirements they imply (definitions in docs/report.md).</p></header>\n<main>\n";
   const auto fig = [&](const std::string& id, const std::string& title, const std::string& paper,
                        const std::string& extra = "") {
-    html += "<section class=\"figure\" id=\"fig-" + id + "\"><h2>" + title + " <span class=\"paper\">" +
-            paper + "</span></h2>" + extra + "<div class=\"chart\" id=\"chart-" + id + "\"></div></section>\n";
+    html += "<section class=\"figure\" id=\"fig-" + id + "\"><h2>" + title +
+            " <span class=\"paper\">" + paper + "</span></h2>" + extra +
+            "<div class=\"chart\" id=\"chart-" + id + "\"></div></section>\n";
   };
   fig("route-mu", "Route plan view coloured by μ<sub>max</sub>", "paper Figure 5");
   fig("route-f", "Route plan view coloured by rolling resistance f", "paper Figure 5");
   fig("curvature", "Curvature, μ and f along the route", "paper Figure 5");
   fig("speed", "Speed and running average speed", "paper Figure 7");
-  fig("torque", "Motor torques", "paper Figure 8", "<p class=\"hint\">Click a wheel in the legend to hide or show it; drag or scroll to zoom.</p>");
+  fig("torque", "Motor torques", "paper Figure 8",
+      "<p class=\"hint\">Click a wheel in the legend to hide or show it; drag or scroll to "
+      "zoom.</p>");
   fig("rotor", "Rotor speeds", "paper Figure 9");
   fig("coolant", "Coolant temperatures of the loop nodes", "paper Figure 10");
   fig("heatmap", "Operating points over the torque envelope (time per cell)", "eq. (2)",
       "<label>motor <select id=\"heatmap-unit\"></select></label>");
-  html += "<section id=\"tables\"><h2>Requirements</h2>" + tables(summary) + "</section>\n</main>\n";
-  html += "<script type=\"application/json\" id=\"iwdsim-data\">" + script_safe(data.dump()) + "</script>\n";
+  html +=
+      "<section id=\"tables\"><h2>Requirements</h2>" + tables(summary) + "</section>\n</main>\n";
+  html += "<script type=\"application/json\" id=\"iwdsim-data\">" + script_safe(data.dump()) +
+          "</script>\n";
   html += "<script>";
   html += assets::echarts_js();
   html += "</script>\n<script>";

@@ -10,9 +10,10 @@ namespace iwdsim::report {
 
 /// How the plotted series are thinned. The analysis never sees these: only the report.
 struct ReportOptions {
-  std::size_t time_buckets = 600;    ///< min/max buckets per time series (≤ 2 points each; ~1 per pixel column)
-  std::size_t route_points = 1500;   ///< route map points at most
-  std::size_t profile_buckets = 800;   ///< min/max buckets of the curvature profile
+  std::size_t time_buckets =
+      600;  ///< min/max buckets per time series (≤ 2 points each; ~1 per pixel column)
+  std::size_t route_points = 1500;    ///< route map points at most
+  std::size_t profile_buckets = 800;  ///< min/max buckets of the curvature profile
 };
 
 /// Reads summary.json (required), timeseries.csv and route.csv (each optional) from `run_dir`

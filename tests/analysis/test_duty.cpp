@@ -1,5 +1,6 @@
 // Tests of the streaming duty analysis against brute force and closed forms (issue 5).
-// Moving windows vs direct integration, constant duty, histogram and energy sums, regions, radiator need.
+// Moving windows vs direct integration, constant duty, histogram and energy sums, regions, radiator
+// need.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -110,7 +111,8 @@ TEST_P(MovingWindow, EqualsBruteForceOnRandomDuty) {
       const double t = d.m[i][0].torque_nm + d.m[i][1].torque_nm;
       return t * t;
     }));
-    worst = std::max(worst, std::fabs(r.axles[0].windows[wi].max_rms_torque_nm - rms_axle) / rms_axle);
+    worst =
+        std::max(worst, std::fabs(r.axles[0].windows[wi].max_rms_torque_nm - rms_axle) / rms_axle);
   }
   std::printf("moving window vs brute force (random dt %d): worst relative residual %.3e\n",
               random_dt, worst);
@@ -130,10 +132,12 @@ TEST(DutyAnalyzer, ConstantDutyGivesSameValueForEveryWindow) {
   const ia::Results r = analyse(c, d);
   double worst = 0.0;
   for (const auto& w : r.motors[0].windows) {
-    worst = std::max({worst, std::fabs(w.max_rms_torque_nm - 400.0), std::fabs(w.max_mean_loss_w - 1500.0)});
+    worst = std::max(
+        {worst, std::fabs(w.max_rms_torque_nm - 400.0), std::fabs(w.max_mean_loss_w - 1500.0)});
   }
   for (const auto& w : r.motors[1].windows)
-    worst = std::max({worst, std::fabs(w.max_rms_torque_nm - 300.0), std::fabs(w.max_mean_loss_w - 900.0)});
+    worst = std::max(
+        {worst, std::fabs(w.max_rms_torque_nm - 300.0), std::fabs(w.max_mean_loss_w - 900.0)});
   std::printf("constant duty: worst deviation over windows %.3e\n", worst);
   EXPECT_LT(worst, 1e-8);
   EXPECT_TRUE(r.motors[0].windows[2].full);

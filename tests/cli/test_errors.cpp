@@ -31,11 +31,21 @@ struct Case {
 TEST(Errors, BadVehicleFilesGiveLinesAndExit2) {
   const std::string v = vehicle_text();
   const std::vector<Case> cases = {
-      {"missing-key", with(v, "mass_kg: 12000\n", ""), {"v.yaml", "mass_kg", "missing key", "a number > 0"}},
-      {"wrong-type", with(v, "mass_kg: 12000", "mass_kg: heavy"), {"v.yaml:4:", "mass_kg", "'heavy'", "a number > 0"}},
-      {"negative-mass", with(v, "mass_kg: 12000", "mass_kg: -5"), {"v.yaml:4:", "mass_kg", "found -5", "> 0"}},
-      {"unknown-key", with(v, "mass_kg: 12000", "mass_kg: 12000\nmass_kgs: 3"), {"v.yaml:5:", "mass_kgs", "unknown key"}},
-      {"malformed", with(v, "aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0"), {"v.yaml", "malformed YAML"}},
+      {"missing-key",
+       with(v, "mass_kg: 12000\n", ""),
+       {"v.yaml", "mass_kg", "missing key", "a number > 0"}},
+      {"wrong-type",
+       with(v, "mass_kg: 12000", "mass_kg: heavy"),
+       {"v.yaml:4:", "mass_kg", "'heavy'", "a number > 0"}},
+      {"negative-mass",
+       with(v, "mass_kg: 12000", "mass_kg: -5"),
+       {"v.yaml:4:", "mass_kg", "found -5", "> 0"}},
+      {"unknown-key",
+       with(v, "mass_kg: 12000", "mass_kg: 12000\nmass_kgs: 3"),
+       {"v.yaml:5:", "mass_kgs", "unknown key"}},
+      {"malformed",
+       with(v, "aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0"),
+       {"v.yaml", "malformed YAML"}},
       {"nested", with(v, "ratio: 12", "ratio: -12"), {"v.yaml:", "gear.ratio", "found -12"}},
   };
   for (const auto& c : cases) {
@@ -43,18 +53,23 @@ TEST(Errors, BadVehicleFilesGiveLinesAndExit2) {
     test::write_text(d / "v.yaml", c.vehicle);
     const auto r = test::iwdsim("check '" + (d / "v.yaml").string() + "'", d);
     EXPECT_EQ(r.status, 2) << c.name << "\n" << r.err;
-    for (const auto& e : c.expect) EXPECT_NE(r.err.find(e), std::string::npos) << c.name << ": no '" << e << "' in\n" << r.err;
+    for (const auto& e : c.expect)
+      EXPECT_NE(r.err.find(e), std::string::npos) << c.name << ": no '" << e << "' in\n" << r.err;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   }
 }
 
 TEST(Errors, RouteCsvWithBadRowNamesLineAndColumn) {
   const fs::path d = test::scratch("err-route");
-  test::write_text(d / "r.csv", "s_m,curvature_per_m,grade,mu,f\n0,0,0,0.8,0.015\n10,0,0,abc,0.015\n20,0,0,-0.2,0.01\n");
-  test::write_text(d / "s.yaml", "vehicle: " + std::string(IWDSIM_SOURCE_DIR) +
-                                     "/vehicles/truck-4x4.yaml\nroute: { file: r.csv }\n"
-                                     "driver: { type: open_loop, h: [[0, 0.5]] }\nstop: { time_s: 1 }\n");
-  const auto r = test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
+  test::write_text(
+      d / "r.csv",
+      "s_m,curvature_per_m,grade,mu,f\n0,0,0,0.8,0.015\n10,0,0,abc,0.015\n20,0,0,-0.2,0.01\n");
+  test::write_text(d / "s.yaml",
+                   "vehicle: " + std::string(IWDSIM_SOURCE_DIR) +
+                       "/vehicles/truck-4x4.yaml\nroute: { file: r.csv }\n"
+                       "driver: { type: open_loop, h: [[0, 0.5]] }\nstop: { time_s: 1 }\n");
+  const auto r =
+      test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("r.csv:3: mu: found 'abc'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("r.csv:4: mu: found -0.2"), std::string::npos) << r.err;
@@ -63,24 +78,27 @@ TEST(Errors, RouteCsvWithBadRowNamesLineAndColumn) {
 
 TEST(Errors, ScenarioProblemsAreAllReportedAtOnce) {
   const fs::path d = test::scratch("err-scenario");
-  test::write_text(d / "s.yaml", "vehicle: nowhere.yaml\nroute: { constant: { length_m: -1 } }\n"
-                                 "driver: { type: human }\nsolver: { rtol: 2 }\nstop: { time_s: 1 }\n");
+  test::write_text(d / "s.yaml",
+                   "vehicle: nowhere.yaml\nroute: { constant: { length_m: -1 } }\n"
+                   "driver: { type: human }\nsolver: { rtol: 2 }\nstop: { time_s: 1 }\n");
   const auto r = test::iwdsim("run '" + (d / "s.yaml").string() + "'", d);
   EXPECT_EQ(r.status, 2);
-  for (const char* e : {"nowhere.yaml: found no readable file", "route.constant.length_m", "driver.type: found 'human'",
-                        "solver.rtol: found 2"})
+  for (const char* e : {"nowhere.yaml: found no readable file", "route.constant.length_m",
+                        "driver.type: found 'human'", "solver.rtol: found 2"})
     EXPECT_NE(r.err.find(e), std::string::npos) << e << " not in\n" << r.err;
 }
 
 TEST(Errors, NumericalFailureExits3AndWritesNothing) {
   const fs::path d = test::scratch("err-numerical");
   // One step per frame at a tolerance that needs many: ARKODE gives up (too much work).
-  test::write_text(d / "s.yaml", "vehicle: " + std::string(IWDSIM_SOURCE_DIR) +
-                                     "/vehicles/paper-8x8.yaml\nroute: { constant: { length_m: 1000 } }\n"
-                                     "driver: { type: open_loop, h: [[0, 1]] }\n"
-                                     "solver: { rtol: 1.0e-10, atol: 1.0e-12, max_steps_per_frame: 1 }\n"
-                                     "stop: { time_s: 5 }\n");
-  const auto r = test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
+  test::write_text(d / "s.yaml",
+                   "vehicle: " + std::string(IWDSIM_SOURCE_DIR) +
+                       "/vehicles/paper-8x8.yaml\nroute: { constant: { length_m: 1000 } }\n"
+                       "driver: { type: open_loop, h: [[0, 1]] }\n"
+                       "solver: { rtol: 1.0e-10, atol: 1.0e-12, max_steps_per_frame: 1 }\n"
+                       "stop: { time_s: 5 }\n");
+  const auto r =
+      test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("numerical failure at t ="), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("last inputs: h = 1"), std::string::npos) << r.err;

@@ -39,21 +39,24 @@ nlohmann::json summary(const fs::path& dir) {
 TEST(Run, WritesOutputsAndEnergyBalanceClosesFor8x8And4x4) {
   for (const std::string v : {"paper-8x8", "truck-4x4"}) {
     const fs::path d = test::scratch("run-" + v);
-    test::write_text(d / "s.yaml", scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/" + v + ".yaml"));
-    const auto r = test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
+    test::write_text(d / "s.yaml",
+                     scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/" + v + ".yaml"));
+    const auto r =
+        test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(d / "out" / "timeseries.csv"));
     const auto j = summary(d / "out");
-    for (const char* k : {"distance_m", "duration_s", "average_speed_kmh", "max_speed_kmh", "energy",
-                          "motors", "coolant", "solver"})
+    for (const char* k : {"distance_m", "duration_s", "average_speed_kmh", "max_speed_kmh",
+                          "energy", "motors", "coolant", "solver"})
       EXPECT_TRUE(j.contains(k)) << k;
     for (const char* k : {"motor_mech_kwh", "motor_elec_kwh", "regen_kwh", "loss_kwh", "kwh_per_km",
                           "balance_error"})
       EXPECT_TRUE(j["energy"].contains(k)) << k;
     const double err = j["energy"]["balance_error"];
-    std::printf("%s: accelerate/turn/brake energy balance error %.2e, regen %.3f kWh, brake %.3f kWh\n",
-                v.c_str(), err, j["energy"]["regen_kwh"].get<double>(),
-                j["energy"]["balance"]["friction_brake_kwh"].get<double>());
+    std::printf(
+        "%s: accelerate/turn/brake energy balance error %.2e, regen %.3f kWh, brake %.3f kWh\n",
+        v.c_str(), err, j["energy"]["regen_kwh"].get<double>(),
+        j["energy"]["balance"]["friction_brake_kwh"].get<double>());
     EXPECT_LT(std::fabs(err), 5e-7);  // issue asks 0.5 %; residual 3.6e-8
     const double heat_err = j["coolant"]["heat_balance_error"];
     std::printf("%s: heat balance error %.2e (losses %.3f kWh, rejected %.3f kWh)\n", v.c_str(),
@@ -71,9 +74,14 @@ TEST(Run, WritesOutputsAndEnergyBalanceClosesFor8x8And4x4) {
 
 TEST(Run, SameScenarioGivesByteIdenticalTimeseries) {
   const fs::path d = test::scratch("determinism");
-  test::write_text(d / "s.yaml", scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d).status, 0);
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "b").string() + "'", d).status, 0);
+  test::write_text(d / "s.yaml",
+                   scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
+  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d)
+                .status,
+            0);
+  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "b").string() + "'", d)
+                .status,
+            0);
   const std::string a = test::read_text(d / "a" / "timeseries.csv");
   const std::string b = test::read_text(d / "b" / "timeseries.csv");
   EXPECT_GT(a.size(), 100000u);
@@ -82,24 +90,32 @@ TEST(Run, SameScenarioGivesByteIdenticalTimeseries) {
 
 TEST(Run, ReplayReproducesTheRecordedRun) {
   const fs::path d = test::scratch("replay");
-  test::write_text(d / "s.yaml", scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d).status, 0);
+  test::write_text(d / "s.yaml",
+                   scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
+  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d)
+                .status,
+            0);
   std::string rep = test::read_text(d / "s.yaml");
   const auto b = rep.find("driver:"), e = rep.find("solver:");
   rep.replace(b, e - b, "driver: { type: replay, file: a/timeseries.csv }\n");
   test::write_text(d / "r.yaml", rep);
-  const auto r = test::iwdsim("run '" + (d / "r.yaml").string() + "' -o '" + (d / "b").string() + "'", d);
+  const auto r =
+      test::iwdsim("run '" + (d / "r.yaml").string() + "' -o '" + (d / "b").string() + "'", d);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(test::read_text(d / "a" / "timeseries.csv") == test::read_text(d / "b" / "timeseries.csv"));
+  EXPECT_TRUE(test::read_text(d / "a" / "timeseries.csv") ==
+              test::read_text(d / "b" / "timeseries.csv"));
 }
 
 TEST(Run, SetOverridesAnyKeyAndSeedIsAccepted) {
   const fs::path d = test::scratch("set");
-  test::write_text(d / "s.yaml", scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
-  const auto base = test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d);
-  const auto light = test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "b").string() +
-                                      "' --set vehicle.mass_kg=12500 --set vehicle.aero.cda_m2=0 --set stop.time_s=20 --seed 5",
-                                  d);
+  test::write_text(d / "s.yaml",
+                   scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
+  const auto base =
+      test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d);
+  const auto light = test::iwdsim(
+      "run '" + (d / "s.yaml").string() + "' -o '" + (d / "b").string() +
+          "' --set vehicle.mass_kg=12500 --set vehicle.aero.cda_m2=0 --set stop.time_s=20 --seed 5",
+      d);
   ASSERT_EQ(base.status, 0) << base.err;
   ASSERT_EQ(light.status, 0) << light.err;
   EXPECT_NEAR(summary(d / "b")["duration_s"].get<double>(), 20.0, 1e-9);
@@ -113,7 +129,8 @@ TEST(Run, SetOverridesAnyKeyAndSeedIsAccepted) {
 
 TEST(Check, AcceptsShippedFiles) {
   const fs::path d = test::scratch("check");
-  for (const char* f : {"vehicles/paper-8x8.yaml", "vehicles/truck-4x4.yaml", "scenarios/demo-8x8-open-loop.yaml"}) {
+  for (const char* f : {"vehicles/paper-8x8.yaml", "vehicles/truck-4x4.yaml",
+                        "scenarios/demo-8x8-open-loop.yaml"}) {
     const auto r = test::iwdsim(std::string("check ") + f, d);
     EXPECT_EQ(r.status, 0) << f << ": " << r.err;
   }

@@ -38,8 +38,8 @@ struct Run {
   std::unique_ptr<core::ConstantRoute> route;
   std::unique_ptr<core::Simulator> sim;
 
-  Run(const core::VehicleDef& def, core::RoadPoint road, double v0_mps,
-      core::SolverSettings s = {}, core::Environment env = {})
+  Run(const core::VehicleDef& def, core::RoadPoint road, double v0_mps, core::SolverSettings s = {},
+      core::Environment env = {})
       : model(std::make_unique<core::VehicleModel>(def, env)),
         route(std::make_unique<core::ConstantRoute>(road, 1e9)),
         sim(std::make_unique<core::Simulator>(*model, *route, s, model->initial_state(v0_mps))) {}

@@ -83,7 +83,8 @@ TEST(Cooling, LoopSteadyStateMatchesClosedForm) {
   const double t3 = f.t_amb + Q / f.eps_cmin;
   const double t1 = t3 - Q / mc;
   double worst = std::fabs(y[n + 1] - t3);
-  for (int i = 0; i < n; ++i) worst = std::max(worst, std::fabs(y[1 + i] - (t1 + f.q[i] / (mc / n))));
+  for (int i = 0; i < n; ++i)
+    worst = std::max(worst, std::fabs(y[1 + i] - (t1 + f.q[i] / (mc / n))));
   worst = std::max(worst, std::fabs(y[0] - t1));
   std::printf("loop steady state: eps*Cmin = %.1f W/K, T3 = %.3f C, worst |T - closed| = %.2e K\n",
               f.eps_cmin, core::k_to_c(t3), worst);
@@ -94,13 +95,14 @@ TEST(MotorLoss, FormulaValues) {
   const core::MotorLossDef d;
   // 1000 N·m at 500 rpm: k_c T² = 12000, k_i ω^1.5, k_w ω³, P0, k_p T ω.
   const double w = core::rpm_to_radps(500), T = 1000;
-  const double expect = 0.012 * T * T + 0.15 * std::pow(w, 1.5) + 4e-6 * w * w * w + 300 + 0.02 * T * w;
+  const double expect =
+      0.012 * T * T + 0.15 * std::pow(w, 1.5) + 4e-6 * w * w * w + 300 + 0.02 * T * w;
   const auto l = core::motor_loss(d, T, w);
   EXPECT_NEAR(l.total_w, expect, 1e-9);
   const double eff = T * w / (T * w + l.total_w);
   std::printf("loss at 1000 N·m, 500 rpm: %.1f W, efficiency %.3f\n", l.total_w, eff);
-  EXPECT_NEAR(eff, 0.80, 0.01);  // SPEC §2.3: ≈ 80 %
-  EXPECT_EQ(core::motor_loss(d, 0.0, 0.0).total_w, 0.0);  // idle at standstill
+  EXPECT_NEAR(eff, 0.80, 0.01);                                       // SPEC §2.3: ≈ 80 %
+  EXPECT_EQ(core::motor_loss(d, 0.0, 0.0).total_w, 0.0);              // idle at standstill
   EXPECT_NEAR(core::motor_loss(d, -T, -w).total_w, l.total_w, 1e-9);  // symmetric (generating)
   // Peak efficiency over the envelope ≈ 95.5 %.
   core::MotorDef m;

@@ -29,7 +29,8 @@ Geometry wheels_of(const core::VehicleModel& m) {
 }  // namespace
 
 TEST(Loads, TwoAxleTextbookSplitWithLoadTransfer) {
-  // Static split N_f = W b/L, N_r = W a/L; longitudinal transfer ΔN = F h / L; lateral ΔN = F_y h / B.
+  // Static split N_f = W b/L, N_r = W a/L; longitudinal transfer ΔN = F h / L; lateral ΔN = F_y h /
+  // B.
   const core::VehicleModel m(test::truck_4x4(), {});
   const Geometry g = wheels_of(m);
   const double W = 120000.0, h = 1.2, L = 4.0, a = 2.2, b = 1.8, B = 2.0;

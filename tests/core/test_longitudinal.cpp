@@ -44,22 +44,28 @@ TEST(Longitudinal, FullThrottleStartFollowsEnvelopeIntegral) {
     double lo = vc, hi = A / B * 0.999999;
     for (int i = 0; i < 200; ++i) {
       const double mid = 0.5 * (lo + hi);
-      const double tm = tc + me * ((vc - mid) / B + A / (B * B) * std::log((A - B * vc) / (A - B * mid)));
+      const double tm =
+          tc + me * ((vc - mid) / B + A / (B * B) * std::log((A - B * vc) / (A - B * mid)));
       (tm < t ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
   };
   double worst = 0.0;
-  run.run(40.0, [](double) { return core::DriverInput{1.0, 0.0, 0.0}; },
-          [&](double t, const core::Simulator& sim) {
-            if (t < 1.0) return;  // the first second builds up slip from standstill
-            if (v_closed(t) > 0.97 * v_ramp) return;  // the ω_max ramp is not in the closed form
-            const double vx = sim.state()[core::kVx];
-            worst = std::max(worst, std::fabs(vx - v_closed(t)) / v_closed(t));
-          });
-  std::printf("full-throttle start: worst relative speed error over 1..40 s = %.3e (v(40) = %.2f m/s)\n",
-              worst, run.y()[core::kVx]);
-  EXPECT_LT(worst, 0.015);  // residual 1.8e-3 (remaining slip)
+  run.run(
+      40.0,
+      [](double) {
+        return core::DriverInput{1.0, 0.0, 0.0};
+      },
+      [&](double t, const core::Simulator& sim) {
+        if (t < 1.0) return;                      // the first second builds up slip from standstill
+        if (v_closed(t) > 0.97 * v_ramp) return;  // the ω_max ramp is not in the closed form
+        const double vx = sim.state()[core::kVx];
+        worst = std::max(worst, std::fabs(vx - v_closed(t)) / v_closed(t));
+      });
+  std::printf(
+      "full-throttle start: worst relative speed error over 1..40 s = %.3e (v(40) = %.2f m/s)\n",
+      worst, run.y()[core::kVx]);
+  EXPECT_LT(worst, 0.015);                       // residual 1.8e-3 (remaining slip)
   EXPECT_GT(run.y()[core::kVx], 0.97 * v_ramp);  // the comparison covered the whole envelope
   // Above ω_max the motors give nothing: the speed settles just below the ramp's end.
   EXPECT_LT(run.y()[core::kVx], v.motor.max_speed_radps * rd / ig);
@@ -77,13 +83,15 @@ TEST(Longitudinal, CoastDownMatchesClosedForm) {
   const double K = 0.5 * v.aero.air_density_kgpm3 * v.aero.cda_m2;
   // me dv/dt = −(B + K v²)  →  v(t) = √(B/K) tan(atan(v0 √(K/B)) − t √(BK)/me)
   auto v_closed = [&](double t) {
-    return std::sqrt(B / K) * std::tan(std::atan(v0 * std::sqrt(K / B)) - t * std::sqrt(B * K) / me);
+    return std::sqrt(B / K) *
+           std::tan(std::atan(v0 * std::sqrt(K / B)) - t * std::sqrt(B * K) / me);
   };
   double worst = 0.0;
-  run.run(60.0, [](double) { return core::DriverInput{}; },
-          [&](double t, const core::Simulator& sim) {
-            worst = std::max(worst, std::fabs(sim.state()[core::kVx] - v_closed(t)) / v_closed(t));
-          });
+  run.run(
+      60.0, [](double) { return core::DriverInput{}; },
+      [&](double t, const core::Simulator& sim) {
+        worst = std::max(worst, std::fabs(sim.state()[core::kVx] - v_closed(t)) / v_closed(t));
+      });
   std::printf("coast-down: worst relative speed error over 60 s = %.3e (v(60) = %.2f m/s)\n", worst,
               run.y()[core::kVx]);
   EXPECT_LT(worst, 1e-3);  // residual 8.4e-5

@@ -44,8 +44,9 @@ TEST(Steering, EveryWheelNormalPassesThroughOnePole) {
       worst = std::max(worst, std::fabs(dot) / std::hypot(dx, R - yw));
     }
   }
-  std::printf("Ackermann: worst |cos| between wheel heading and ray to the pole = %.2e (R = %.3f m)\n",
-              worst, R);
+  std::printf(
+      "Ackermann: worst |cos| between wheel heading and ray to the pole = %.2e (R = %.3f m)\n",
+      worst, R);
   EXPECT_LT(worst, 1e-12);
   EXPECT_LT(ang[3].mean_rad, 0.0);  // behind the pole: the other way
   EXPECT_GT(ang[0].mean_rad, 0.0);

@@ -45,7 +45,8 @@ DriveResult drive(const std::string& preset, const std::string& qualification, s
     if (sim.state()[core::kVx] > 2.0)  // starting from rest the slip limiter owns the wheels
       for (int i = 0; i < model.layout().n_wheels; ++i) {
         const auto& w = out.wheel[i];
-        if (w.fz_n > 0) r.max_lateral_use = std::max(r.max_lateral_use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+        if (w.fz_n > 0)
+          r.max_lateral_use = std::max(r.max_lateral_use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
       }
     if (sim.time_s() > 3600) break;
   }
@@ -56,7 +57,8 @@ DriveResult drive(const std::string& preset, const std::string& qualification, s
 }  // namespace
 
 TEST(AutoDriver, StaysOnEveryPresetRoad) {
-  std::printf("road              avg km/h  max |lateral| m  max lateral use (k_mu)  max v - v_plan m/s\n");
+  std::printf(
+      "road              avg km/h  max |lateral| m  max lateral use (k_mu)  max v - v_plan m/s\n");
   for (const char* preset : {"soil-compacted", "highway-dry", "highway-wet", "secondary-paved",
                              "gravel", "offroad-track"}) {
     const DriveResult r = drive(preset, "average", 3, 1500.0);

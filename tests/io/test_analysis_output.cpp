@@ -36,7 +36,7 @@ TEST(AnalysisOutput, MergeKeepsBaseKeysAndAddsAnalysis) {
   const ia::Results r = small_run(c);
   nlohmann::json s = {{"distance_m", 123.0}, {"energy", {{"loss_kwh", 9.0}}}};
   iwdsim::io::merge_into_summary(s, r, c);
-  EXPECT_EQ(s["distance_m"], 123.0);          // runner's value wins
+  EXPECT_EQ(s["distance_m"], 123.0);  // runner's value wins
   EXPECT_EQ(s["energy"]["loss_kwh"], 9.0);
   EXPECT_NEAR(s["duration_s"].get<double>(), 5.0, 1e-9);  // filled when missing
   ASSERT_TRUE(s["motors"].contains("2R"));
@@ -67,6 +67,7 @@ TEST(AnalysisOutput, RequirementsCsvHasOneRowPerUnitAndWindow) {
     if (line.rfind("1L,motor,10s,10,1,200,1000", 0) == 0) ++full10;
   }
   EXPECT_EQ(rows, (4 + 2) * (2 + 2));  // 4 motors + 2 axles; peak, 2 windows, run
-  EXPECT_EQ(full10, 0);                 // 5 s run: the 10 s window never filled
-  EXPECT_NE(iwdsim::io::requirements_csv(r, c).find("1L,motor,10s,10,0,200,1000"), std::string::npos);
+  EXPECT_EQ(full10, 0);                // 5 s run: the 10 s window never filled
+  EXPECT_NE(iwdsim::io::requirements_csv(r, c).find("1L,motor,10s,10,0,200,1000"),
+            std::string::npos);
 }

@@ -45,7 +45,8 @@ struct RandomFn {
 void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOptions& o) {
   std::filesystem::create_directories(dir);
   std::mt19937_64 rng(o.seed);
-  const RandomFn kfn(rng, 0.0, 0.012, 300.0), mufn(rng, 0.58, 0.12, 400.0), ffn(rng, 0.05, 0.02, 500.0);
+  const RandomFn kfn(rng, 0.0, 0.012, 300.0), mufn(rng, 0.58, 0.12, 400.0),
+      ffn(rng, 0.05, 0.02, 500.0);
   const auto curvature = [&](double s) { return std::clamp(kfn(s), -1.0 / 30.0, 1.0 / 30.0); };
   const auto mu = [&](double s) { return std::clamp(mufn(s), 0.31, 0.85); };
   const auto fres = [&](double s) { return std::clamp(ffn(s), 0.015, 0.14); };
@@ -55,8 +56,8 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     std::string txt = "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad\n";
     double x = 0, y = 0, psi = 0;
     for (double s = 0; s <= o.length_m + 0.5; s += 1.0) {
-      txt += fmt::format("{:.1f},{:.6g},0,{:.4f},{:.4f},{:.3f},{:.3f},0,{:.6f}\n", s, curvature(s), mu(s),
-                         fres(s), x, y, psi);
+      txt += fmt::format("{:.1f},{:.6g},0,{:.4f},{:.4f},{:.3f},{:.3f},0,{:.6f}\n", s, curvature(s),
+                         mu(s), fres(s), x, y, psi);
       x += std::cos(psi);
       y += std::sin(psi);
       psi += curvature(s);
@@ -85,12 +86,16 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     ts.open(ts_tmp);
     ts << "t_s,s_m,x_m,y_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,speed_kmh,h,steer_wheel_rad";
     for (const auto& w : cfg.wheel_names)
-      ts << fmt::format(",omega_{0}_radps,motor_torque_{0}_nm,motor_speed_{0}_rpm,fz_{0}_n,fx_{0}_n,fy_{0}_n,slip_{0},motor_loss_{0}_w", w);
+      ts << fmt::format(
+          ",omega_{0}_radps,motor_torque_{0}_nm,motor_speed_{0}_rpm,fz_{0}_n,fx_{0}_n,fy_{0}_n,"
+          "slip_{0},motor_loss_{0}_w",
+          w);
     ts << ",t1_c";
     for (const auto& w : cfg.wheel_names) ts << ",t2_" << w << "_c";
     ts << ",t3_c,t4_c,q_rad_w\n";
   }
-  const long out_every = o.output_rate_hz > 0 ? std::max(1L, std::lround(1.0 / (o.output_rate_hz * o.frame_s))) : 0;
+  const long out_every =
+      o.output_rate_hz > 0 ? std::max(1L, std::lround(1.0 / (o.output_rate_hz * o.frame_s))) : 0;
 
   double t = 0, s = 0, speed = 0, x = 0, y = 0, psi = 0, hctl = 0;
   double T1 = ambient, T3 = ambient, T4 = ambient;
@@ -121,7 +126,7 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     double sum_share = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double axle = static_cast<double>(i / 2);  // 0 front … 3 rear
-      const double side = (i % 2 == 0) ? 1.0 : -1.0;    // L, R
+      const double side = (i % 2 == 0) ? 1.0 : -1.0;   // L, R
       load_share[i] = 1.0 + 0.25 * ax_frac * (axle - 1.5) - 0.5 * lat * side;
       sum_share += load_share[i];
     }
@@ -136,8 +141,9 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
       const double wabs = std::fabs(w_m);
       const double loss = (std::fabs(tq) < 1e-9 && wabs < 1e-9)
                               ? 0.0
-                              : L.k_c * tq * tq + L.k_i * std::pow(wabs, 1.5) + L.k_w * wabs * wabs * wabs +
-                                    L.p0_w + L.k_p * std::fabs(tq * w_m);
+                              : L.k_c * tq * tq + L.k_i * std::pow(wabs, 1.5) +
+                                    L.k_w * wabs * wabs * wabs + L.p0_w +
+                                    L.k_p * std::fabs(tq * w_m);
       f.motors[i] = {tq, w_m, loss, tq * w_m + loss};
       total_loss += loss;
     }
@@ -180,14 +186,15 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     an.add(f);
     (void)total_loss;
     if (out_every > 0 && frame % out_every == 0) {
-      row = fmt::format("{:.3f},{:.3f},{:.3f},{:.3f},{:.5f},{:.4f},0,{:.5f},{:.4f},{:.4f},{:.4f}", t, s, x, y, psi,
-                        speed, speed * curvature(s), core::mps_to_kmh(speed), hctl, 10.0 * std::atan(4.0 * curvature(s)));
+      row = fmt::format("{:.3f},{:.3f},{:.3f},{:.3f},{:.5f},{:.4f},0,{:.5f},{:.4f},{:.4f},{:.4f}",
+                        t, s, x, y, psi, speed, speed * curvature(s), core::mps_to_kmh(speed), hctl,
+                        10.0 * std::atan(4.0 * curvature(s)));
       for (std::size_t i = 0; i < n; ++i) {
         const auto& ms = f.motors[i];
         const double fz = m * g / 8.0 * load_share[i] * 8.0 / sum_share;
-        row += fmt::format(",{:.4f},{:.2f},{:.2f},{:.1f},{:.1f},{:.1f},{:.4f},{:.1f}", ms.speed_radps / ig,
-                           ms.torque_nm, core::radps_to_rpm(ms.speed_radps), fz,
-                           ms.torque_nm * ig / r_w, fz * 0.1 * lat, 0.02 * hctl, ms.loss_w);
+        row += fmt::format(",{:.4f},{:.2f},{:.2f},{:.1f},{:.1f},{:.1f},{:.4f},{:.1f}",
+                           ms.speed_radps / ig, ms.torque_nm, core::radps_to_rpm(ms.speed_radps),
+                           fz, ms.torque_nm * ig / r_w, fz * 0.1 * lat, 0.02 * hctl, ms.loss_w);
       }
       row += fmt::format(",{:.3f}", T1);
       for (double T : T2) row += fmt::format(",{:.3f}", T);
@@ -209,7 +216,12 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
       {"duration_s", t},
       {"average_speed_kmh", core::mps_to_kmh(s / t)},
       {"max_speed_kmh", core::mps_to_kmh(res.max_speed_mps)},
-      {"solver", {{"steps", frame}, {"rejected_steps", 0}, {"rhs_evals", 0}, {"wall_s", 0}, {"realtime_factor", 0}}},
+      {"solver",
+       {{"steps", frame},
+        {"rejected_steps", 0},
+        {"rhs_evals", 0},
+        {"wall_s", 0},
+        {"realtime_factor", 0}}},
       {"synthetic", "tests/report/synthetic_run.cpp: not a simulation of the vehicle model"}};
   io::merge_into_summary(summary, res, cfg);
   io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");

@@ -7,9 +7,9 @@
 namespace iwdsim::testing {
 
 struct SyntheticRunOptions {
-  double length_m = 2000.0;     ///< route length [m]
-  double frame_s = 0.01;        ///< analysis frame [s]
-  double output_rate_hz = 50;   ///< timeseries.csv rows per second; 0: no timeseries.csv
+  double length_m = 2000.0;    ///< route length [m]
+  double frame_s = 0.01;       ///< analysis frame [s]
+  double output_rate_hz = 50;  ///< timeseries.csv rows per second; 0: no timeseries.csv
   unsigned seed = 1;
 };
 

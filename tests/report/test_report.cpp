@@ -1,5 +1,6 @@
 // Tests of report.html: content and decimation, `iwdsim report DIR`, and the browser test in
-// headless Chromium (no console error, no request, every chart drawn; size and open time) (issue 5).
+// headless Chromium (no console error, no request, every chart drawn; size and open time) (issue
+// 5).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -20,7 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_root() { return fs::path(IWDSIM_BINARY_DIR) / "test-out" / "report"; }
+fs::path out_root() {
+  return fs::path(IWDSIM_BINARY_DIR) / "test-out" / "report";
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -61,9 +64,10 @@ struct BrowserResult {
 BrowserResult open_in_browser(const fs::path& html, const fs::path& shots) {
   const fs::path log = shots / "browser.json";
   fs::create_directories(shots);
-  const std::string cmd = "NODE_PATH='" + std::string(IWDSIM_BINARY_DIR) + "/report-js/node_modules' node '" +
-                          std::string(IWDSIM_SOURCE_DIR) + "/tests/report/browser_check.cjs' '" + html.string() +
-                          "' '" + shots.string() + "' > '" + log.string() + "' 2>&1";
+  const std::string cmd = "NODE_PATH='" + std::string(IWDSIM_BINARY_DIR) +
+                          "/report-js/node_modules' node '" + std::string(IWDSIM_SOURCE_DIR) +
+                          "/tests/report/browser_check.cjs' '" + html.string() + "' '" +
+                          shots.string() + "' > '" + log.string() + "' 2>&1";
   BrowserResult r;
   const int rc = std::system(cmd.c_str());
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -84,9 +88,10 @@ TEST(Report, IsOneOfflineFileWithEveryFigureAndTable) {
   iwdsim::report::write_report(dir);
   EXPECT_FALSE(fs::exists(dir / "report.html.tmp"));
   const std::string html = slurp(dir / "report.html");
-  for (const char* id : {"chart-route-mu", "chart-route-f", "chart-curvature", "chart-speed", "chart-torque",
-                         "chart-rotor", "chart-coolant", "chart-heatmap", "table-motors", "table-window-torque",
-                         "table-window-loss", "table-cooling"})
+  for (const char* id :
+       {"chart-route-mu", "chart-route-f", "chart-curvature", "chart-speed", "chart-torque",
+        "chart-rotor", "chart-coolant", "chart-heatmap", "table-motors", "table-window-torque",
+        "table-window-loss", "table-cooling"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
   EXPECT_NE(html.find("default-src 'none'"), std::string::npos);  // CSP: the page may fetch nothing
   for (const char* ref : {"<script src", "<link", "@import", "url(http"})
@@ -109,7 +114,8 @@ TEST(Report, DecimatesPlottedSeriesButKeepsTheirPeaks) {
   for (const auto& v : tq["v"]) peak = std::max(peak, std::fabs(v.get<double>()));
   // the analysed peak comes from every frame, the plotted one from the 50 Hz output rows
   const double analysed = summary["motors"]["4L"]["peak_torque_nm"].get<double>();
-  std::printf("plotted peak %.2f N·m, analysed peak %.2f N·m, %zu points\n", peak, analysed, tq["v"].size());
+  std::printf("plotted peak %.2f N·m, analysed peak %.2f N·m, %zu points\n", peak, analysed,
+              tq["v"].size());
   EXPECT_NEAR(peak, analysed, 0.02 * analysed);
 }
 
@@ -119,7 +125,8 @@ TEST(Report, CommandRebuildsReportAndRejectsMissingRun) {
   const std::string ok = std::string(IWDSIM_EXE) + " report '" + dir.string() + "' > /dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(ok.c_str())), 0);
   EXPECT_TRUE(fs::exists(dir / "report.html"));
-  const std::string bad = std::string(IWDSIM_EXE) + " report '" + (out_root() / "no-such-run").string() + "' 2>/dev/null";
+  const std::string bad = std::string(IWDSIM_EXE) + " report '" +
+                          (out_root() / "no-such-run").string() + "' 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
 }
 
@@ -146,10 +153,11 @@ TEST(ReportBrowser, HundredKmReportIsSmallAndOpensFast) {
   const double csv_mb = static_cast<double>(fs::file_size(dir / "timeseries.csv")) / 1e6;
   const auto r = open_in_browser(dir / "report.html", out_root() / "screenshots-100km");
   const double open_ms = r.json.value("open_ms", 1e9);
-  std::printf("100 km: run %.1f s, timeseries.csv %.1f MB, report built in %.2f s, report.html %.2f MB, "
-              "opened in %.0f ms\n",
-              std::chrono::duration<double>(t1 - t0).count(), csv_mb,
-              std::chrono::duration<double>(t2 - t1).count(), mb, open_ms);
+  std::printf(
+      "100 km: run %.1f s, timeseries.csv %.1f MB, report built in %.2f s, report.html %.2f MB, "
+      "opened in %.0f ms\n",
+      std::chrono::duration<double>(t1 - t0).count(), csv_mb,
+      std::chrono::duration<double>(t2 - t1).count(), mb, open_ms);
   EXPECT_EQ(r.status, 0) << r.json.dump(2);
   EXPECT_LT(mb, 10.0);
   EXPECT_LT(open_ms, 2000.0);
