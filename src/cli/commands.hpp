@@ -15,9 +15,6 @@ enum ExitStatus : int {
   kExitNumerical = 3,  ///< integration failed (step-size collapse, NaN)
 };
 
-/// Registers a sub-command; the callback it installs sets `status`.
-using Registrar = std::function<void(CLI::App& app, int& status)>;
-
 /// `iwdsim route`: typical route from road statistics to CSV / OpenDRIVE (cmd_route.cpp).
 void register_route(CLI::App& app, int& status);
 

@@ -53,7 +53,6 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
   }
   // Steering geometry (SPEC §1.2): pole at the mid-point of the non-steered axles by default.
   steering_.ratio = def_.steering.ratio;
-  double sum_x = 0.0;
   int n_fixed = 0;
   steering_.first_steered = -1;
   for (int a = 0; a < n_axles; ++a) {
@@ -63,10 +62,7 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
     steering_.steered.push_back(ax.steered);
     steering_.max_steer_rad.push_back(ax.max_steer_rad);
     if (ax.steered && steering_.first_steered < 0) steering_.first_steered = a;
-    if (!ax.steered) {
-      sum_x += ax.x_from_rear_m;
-      ++n_fixed;
-    }
+    if (!ax.steered) ++n_fixed;
   }
   if (def_.steering.pole_given) {
     steering_.pole_x_m = def_.steering.pole_x_from_rear_m;
@@ -80,7 +76,6 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
       }
     steering_.pole_x_m = n_fixed ? 0.5 * (lo + hi) : 0.0;
   }
-  (void)sum_x;
   if (steering_.axle_x_m[steering_.first_steered] == steering_.pole_x_m)
     throw std::invalid_argument(
         "invalid vehicle: the first steered axle stands on the steering pole");
