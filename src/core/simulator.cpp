@@ -174,8 +174,7 @@ void Simulator::set_input(const DriverInput& input) {
 }
 
 void Simulator::evaluate(Outputs& out, std::vector<double>* ydot) const {
-  std::vector<double> scratch;
-  std::vector<double>& d = ydot ? *ydot : scratch;
+  std::vector<double>& d = ydot ? *ydot : scratch_;
   d.assign(y_.size(), 0.0);
   model_.derivatives(fi_, y_.data(), d.data(), &out);
 }

@@ -91,6 +91,7 @@ class Simulator {
   std::vector<double> y_;
   std::vector<double> abstol_;
   double t_ = 0.0;
+  mutable std::vector<double> scratch_;  // dy/dt of evaluate() when the caller wants none
   RoadGrid road_;
   FrameInputs fi_;
   bool prepared_ = false;  // fi_ holds the inputs of the next frame already

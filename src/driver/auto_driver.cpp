@@ -41,9 +41,8 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
 AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route)
     : p_(std::move(p)), route_(route), geometry_(route) {}
 
-double AutoDriver::local_limit(double s) const {
+double AutoDriver::local_limit(const core::RoadPoint& rp) const {
   // v_lim(s) = min(v_max, √(k_μ μ g/|k|), √(a_y,max/|k|)) (SPEC §7).
-  const core::RoadPoint rp = route_.at(s);
   double v = core::kmh_to_mps(p_.v_max_kmh);
   const double k = std::fabs(rp.curvature_per_m);
   if (k > 1e-9) {
@@ -75,7 +74,7 @@ double AutoDriver::planned_speed(double s) {
     }
     const core::RoadPoint rp = route_.at(sg);
     grid_.push_back(
-        {local_limit(sg), p_.k_mu * rp.mu * core::kGravity_mps2, std::fabs(rp.curvature_per_m)});
+        {local_limit(rp), p_.k_mu * rp.mu * core::kGravity_mps2, std::fabs(rp.curvature_per_m)});
   }
   constexpr double kMinDecel = 0.1;  // some braking is always possible [m/s²]
   const std::size_t n = grid_.size();
@@ -137,8 +136,9 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   const double max1 = sg.max_steer_rad[sg.first_steered];
   const double steer = sg.ratio * std::clamp(std::atan(lever * kappa), -max1, max1);
 
-  // Speed: aim at what is planned a reaction time ahead.
-  local_limit_mps_ = local_limit(y[core::kDistance]);
+  // The road where the vehicle is, for the local limit and the friction cap below.
+  const core::RoadPoint here = route_.at(y[core::kDistance]);
+  local_limit_mps_ = local_limit(here);
   planned_mps_ = std::min(planned_speed(y[core::kDistance]), local_limit_mps_);
   // Speed: aim at what is planned where the vehicle will be when the controls act, compared
   // with the speed it will have then (current acceleration held over τ).
@@ -159,7 +159,6 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   // envelope force that the remaining longitudinal friction (plus rolling resistance) allows.
   // Braking is not capped: slowing down when too fast is what a driver does (anti-lock keeps
   // the wheels turning).
-  const core::RoadPoint here = route_.at(y[core::kDistance]);
   const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
   const double a_lat = v * v * std::fabs(here.curvature_per_m);
   const double a_long =

@@ -62,7 +62,7 @@ class AutoDriver final : public core::Driver {
   double route_s_m() const { return s_route_; }
 
  private:
-  double local_limit(double s_m) const;
+  double local_limit(const core::RoadPoint& road) const;
   double planned_speed(double s_m);
 
   AutoDriverParams p_;

@@ -114,6 +114,13 @@ void parse_numbers(const std::string& line, std::vector<double>& vals) {
   }
 }
 
+/// Column position by header name.
+std::map<std::string, std::size_t> column_index(const std::vector<std::string>& header) {
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  return col;
+}
+
 struct Column {
   std::string key;    ///< series name in the report
   std::size_t index;  ///< column in the CSV
@@ -127,8 +134,7 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   std::string line;
   if (!std::getline(in, line)) return json{{"present", false}};
   const auto header = split_csv(line);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  const auto col = column_index(header);
   if (!col.count("t_s")) bad_input(file, "no t_s column", "timeseries.csv of SPEC §8");
   std::vector<std::string> wheels;
   for (const auto& h : header)
@@ -136,7 +142,7 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
       wheels.push_back(h.substr(13, h.size() - 16));
   std::vector<Column> cols;
   const auto want = [&](const std::string& key, const std::string& name, int digits) {
-    if (col.count(name)) cols.push_back({key, col[name], digits});
+    if (col.count(name)) cols.push_back({key, col.at(name), digits});
   };
   want("speed_kmh", "speed_kmh", 4);
   for (const auto& w : wheels) want("torque_" + w, "motor_torque_" + w + "_nm", 4);
@@ -146,9 +152,9 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   want("t3_c", "t3_c", 5);
   want("t4_c", "t4_c", 5);
   want("q_rad_w", "q_rad_w", 4);
-  const std::size_t it = col["t_s"];
+  const std::size_t it = col.at("t_s");
   const bool has_s = col.count("s_m") > 0;
-  const std::size_t is = has_s ? col["s_m"] : 0;
+  const std::size_t is = has_s ? col.at("s_m") : 0;
 
   double t_end = duration_hint;
   if (!(t_end > 0.0)) {  // no duration in the summary: one extra pass for the time range
@@ -190,8 +196,7 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
   std::string line;
   if (!std::getline(in, line)) return json{{"present", false}};
   const auto header = split_csv(line);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  const auto col = column_index(header);
   for (const char* k : {"s_m", "curvature_per_m", "mu", "f"})
     if (!col.count(k)) bad_input(file, std::string("no ") + k + " column", "route.csv of SPEC §8");
   const bool has_xy = col.count("x_m") && col.count("y_m");
