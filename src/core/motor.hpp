@@ -38,11 +38,25 @@ inline double motor_torque_nm(const MotorDef& m, double gear_ratio, double h,
   return h * limit * smooth_sign(omega_wheel_radps, m.regen_omega_eps_radps);
 }
 
+/// Width of the smoothing of the direction of power flow through the gear near standstill [rad/s
+/// of wheel speed]: a hard switch between η and 1/η at ω = 0 makes the right-hand side jump, and a
+/// vehicle held still on a grade by its motors then chatters across it at ever smaller steps.
+inline constexpr double kGearFlowOmegaEps_radps = 0.1;
+
 /// Torque at the wheel from motor torque through the gear [N·m]: i_g·η·M when the motor drives
-/// the wheel (power M·ω ≥ 0), i_g·M/η when the wheel drives the motor (regeneration).
+/// the wheel (power M·ω ≥ 0), i_g·M/η when the wheel drives the motor (regeneration). Within
+/// kGearFlowOmegaEps_radps of standstill the exponent of η goes smoothly (C¹) from +1 to −1, so
+/// the torque is continuous through ω = 0 and the gear loss stays >= 0; outside it is exact.
 inline double wheel_torque_nm(const GearDef& g, double motor_torque_nm, double omega_wheel_radps) {
-  const bool motoring = motor_torque_nm * omega_wheel_radps >= 0.0;
-  return g.ratio * motor_torque_nm * (motoring ? g.efficiency : 1.0 / g.efficiency);
+  const double x = omega_wheel_radps / kGearFlowOmegaEps_radps;
+  const double dir = motor_torque_nm >= 0.0 ? 1.0 : -1.0;
+  double factor;
+  if (x >= 1.0 || x <= -1.0) {
+    factor = (x > 0.0) == (dir > 0.0) ? g.efficiency : 1.0 / g.efficiency;
+  } else {
+    factor = std::pow(g.efficiency, dir * 0.5 * x * (3.0 - x * x));
+  }
+  return g.ratio * motor_torque_nm * factor;
 }
 
 }  // namespace iwdsim::core
