@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/loads.hpp"
 #include "core/motor.hpp"
 #include "core/simulator.hpp"
 #include "core/units.hpp"
@@ -20,172 +21,347 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
     p.k_mu = 0.4;
     p.ay_max_mps2 = 1.5;
     p.a_dec_mps2 = 1.0;
+    p.turn_observer_s = 0.5;
   } else if (q == "average") {
     p.reaction_s = 0.4;
     p.preview_s = 1.0;
     p.k_mu = 0.55;
     p.ay_max_mps2 = 2.5;
     p.a_dec_mps2 = 1.5;
+    p.turn_observer_s = 0.3;
   } else if (q == "expert") {
     p.reaction_s = 0.25;
     p.preview_s = 1.5;
     p.k_mu = 0.7;
     p.ay_max_mps2 = 3.5;
     p.a_dec_mps2 = 2.5;
+    p.turn_observer_s = 0.2;
   } else {
     throw std::invalid_argument("unknown driver qualification '" + q + "'");
   }
   return p;
 }
 
-AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route)
-    : p_(std::move(p)), route_(route), geometry_(route) {}
+AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route,
+                       std::shared_ptr<const HandlingMap> handling)
+    : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {}
 
-double AutoDriver::local_limit(const core::RoadPoint& rp) const {
-  // v_lim(s) = min(v_max, √(k_μ μ g/|k|), √(a_y,max/|k|)) (SPEC §7).
-  double v = core::kmh_to_mps(p_.v_max_kmh);
-  const double k = std::fabs(rp.curvature_per_m);
-  if (k > 1e-9) {
-    v = std::min(v, std::sqrt(p_.k_mu * rp.mu * core::kGravity_mps2 / k));
-    v = std::min(v, std::sqrt(p_.ay_max_mps2 / k));
+double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const {
+  // v_lim(s) = min(v_max, v_μ, √(a_y,max/|k|)) (SPEC §7). v_μ is the speed at which following
+  // the road makes the wheel that works hardest use k_μ of the friction laterally: its share in
+  // the steady turn (handling map) plus its share of the yaw acceleration v² |dk/ds| that a
+  // changing curvature asks for. SPEC §7 writes v_μ = √(k_μ μ g/|k|), which is that speed when
+  // every wheel does the same share in a steady turn; on a multi-axle vehicle the unsteered
+  // axles scrub, and in S-bends the outer axles also turn the body.
+  const double v_max = core::kmh_to_mps(p_.v_max_kmh);
+  double v = v_max;
+  if (k_abs > 1e-9) v = std::min(v, std::sqrt(p_.ay_max_mps2 / k_abs));
+  const auto use = [&](double vv) {
+    return handling_->wheel_use(k_abs, vv, mu) + yaw_use_s2_ * vv * vv * dk_ds_abs / mu;
+  };
+  if (use(v) <= p_.k_mu) return v;
+  double lo = 0.0, hi = v;            // use(lo) <= k_μ < use(hi); use grows with speed
+  constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls
+  if (use(kCrawl_mps) > p_.k_mu) return kCrawl_mps;
+  lo = kCrawl_mps;
+  for (int it = 0; it < 30 && hi - lo > 1e-3; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (use(mid) <= p_.k_mu ? lo : hi) = mid;
   }
-  return v;
+  return lo;
 }
 
-double AutoDriver::planned_speed(double s) {
-  // Speed profile ahead, computed backwards from the horizon (the distance needed to brake from
-  // v_max): v(s_i) = min(v_lim(s_i), √(v(s_i+1)² + 2 a_i Δs)), with the deceleration a_i the
-  // smaller of a_dec and what the friction budget k_μ μ g leaves beside the lateral
-  // acceleration v² |k| of the curve (friction circle). Then v(s) interpolates the profile.
+void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
+  if (!handling_) handling_ = std::make_shared<const HandlingMap>(HandlingMap::measure(m));
+  // Lateral use a yaw acceleration adds to the wheel farthest from the centre of mass: the
+  // extra side forces that turn the body are taken proportional to load and lever,
+  // ΔF_i = c N_i x_i, so J ψ̈ = c Σ N_i x_i² and the largest extra use is
+  // c x_max/μ = (J x_max / Σ N_i x_i²) ψ̈/μ. Static loads from the load plane (SPEC §1.1).
+  const auto& wheels = m.wheels();
+  const std::size_t n = wheels.size();
+  std::vector<double> x(n), y(n), zero(n, 0.0), load(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = wheels[i].x_m;
+    y[i] = wheels[i].y_m;
+  }
+  const double weight = m.def().mass_kg * core::kGravity_mps2;
+  core::solve_normal_loads(n, x.data(), y.data(), zero.data(), zero.data(), weight,
+                           m.def().cg_height_m, load.data());
+  double sum = 0.0, x_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += load[i] * x[i] * x[i];
+    x_max = std::max(x_max, std::fabs(x[i]));
+  }
+  yaw_use_s2_ = sum > 0 ? m.def().yaw_inertia_kgm2 * x_max / sum : 0.0;
+  vehicle_known_ = true;
+}
+
+void AutoDriver::update_profile(double s) {
+  // The road ahead on a 1 m grid of centre-line arc length (route look-ups once per metre), and
+  // the speed profile over it, computed backwards from the horizon (the distance needed to
+  // brake from v_max): v(s_i) = min(v_lim(s_i), √(v(s_i+1)² + 2 a_i Δs)), with the deceleration
+  // a_i the smaller of a_dec and what the friction budget k_μ μ g leaves beside the lateral
+  // acceleration v² |k| of the curve (friction circle). The profile changes only when the grid
+  // does.
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
-  const long horizon = static_cast<long>(std::ceil(v_max * v_max / (2 * p_.a_dec_mps2))) + 2;
+  const long horizon = static_cast<long>(std::ceil(v_max * v_max / (2 * p_.a_dec_mps2) +
+                                                   v_max * (p_.reaction_s + p_.anticipation_s))) +
+                       2;
   const long s0 = static_cast<long>(std::floor(std::max(s, 0.0)));
-  while (grid_s0_ < s0 && !grid_.empty()) {
+  bool changed = false;
+  while (grid_s0_ < s0 && grid_.size() > 1) {
+    k_behind_ = grid_.front().k_per_m;
     grid_.pop_front();
     ++grid_s0_;
+    changed = true;
   }
-  if (grid_.empty()) grid_s0_ = s0;
+  if (grid_.empty()) {
+    grid_s0_ = s0;
+    k_behind_ = route_.at(static_cast<double>(s0) - 1.0).curvature_per_m;
+  }
   const double end = route_.length_m();
-  while (static_cast<long>(grid_.size()) < horizon + 2) {
+  while (static_cast<long>(grid_.size()) < horizon + 3) {
     const double sg = static_cast<double>(grid_s0_ + static_cast<long>(grid_.size()));
-    if (sg > end) {  // past the end of a finite route the driver keeps its speed (the run stops)
-      grid_.push_back({v_max, 1.0, 0.0});
-      continue;
+    GridPoint g{0.0, 1.0, v_max, 0.0};
+    if (sg <= end) {  // past the end of a finite route the driver keeps its speed (the run stops)
+      const core::RoadPoint rp = route_.at(sg);
+      g = {rp.curvature_per_m, rp.mu, 0.0, p_.k_mu * rp.mu * core::kGravity_mps2};
     }
-    const core::RoadPoint rp = route_.at(sg);
-    grid_.push_back(
-        {local_limit(rp), p_.k_mu * rp.mu * core::kGravity_mps2, std::fabs(rp.curvature_per_m)});
+    grid_.push_back(g);
+    changed = true;
   }
-  constexpr double kMinDecel = 0.1;  // some braking is always possible [m/s²]
-  const std::size_t n = grid_.size();
+  // Local limits where both neighbours are known (|dk/ds| by central differences over ±1 m; the
+  // road's shortest features are longer).
+  for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
+    GridPoint& g = grid_[i];
+    if (g.v_lim_mps > 0.0) continue;
+    const double k_prev = i == 0 ? k_behind_ : grid_[i - 1].k_per_m;
+    const double dk = std::fabs(grid_[i + 1].k_per_m - k_prev) / 2.0;
+    g.v_lim_mps = local_limit(std::fabs(g.k_per_m), dk, g.mu);
+  }
+  if (!changed) return;
+  constexpr double kMinDecel = 0.1;        // some braking is always possible [m/s²]
+  const std::size_t n = grid_.size() - 1;  // the last point waits for its neighbour
   profile_.resize(n);
   profile_[n - 1] = grid_[n - 1].v_lim_mps;
   for (std::size_t i = n - 1; i-- > 0;) {
     const GridPoint& g = grid_[i];
     const double vn = profile_[i + 1];
-    const double a_lat = vn * vn * g.k_abs;
+    const double a_lat = vn * vn * std::fabs(g.k_per_m);
     const double a = std::min(
         p_.a_dec_mps2,
         std::sqrt(std::max(g.g_mu_mps2 * g.g_mu_mps2 - a_lat * a_lat, kMinDecel * kMinDecel)));
     profile_[i] = std::min(g.v_lim_mps, std::sqrt(vn * vn + 2.0 * a));
   }
+}
+
+AutoDriver::GridPoint AutoDriver::grid_at(double s) const {
+  const double u = s - static_cast<double>(grid_s0_);
+  if (u < 0.0 || u > static_cast<double>(grid_.size() - 2)) {
+    const core::RoadPoint rp = route_.at(s);  // outside the grid (rare): ask the route
+    return {rp.curvature_per_m, rp.mu, local_limit(std::fabs(rp.curvature_per_m), 0.0, rp.mu),
+            p_.k_mu * rp.mu * core::kGravity_mps2};
+  }
+  const auto i = std::min(static_cast<std::size_t>(u), grid_.size() - 3);
+  const double w = u - static_cast<double>(i);
+  const GridPoint& a = grid_[i];
+  const GridPoint& b = grid_[i + 1];
+  return {a.k_per_m + w * (b.k_per_m - a.k_per_m), a.mu + w * (b.mu - a.mu),
+          a.v_lim_mps + w * (b.v_lim_mps - a.v_lim_mps),
+          a.g_mu_mps2 + w * (b.g_mu_mps2 - a.g_mu_mps2)};
+}
+
+double AutoDriver::profile_at(double s) const {
+  const std::size_t n = profile_.size();
   const double u = std::clamp(s - static_cast<double>(grid_s0_), 0.0, static_cast<double>(n - 1));
   const auto i = std::min(static_cast<std::size_t>(u), n - 2);
   const double w = u - static_cast<double>(i);
   return profile_[i] + w * (profile_[i + 1] - profile_[i]);
 }
 
+double AutoDriver::profile_min(double s_from, double s_to) const {
+  double v = std::min(profile_at(s_from), profile_at(s_to));
+  const long n = static_cast<long>(profile_.size());
+  const long i0 = std::max(static_cast<long>(std::ceil(s_from)) - grid_s0_, 0L);
+  const long i1 = std::min(static_cast<long>(std::floor(s_to)) - grid_s0_, n - 1);
+  for (long i = i0; i <= i1; ++i) v = std::min(v, profile_[static_cast<std::size_t>(i)]);
+  return v;
+}
+
 core::DriverInput AutoDriver::command(const core::Simulator& sim) {
-  const auto& y = sim.state();
   const core::VehicleModel& m = sim.model();
-  const core::SteeringGeometry& sg = m.steering();
+  if (!vehicle_known_) learn_vehicle(m);
+  const auto& y = sim.state();
   const double frame = sim.settings().frame_s;
-  const double yaw = y[core::kYaw];
-  const double v = std::max(std::hypot(y[core::kVx], y[core::kVy]), 0.0);
+  const double v = std::hypot(y[core::kVx], y[core::kVy]);
   // Where the vehicle is on the route.
   const auto pr =
       geometry_.project(y[core::kX], y[core::kY], started_ ? s_route_ : y[core::kDistance]);
-  started_ = true;
   s_route_ = pr.s_m;
   lateral_m_ = pr.lateral_m;
+  // The road where the vehicle is, as the driver sees it (centre-line arc length).
+  update_profile(s_route_);
+  const GridPoint here = grid_at(s_route_);
+  local_limit_mps_ = here.v_lim_mps;
+  planned_mps_ = std::min(profile_at(s_route_), local_limit_mps_);
 
-  // The controls act a reaction time τ after the decision, so the driver steers for where the
-  // vehicle will be then: the pose is predicted τ ahead on the current yaw rate (a skilled
-  // driver's anticipation; the delay itself stays in the commands below).
-  const double tau = p_.reaction_s;
-  const double yaw_p = yaw + y[core::kYawRate] * tau;
-  const double yaw_mid = yaw + 0.5 * y[core::kYawRate] * tau;
-  const double vx = y[core::kVx], vy = y[core::kVy];
-  const double xp = y[core::kX] + tau * (vx * std::cos(yaw_mid) - vy * std::sin(yaw_mid));
-  const double yp = y[core::kY] + tau * (vx * std::sin(yaw_mid) + vy * std::cos(yaw_mid));
-  // Steering: pure pursuit of the pole point (the body point without side slip in the Ackermann
-  // geometry) towards a centre-line point one preview distance ahead.
-  const double pole_ahead = sg.pole_x_m - m.def().cg_x_from_rear_m;  // pole relative to the CG
-  const double px = xp + pole_ahead * std::cos(yaw_p);
-  const double py = yp + pole_ahead * std::sin(yaw_p);
-  const double look = std::max(p_.preview_min_m, p_.preview_s * v);
-  const double s_pred = s_route_ + v * tau;
-  const road::PlanPoint target = geometry_.at(s_pred + pole_ahead + look);
-  const double dx = target.x_m - px, dy = target.y_m - py;
-  const double ld2 = dx * dx + dy * dy;
-  // Lateral position of the target in the body frame: y_b = −sin ψ dx + cos ψ dy; κ = 2 y_b / L².
-  const double yb = -std::sin(yaw_p) * dx + std::cos(yaw_p) * dy;
-  const double kappa = ld2 > 1e-6 ? 2.0 * yb / ld2 : 0.0;
-  // Through the steering law: tan δ_1 = (x_1 − x_p) κ, δ_sw = i_steer δ_1.
-  const double lever = sg.axle_x_m[sg.first_steered] - sg.pole_x_m;
-  const double max1 = sg.max_steer_rad[sg.first_steered];
-  const double steer = sg.ratio * std::clamp(std::atan(lever * kappa), -max1, max1);
-
-  // The road where the vehicle is, for the local limit and the friction cap below.
-  const core::RoadPoint here = route_.at(y[core::kDistance]);
-  local_limit_mps_ = local_limit(here);
-  planned_mps_ = std::min(planned_speed(y[core::kDistance]), local_limit_mps_);
-  // Speed: aim at what is planned where the vehicle will be when the controls act, compared
-  // with the speed it will have then (current acceleration held over τ).
-  const double accel = started_speed_ ? (v - v_prev_) / frame : 0.0;
-  v_prev_ = v;
-  started_speed_ = true;
-  const double v_target = planned_speed(y[core::kDistance] + v * tau);
-  const double e = v_target - (v + accel * tau);
-  // PI with conditional integration (anti-windup): no integration while saturated outward.
-  double u = p_.kp_per_mps * e + p_.ki_per_m * integral_;
-  const bool sat_hi = u >= 1.0 && e > 0, sat_lo = u <= -2.0 && e < 0;
-  if (!sat_hi && !sat_lo) integral_ += e * frame;
-  u = p_.kp_per_mps * e + p_.ki_per_m * integral_;
-  core::DriverInput cmd;
-  cmd.steer_wheel_rad = steer;
-  // The driver uses at most k_μ of the friction for driving: what a curve takes laterally is not
-  // available to accelerate (friction circle), so h > 0 is capped at the share of the motors'
-  // envelope force that the remaining longitudinal friction (plus rolling resistance) allows.
-  // Braking is not capped: slowing down when too fast is what a driver does (anti-lock keeps
-  // the wheels turning).
-  const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
-  const double a_lat = v * v * std::fabs(here.curvature_per_m);
-  const double a_long =
-      std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0)) + here.f * core::kGravity_mps2;
-  const core::VehicleDef& vd = m.def();
-  const double omega_m = vd.gear.ratio * std::max(v, 0.1) / vd.tyre.rolling_radius_m;
-  const double f_env = m.layout().n_motors * vd.gear.ratio * vd.gear.efficiency *
-                       core::motor_torque_limit_nm(vd.motor, omega_m) / vd.tyre.rolling_radius_m;
-  const double h_cap = f_env > 0 ? std::clamp(a_long * vd.mass_kg / f_env, 0.05, 1.0) : 1.0;
-  cmd.h = std::clamp(u, -1.0, h_cap);
-  // Demand beyond full regeneration goes to the friction brakes.
-  cmd.brake = std::clamp(p_.brake_gain * (-1.0 - u), 0.0, 1.0);
+  core::DriverInput cmd = pedal_command(sim, v, here);
+  cmd.steer_wheel_rad = steer_command(sim, v, here.mu);
+  started_ = true;
 
   // Reaction delay: what the driver decided τ ago reaches the controls now.
   const std::size_t n_delay = static_cast<std::size_t>(std::lround(p_.reaction_s / frame));
-  delay_.push_back(cmd);
-  if (delay_.size() <= n_delay) return core::DriverInput{0.0, 0.0, 0.0};
-  core::DriverInput out = delay_.front();
+  delay_.push_back({cmd, handling_->curvature_for(cmd.steer_wheel_rad, v, here.mu)});
+  if (delay_.size() <= n_delay) return last_;
+  const Pending next = delay_.front();
   delay_.pop_front();
   // Hands and feet move at a finite rate.
+  core::DriverInput out = next.in;
   const double dp = p_.pedal_rate_per_s * frame, ds = p_.steer_rate_radps * frame;
   out.h = std::clamp(out.h, last_.h - dp, last_.h + dp);
   out.brake = std::clamp(out.brake, last_.brake - dp, last_.brake + dp);
   out.steer_wheel_rad =
       std::clamp(out.steer_wheel_rad, last_.steer_wheel_rad - ds, last_.steer_wheel_rad + ds);
+  k_last_per_m_ = out.steer_wheel_rad == next.in.steer_wheel_rad
+                      ? next.k_ss_per_m
+                      : handling_->curvature_for(out.steer_wheel_rad, v, here.mu);
   last_ = out;
   return out;
+}
+
+double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu) {
+  // Two-level steering (anticipatory and compensatory, Donges 1978) from where the steering
+  // pole point (the body point without side slip in the Ackermann geometry, SPEC §1.2) will be
+  // when this decision has reached the wheels (τ) and the vehicle has answered it (yaw_lag_s).
+  // The driver knows what he has already set in motion: the path is predicted from the
+  // decisions on their way, their path curvature taken from the handling map, with the
+  // curvature relaxing to it at yaw_lag_s from what the vehicle does now.
+  const auto& y = sim.state();
+  const core::VehicleModel& m = sim.model();
+  const core::SteeringGeometry& sg = m.steering();
+  const double frame = sim.settings().frame_s;
+  const double yaw = y[core::kYaw], r0 = y[core::kYawRate];
+  const double pole_ahead = sg.pole_x_m - m.def().cg_x_from_rear_m;  // pole relative to the CG
+  double px = y[core::kX] + pole_ahead * std::cos(yaw);
+  double py = y[core::kY] + pole_ahead * std::sin(yaw);
+  // Direction of the pole point's velocity (heading plus its side slip) [rad].
+  double course = yaw;
+  if (v > 0.5) course += std::atan2(y[core::kVy] + r0 * pole_ahead, y[core::kVx]);
+  double k = v > 0.5 ? r0 / v : k_last_per_m_;
+  const double decay = std::exp(-frame / p_.yaw_lag_s);
+  // What the vehicle turns beyond the handling map (braking or driving in the turn, grade,
+  // wind): the measured curvature against the driver's internal model of the applied steering,
+  // smoothed over turn_observer_s. It is expected to persist and is steered against.
+  k_model_per_m_ = k_last_per_m_ + (k_model_per_m_ - k_last_per_m_) * decay;
+  if (v > 0.5)
+    k_excess_per_m_ +=
+        (k - k_model_per_m_ - k_excess_per_m_) * (1.0 - std::exp(-frame / p_.turn_observer_s));
+  const auto advance = [&](double k_ss) {
+    k_ss += k_excess_per_m_;
+    const double k_next = k_ss + (k - k_ss) * decay;
+    course += 0.25 * (k + k_next) * v * frame;
+    px += v * std::cos(course) * frame;
+    py += v * std::sin(course) * frame;
+    course += 0.25 * (k + k_next) * v * frame;
+    k = k_next;
+  };
+  double k_held = k_last_per_m_;
+  for (const Pending& d : delay_) {
+    advance(d.k_ss_per_m);
+    k_held = d.k_ss_per_m;
+  }
+  const long n_answer = std::lround(p_.yaw_lag_s / frame);
+  for (long i = 0; i < n_answer; ++i) advance(k_held);
+  const double t_ahead = p_.reaction_s + p_.yaw_lag_s;
+
+  // Errors there against the centre line, and the road's curvature there (anticipation).
+  const auto at = geometry_.project(px, py, s_route_ + pole_ahead + v * t_ahead, 20.0);
+  const double psi_e = std::remainder(course - geometry_.at(at.s_m).heading_rad, 2.0 * M_PI);
+  const double k_road = grid_at(at.s_m).k_per_m;
+  // Compensation towards the centre line one preview distance further on (the linearised
+  // pure-pursuit law: it meets the line there).
+  const double look = std::max(p_.preview_min_m, p_.preview_s * v);
+  const double kappa = k_road - 2.0 * (at.lateral_m + look * psi_e) / (look * look);
+  // Through the vehicle's steady steering (handling map), within the steering's reach.
+  const double steer_max = sg.ratio * sg.max_steer_rad[sg.first_steered];
+  return std::clamp(handling_->steer_for(kappa - k_excess_per_m_, std::max(v, 0.5), mu), -steer_max,
+                    steer_max);
+}
+
+core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v,
+                                            const GridPoint& here) {
+  const core::VehicleModel& m = sim.model();
+  const core::VehicleDef& vd = m.def();
+  const double frame = sim.settings().frame_s;
+  const double tau = p_.reaction_s;
+  const double s_cg = s_route_;
+  // Speed: the driver aims at the lowest speed it has planned for the stretch it covers before
+  // its controls act (τ) and over an anticipation time beyond, so that the delayed,
+  // rate-limited feet reach the plan from below instead of overshooting it where it falls
+  // before a curve, and holds speed_margin below it so that tracking errors stay under it.
+  const double reach = v * (tau + p_.anticipation_s);
+  const auto below = [&](double v_plan) {
+    return std::max(v_plan - std::max(p_.speed_margin * v_plan, p_.speed_margin_min_mps), 0.0);
+  };
+  const double v_target = below(profile_min(s_cg, s_cg + reach));
+  // Feedforward: the acceleration along the target, v dv_target/ds (braking only: speeding up
+  // is left to the feedback, capped by the friction).
+  const double v_target_next = below(profile_min(s_cg + 1.0, s_cg + 1.0 + reach));
+  const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
+  // What the controls do to the speed: the motors' envelope force and the friction brakes'
+  // force at full demand, on the equivalent mass of body and wheels.
+  const double r_w = vd.tyre.rolling_radius_m;
+  const double omega_m = vd.gear.ratio * std::max(v, 0.1) / r_w;
+  const double f_env = m.layout().n_motors * vd.gear.ratio * vd.gear.efficiency *
+                       core::motor_torque_limit_nm(vd.motor, omega_m) / r_w;
+  double f_brake = 0.0;
+  for (const core::WheelInfo& w : m.wheels()) f_brake += w.brake_max_nm / r_w;
+  const double m_eff = vd.mass_kg + m.layout().n_wheels * m.wheel_inertia_kgm2() / (r_w * r_w);
+  const auto control_accel = [&](double h, double brake) {
+    return (f_env * h - f_brake * brake) / m_eff;
+  };
+  // The resistance the driver feels: the measured acceleration less what the controls gave,
+  // smoothed over resistance_s (rolling resistance, grade, drag, wheel slip).
+  if (started_) {
+    const double accel = (v - v_prev_) / frame;
+    a_res_mps2_ += (accel - control_accel(last_.h, last_.brake) - a_res_mps2_) *
+                   (1.0 - std::exp(-frame / p_.resistance_s));
+  }
+  v_prev_ = v;
+  // Speed when this decision reaches the feet, from the decisions on their way (Smith
+  // predictor): the delay then stays out of the speed loop.
+  double v_pred = v;
+  {
+    const double dp = p_.pedal_rate_per_s * frame;
+    double h = last_.h, br = last_.brake;
+    for (const Pending& d : delay_) {
+      h = std::clamp(d.in.h, h - dp, h + dp);
+      br = std::clamp(d.in.brake, br - dp, br + dp);
+      v_pred += (control_accel(h, br) + a_res_mps2_) * frame;
+    }
+  }
+  // Proportional control of the predicted speed error gives the acceleration asked for. The
+  // integral action of SPEC §7's PI is the resistance estimate: it integrates the acceleration
+  // error at resistance_s, so a steady resistance leaves no speed error, and it cannot wind up
+  // because it follows what the vehicle does, not the error.
+  const double e = v_target - v_pred;
+  // The driver uses at most k_μ of the friction for driving: what a curve takes laterally is not
+  // available to accelerate (friction circle).
+  const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
+  const double a_lat = v * v * std::fabs(here.k_per_m);
+  const double a_cap = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0));
+  const double a_dem = std::min(a_ff + p_.speed_gain_per_s * e, a_cap);
+  // Force asked of the wheels; what regeneration cannot give goes to the friction brakes.
+  const double f_need = m_eff * (a_dem - a_res_mps2_);
+  core::DriverInput cmd;
+  if (f_env > 0 && f_need >= -f_env) {
+    cmd.h = std::clamp(f_need / f_env, -1.0, 1.0);
+  } else {
+    cmd.h = -1.0;
+    cmd.brake =
+        f_brake > 0 ? std::clamp(p_.brake_gain * (-f_need - f_env) / f_brake, 0.0, 1.0) : 0.0;
+  }
+  return cmd;
 }
 
 }  // namespace iwdsim::driver

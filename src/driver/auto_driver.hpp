@@ -1,7 +1,7 @@
-// Automatic driver (SPEC §7): preview (pure-pursuit) steering on the route centre line mapped
-// through the multi-axle steering law; speed choice from curvature, friction and lateral
-// acceleration limits ahead, smoothed backwards by the braking deceleration; PI control of h with
-// a reaction delay; friction brakes only where the regenerative envelope is not enough.
+// Automatic driver (SPEC §7): preview steering on the route centre line mapped through the
+// vehicle's steering; speed choice from curvature, friction and lateral-acceleration limits
+// ahead, smoothed backwards by the braking deceleration; speed control with a reaction delay;
+// friction brakes only where the regenerative envelope is not enough.
 #pragma once
 
 #include <deque>
@@ -10,6 +10,7 @@
 
 #include "core/driver.hpp"
 #include "core/route.hpp"
+#include "driver/handling_map.hpp"
 #include "road/route_geometry.hpp"
 
 namespace iwdsim::driver {
@@ -17,18 +18,26 @@ namespace iwdsim::driver {
 /// Driver parameters. Presets by qualification (SPEC §7); every field can be overridden.
 struct AutoDriverParams {
   std::string qualification = "average";
-  double reaction_s = 0.4;     ///< τ: delay between perception and the controls [s], >= 0
-  double preview_s = 1.0;      ///< preview time of the steering target [s], > 0
-  double preview_min_m = 4.0;  ///< shortest preview distance [m], > 0
-  double k_mu = 0.55;          ///< share of the road friction used in curves [-], (0, 1]
-  double ay_max_mps2 = 2.5;    ///< lateral acceleration the driver accepts [m/s²], > 0
-  double a_dec_mps2 = 1.5;     ///< braking deceleration used to slow for what is ahead [m/s²], > 0
-  double v_max_kmh = 90.0;     ///< highest speed the driver chooses [km/h], > 0
-  double kp_per_mps = 0.5;     ///< proportional gain of h on speed error [1/(m/s)], >= 0
-  double ki_per_m = 0.1;       ///< integral gain [1/m], >= 0
-  double brake_gain = 1.0;     ///< friction brake per unit of demand beyond full regeneration [-]
+  double reaction_s = 0.4;     ///< τ: delay between perception and the controls [s], [0, 3]
+  double preview_s = 1.0;      ///< preview time of the steering target [s], (0, 10]
+  double preview_min_m = 6.0;  ///< shortest preview distance, about a vehicle length [m], > 0
+  double k_mu = 0.55;  ///< largest share of the friction any wheel may use laterally [-], (0, 1]
+  double ay_max_mps2 = 2.5;  ///< lateral acceleration the driver accepts [m/s²], > 0
+  double a_dec_mps2 = 1.5;   ///< braking deceleration used to slow for what is ahead [m/s²], > 0
+  double v_max_kmh = 90.0;   ///< highest speed the driver chooses [km/h], > 0
+  double anticipation_s = 0.5;    ///< how far beyond τ the driver already slows for the plan [s]
+  double speed_gain_per_s = 1.0;  ///< acceleration asked per m/s of speed error [1/s], >= 0
+  double resistance_s = 0.25;     ///< time the driver takes to feel a change of resistance [s], > 0
+  double speed_margin = 0.06;     ///< share below the planned speed the driver holds [-], [0, 0.5)
+  double speed_margin_min_mps = 0.25;  ///< ... and at least this much [m/s], >= 0
+  double brake_gain = 1.0;  ///< friction brake per unit of force demand beyond regeneration [-]
   double pedal_rate_per_s = 2.0;  ///< fastest change of h and of brake a foot makes [1/s], > 0
   double steer_rate_radps = 6.0;  ///< fastest steering-wheel speed [rad/s], > 0
+  /// How fast the driver notices that the vehicle turns more or less than he expects [s], > 0.
+  /// Quicker for a quicker driver: slower than about τ/0.8 it lags braking in turns, quicker
+  /// than τ it chases its own delayed corrections.
+  double turn_observer_s = 0.3;
+  double yaw_lag_s = 0.3;  ///< the driver's idea of how fast the turn follows the steering [s], > 0
 };
 
 /// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.
@@ -36,8 +45,10 @@ AutoDriverParams auto_driver_preset(const std::string& qualification);
 
 class AutoDriver final : public core::Driver {
  public:
-  /// `route` must outlive the driver.
-  AutoDriver(AutoDriverParams p, const core::Route& route);
+  /// `route` must outlive the driver. Without `handling` the driver measures its vehicle's
+  /// handling map at the first command (HandlingMap::measure); pass one to share it.
+  AutoDriver(AutoDriverParams p, const core::Route& route,
+             std::shared_ptr<const HandlingMap> handling = nullptr);
   core::DriverInput command(const core::Simulator& sim) override;
   std::string describe() const override { return "auto " + p_.qualification; }
   std::vector<std::string> channel_names() const override {
@@ -52,7 +63,7 @@ class AutoDriver final : public core::Driver {
   }
 
   /// Speed limit the driver plans for at the centre-of-mass position now [m/s]: the local limit
-  /// v_lim(s) smoothed backwards by a_dec (what the speed controller aims at, before delay).
+  /// v_lim(s) smoothed backwards by a_dec.
   double planned_speed_mps() const { return planned_mps_; }
   /// Local limit v_lim(s) at the vehicle's position [m/s] (without the backward smoothing).
   double local_limit_mps() const { return local_limit_mps_; }
@@ -60,30 +71,56 @@ class AutoDriver final : public core::Driver {
   double lateral_offset_m() const { return lateral_m_; }
   /// Arc length of the vehicle's projection on the centre line [m].
   double route_s_m() const { return s_route_; }
+  /// The handling map in use (null before the first command when none was given).
+  const HandlingMap* handling() const { return handling_.get(); }
 
  private:
-  double local_limit(const core::RoadPoint& road) const;
-  double planned_speed(double s_m);
+  double local_limit(double k_abs_per_m, double dk_ds_abs_per_m2, double mu) const;
+  void learn_vehicle(const core::VehicleModel& m);
+  /// Recomputes the backward speed profile over the horizon ahead of `s_m`.
+  void update_profile(double s_m);
+  /// Profile interpolated at `s_m` [m/s].
+  double profile_at(double s_m) const;
+  /// Lowest profile speed over [s_from, s_to] [m/s].
+  double profile_min(double s_from_m, double s_to_m) const;
+  double steer_command(const core::Simulator& sim, double v_mps, double mu);
+  struct GridPoint;
+  core::DriverInput pedal_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
 
   AutoDriverParams p_;
   const core::Route& route_;
   road::RouteGeometry geometry_;
-  // Road ahead on a 1 m grid from grid_s0_ on (cache of route look-ups).
+  std::shared_ptr<const HandlingMap> handling_;
+  // Road ahead on a 1 m grid of centre-line arc length from grid_s0_ on.
   struct GridPoint {
-    double v_lim_mps;  // local limit v_lim(s)
+    double k_per_m;    // k(s)
+    double mu;         // μ(s)
+    double v_lim_mps;  // local limit v_lim(s); 0 until both neighbours are known
     double g_mu_mps2;  // k_μ μ(s) g: the friction budget the driver uses
-    double k_abs;      // |k(s)|
   };
+  /// Grid values interpolated at `s_m` (the route itself outside the grid).
+  GridPoint grid_at(double s_m) const;
+  double k_behind_ = 0.0;  // k of the grid point before grid_s0_
   std::deque<GridPoint> grid_;
   std::vector<double> profile_;  // scratch: backward speed profile over the grid
   long grid_s0_ = 0;
-  std::deque<core::DriverInput> delay_;
-  core::DriverInput last_{};
-  double integral_ = 0.0;
+  // Decisions on their way to the controls (reaction delay), with the steady path curvature
+  // each steering angle gives (for the prediction).
+  struct Pending {
+    core::DriverInput in;
+    double k_ss_per_m;
+  };
+  std::deque<Pending> delay_;
+  core::DriverInput last_{};     // what the controls do now
+  double k_last_per_m_ = 0.0;    // steady path curvature of last_.steer_wheel_rad
+  double k_model_per_m_ = 0.0;   // internal model: curvature the applied steering gives by now
+  double k_excess_per_m_ = 0.0;  // observed curvature beyond the internal model
+  double a_res_mps2_ = 0.0;      // felt resistance: measured acceleration less the controls' share
+  double v_prev_ = 0.0;
+  double yaw_use_s2_ = 0.0;  // lateral use per yaw acceleration and friction, × μ [s²]
+  bool vehicle_known_ = false;
   double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
   bool started_ = false;
-  bool started_speed_ = false;
-  double v_prev_ = 0.0;
 };
 
 }  // namespace iwdsim::driver

@@ -188,9 +188,17 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
       p.ay_max_mps2 = d.number("ay_max_mps2", Range::open_closed(0, 15), p.ay_max_mps2);
       p.a_dec_mps2 = d.number("a_dec_mps2", Range::open_closed(0, 10), p.a_dec_mps2);
       p.v_max_kmh = d.number("v_max_kmh", Range::open_closed(0, 250), p.v_max_kmh);
-      p.kp_per_mps = d.number("kp_per_mps", Range::non_negative(), p.kp_per_mps);
-      p.ki_per_m = d.number("ki_per_m", Range::non_negative(), p.ki_per_m);
+      p.anticipation_s = d.number("anticipation_s", Range::closed(0, 10), p.anticipation_s);
+      p.speed_gain_per_s = d.number("speed_gain_per_s", Range::non_negative(), p.speed_gain_per_s);
+      p.resistance_s = d.number("resistance_s", Range::positive(), p.resistance_s);
+      p.speed_margin = d.number("speed_margin", Range::closed(0, 0.5), p.speed_margin);
+      p.speed_margin_min_mps =
+          d.number("speed_margin_min_mps", Range::non_negative(), p.speed_margin_min_mps);
       p.brake_gain = d.number("brake_gain", Range::non_negative(), p.brake_gain);
+      p.pedal_rate_per_s = d.number("pedal_rate_per_s", Range::positive(), p.pedal_rate_per_s);
+      p.steer_rate_radps = d.number("steer_rate_radps", Range::positive(), p.steer_rate_radps);
+      p.turn_observer_s = d.number("turn_observer_s", Range::positive(), p.turn_observer_s);
+      p.yaw_lag_s = d.number("yaw_lag_s", Range::positive(), p.yaw_lag_s);
       s.driver.auto_params = p;
     } else if (s.driver.type == "open_loop") {
       s.driver.h = time_table(d, "h", Range::closed(-1, 1));

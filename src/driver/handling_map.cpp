@@ -1,0 +1,195 @@
+// Steady-state handling map by ramp-steer tests (see handling_map.hpp).
+#include "driver/handling_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/simulator.hpp"
+
+namespace iwdsim::driver {
+
+namespace {
+
+// y(x) on increasing xs, linear, held at the ends.
+double interp(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  if (x <= xs.front()) return ys.front();
+  if (x >= xs.back()) return ys.back();
+  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+  const std::size_t i = static_cast<std::size_t>(it - xs.begin());
+  const double w = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
+  return ys[i - 1] + w * (ys[i] - ys[i - 1]);
+}
+
+}  // namespace
+
+HandlingMap HandlingMap::measure(const core::VehicleModel& model, const HandlingMapSettings& s) {
+  core::VehicleDef def = model.def();
+  def.cooling.enabled = false;  // heat does not act on the mechanics
+  def.cooling.winding_model = false;
+  const core::VehicleModel m(def, model.environment());
+  core::RoadPoint flat;
+  flat.mu = s.mu_ref;
+  flat.f = 0.015;  // a firm road's rolling resistance; the motors hold the speed against it
+  const core::ConstantRoute road(flat, 1e9);
+  const core::SteeringGeometry& sg = m.steering();
+  const double steer_max = sg.ratio * sg.max_steer_rad[sg.first_steered];
+  const double frame = s.frame_s;
+  const int frames_per_sample = std::max(1, static_cast<int>(std::lround(s.sample_s / frame)));
+  const double pole_ahead = sg.pole_x_m - def.cg_x_from_rear_m;  // pole relative to the CG
+
+  HandlingMap map;
+  map.mu_ref_ = s.mu_ref;
+  core::Outputs out;
+  for (const double v_test : s.speeds_mps) {
+    core::SolverSettings solver;
+    solver.frame_s = frame;
+    core::Simulator sim(m, road, solver, m.initial_state(v_test));
+    // The lateral response slows with speed: slower ramps keep the test quasi-steady.
+    const double ramp_s = s.ramp_time_s * std::max(1.0, v_test / s.ramp_speed_mps);
+    // The path answers the steering later the faster the vehicle goes.
+    const int lag_frames =
+        static_cast<int>(std::lround(s.response_lag_s * v_test / s.ramp_speed_mps / frame));
+    Run run;
+    run.v_mps = v_test;
+    run.steer_rad.push_back(0.0);
+    run.k_per_m.push_back(0.0);
+    run.k_force_per_m.push_back(0.0);
+    run.wheel_use.push_back(0.0);
+    std::deque<double> applied;  // steering of the last lag_frames frames
+    double k_best = 0.0;
+    int no_gain = 0, at_max = 0, ay_n = 0;
+    double ay_sum = 0.0;
+    constexpr int kSettleFrames = 100;  // straight ahead first, then the ramp
+    for (int f = 0;; ++f) {
+      const double t_ramp = std::max(0.0, (f - kSettleFrames) * frame);
+      const double sw =
+          f < kSettleFrames ? 0.0
+                            : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
+      const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+      const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
+      sim.step_frame({h, sw, 0.0});
+      applied.push_back(sw);
+      if (static_cast<int>(applied.size()) > lag_frames + 1) applied.pop_front();
+      if (f < kSettleFrames) continue;
+      sim.evaluate(out);
+      ay_sum += out.ay_mps2;
+      ++ay_n;
+      if (f % frames_per_sample != 0) continue;
+      // Path curvature of the steering pole point (the body point the driver steers) for the
+      // steering: the yaw rate over its speed. For the wheel use: the curvature the tyres' side
+      // forces carry, a_y/v² (averaged over the sample), since the yaw leads the side slip while
+      // it builds up. Both are the same in a steady turn, which the slow ramp stays close to.
+      const auto& y = sim.state();
+      const double k = y[core::kYawRate] /
+                       std::max(std::hypot(y[core::kVx], y[core::kVy] + y[core::kYawRate] * pole_ahead), 0.1);
+      const double v_now = std::hypot(y[core::kVx], y[core::kVy]);
+      const double k_force = ay_sum / ay_n / std::max(v_now * v_now, 0.01);
+      ay_sum = 0.0;
+      ay_n = 0;
+      double use = 0.0;
+      for (int i = 0; i < m.layout().n_wheels; ++i) {
+        const core::WheelOutputs& w = out.wheel[i];
+        if (w.fz_n > 0 && w.mu > 0) use = std::max(use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+      }
+      const double sw_lagged = applied.front();
+      if (k > k_best * 1.0005 && sw_lagged > run.steer_rad.back()) {
+        k_best = k;
+        no_gain = 0;
+        run.steer_rad.push_back(sw_lagged);
+        run.k_per_m.push_back(k);
+        run.k_force_per_m.push_back(std::max(k_force, run.k_force_per_m.back()));
+        run.wheel_use.push_back(std::max(use, run.wheel_use.back()));
+      } else {
+        ++no_gain;
+      }
+      if (sw >= steer_max) ++at_max;
+      // Stop once the vehicle turns no tighter for a second (past the first tenth of the
+      // steering range, where the response is still building), or its wheels slide.
+      if (sw < 0.1 * steer_max) no_gain = 0;
+      if (no_gain * s.sample_s > 1.0 || at_max * s.sample_s > 1.5 || use > 0.995) break;
+    }
+    map.runs_.push_back(std::move(run));
+  }
+  return map;
+}
+
+void HandlingMap::bracket(double v_eq, std::size_t& j, double& w) const {
+  const std::size_t n = runs_.size();
+  if (n == 1 || v_eq <= runs_.front().v_mps) {
+    j = 0;
+    w = 0.0;
+    return;
+  }
+  if (v_eq >= runs_.back().v_mps) {
+    j = n - 2;
+    w = 1.0;
+    return;
+  }
+  j = 0;
+  while (runs_[j + 1].v_mps < v_eq) ++j;
+  // Linear in v² (lateral acceleration at a given curvature), along which the map varies most
+  // evenly.
+  const double a = runs_[j].v_mps * runs_[j].v_mps, b = runs_[j + 1].v_mps * runs_[j + 1].v_mps;
+  w = (v_eq * v_eq - a) / (b - a);
+}
+
+double HandlingMap::steer_for(double k, double v, double mu) const {
+  std::size_t j;
+  double w;
+  bracket(v * std::sqrt(mu_ref_ / mu), j, w);
+  const double ka = std::fabs(k);
+  const double a = interp(runs_[j].k_per_m, runs_[j].steer_rad, ka);
+  const double b =
+      runs_.size() > 1 ? interp(runs_[j + 1].k_per_m, runs_[j + 1].steer_rad, ka) : a;
+  return std::copysign((1.0 - w) * a + w * b, k);
+}
+
+double HandlingMap::curvature_for(double sw, double v, double mu) const {
+  std::size_t j;
+  double w;
+  bracket(v * std::sqrt(mu_ref_ / mu), j, w);
+  const double sa = std::fabs(sw);
+  const double a = interp(runs_[j].steer_rad, runs_[j].k_per_m, sa);
+  const double b =
+      runs_.size() > 1 ? interp(runs_[j + 1].steer_rad, runs_[j + 1].k_per_m, sa) : a;
+  return std::copysign((1.0 - w) * a + w * b, sw);
+}
+
+double HandlingMap::wheel_use(double ka, double v, double mu) const {
+  std::size_t j;
+  double w;
+  bracket(v * std::sqrt(mu_ref_ / mu), j, w);
+  const auto use_of = [&](const Run& r) {
+    return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
+  };
+  const double a = use_of(runs_[j]);
+  const double b = runs_.size() > 1 ? use_of(runs_[j + 1]) : a;
+  return (1.0 - w) * a + w * b;
+}
+
+double HandlingMap::speed_limit(double ka, double mu, double use_max) const {
+  const double to_v = std::sqrt(mu / mu_ref_);  // v = v_eq √(μ/μ_ref)
+  const auto use_of = [&](const Run& r) {
+    return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
+  };
+  double u_prev = use_of(runs_.front());
+  if (u_prev > use_max) return runs_.front().v_mps * to_v;  // a crawl: even the slowest test
+  for (std::size_t j = 1; j < runs_.size(); ++j) {
+    const double u = use_of(runs_[j]);
+    if (u > use_max) {
+      const double w = (use_max - u_prev) / (u - u_prev);
+      const double a = runs_[j - 1].v_mps * runs_[j - 1].v_mps, b = runs_[j].v_mps * runs_[j].v_mps;
+      return std::sqrt(a + w * (b - a)) * to_v;
+    }
+    u_prev = u;
+  }
+  // Faster than the fastest test: the scrub of the slowest test stays, the rest grows with
+  // a_y ∝ v² at a given curvature.
+  const double v_last = runs_.back().v_mps;
+  const double u_scrub = std::min(use_of(runs_.front()), 0.99 * u_prev);
+  return (u_prev > 1e-9 ? v_last * std::sqrt((use_max - u_scrub) / (u_prev - u_scrub)) : 1e3) *
+         to_v;
+}
+
+}  // namespace iwdsim::driver
