@@ -10,13 +10,15 @@ harmonics: 64              # N harmonics per random function; SPEC §6.1 (16…6
 curvature:
   # CALIBRATED: sigma_k_per_m is the one number tuned so that the "average" automatic driver on
   # the paper's vehicle reproduces the paper's steady average speed of 34.7 km/h on this road.
-  # Calibration (scenarios/paper-8x8-soil.yaml, seeds 1–10, `make validation`), final driver:
-  #   0.024 → 36.10 km/h, 0.026 → 35.37 km/h (+1.9 %), 0.028 → 34.77 km/h.
-  # 0.026 is kept: within ±5 % of the paper and next to SPEC §6.2's quasi-static estimate of
-  # 0.02–0.025 1/m. Std before the radius limit; the realised std after clipping at
+  # Calibration (scenarios/paper-8x8-soil.yaml, seeds 1–10, `make validation`), driver with the
+  # handling map (per-wheel k_mu, yaw budget in S-bends):
+  #   0.013 → 37.99 km/h, 0.016 → 34.93 km/h (+0.7 %), 0.020 → 32.07 km/h, 0.026 → 29.39 km/h.
+  # 0.016 is kept: within ±5 % of the paper. It lies below SPEC §6.2's quasi-static estimate of
+  # 0.02–0.025 1/m because this driver slows for the wheel that works hardest, not for the
+  # average wheel. Std before the radius limit; the realised std after clipping at
   # 1/min_radius_m is printed by `iwdsim route`. Changing the driver or this value invalidates
   # the calibration: redo it (docs/validation.md).
-  sigma_k_per_m: 0.026
+  sigma_k_per_m: 0.016
   min_radius_m: 30         # SPEC §6.2, design norms for 30–40 km/h roads: R_min 30–60 m
   correlation:
     model: exponential_cosine

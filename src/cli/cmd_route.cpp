@@ -55,10 +55,14 @@ int run_route(const RouteOptions& o) {
   diag.throw_if_any();
 
   const road::StatisticalRoute route(def, o.seed, o.length_m);
-  road::RouteGeometry geometry(route);
+  road::RouteGeometry geometry(route);  // forgets what it has written (constant memory)
   io::write_route_csv(o.out, route, geometry, o.length_m, o.spacing_m);
+  const road::PlanPoint end = geometry.at(o.length_m);  // the end is still held
   std::optional<io::XodrFit> fit;
-  if (!o.xodr.empty()) fit = io::write_route_xodr(o.xodr, route, geometry, o.length_m, def.surface);
+  if (!o.xodr.empty()) {
+    road::RouteGeometry fresh(route);
+    fit = io::write_route_xodr(o.xodr, route, fresh, o.length_m, def.surface);
+  }
 
   Sample k, g, mu, f;
   double c_muf = 0;
@@ -70,7 +74,6 @@ int run_route(const RouteOptions& o) {
   const double r_muf = (c_muf / static_cast<double>(mu.n) - mu.mean() * f.mean()) /
                        std::max(mu.std() * f.std(), 1e-300);
   const road::ExpectedStats t = road::expected_stats(def);
-  const road::PlanPoint end = geometry.at(o.length_m);
   fmt::print("route: road {}, seed {}, {:g} m, {} rows -> {}\n", def.name, o.seed, o.length_m, k.n,
              o.out);
   fmt::print("{:<18} {:>12} {:>12} {:>12} {:>12}   {:>12} {:>12}\n", "function", "mean", "target",

@@ -199,6 +199,9 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
       geometry_.project(y[core::kX], y[core::kY], started_ ? s_route_ : y[core::kDistance]);
   s_route_ = pr.s_m;
   lateral_m_ = pr.lateral_m;
+  // What lies well behind is not looked at again (constant memory on endless routes).
+  constexpr double kBehind_m = 200.0;
+  geometry_.forget_before(s_route_ - kBehind_m);
   // The road where the vehicle is, as the driver sees it (centre-line arc length).
   update_profile(s_route_);
   const GridPoint here = grid_at(s_route_);

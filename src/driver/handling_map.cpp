@@ -63,8 +63,8 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
     constexpr int kSettleFrames = 100;  // straight ahead first, then the ramp
     for (int f = 0;; ++f) {
       const double t_ramp = std::max(0.0, (f - kSettleFrames) * frame);
-      const double sw =
-          f < kSettleFrames ? 0.0
+      const double sw = f < kSettleFrames
+                            ? 0.0
                             : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
       const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
       const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
@@ -81,8 +81,9 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       // forces carry, a_y/v² (averaged over the sample), since the yaw leads the side slip while
       // it builds up. Both are the same in a steady turn, which the slow ramp stays close to.
       const auto& y = sim.state();
-      const double k = y[core::kYawRate] /
-                       std::max(std::hypot(y[core::kVx], y[core::kVy] + y[core::kYawRate] * pole_ahead), 0.1);
+      const double k =
+          y[core::kYawRate] /
+          std::max(std::hypot(y[core::kVx], y[core::kVy] + y[core::kYawRate] * pole_ahead), 0.1);
       const double v_now = std::hypot(y[core::kVx], y[core::kVy]);
       const double k_force = ay_sum / ay_n / std::max(v_now * v_now, 0.01);
       ay_sum = 0.0;
@@ -140,8 +141,7 @@ double HandlingMap::steer_for(double k, double v, double mu) const {
   bracket(v * std::sqrt(mu_ref_ / mu), j, w);
   const double ka = std::fabs(k);
   const double a = interp(runs_[j].k_per_m, runs_[j].steer_rad, ka);
-  const double b =
-      runs_.size() > 1 ? interp(runs_[j + 1].k_per_m, runs_[j + 1].steer_rad, ka) : a;
+  const double b = runs_.size() > 1 ? interp(runs_[j + 1].k_per_m, runs_[j + 1].steer_rad, ka) : a;
   return std::copysign((1.0 - w) * a + w * b, k);
 }
 
@@ -151,8 +151,7 @@ double HandlingMap::curvature_for(double sw, double v, double mu) const {
   bracket(v * std::sqrt(mu_ref_ / mu), j, w);
   const double sa = std::fabs(sw);
   const double a = interp(runs_[j].steer_rad, runs_[j].k_per_m, sa);
-  const double b =
-      runs_.size() > 1 ? interp(runs_[j + 1].steer_rad, runs_[j + 1].k_per_m, sa) : a;
+  const double b = runs_.size() > 1 ? interp(runs_[j + 1].steer_rad, runs_[j + 1].k_per_m, sa) : a;
   return std::copysign((1.0 - w) * a + w * b, sw);
 }
 

@@ -22,14 +22,14 @@ struct HandlingMapSettings {
   double mu_ref = 0.2;  ///< friction of the test road [-], (0, 1]
   /// Test speeds [m/s], increasing; lookups outside are held at the ends.
   std::vector<double> speeds_mps = {1.5, 3.0, 5.0, 8.0, 12.0, 17.0, 23.0};
-  double ramp_time_s = 3.0;  ///< the steering angle grows as e^{t/T} [s], > 0 ...
-  double ramp_speed_mps = 10.0;  ///< ... with T scaled by v/ramp_speed_mps above it [m/s], > 0
-  double frame_s = 0.05;  ///< steering held over frames of this length [s], > 0
+  double ramp_time_s = 3.0;       ///< the steering angle grows as e^{t/T} [s], > 0 ...
+  double ramp_speed_mps = 10.0;   ///< ... with T scaled by v/ramp_speed_mps above it [m/s], > 0
+  double frame_s = 0.05;          ///< steering held over frames of this length [s], > 0
   double start_steer_rad = 0.02;  ///< first steering-wheel angle of the ramp [rad], > 0
   /// Samples pair the curvature with the angle this long before, at ramp_speed_mps, in
   /// proportion to speed (the path answers the steering later the faster the vehicle goes) [s]
   double response_lag_s = 0.25;
-  double sample_s = 0.1;          ///< time between samples [s], >= frame_s
+  double sample_s = 0.1;  ///< time between samples [s], >= frame_s
 };
 
 class HandlingMap {
@@ -51,10 +51,10 @@ class HandlingMap {
   double speed_limit(double k_abs_per_m, double mu, double use_max) const;
 
   struct Run {
-    double v_mps = 0.0;              ///< test speed
-    std::vector<double> steer_rad;   ///< increasing
-    std::vector<double> k_per_m;     ///< pole-point curvature r/v, increasing (cut where the
-                                     ///< vehicle turns no tighter)
+    double v_mps = 0.0;                 ///< test speed
+    std::vector<double> steer_rad;      ///< increasing
+    std::vector<double> k_per_m;        ///< pole-point curvature r/v, increasing (cut where the
+                                        ///< vehicle turns no tighter)
     std::vector<double> k_force_per_m;  ///< a_y/v², non-decreasing (running maximum)
     std::vector<double> wheel_use;      ///< non-decreasing (running maximum)
   };

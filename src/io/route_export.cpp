@@ -97,23 +97,30 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
                      double length_m, double spacing_m) {
   if (!(length_m > 0.0) || !std::isfinite(length_m) || !(spacing_m > 0.0))
     throw std::invalid_argument("write_route_csv: length_m must be finite > 0, spacing_m > 0");
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out),
-                 "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad\n");
-  const auto n = static_cast<std::size_t>(std::floor(length_m / spacing_m + 1e-9));
-  auto row = [&](double s) {
-    const core::RoadPoint p = route.at(s);
-    const road::PlanPoint g = geometry.at(s);
-    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}\n", s, p.curvature_per_m,
-                   p.grade, p.mu, p.f, g.x_m, g.y_m, g.z_m, g.heading_rad);
-  };
-  for (std::size_t i = 0; i <= n; ++i) row(static_cast<double>(i) * spacing_m);
-  if (static_cast<double>(n) * spacing_m < length_m - 1e-9) row(length_m);
+  // Streamed row by row (constant memory for any length; the geometry forgets what is written).
   const fs::path tmp = tmp_name(file);
   {
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
     if (!os) throw std::runtime_error("cannot write " + tmp.string());
-    os.write(out.data(), static_cast<std::streamsize>(out.size()));
+    fmt::memory_buffer out;
+    fmt::format_to(std::back_inserter(out),
+                   "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad\n");
+    const auto flush = [&] {
+      os.write(out.data(), static_cast<std::streamsize>(out.size()));
+      out.clear();
+    };
+    const auto n = static_cast<std::size_t>(std::floor(length_m / spacing_m + 1e-9));
+    auto row = [&](double s) {
+      const core::RoadPoint p = route.at(s);
+      const road::PlanPoint g = geometry.at(s);
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}\n", s, p.curvature_per_m,
+                     p.grade, p.mu, p.f, g.x_m, g.y_m, g.z_m, g.heading_rad);
+      if (out.size() > (1u << 16)) flush();
+      geometry.forget_before(s - 2.0);
+    };
+    for (std::size_t i = 0; i <= n; ++i) row(static_cast<double>(i) * spacing_m);
+    if (static_cast<double>(n) * spacing_m < length_m - 1e-9) row(length_m);
+    flush();
     if (!os) throw std::runtime_error("cannot write " + tmp.string());
   }
   commit_tmp(tmp, file);

@@ -14,6 +14,8 @@ namespace iwdsim::io {
 /// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
 /// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (SPEC §6.3). Written to FILE.tmp and
 /// renamed, so no half-written file is left. `length_m` finite > 0, `spacing_m` > 0 [m].
+/// Streams in constant memory: `geometry` forgets the nodes it has written (forget_before), so
+/// pass a fresh one or one not needed again before length_m.
 /// Throws std::runtime_error on an I/O failure.
 void write_route_csv(const std::filesystem::path& file, const core::Route& route,
                      road::RouteGeometry& geometry, double length_m, double spacing_m);

@@ -4,13 +4,30 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace iwdsim::road {
 
 RouteGeometry::RouteGeometry(const core::Route& route) : route_(route) {
   const core::RoadPoint p = route_.at(0.0);
   nodes_.push_back({0.0, 0.0, 0.0, 0.0, p.curvature_per_m, dz_of(0.0)});
-  nodes_.reserve(1024);
+  psi0_ = 0.0;
+  dz0_ = nodes_.front().dz;
+}
+
+void RouteGeometry::forget_before(double s_m) {
+  while (nodes_.size() > 2 && static_cast<double>(first_ + 1) * kStep_m <= s_m) {
+    nodes_.pop_front();
+    ++first_;
+  }
+}
+
+const RouteGeometry::Node& RouteGeometry::node(std::size_t i) const {
+  if (i < first_)
+    throw std::out_of_range("RouteGeometry: arc length " +
+                            std::to_string(static_cast<double>(i) * kStep_m) +
+                            " m lies before the part already forgotten");
+  return nodes_[i - first_];
 }
 
 double RouteGeometry::dz_of(double s) const {
@@ -21,11 +38,10 @@ double RouteGeometry::dz_of(double s) const {
 void RouteGeometry::extend_to(double s_m) {
   if (!std::isfinite(s_m)) throw std::invalid_argument("RouteGeometry: s must be finite");
   const auto needed = static_cast<std::size_t>(std::ceil(s_m / kStep_m)) + 1;
-  if (needed > nodes_.capacity()) nodes_.reserve(std::max(needed, 2 * nodes_.capacity()));
   const double h = kStep_m;
-  while (nodes_.size() < needed) {
-    const Node& a = nodes_.back();
-    const double s0 = (static_cast<double>(nodes_.size()) - 1) * h;
+  while (first_ + nodes_.size() < needed) {
+    const Node a = nodes_.back();
+    const double s0 = (static_cast<double>(first_ + nodes_.size()) - 1) * h;
     const core::RoadPoint pm = route_.at(s0 + 0.5 * h);
     const core::RoadPoint pe = route_.at(s0 + h);
     const double dzm = pm.grade / std::sqrt(1.0 + pm.grade * pm.grade);
@@ -51,15 +67,12 @@ void RouteGeometry::extend_to(double s_m) {
 }
 
 PlanPoint RouteGeometry::at(double s) {
-  if (s < 0.0) {
-    const Node& a = nodes_.front();
-    return {s * std::cos(a.psi), s * std::sin(a.psi), s * a.dz, a.psi};
-  }
+  if (s < 0.0) return {s * std::cos(psi0_), s * std::sin(psi0_), s * dz0_, psi0_};
   extend_to(s + kStep_m);
   const double q = s / kStep_m;
   const auto i = static_cast<std::size_t>(q);
-  const Node& a = nodes_[i];
-  const Node& b = nodes_[i + 1];
+  const Node& a = node(i);
+  const Node& b = node(i + 1);
   const double t = q - static_cast<double>(i), h = kStep_m;
   // Cubic Hermite basis on [0, 1].
   const double t2 = t * t, t3 = t2 * t;
@@ -78,14 +91,14 @@ PlanPoint RouteGeometry::at(double s) {
 
 RouteGeometry::Projection RouteGeometry::project(double x, double y, double s_guess,
                                                  double window_m) {
-  const double lo_s = std::max(0.0, s_guess - window_m);
+  const double lo_s = std::max(static_cast<double>(first_) * kStep_m, s_guess - window_m);
   const double hi_s = std::max(lo_s, s_guess + window_m);
   extend_to(hi_s + kStep_m);
   const auto lo = static_cast<std::size_t>(std::floor(lo_s / kStep_m));
   const auto hi = static_cast<std::size_t>(std::ceil(hi_s / kStep_m));
   // Nearest node within the window, then Newton refinement on the interpolated centre line.
   auto d2 = [&](std::size_t i) {
-    const double dx = x - nodes_[i].x, dy = y - nodes_[i].y;
+    const double dx = x - node(i).x, dy = y - node(i).y;
     return dx * dx + dy * dy;
   };
   std::size_t best = lo;
@@ -102,7 +115,7 @@ RouteGeometry::Projection RouteGeometry::project(double x, double y, double s_gu
     const double k = route_.at(s).curvature_per_m;
     const double denom = std::max(0.1, 1.0 - k * lateral);
     const double step = std::clamp(along / denom, -kStep_m, kStep_m);
-    s = std::max(s + step, 0.0);
+    s = std::max(s + step, static_cast<double>(first_) * kStep_m);
     if (std::abs(step) < 1e-10) break;
   }
   const PlanPoint c = at(s);

@@ -2,6 +2,7 @@
 // k(s) and grade(s) (SPEC §6): ψ = ∫k ds, x = ∫cos ψ ds, y = ∫sin ψ ds, z = ∫grade/√(1+grade²) ds.
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "core/route.hpp"
@@ -21,10 +22,11 @@ struct PlanPoint {
 /// Runge–Kutta method (error below 1 mm over 10 km for road-like curvature), and interpolates
 /// between nodes by cubic Hermite polynomials using the exact derivatives at the nodes.
 /// The nodes are extended lazily up to the largest s asked for, so endless routes work (memory
-/// 48 bytes per metre reached). Because of that, `at` and `project` are not const and an instance
-/// must not be shared between threads without a lock. The route must outlive this object.
-/// Below s = 0 the centre line continues straight along the start heading; beyond the end of a
-/// finite route it follows the route's held end values (an arc of the end curvature).
+/// 48 bytes per metre kept; forget_before drops what lies behind). Because of that, `at` and
+/// `project` are not const and an instance must not be shared between threads without a lock. The
+/// route must outlive this object. Below s = 0 the centre line continues straight along the start
+/// heading; beyond the end of a finite route it follows the route's held end values (an arc of the
+/// end curvature).
 class RouteGeometry {
  public:
   static constexpr double kStep_m = 1.0;  ///< node spacing [m]
@@ -44,7 +46,13 @@ class RouteGeometry {
   Projection project(double x_m, double y_m, double s_guess_m, double window_m = 50.0);
 
   /// Arc length up to which nodes exist now [m].
-  double integrated_to_m() const { return (static_cast<double>(nodes_.size()) - 1) * kStep_m; }
+  double integrated_to_m() const {
+    return (static_cast<double>(first_ + nodes_.size()) - 1) * kStep_m;
+  }
+
+  /// Drops the nodes before `s_m` [m] so that a user moving along the route keeps constant
+  /// memory; `at` and `project` then throw std::out_of_range for what lies before them.
+  void forget_before(double s_m);
 
  private:
   struct Node {
@@ -53,8 +61,11 @@ class RouteGeometry {
   };
   void extend_to(double s_m);
   double dz_of(double s_m) const;
+  const Node& node(std::size_t i) const;
   const core::Route& route_;
-  std::vector<Node> nodes_;
+  std::deque<Node> nodes_;  // nodes first_, first_ + 1, ...
+  std::size_t first_ = 0;
+  double psi0_ = 0.0, dz0_ = 0.0;  // start direction, for s < 0
 };
 
 }  // namespace iwdsim::road

@@ -82,8 +82,8 @@ TEST(HandlingMap, OtherFrictionLevelsFollowBySimilarity) {
       const SteadyTurn t = steady_turn(m, sw, v, mu);
       const double k_map = map.curvature_for(sw, v, mu);
       const double use_map = map.wheel_use(t.k_per_m, v, mu);
-      std::printf("mu %.2f sw %.1f v %4.1f: k sim %.5f map %.5f   wheel use sim %.3f map %.3f\n", mu,
-                  sw, v, t.k_per_m, k_map, t.wheel_use, use_map);
+      std::printf("mu %.2f sw %.1f v %4.1f: k sim %.5f map %.5f   wheel use sim %.3f map %.3f\n",
+                  mu, sw, v, t.k_per_m, k_map, t.wheel_use, use_map);
       worst_k = std::max(worst_k, std::fabs(k_map / t.k_per_m - 1.0));
       worst_use = std::max(worst_use, std::fabs(use_map - t.wheel_use));
     }

@@ -43,6 +43,8 @@ TEST(RouteCsv, HasTheSpecColumnsOneRowPerSpacingAndTheEnd) {
   const fs::path f = temp_dir() / "r.csv";
   write_route_csv(f, route, geo, 100.5, 1.0);
   EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
+  EXPECT_THROW(geo.at(0.0), std::out_of_range);  // written nodes are forgotten (constant memory)
+  road::RouteGeometry fresh(route);
   std::istringstream in(slurp(f));
   std::string line;
   std::getline(in, line);
@@ -55,7 +57,7 @@ TEST(RouteCsv, HasTheSpecColumnsOneRowPerSpacingAndTheEnd) {
                           &v[3], &v[4], &v[5], &v[6], &v[7], &v[8]),
               9);
     const auto p = route.at(v[0]);
-    const auto g = geo.at(v[0]);
+    const auto g = fresh.at(v[0]);
     EXPECT_EQ(v[1], p.curvature_per_m);  // shortest round-trip decimal: exact
     EXPECT_EQ(v[3], p.mu);
     EXPECT_EQ(v[5], g.x_m);
@@ -91,7 +93,7 @@ TEST(RouteCsv, FileForAFixedSeedHasTheRecordedHash) {
   for (unsigned char ch : slurp(temp_dir() / "hash.csv")) h = (h ^ ch) * 0x100000001b3ULL;
   std::printf("FNV-1a of soil-compacted seed 1, 1000 m: 0x%016llx\n",
               static_cast<unsigned long long>(h));
-  EXPECT_EQ(h, 0xd07af0810898e978ULL);  // sigma_k 0.026 (calibrated)
+  EXPECT_EQ(h, 0x0b2ca4a6cf6cec65ULL);  // sigma_k 0.016 (calibrated)
 }
 
 TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
