@@ -168,7 +168,7 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     analyzer.add(sample);
   };
 
-  // Running average speed v̄ = s/t sampled every 10 m, for the convergence stop.
+  // Running average speed v̄ = s/t sampled every metre, for the convergence stop.
   std::deque<std::pair<double, double>> running;  // (distance, v̄)
   double next_sample_m = 0.0;
   double converged_at_m = -1.0;
@@ -177,7 +177,7 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
     const ConvergenceSpec& c = *s.stop.convergence;
     const double d = sim.state()[core::kDistance], t = sim.time_s();
     if (d < next_sample_m || t <= 0) return false;
-    next_sample_m = d + 10.0;
+    next_sample_m = d + 1.0;
     running.emplace_back(d, d / t * 3.6);
     while (!running.empty() && running.front().first < d - c.window_m) running.pop_front();
     if (d < c.min_distance_m || d < c.window_m) return false;
