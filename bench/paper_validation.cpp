@@ -2,7 +2,7 @@
 // cooling): mean and spread of the average speed and of the peak motor-outlet coolant
 // temperature, beside the paper's 34.7 km/h and <= 65 °C. Prints a Markdown table.
 //   build/release/bench/paper_validation [scenario] [seeds] [qualifications, comma-separated]
-// The novice is left out by default: its steering loop is unstable (docs/validation.md).
+// Default qualifications: novice, average and expert.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
   std::vector<std::string> quals;
   {
-    const std::string list = argc > 3 ? argv[3] : "average,expert";
+    const std::string list = argc > 3 ? argv[3] : "novice,average,expert";
     std::size_t a = 0;
     while (a <= list.size()) {
       const std::size_t b = std::min(list.find(',', a), list.size());

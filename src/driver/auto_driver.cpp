@@ -324,11 +324,21 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
     return (f_env * h - f_brake * brake) / m_eff;
   };
   // The resistance the driver feels: the measured acceleration less what the controls gave,
-  // smoothed over resistance_s (rolling resistance, grade, drag, wheel slip).
+  // smoothed over resistance_s (rolling resistance, grade, drag). What the controls gave is the
+  // wheel torque the motors deliver (after the slip limiter) and the friction brakes' torque:
+  // a slip-limited wheel is not mistaken for resistance, which would have the driver press on
+  // and lock the friction-braked wheels.
   if (started_) {
+    sim.evaluate(out_);
+    double f_drive = 0.0;
+    for (int i = 0; i < m.layout().n_wheels; ++i) {
+      const core::WheelOutputs& w = out_.wheel[static_cast<std::size_t>(i)];
+      const double omega = sim.state()[static_cast<std::size_t>(m.layout().wheels + i)];
+      f_drive += core::wheel_torque_nm(vd.gear, w.motor_torque_nm, omega) / r_w;
+    }
+    const double delivered = (f_drive - f_brake * last_.brake) / m_eff;
     const double accel = (v - v_prev_) / frame;
-    a_res_mps2_ += (accel - control_accel(last_.h, last_.brake) - a_res_mps2_) *
-                   (1.0 - std::exp(-frame / p_.resistance_s));
+    a_res_mps2_ += (accel - delivered - a_res_mps2_) * (1.0 - std::exp(-frame / p_.resistance_s));
   }
   v_prev_ = v;
   // Speed when this decision reaches the feet, from the decisions on their way (Smith
@@ -348,12 +358,16 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // error at resistance_s, so a steady resistance leaves no speed error, and it cannot wind up
   // because it follows what the vehicle does, not the error.
   const double e = v_target - v_pred;
-  // The driver uses at most k_μ of the friction for driving: what a curve takes laterally is not
-  // available to accelerate (friction circle).
+  // The driver uses at most k_μ of the friction for driving and braking: what a curve takes
+  // laterally is not available along the path (friction circle, as in the plan). Braking harder
+  // would lock the friction-braked wheels on a slippery road and the vehicle would slide on
+  // straight ahead (there is no anti-lock on the friction brakes).
   const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
   const double a_lat = v * v * std::fabs(here.k_per_m);
   const double a_cap = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0));
-  const double a_dem = std::min(a_ff + p_.speed_gain_per_s * e, a_cap);
+  constexpr double kMinDecel = 0.1;  // some braking is always possible [m/s²], as in the plan
+  const double a_dem =
+      std::clamp(a_ff + p_.speed_gain_per_s * e, -std::max(a_cap, kMinDecel), a_cap);
   // Force asked of the wheels; what regeneration cannot give goes to the friction brakes.
   const double f_need = m_eff * (a_dem - a_res_mps2_);
   core::DriverInput cmd;

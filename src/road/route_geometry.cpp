@@ -112,7 +112,8 @@ RouteGeometry::Projection RouteGeometry::project(double x, double y, double s_gu
     const double dx = x - c.x_m, dy = y - c.y_m;
     const double along = dx * tx + dy * ty;
     const double lateral = -dx * ty + dy * tx;
-    const double k = route_.at(s).curvature_per_m;
+    // Curvature of the nearest node (it only scales the Newton step; no route evaluation).
+    const double k = node(static_cast<std::size_t>(std::lround(s / kStep_m))).k;
     const double denom = std::max(0.1, 1.0 - k * lateral);
     const double step = std::clamp(along / denom, -kStep_m, kStep_m);
     s = std::max(s + step, static_cast<double>(first_) * kStep_m);

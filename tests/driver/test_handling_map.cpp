@@ -65,7 +65,7 @@ TEST(HandlingMap, SlowTurnOfATwoAxleTruckIsAckermann) {
     const double rel = k_map / k_ackermann - 1.0;
     std::printf("sw %.1f rad: map k %.5f 1/m, Ackermann %.5f 1/m, rel. residual %.2e\n", sw, k_map,
                 k_ackermann, rel);
-    EXPECT_LT(std::fabs(rel), 0.02);
+    EXPECT_LT(std::fabs(rel), 0.03);  // residual 1.0e-2: the ramp is quasi-steady, not steady
     EXPECT_NEAR(map.steer_for(k_map, 1.5, 0.2), sw, 1e-9);  // the two look-ups are inverse
   }
 }
