@@ -135,43 +135,39 @@ void HandlingMap::bracket(double v_eq, std::size_t& j, double& w) const {
   w = (v_eq * v_eq - a) / (b - a);
 }
 
-double HandlingMap::steer_for(double k, double v, double mu) const {
+template <class F>
+double HandlingMap::blend(double v, double mu, F of_run) const {
   std::size_t j;
   double w;
   bracket(v * std::sqrt(mu_ref_ / mu), j, w);
+  const double a = of_run(runs_[j]);
+  const double b = runs_.size() > 1 ? of_run(runs_[j + 1]) : a;
+  return (1.0 - w) * a + w * b;
+}
+
+double HandlingMap::use_of_run(const Run& r, double ka) {
+  return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
+}
+
+double HandlingMap::steer_for(double k, double v, double mu) const {
   const double ka = std::fabs(k);
-  const double a = interp(runs_[j].k_per_m, runs_[j].steer_rad, ka);
-  const double b = runs_.size() > 1 ? interp(runs_[j + 1].k_per_m, runs_[j + 1].steer_rad, ka) : a;
-  return std::copysign((1.0 - w) * a + w * b, k);
+  return std::copysign(
+      blend(v, mu, [&](const Run& r) { return interp(r.k_per_m, r.steer_rad, ka); }), k);
 }
 
 double HandlingMap::curvature_for(double sw, double v, double mu) const {
-  std::size_t j;
-  double w;
-  bracket(v * std::sqrt(mu_ref_ / mu), j, w);
   const double sa = std::fabs(sw);
-  const double a = interp(runs_[j].steer_rad, runs_[j].k_per_m, sa);
-  const double b = runs_.size() > 1 ? interp(runs_[j + 1].steer_rad, runs_[j + 1].k_per_m, sa) : a;
-  return std::copysign((1.0 - w) * a + w * b, sw);
+  return std::copysign(
+      blend(v, mu, [&](const Run& r) { return interp(r.steer_rad, r.k_per_m, sa); }), sw);
 }
 
 double HandlingMap::wheel_use(double ka, double v, double mu) const {
-  std::size_t j;
-  double w;
-  bracket(v * std::sqrt(mu_ref_ / mu), j, w);
-  const auto use_of = [&](const Run& r) {
-    return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
-  };
-  const double a = use_of(runs_[j]);
-  const double b = runs_.size() > 1 ? use_of(runs_[j + 1]) : a;
-  return (1.0 - w) * a + w * b;
+  return blend(v, mu, [&](const Run& r) { return use_of_run(r, ka); });
 }
 
 double HandlingMap::speed_limit(double ka, double mu, double use_max) const {
   const double to_v = std::sqrt(mu / mu_ref_);  // v = v_eq √(μ/μ_ref)
-  const auto use_of = [&](const Run& r) {
-    return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
-  };
+  const auto use_of = [&](const Run& r) { return use_of_run(r, ka); };
   double u_prev = use_of(runs_.front());
   if (u_prev > use_max) return runs_.front().v_mps * to_v;  // a crawl: even the slowest test
   for (std::size_t j = 1; j < runs_.size(); ++j) {

@@ -64,6 +64,11 @@ class HandlingMap {
  private:
   // Bracketing runs and weight for an equivalent speed.
   void bracket(double v_eq, std::size_t& j, double& w) const;
+  // of_run(run) blended between the runs that bracket v on μ.
+  template <class F>
+  double blend(double v_mps, double mu, F of_run) const;
+  // Wheel use of one run at |k| (1 beyond its tightest turn).
+  static double use_of_run(const Run& r, double k_abs_per_m);
   std::vector<Run> runs_;
   double mu_ref_ = 0.2;
 };
