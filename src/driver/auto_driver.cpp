@@ -62,7 +62,7 @@ double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const 
   if (use(v) <= p_.k_mu) return v;
   double lo = 0.0, hi = v;            // use(lo) <= k_μ < use(hi); use grows with speed
   constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls
-  if (use(kCrawl_mps) > p_.k_mu) return kCrawl_mps;
+  if (v <= kCrawl_mps || use(kCrawl_mps) > p_.k_mu) return std::min(kCrawl_mps, v);
   lo = kCrawl_mps;
   for (int it = 0; it < 30 && hi - lo > 1e-3; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -103,8 +103,12 @@ void AutoDriver::update_profile(double s) {
   // a_i the smaller of a_dec and what the friction budget k_μ μ g leaves beside the lateral
   // acceleration v² |k| of the curve (friction circle). The profile changes only when the grid
   // does.
+  // The horizon is the distance to stop from v_max at the deceleration the plan may be left
+  // with on slippery ground (k_μ μ g with μ = 0.2, the lowest of the preset roads).
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
-  const long horizon = static_cast<long>(std::ceil(v_max * v_max / (2 * p_.a_dec_mps2) +
+  constexpr double kMuFloor = 0.2;
+  const double a_horizon = std::min(p_.a_dec_mps2, p_.k_mu * kMuFloor * core::kGravity_mps2);
+  const long horizon = static_cast<long>(std::ceil(v_max * v_max / (2 * a_horizon) +
                                                    v_max * (p_.reaction_s + p_.anticipation_s))) +
                        2;
   const long s0 = static_cast<long>(std::floor(std::max(s, 0.0)));
@@ -122,11 +126,11 @@ void AutoDriver::update_profile(double s) {
   const double end = route_.length_m();
   while (static_cast<long>(grid_.size()) < horizon + 3) {
     const double sg = static_cast<double>(grid_s0_ + static_cast<long>(grid_.size()));
-    GridPoint g{0.0, 1.0, v_max, 0.0};
-    if (sg <= end) {  // past the end of a finite route the driver keeps its speed (the run stops)
-      const core::RoadPoint rp = route_.at(sg);
-      g = {rp.curvature_per_m, rp.mu, 0.0, p_.k_mu * rp.mu * core::kGravity_mps2};
-    }
+    // Past the end of a finite route the road is its end values, and the driver keeps its speed
+    // (the run stops there).
+    const core::RoadPoint rp = route_.at(std::min(sg, end));
+    GridPoint g{rp.curvature_per_m, rp.mu, sg <= end ? 0.0 : v_max,
+                p_.k_mu * rp.mu * core::kGravity_mps2};
     grid_.push_back(g);
     changed = true;
   }
@@ -298,6 +302,8 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   const double frame = sim.settings().frame_s;
   const double tau = p_.reaction_s;
   const double s_cg = s_route_;
+  // The speed loop works on the signed forward speed: rolling back on a grade is not speed.
+  const double v_long = sim.state()[core::kVx];
   // Speed: the driver aims at the lowest speed it has planned for the stretch it covers before
   // its controls act (τ) and over an anticipation time beyond, so that the delayed,
   // rate-limited feet reach the plan from below instead of overshooting it where it falls
@@ -336,14 +342,22 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
       const double omega = sim.state()[static_cast<std::size_t>(m.layout().wheels + i)];
       f_drive += core::wheel_torque_nm(vd.gear, w.motor_torque_nm, omega) / r_w;
     }
-    const double delivered = (f_drive - f_brake * last_.brake) / m_eff;
-    const double accel = (v - v_prev_) / frame;
+    // The friction brakes' torque fades at standstill as in the model (SPEC §2), so a locked
+    // wheel is not counted as braking.
+    double f_braked = 0.0;
+    for (int i = 0; i < m.layout().n_wheels; ++i) {
+      const double omega = sim.state()[static_cast<std::size_t>(m.layout().wheels + i)];
+      f_braked += last_.brake * m.wheels()[static_cast<std::size_t>(i)].brake_max_nm *
+                  core::smooth_sign(omega, vd.motor.regen_omega_eps_radps) / r_w;
+    }
+    const double delivered = (f_drive - f_braked) / m_eff;
+    const double accel = (v_long - v_prev_) / frame;
     a_res_mps2_ += (accel - delivered - a_res_mps2_) * (1.0 - std::exp(-frame / p_.resistance_s));
   }
-  v_prev_ = v;
+  v_prev_ = v_long;
   // Speed when this decision reaches the feet, from the decisions on their way (Smith
   // predictor): the delay then stays out of the speed loop.
-  double v_pred = v;
+  double v_pred = v_long;
   {
     const double dp = p_.pedal_rate_per_s * frame;
     double h = last_.h, br = last_.brake;

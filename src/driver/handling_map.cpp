@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <stdexcept>
 
 #include "core/simulator.hpp"
 
@@ -24,6 +25,10 @@ double interp(const std::vector<double>& xs, const std::vector<double>& ys, doub
 }  // namespace
 
 HandlingMap HandlingMap::measure(const core::VehicleModel& model, const HandlingMapSettings& s) {
+  if (s.speeds_mps.empty() || !std::is_sorted(s.speeds_mps.begin(), s.speeds_mps.end()) ||
+      !(s.speeds_mps.front() > 0.0) || !(s.mu_ref > 0.0) || !(s.frame_s > 0.0))
+    throw std::invalid_argument(
+        "HandlingMap: speeds_mps must be increasing and > 0; mu_ref and frame_s > 0");
   core::VehicleDef def = model.def();
   def.cooling.enabled = false;  // heat does not act on the mechanics
   def.cooling.winding_model = false;
@@ -162,6 +167,16 @@ double HandlingMap::curvature_for(double sw, double v, double mu) const {
 }
 
 double HandlingMap::wheel_use(double ka, double v, double mu) const {
+  const double v_eq = v * std::sqrt(mu_ref_ / mu);
+  const Run& last = runs_.back();
+  if (v_eq > last.v_mps) {
+    // Faster than the fastest test: the scrub of the slowest test stays, the rest grows with
+    // a_y ∝ v² at a given curvature (as in speed_limit).
+    const double u_last = use_of_run(last, ka);
+    const double u_scrub = std::min(use_of_run(runs_.front(), ka), 0.99 * u_last);
+    const double q = v_eq / last.v_mps;
+    return std::min(u_scrub + (u_last - u_scrub) * q * q, 1.0);
+  }
   return blend(v, mu, [&](const Run& r) { return use_of_run(r, ka); });
 }
 

@@ -99,7 +99,7 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
     throw std::invalid_argument("write_route_csv: length_m must be finite > 0, spacing_m > 0");
   // Streamed row by row (constant memory for any length; the geometry forgets what is written).
   const fs::path tmp = tmp_name(file);
-  {
+  try {
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
     if (!os) throw std::runtime_error("cannot write " + tmp.string());
     fmt::memory_buffer out;
@@ -122,6 +122,10 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
     if (static_cast<double>(n) * spacing_m < length_m - 1e-9) row(length_m);
     flush();
     if (!os) throw std::runtime_error("cannot write " + tmp.string());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);  // nothing half-written is left
+    throw;
   }
   commit_tmp(tmp, file);
 }
