@@ -12,7 +12,7 @@ curvature:
   # the paper's vehicle reproduces the paper's steady average speed of 34.7 km/h on this road.
   # Calibration (scenarios/paper-8x8-soil.yaml, seeds 1–10, `make validation`), driver with the
   # handling map (per-wheel k_mu, yaw budget in S-bends):
-  #   0.013 → 37.92 km/h, 0.016 → 34.90 km/h (+0.6 %), 0.020 → 32.00 km/h, 0.026 → 29.33 km/h.
+  #   0.013 → 37.92 km/h, 0.016 → 34.72 km/h (+0.1 %), 0.020 → 32.00 km/h, 0.026 → 29.33 km/h.
   # 0.016 is kept: within ±5 % of the paper. It lies below SPEC §6.2's quasi-static estimate of
   # 0.02–0.025 1/m because this driver slows for the wheel that works hardest, not for the
   # average wheel. Std before the radius limit; the realised std after clipping at

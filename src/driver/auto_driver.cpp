@@ -101,8 +101,10 @@ void AutoDriver::update_profile(double s) {
   // the speed profile over it, computed backwards from the horizon (the distance needed to
   // brake from v_max): v(s_i) = min(v_lim(s_i), √(v(s_i+1)² + 2 a_i Δs)), with the deceleration
   // a_i the smaller of a_dec and what the friction budget k_μ μ g leaves beside the lateral
-  // acceleration v² |k| of the curve (friction circle). The profile changes only when the grid
-  // does.
+  // acceleration v² |k| of the curve, |a_x| + |a_y| <= k_μ μ g: the friction "diamond" inside
+  // the circle, because this vehicle turns in when it brakes in a turn (its yaw rate rises by
+  // up to 70 % at constant steering), so the plan brakes mostly before the bend. The profile
+  // changes only when the grid does.
   // The horizon is the distance to stop from v_max at the deceleration the plan may be left
   // with on slippery ground (k_μ μ g with μ = 0.2, the lowest of the preset roads).
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
@@ -152,9 +154,7 @@ void AutoDriver::update_profile(double s) {
     const GridPoint& g = grid_[i];
     const double vn = profile_[i + 1];
     const double a_lat = vn * vn * std::fabs(g.k_per_m);
-    const double a = std::min(
-        p_.a_dec_mps2,
-        std::sqrt(std::max(g.g_mu_mps2 * g.g_mu_mps2 - a_lat * a_lat, kMinDecel * kMinDecel)));
+    const double a = std::min(p_.a_dec_mps2, std::max(g.g_mu_mps2 - a_lat, kMinDecel));
     profile_[i] = std::min(g.v_lim_mps, std::sqrt(vn * vn + 2.0 * a));
   }
 }

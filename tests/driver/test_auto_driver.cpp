@@ -78,7 +78,8 @@ TEST(AutoDriver, StaysOnThePresetRoadsBelowItsPlan) {
                 r.max_lateral_m, r.max_over_plan_mps, r.max_lateral_use, k_mu);
     EXPECT_LT(r.max_lateral_m, 1.75) << c.road << " " << c.driver;  // half a 3.5 m lane
     // The driver holds 6 % (at least 0.25 m/s) below its plan; what is left of tracking error
-    // measured up to 0.04 m/s (novice, off-road track, crawling through its tightest turns).
+    // measured up to 0.07 m/s over seeds 1-5 (novice, off-road track, crawling through its
+    // tightest turns).
     EXPECT_LT(r.max_over_plan_mps, 0.1) << c.road << " " << c.driver;
     // Where the driver plans, no wheel uses more than k_μ laterally in the steady turn
     // (HandlingMap.SpeedLimitGivesTheWheelUseAskedFor). In the transients between — yaw
