@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -102,13 +103,18 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 /// Parses the numeric fields of one CSV line into `vals` (NaN where empty or not a number).
 void parse_numbers(const std::string& line, std::vector<double>& vals) {
+  // std::from_chars: exact like strtod, without its locale and long-number machinery (the
+  // report reads every cell of timeseries.csv, and strtod was most of its time).
   vals.clear();
-  const char* p = line.c_str();
+  const char* p = line.data();
+  const char* const last = line.data() + line.size();
   while (true) {
-    char* end = nullptr;
-    const double v = std::strtod(p, &end);
-    vals.push_back(end == p ? std::numeric_limits<double>::quiet_NaN() : v);
-    const char* comma = std::strchr(end, ',');
+    while (p < last && *p == ' ') ++p;
+    double v = 0.0;
+    const auto r = std::from_chars(p, last, v);
+    vals.push_back(r.ec == std::errc() ? v : std::numeric_limits<double>::quiet_NaN());
+    const char* comma =
+        static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(last - p)));
     if (!comma) break;
     p = comma + 1;
   }
