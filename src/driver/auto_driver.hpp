@@ -71,8 +71,6 @@ class AutoDriver final : public core::Driver {
   double lateral_offset_m() const { return lateral_m_; }
   /// Arc length of the vehicle's projection on the centre line [m].
   double route_s_m() const { return s_route_; }
-  /// The handling map in use (null before the first command when none was given).
-  const HandlingMap* handling() const { return handling_.get(); }
 
  private:
   double local_limit(double k_abs_per_m, double dk_ds_abs_per_m2, double mu) const;

@@ -50,6 +50,7 @@ class HandlingMap {
   /// Highest speed at which following |k| on μ keeps wheel_use <= `use_max` [m/s].
   double speed_limit(double k_abs_per_m, double mu, double use_max) const;
 
+ private:
   struct Run {
     double v_mps = 0.0;                 ///< test speed
     std::vector<double> steer_rad;      ///< increasing
@@ -58,10 +59,6 @@ class HandlingMap {
     std::vector<double> k_force_per_m;  ///< a_y/v², non-decreasing (running maximum)
     std::vector<double> wheel_use;      ///< non-decreasing (running maximum)
   };
-  const std::vector<Run>& runs() const { return runs_; }
-  double mu_ref() const { return mu_ref_; }
-
- private:
   // Bracketing runs and weight for an equivalent speed.
   void bracket(double v_eq, std::size_t& j, double& w) const;
   // of_run(run) blended between the runs that bracket v on μ.
