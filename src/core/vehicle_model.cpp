@@ -247,6 +247,8 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
       o.slip_x = slip_x[i];
       o.h = h_i;
       o.motor_torque_nm = t_motor;
+      o.wheel_torque_nm = t_wheel;
+      o.brake_torque_nm = m_brake;
       o.motor_speed_radps = d.gear.ratio * omega;
       o.motor_loss_w = loss.total_w;
       o.motor_copper_loss_w = loss.copper_w;

@@ -89,7 +89,9 @@ struct WheelOutputs {
   double slip = 0, slip_x = 0;          ///< combined and longitudinal slip [-]
   double h = 0;                         ///< control after the slip limiter
   double motor_torque_nm = 0, motor_speed_radps = 0, motor_loss_w = 0, motor_copper_loss_w = 0;
-  double mu = 0, f = 0;  ///< road under the wheel
+  double wheel_torque_nm = 0;  ///< motor torque at the wheel through the gear [N·m]
+  double brake_torque_nm = 0;  ///< friction brake torque against the rotation [N·m]
+  double mu = 0, f = 0;        ///< road under the wheel
   double steer_rad = 0;
 };
 

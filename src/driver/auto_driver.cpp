@@ -60,10 +60,9 @@ double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const 
     return handling_->wheel_use(k_abs, vv, mu) + yaw_use_s2_ * vv * vv * dk_ds_abs / mu;
   };
   if (use(v) <= p_.k_mu) return v;
-  double lo = 0.0, hi = v;            // use(lo) <= k_μ < use(hi); use grows with speed
   constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls
   if (v <= kCrawl_mps || use(kCrawl_mps) > p_.k_mu) return std::min(kCrawl_mps, v);
-  lo = kCrawl_mps;
+  double lo = kCrawl_mps, hi = v;  // use(lo) <= k_μ < use(hi); use grows with speed
   for (int it = 0; it < 30 && hi - lo > 1e-3; ++it) {
     const double mid = 0.5 * (lo + hi);
     (use(mid) <= p_.k_mu ? lo : hi) = mid;
@@ -93,6 +92,11 @@ void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
     x_max = std::max(x_max, std::fabs(x[i]));
   }
   yaw_use_s2_ = sum > 0 ? m.def().yaw_inertia_kgm2 * x_max / sum : 0.0;
+  // What the pedals can do: full friction-brake force and the equivalent mass of body and wheels.
+  const double r_w = m.def().tyre.rolling_radius_m;
+  f_brake_n_ = 0.0;
+  for (const core::WheelInfo& w : wheels) f_brake_n_ += w.brake_max_nm / r_w;
+  m_eff_kg_ = m.def().mass_kg + m.layout().n_wheels * m.wheel_inertia_kgm2() / (r_w * r_w);
   vehicle_known_ = true;
 }
 
@@ -318,37 +322,28 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   const double v_target_next = below(profile_min(s_cg + 1.0, s_cg + 1.0 + reach));
   const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
   // What the controls do to the speed: the motors' envelope force and the friction brakes'
-  // force at full demand, on the equivalent mass of body and wheels.
+  // force at full demand (f_brake_n_), on the equivalent mass of body and wheels (m_eff_kg_).
   const double r_w = vd.tyre.rolling_radius_m;
   const double omega_m = vd.gear.ratio * std::max(v, 0.1) / r_w;
   const double f_env = m.layout().n_motors * vd.gear.ratio * vd.gear.efficiency *
                        core::motor_torque_limit_nm(vd.motor, omega_m) / r_w;
-  double f_brake = 0.0;
-  for (const core::WheelInfo& w : m.wheels()) f_brake += w.brake_max_nm / r_w;
-  const double m_eff = vd.mass_kg + m.layout().n_wheels * m.wheel_inertia_kgm2() / (r_w * r_w);
+  const double f_brake = f_brake_n_, m_eff = m_eff_kg_;
   const auto control_accel = [&](double h, double brake) {
     return (f_env * h - f_brake * brake) / m_eff;
   };
   // The resistance the driver feels: the measured acceleration less what the controls gave,
   // smoothed over resistance_s (rolling resistance, grade, drag). What the controls gave is the
-  // wheel torque the motors deliver (after the slip limiter) and the friction brakes' torque:
-  // a slip-limited wheel is not mistaken for resistance, which would have the driver press on
-  // and lock the friction-braked wheels.
+  // torque the wheels get from the motors (after the slip limiter) less the friction brakes'
+  // torque as the model applies it (fading on a locked wheel): neither a slip-limited nor a
+  // locked wheel is mistaken for resistance, which would have the driver press on and lock the
+  // friction-braked wheels.
   if (started_) {
     sim.evaluate(out_);
-    double f_drive = 0.0;
+    double f_drive = 0.0, f_braked = 0.0;
     for (int i = 0; i < m.layout().n_wheels; ++i) {
       const core::WheelOutputs& w = out_.wheel[static_cast<std::size_t>(i)];
-      const double omega = sim.state()[static_cast<std::size_t>(m.layout().wheels + i)];
-      f_drive += core::wheel_torque_nm(vd.gear, w.motor_torque_nm, omega) / r_w;
-    }
-    // The friction brakes' torque fades at standstill as in the model (SPEC §2), so a locked
-    // wheel is not counted as braking.
-    double f_braked = 0.0;
-    for (int i = 0; i < m.layout().n_wheels; ++i) {
-      const double omega = sim.state()[static_cast<std::size_t>(m.layout().wheels + i)];
-      f_braked += last_.brake * m.wheels()[static_cast<std::size_t>(i)].brake_max_nm *
-                  core::smooth_sign(omega, vd.motor.regen_omega_eps_radps) / r_w;
+      f_drive += w.wheel_torque_nm / r_w;
+      f_braked += w.brake_torque_nm / r_w;
     }
     const double delivered = (f_drive - f_braked) / m_eff;
     const double accel = (v_long - v_prev_) / frame;
@@ -373,7 +368,8 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // because it follows what the vehicle does, not the error.
   const double e = v_target - v_pred;
   // The driver uses at most k_μ of the friction for driving and braking: what a curve takes
-  // laterally is not available along the path (friction circle, as in the plan). Braking harder
+  // laterally is not available along the path (friction circle; the plan keeps inside the
+  // diamond, which lies within it). Braking harder
   // would lock the friction-braked wheels on a slippery road and the vehicle would slide on
   // straight ahead (there is no anti-lock on the friction brakes).
   const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;

@@ -115,8 +115,11 @@ class AutoDriver final : public core::Driver {
   double k_excess_per_m_ = 0.0;  // observed curvature beyond the internal model
   double a_res_mps2_ = 0.0;      // felt resistance: measured acceleration less the controls' share
   double v_prev_ = 0.0;
-  core::Outputs out_;        // scratch: what the vehicle does now
-  double yaw_use_s2_ = 0.0;  // lateral use per yaw acceleration and friction, × μ [s²]
+  core::Outputs out_;  // scratch: what the vehicle does now
+  double yaw_use_s2_ = 0.0;
+  double f_brake_n_ = 0.0;  // friction brake force at full demand [N]
+  double m_eff_kg_ = 0.0;   // equivalent mass of body and wheels [kg]  // lateral use per yaw
+                            // acceleration and friction, × μ [s²]
   bool vehicle_known_ = false;
   double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
   bool started_ = false;

@@ -41,6 +41,9 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
   const double steer_max = sg.ratio * sg.max_steer_rad[sg.first_steered];
   const double frame = s.frame_s;
   const int frames_per_sample = std::max(1, static_cast<int>(std::lround(s.sample_s / frame)));
+  const double sample_s = frames_per_sample * frame;  // time between samples as taken [s]
+  constexpr double kSettle_s = 5.0;                   // straight ahead first, then the ramp
+  const int settle_frames = static_cast<int>(std::lround(kSettle_s / frame));
   const double pole_ahead = sg.pole_x_m - def.cg_x_from_rear_m;  // pole relative to the CG
 
   HandlingMap map;
@@ -62,13 +65,11 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
     run.k_force_per_m.push_back(0.0);
     run.wheel_use.push_back(0.0);
     std::deque<double> applied;  // steering of the last lag_frames frames
-    double k_best = 0.0;
     int no_gain = 0, at_max = 0, ay_n = 0;
     double ay_sum = 0.0;
-    constexpr int kSettleFrames = 100;  // straight ahead first, then the ramp
     for (int f = 0;; ++f) {
-      const double t_ramp = std::max(0.0, (f - kSettleFrames) * frame);
-      const double sw = f < kSettleFrames
+      const double t_ramp = std::max(0.0, (f - settle_frames) * frame);
+      const double sw = f < settle_frames
                             ? 0.0
                             : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
       const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
@@ -76,7 +77,7 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       sim.step_frame({h, sw, 0.0});
       applied.push_back(sw);
       if (static_cast<int>(applied.size()) > lag_frames + 1) applied.pop_front();
-      if (f < kSettleFrames) continue;
+      if (f < settle_frames) continue;
       sim.evaluate(out);
       ay_sum += out.ay_mps2;
       ++ay_n;
@@ -99,8 +100,7 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
         if (w.fz_n > 0 && w.mu > 0) use = std::max(use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
       }
       const double sw_lagged = applied.front();
-      if (k > k_best * 1.0005 && sw_lagged > run.steer_rad.back()) {
-        k_best = k;
+      if (k > run.k_per_m.back() * 1.0005 && sw_lagged > run.steer_rad.back()) {
         no_gain = 0;
         run.steer_rad.push_back(sw_lagged);
         run.k_per_m.push_back(k);
@@ -113,7 +113,7 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       // Stop once the vehicle turns no tighter for a second (past the first tenth of the
       // steering range, where the response is still building), or its wheels slide.
       if (sw < 0.1 * steer_max) no_gain = 0;
-      if (no_gain * s.sample_s > 1.0 || at_max * s.sample_s > 1.5 || use > 0.995) break;
+      if (no_gain * sample_s > 1.0 || at_max * sample_s > 1.5 || use > 0.995) break;
     }
     map.runs_.push_back(std::move(run));
   }
