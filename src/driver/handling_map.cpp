@@ -24,11 +24,42 @@ double interp(const std::vector<double>& xs, const std::vector<double>& ys, doub
 
 }  // namespace
 
+// Step-steer test at v_test: the times the pole point's path curvature r/v takes to reach 63 %
+// and 95 % of its settled value (linear between frames).
+void HandlingMap::step_response(const core::VehicleModel& m, const core::Route& road, double v_test,
+                                const HandlingMapSettings& s, Run& run) {
+  core::SolverSettings solver;
+  solver.frame_s = s.step_frame_s;
+  core::Simulator sim(m, road, solver, m.initial_state(v_test));
+  const int n = std::max(6, static_cast<int>(std::lround(s.step_time_s / s.step_frame_s)));
+  std::vector<double> t(static_cast<std::size_t>(n) + 1, 0.0), k(t.size(), 0.0);
+  for (int f = 1; f <= n; ++f) {
+    const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+    const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
+    sim.step_frame({h, s.step_steer_rad, 0.0});
+    t[static_cast<std::size_t>(f)] = f * s.step_frame_s;
+    k[static_cast<std::size_t>(f)] = sim.state()[core::kYawRate] / std::max(v, 0.1);
+  }
+  double k_end = 0.0;
+  const int tail = n / 6;
+  for (int f = n - tail + 1; f <= n; ++f) k_end += k[static_cast<std::size_t>(f)] / tail;
+  const auto reach = [&](double share) {
+    for (std::size_t f = 1; f < t.size(); ++f)
+      if (k[f] >= share * k_end)
+        return t[f - 1] + (share * k_end - k[f - 1]) / (k[f] - k[f - 1]) * (t[f] - t[f - 1]);
+    return t.back();
+  };
+  run.t63_s = reach(0.632);
+  run.t95_s = reach(0.95);
+}
+
 HandlingMap HandlingMap::measure(const core::VehicleModel& model, const HandlingMapSettings& s) {
   if (s.speeds_mps.empty() || !std::is_sorted(s.speeds_mps.begin(), s.speeds_mps.end()) ||
-      !(s.speeds_mps.front() > 0.0) || !(s.mu_ref > 0.0) || !(s.frame_s > 0.0))
+      !(s.speeds_mps.front() > 0.0) || !(s.mu_ref > 0.0) || !(s.frame_s > 0.0) ||
+      !(s.step_steer_rad > 0.0) || !(s.step_frame_s > 0.0) || !(s.step_time_s > 0.0))
     throw std::invalid_argument(
-        "HandlingMap: speeds_mps must be increasing and > 0; mu_ref and frame_s > 0");
+        "HandlingMap: speeds_mps must be increasing and > 0; mu_ref, frame_s and the step "
+        "test's steer, frame and time > 0");
   core::VehicleDef def = model.def();
   def.cooling.enabled = false;  // heat does not act on the mechanics
   def.cooling.winding_model = false;
@@ -115,6 +146,7 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       if (sw < 0.1 * steer_max) no_gain = 0;
       if (no_gain * sample_s > 1.0 || at_max * sample_s > 1.5 || use > 0.995) break;
     }
+    step_response(m, road, v_test, s, run);
     map.runs_.push_back(std::move(run));
   }
   return map;
@@ -151,7 +183,14 @@ double HandlingMap::blend(double v, double mu, F of_run) const {
 }
 
 double HandlingMap::use_of_run(const Run& r, double ka) {
-  return ka > r.k_force_per_m.back() ? 1.0 : interp(r.k_force_per_m, r.wheel_use, ka);
+  // The ramp is close to steady, not steady, and the two ways of pairing a sample's wheel use
+  // with a curvature err in opposite directions: at speed the side forces lag the yaw, so the
+  // yaw's curvature r/v runs ahead of the use; at low speed the side slip of a tight turn builds
+  // up with the steering, and the side force that builds it inflates a_y/v² while the wheels'
+  // use is mostly the scrub the turn's geometry sets. The larger of the two is kept (both are
+  // the same in a steady turn). Beyond the tightest turn of the test: 1.
+  if (ka > std::min(r.k_force_per_m.back(), r.k_per_m.back())) return 1.0;
+  return std::max(interp(r.k_force_per_m, r.wheel_use, ka), interp(r.k_per_m, r.wheel_use, ka));
 }
 
 double HandlingMap::steer_for(double k, double v, double mu) const {
@@ -178,6 +217,25 @@ double HandlingMap::wheel_use(double ka, double v, double mu) const {
     return std::min(u_scrub + (u_last - u_scrub) * q * q, 1.0);
   }
   return blend(v, mu, [&](const Run& r) { return use_of_run(r, ka); });
+}
+
+double HandlingMap::curvature_limit(double v, double mu, double use_max) const {
+  double hi = 0.0;  // beyond every test's tightest turn the use is 1
+  for (const Run& r : runs_) hi = std::max(hi, std::min(r.k_force_per_m.back(), r.k_per_m.back()));
+  if (wheel_use(hi, v, mu) <= use_max) return hi;
+  double lo = 0.0;  // wheel_use(lo) <= use_max < wheel_use(hi); the use grows with |k|
+  if (wheel_use(lo, v, mu) > use_max) return 0.0;
+  for (int it = 0; it < 40 && hi - lo > 1e-6; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (wheel_use(mid, v, mu) <= use_max ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+double HandlingMap::turn_response_s(double v, double mu, bool settled) const {
+  // Same slip state at the equivalent speed; the same path then takes √(μ_ref/μ) of the time.
+  return std::sqrt(mu_ref_ / mu) *
+         blend(v, mu, [&](const Run& r) { return settled ? r.t95_s : r.t63_s; });
 }
 
 double HandlingMap::speed_limit(double ka, double mu, double use_max) const {

@@ -30,6 +30,11 @@ struct HandlingMapSettings {
   /// proportion to speed (the path answers the steering later the faster the vehicle goes) [s]
   double response_lag_s = 0.25;
   double sample_s = 0.1;  ///< time between samples [s], >= frame_s
+  /// Step-steer test at each speed: steering-wheel step, small enough to stay in the linear
+  /// range at the fastest test speed [rad], > 0 ...
+  double step_steer_rad = 0.03;
+  double step_frame_s = 0.01;  ///< ... held over frames of this length [s], > 0 ...
+  double step_time_s = 3.0;    ///< ... for this long, the last sixth taken as settled [s], > 0
 };
 
 class HandlingMap {
@@ -47,6 +52,12 @@ class HandlingMap {
   /// Largest lateral friction use of any wheel when following |k| at v on μ [-]; 1 beyond what
   /// the vehicle can do.
   double wheel_use(double k_abs_per_m, double v_mps, double mu) const;
+  /// Largest |k| that keeps wheel_use <= `use_max` at v on μ [1/m] (0 where even straight
+  /// ahead uses more).
+  double curvature_limit(double v_mps, double mu, double use_max) const;
+  /// Time the path curvature takes to reach 63 % (`settled` false) or 95 % (true) of its new
+  /// value after a step of the steering wheel, at v on μ [s] (step-steer test, ISO 7401).
+  double turn_response_s(double v_mps, double mu, bool settled) const;
   /// Highest speed at which following |k| on μ keeps wheel_use <= `use_max` [m/s].
   double speed_limit(double k_abs_per_m, double mu, double use_max) const;
 
@@ -58,7 +69,11 @@ class HandlingMap {
                                         ///< vehicle turns no tighter)
     std::vector<double> k_force_per_m;  ///< a_y/v², non-decreasing (running maximum)
     std::vector<double> wheel_use;      ///< non-decreasing (running maximum)
+    double t63_s = 0.0, t95_s = 0.0;    ///< step-steer response times
   };
+  // Step-steer test at v_test on `road`: fills run.t63_s and run.t95_s.
+  static void step_response(const core::VehicleModel& m, const core::Route& road, double v_test,
+                            const HandlingMapSettings& s, Run& run);
   // Bracketing runs and weight for an equivalent speed.
   void bracket(double v_eq, std::size_t& j, double& w) const;
   // of_run(run) blended between the runs that bracket v on μ.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "../core/sim_fixture.hpp"
 #include "core/simulator.hpp"
@@ -73,12 +74,13 @@ TEST(HandlingMap, SlowTurnOfATwoAxleTruckIsAckermann) {
 TEST(HandlingMap, OtherFrictionLevelsFollowBySimilarity) {
   // The map is measured on μ_ref = 0.2 and scaled to μ by v_eq = v √(μ_ref/μ). Steady turns
   // simulated directly on μ = 0.6 and 0.85 must give the curvature and the wheel use the map
-  // predicts.
+  // predicts, at speed and in the tight slow turns where the unsteered axles' scrub dominates.
   const core::VehicleModel m(core::paper_8x8(), {});
   const auto map = driver::HandlingMap::measure(m);
   double worst_k = 0, worst_use = 0;
   for (const double mu : {0.6, 0.85})
-    for (const auto& [sw, v] : {std::pair{0.8, 9.0}, {1.5, 7.0}, {0.3, 20.0}}) {
+    for (const auto& [sw, v] :
+         {std::pair{0.8, 9.0}, {1.5, 7.0}, {0.3, 20.0}, {2.0, 2.5}, {3.0, 3.5}}) {
       const SteadyTurn t = steady_turn(m, sw, v, mu);
       const double k_map = map.curvature_for(sw, v, mu);
       const double use_map = map.wheel_use(t.k_per_m, v, mu);
@@ -102,5 +104,45 @@ TEST(HandlingMap, SpeedLimitGivesTheWheelUseAskedFor) {
       EXPECT_NEAR(map.wheel_use(k, v, mu), 0.5, 1e-6) << "mu " << mu << " k " << k;
       // Lateral acceleration stays below what the friction allows.
       EXPECT_LT(v * v * k, 0.5 * mu * core::kGravity_mps2) << "mu " << mu << " k " << k;
+      // The curvature limit at that speed is that curvature (the two are inverse).
+      EXPECT_NEAR(map.curvature_limit(v, mu, 0.5), k, 1e-3 * k) << "mu " << mu << " k " << k;
     }
+}
+
+TEST(HandlingMap, TurnResponseTimesMatchAStepSteer) {
+  // Step of the steering wheel (ISO 7401) simulated directly on μ = 0.8: the times the path
+  // curvature r/v takes to reach 63 % and 95 % of its settled value, against the map's
+  // (measured on μ_ref = 0.2, scaled by similarity).
+  const core::VehicleModel m(core::paper_8x8(), {});
+  const auto map = driver::HandlingMap::measure(m);
+  core::RoadPoint rp;
+  rp.mu = 0.8;
+  const core::ConstantRoute road(rp, 1e9);
+  for (const double v : {6.0, 12.0, 23.0}) {
+    core::SolverSettings solver;
+    solver.frame_s = 0.005;
+    core::Simulator sim(m, road, solver, m.initial_state(v));
+    std::vector<double> k;
+    for (int f = 0; f < 800; ++f) {  // 4 s
+      const double vv = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+      sim.step_frame({std::clamp(0.05 + 2.0 * (v - vv), -1.0, 1.0), 0.03, 0.0});
+      k.push_back(sim.state()[core::kYawRate] / vv);
+    }
+    double k_end = 0.0;
+    for (std::size_t f = k.size() - 100; f < k.size(); ++f) k_end += k[f] / 100.0;
+    const auto reach = [&](double share) {
+      std::size_t f = 0;
+      while (f < k.size() && k[f] < share * k_end) ++f;
+      return (static_cast<double>(f) + 1.0) * solver.frame_s;
+    };
+    const double t63 = reach(0.632), t95 = reach(0.95);
+    const double m63 = map.turn_response_s(v, 0.8, false), m95 = map.turn_response_s(v, 0.8, true);
+    std::printf("v %4.1f m/s on mu 0.8: t63 sim %.3f map %.3f s, t95 sim %.3f map %.3f s\n", v, t63,
+                m63, t95, m95);
+    // Residuals: t63 within 14 %; t95, the slow tail, 27 %, 68 % and 10 % — the similarity holds
+    // less well for it. The driver uses t95 only above its own 0.3 s answer time
+    // (AutoDriverParams::yaw_lag_s), which is what is asserted for it.
+    EXPECT_NEAR(m63, t63, 0.3 * t63);
+    EXPECT_NEAR(std::max(m95, 0.3), std::max(t95, 0.3), 0.2 * std::max(t95, 0.3));
+  }
 }
