@@ -11,14 +11,14 @@ curvature:
   # CALIBRATED: sigma_k_per_m is the one number tuned so that the "average" automatic driver on
   # the paper's vehicle reproduces the paper's steady average speed of 34.7 km/h on this road.
   # Calibration (scenarios/paper-8x8-soil.yaml, seeds 1–10, `make validation`), driver with the
-  # handling map (per-wheel k_mu, yaw budget in S-bends):
-  #   0.013 → 37.92 km/h, 0.016 → 34.72 km/h (+0.1 %), 0.020 → 32.00 km/h, 0.026 → 29.33 km/h.
-  # 0.016 is kept: within ±5 % of the paper. It lies below SPEC §6.2's quasi-static estimate of
-  # 0.02–0.025 1/m because this driver slows for the wheel that works hardest, not for the
-  # average wheel. Std before the radius limit; the realised std after clipping at
-  # 1/min_radius_m is printed by `iwdsim route`. Changing the driver or this value invalidates
-  # the calibration: redo it (docs/validation.md).
-  sigma_k_per_m: 0.016
+  # handling map, per-wheel k_mu and its 25 % lateral reserve:
+  #   0.010 → 36.91 km/h, 0.0115 → 34.61 km/h (−0.3 %), 0.012 → 33.91 km/h.
+  # 0.0115 is kept: within ±5 % of the paper. It lies below SPEC §6.2's quasi-static estimate of
+  # 0.02–0.025 because this driver slows for the wheel that works hardest, not for the average
+  # wheel, and plans steady turns at 75 % of its k_mu. Std before the radius limit; the realised
+  # std after clipping at 1/min_radius_m is printed by `iwdsim route`. Changing the driver or
+  # this value invalidates the calibration: redo it (docs/validation.md).
+  sigma_k_per_m: 0.0115
   min_radius_m: 30         # SPEC §6.2, design norms for 30–40 km/h roads: R_min 30–60 m
   correlation:
     model: exponential_cosine

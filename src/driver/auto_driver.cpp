@@ -12,6 +12,11 @@
 
 namespace iwdsim::driver {
 
+namespace {
+constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls [m/s]
+constexpr double kMinDecel = 0.1;   // some braking is always possible [m/s²]
+}  // namespace
+
 AutoDriverParams auto_driver_preset(const std::string& q) {
   AutoDriverParams p;
   p.qualification = q;
@@ -21,21 +26,21 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
     p.k_mu = 0.4;
     p.ay_max_mps2 = 1.5;
     p.a_dec_mps2 = 1.0;
-    p.turn_observer_s = 0.5;
+    p.turn_observer_s = 0.25;
   } else if (q == "average") {
     p.reaction_s = 0.4;
     p.preview_s = 1.0;
     p.k_mu = 0.55;
     p.ay_max_mps2 = 2.5;
     p.a_dec_mps2 = 1.5;
-    p.turn_observer_s = 0.3;
+    p.turn_observer_s = 0.15;
   } else if (q == "expert") {
     p.reaction_s = 0.25;
     p.preview_s = 1.5;
     p.k_mu = 0.7;
     p.ay_max_mps2 = 3.5;
     p.a_dec_mps2 = 2.5;
-    p.turn_observer_s = 0.2;
+    p.turn_observer_s = 0.1;
   } else {
     throw std::invalid_argument("unknown driver qualification '" + q + "'");
   }
@@ -59,13 +64,15 @@ double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const 
   const auto use = [&](double vv) {
     return handling_->wheel_use(k_abs, vv, mu) + yaw_use_s2_ * vv * vv * dk_ds_abs / mu;
   };
-  if (use(v) <= p_.k_mu) return v;
-  constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls
-  if (v <= kCrawl_mps || use(kCrawl_mps) > p_.k_mu) return std::min(kCrawl_mps, v);
+  // Steady turns are planned at k_μ (1 − reserve): the rest is left for corrections and for the
+  // vehicle turning in when it slows.
+  const double u_plan = p_.k_mu * (1.0 - p_.lateral_reserve);
+  if (use(v) <= u_plan) return v;
+  if (v <= kCrawl_mps || use(kCrawl_mps) > u_plan) return std::min(kCrawl_mps, v);
   double lo = kCrawl_mps, hi = v;  // use(lo) <= k_μ < use(hi); use grows with speed
   for (int it = 0; it < 30 && hi - lo > 1e-3; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (use(mid) <= p_.k_mu ? lo : hi) = mid;
+    (use(mid) <= u_plan ? lo : hi) = mid;
   }
   return lo;
 }
@@ -92,6 +99,14 @@ void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
     x_max = std::max(x_max, std::fabs(x[i]));
   }
   yaw_use_s2_ = sum > 0 ? m.def().yaw_inertia_kgm2 * x_max / sum : 0.0;
+  // Where the wheels are along the road, from the centre of mass, on the 1 m grid.
+  double x_lo = 0.0, x_hi = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x_lo = std::min(x_lo, x[i]);
+    x_hi = std::max(x_hi, x[i]);
+  }
+  footprint_behind_ = static_cast<long>(std::ceil(-x_lo));
+  footprint_ahead_ = static_cast<long>(std::ceil(x_hi));
   // What the pedals can do: full friction-brake force and the equivalent mass of body and wheels.
   const double r_w = m.def().tyre.rolling_radius_m;
   f_brake_n_ = 0.0;
@@ -105,10 +120,12 @@ void AutoDriver::update_profile(double s) {
   // the speed profile over it, computed backwards from the horizon (the distance needed to
   // brake from v_max): v(s_i) = min(v_lim(s_i), √(v(s_i+1)² + 2 a_i Δs)), with the deceleration
   // a_i the smaller of a_dec and what the friction budget k_μ μ g leaves beside the lateral
-  // acceleration v² |k| of the curve, |a_x| + |a_y| <= k_μ μ g: the friction "diamond" inside
-  // the circle, because this vehicle turns in when it brakes in a turn (its yaw rate rises by
-  // up to 70 % at constant steering), so the plan brakes mostly before the bend. The profile
-  // changes only when the grid does.
+  // share of the wheel that works hardest in the curve (use × μ g, handling map), plus what the
+  // grade gives (g sin α; negative downhill): a per-wheel friction "diamond" inside the circle,
+  // because this vehicle turns in when it brakes in a turn (its yaw rate rises by 35-70 % at
+  // constant steering), so the plan brakes mostly before the bend. Rolling resistance is not
+  // counted on: it varies, and it shifts the load forward as braking does. The profile changes
+  // only when the grid does.
   // The horizon is the distance to stop from v_max at the deceleration the plan may be left
   // with on slippery ground (k_μ μ g with μ = 0.2, the lowest of the preset roads).
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
@@ -130,53 +147,74 @@ void AutoDriver::update_profile(double s) {
     k_behind_ = route_.at(static_cast<double>(s0) - 1.0).curvature_per_m;
   }
   const double end = route_.length_m();
-  while (static_cast<long>(grid_.size()) < horizon + 3) {
+  const long n_ahead = footprint_ahead_;
+  while (static_cast<long>(grid_.size()) < horizon + 3 + n_ahead) {
     const double sg = static_cast<double>(grid_s0_ + static_cast<long>(grid_.size()));
     // Past the end of a finite route the road is its end values, and the driver keeps its speed
     // (the run stops there).
     const core::RoadPoint rp = route_.at(std::min(sg, end));
-    GridPoint g{rp.curvature_per_m, rp.mu, sg <= end ? 0.0 : v_max,
-                p_.k_mu * rp.mu * core::kGravity_mps2};
-    grid_.push_back(g);
+    const double cos_a = 1.0 / std::sqrt(1.0 + rp.grade * rp.grade);
+    grid_.push_back({rp.curvature_per_m, rp.mu, sg <= end ? 0.0 : v_max, 0.0,
+                     core::kGravity_mps2 * rp.grade * cos_a});  // g sin α
     changed = true;
   }
-  // Local limits where both neighbours are known (|dk/ds| by central differences over ±1 m; the
-  // road's shortest features are longer).
-  for (std::size_t i = 0; i + 1 < grid_.size(); ++i) {
+  // Local limits where the neighbours are known: |dk/ds| by central differences over ±1 m (the
+  // road's shortest features are longer), and the friction the limit and the braking budget
+  // use the lowest under the vehicle's wheels when its centre of mass is at the point, from
+  // footprint_behind_ m behind to footprint_ahead_ m ahead: the rear wheels are still on the
+  // slippery patch the front wheels have left.
+  const auto mu_of = [&](long j) {
+    return j >= 0 ? grid_[static_cast<std::size_t>(j)].mu
+                  : route_.at(static_cast<double>(grid_s0_ + j)).mu;  // behind the grid
+  };
+  const std::size_t n = grid_.size() - 1 - static_cast<std::size_t>(n_ahead);  // ready points
+  for (std::size_t i = 0; i < n; ++i) {
     GridPoint& g = grid_[i];
-    if (g.v_lim_mps > 0.0) continue;
+    if (g.g_mu_mps2 > 0.0) continue;
+    double mu = g.mu;
+    const long ii = static_cast<long>(i);
+    for (long j = ii - footprint_behind_; j <= ii + n_ahead; ++j) mu = std::min(mu, mu_of(j));
+    g.g_mu_mps2 = p_.k_mu * mu * core::kGravity_mps2;
+    if (g.v_lim_mps > 0.0) continue;  // past the route's end
     const double k_prev = i == 0 ? k_behind_ : grid_[i - 1].k_per_m;
     const double dk = std::fabs(grid_[i + 1].k_per_m - k_prev) / 2.0;
-    g.v_lim_mps = local_limit(std::fabs(g.k_per_m), dk, g.mu);
+    g.v_lim_mps = local_limit(std::fabs(g.k_per_m), dk, mu);
   }
   if (!changed) return;
-  constexpr double kMinDecel = 0.1;        // some braking is always possible [m/s²]
-  const std::size_t n = grid_.size() - 1;  // the last point waits for its neighbour
   profile_.resize(n);
   profile_[n - 1] = grid_[n - 1].v_lim_mps;
   for (std::size_t i = n - 1; i-- > 0;) {
     const GridPoint& g = grid_[i];
     const double vn = profile_[i + 1];
-    const double a_lat = vn * vn * std::fabs(g.k_per_m);
-    const double a = std::min(p_.a_dec_mps2, std::max(g.g_mu_mps2 - a_lat, kMinDecel));
-    profile_[i] = std::min(g.v_lim_mps, std::sqrt(vn * vn + 2.0 * a));
+    // The hardest-working wheel's lateral share, as a deceleration: use × μ g.
+    const double mu = g.g_mu_mps2 / (p_.k_mu * core::kGravity_mps2);
+    const double a_lat =
+        handling_->wheel_use(std::fabs(g.k_per_m), vn, mu) * mu * core::kGravity_mps2;
+    // Negative where even the budget's braking cannot hold the speed downhill: the speed then
+    // grows along the descent and the plan enters it slower (but not below a crawl).
+    const double a = std::min(p_.a_dec_mps2, g.g_mu_mps2 - a_lat + g.grade_mps2);
+    profile_[i] =
+        std::min(g.v_lim_mps, std::sqrt(std::max(vn * vn + 2.0 * a, kCrawl_mps * kCrawl_mps)));
   }
 }
 
 AutoDriver::GridPoint AutoDriver::grid_at(double s) const {
   const double u = s - static_cast<double>(grid_s0_);
-  if (u < 0.0 || u > static_cast<double>(grid_.size() - 2)) {
+  const std::size_t n = profile_.size();  // points with their limits known
+  if (u < 0.0 || u > static_cast<double>(n - 1)) {
     const core::RoadPoint rp = route_.at(s);  // outside the grid (rare): ask the route
     return {rp.curvature_per_m, rp.mu, local_limit(std::fabs(rp.curvature_per_m), 0.0, rp.mu),
-            p_.k_mu * rp.mu * core::kGravity_mps2};
+            p_.k_mu * rp.mu * core::kGravity_mps2,
+            core::kGravity_mps2 * rp.grade / std::sqrt(1.0 + rp.grade * rp.grade)};
   }
-  const auto i = std::min(static_cast<std::size_t>(u), grid_.size() - 3);
+  const auto i = std::min(static_cast<std::size_t>(u), n - 2);
   const double w = u - static_cast<double>(i);
   const GridPoint& a = grid_[i];
   const GridPoint& b = grid_[i + 1];
   return {a.k_per_m + w * (b.k_per_m - a.k_per_m), a.mu + w * (b.mu - a.mu),
           a.v_lim_mps + w * (b.v_lim_mps - a.v_lim_mps),
-          a.g_mu_mps2 + w * (b.g_mu_mps2 - a.g_mu_mps2)};
+          a.g_mu_mps2 + w * (b.g_mu_mps2 - a.g_mu_mps2),
+          a.grade_mps2 + w * (b.grade_mps2 - a.grade_mps2)};
 }
 
 double AutoDriver::profile_at(double s) const {
@@ -217,7 +255,7 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   planned_mps_ = std::min(profile_at(s_route_), local_limit_mps_);
 
   core::DriverInput cmd = pedal_command(sim, v, here);
-  cmd.steer_wheel_rad = steer_command(sim, v, here.mu);
+  cmd.steer_wheel_rad = steer_command(sim, v, here.mu, here.g_mu_mps2);
   started_ = true;
 
   // Reaction delay: what the driver decided τ ago reaches the controls now.
@@ -240,13 +278,15 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   return out;
 }
 
-double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu) {
+double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu,
+                                 double g_mu_mps2) {
   // Two-level steering (anticipatory and compensatory, Donges 1978) from where the steering
   // pole point (the body point without side slip in the Ackermann geometry, SPEC §1.2) will be
-  // when this decision has reached the wheels (τ) and the vehicle has answered it (yaw_lag_s).
+  // when this decision has reached the wheels (τ) and the vehicle has answered it: the answer
+  // time is the step-steer settling time t95 of the handling map, at least yaw_lag_s.
   // The driver knows what he has already set in motion: the path is predicted from the
   // decisions on their way, their path curvature taken from the handling map, with the
-  // curvature relaxing to it at yaw_lag_s from what the vehicle does now.
+  // curvature relaxing to it over the answer time from what the vehicle does now.
   const auto& y = sim.state();
   const core::VehicleModel& m = sim.model();
   const core::SteeringGeometry& sg = m.steering();
@@ -259,11 +299,16 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu
   double course = yaw;
   if (v > 0.5) course += std::atan2(y[core::kVy] + r0 * pole_ahead, y[core::kVx]);
   double k = v > 0.5 ? r0 / v : k_last_per_m_;
-  const double decay = std::exp(-frame / p_.yaw_lag_s);
+  const double v_map = std::max(v, 0.5);
+  const double yaw_lag = std::max(p_.yaw_lag_s, handling_->turn_response_s(v_map, mu, true));
+  const double decay = std::exp(-frame / yaw_lag);
   // What the vehicle turns beyond the handling map (braking or driving in the turn, grade,
-  // wind): the measured curvature against the driver's internal model of the applied steering,
+  // wind): the measured curvature against the driver's internal model of the applied steering
+  // (the map's steady curvature, reached at the vehicle's own step-steer time constant t63),
   // smoothed over turn_observer_s. It is expected to persist and is steered against.
-  k_model_per_m_ = k_last_per_m_ + (k_model_per_m_ - k_last_per_m_) * decay;
+  const double decay_model =
+      std::exp(-frame / std::max(handling_->turn_response_s(v_map, mu, false), frame));
+  k_model_per_m_ = k_last_per_m_ + (k_model_per_m_ - k_last_per_m_) * decay_model;
   if (v > 0.5)
     k_excess_per_m_ +=
         (k - k_model_per_m_ - k_excess_per_m_) * (1.0 - std::exp(-frame / p_.turn_observer_s));
@@ -281,9 +326,9 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu
     advance(d.k_ss_per_m);
     k_held = d.k_ss_per_m;
   }
-  const long n_answer = std::lround(p_.yaw_lag_s / frame);
+  const long n_answer = std::lround(yaw_lag / frame);
   for (long i = 0; i < n_answer; ++i) advance(k_held);
-  const double t_ahead = p_.reaction_s + p_.yaw_lag_s;
+  const double t_ahead = p_.reaction_s + yaw_lag;
 
   // Errors there against the centre line, and the road's curvature there (anticipation).
   const auto at = geometry_.project(px, py, s_route_ + pole_ahead + v * t_ahead, 20.0);
@@ -292,7 +337,21 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu
   // Compensation towards the centre line one preview distance further on (the linearised
   // pure-pursuit law: it meets the line there).
   const double look = std::max(p_.preview_min_m, p_.preview_s * v);
-  const double kappa = k_road - 2.0 * (at.lateral_m + look * psi_e) / (look * look);
+  double kappa = k_road - 2.0 * (at.lateral_m + look * psi_e) / (look * look);
+  // k_μ is the hard limit: the corrections ask no more curvature than keeps the hardest-working
+  // wheel at k_μ at this speed on the lowest friction under the wheels (unless the road itself
+  // asks for more), and change it no faster than the yaw acceleration that the rest of the
+  // budget allows (as in the plan's S-bend term, ψ̈ = v dk/dt).
+  const double mu_fp = g_mu_mps2 / (p_.k_mu * core::kGravity_mps2);
+  const double k_cap =
+      std::max(handling_->curvature_limit(v_map, mu_fp, p_.k_mu), std::fabs(k_road));
+  kappa = std::clamp(kappa, -k_cap, k_cap);
+  constexpr double kRateFloor = 0.05;  // share of k_μ always left for steering [-]
+  const double room = std::max(p_.k_mu - handling_->wheel_use(std::fabs(kappa), v_map, mu_fp),
+                               kRateFloor * p_.k_mu);
+  const double dk = room * mu_fp / (yaw_use_s2_ * std::max(v, 1.0)) * frame;
+  kappa = std::clamp(kappa, kappa_prev_per_m_ - dk, kappa_prev_per_m_ + dk);
+  kappa_prev_per_m_ = kappa;
   // Through the vehicle's steady steering (handling map), within the steering's reach.
   const double steer_max = sg.ratio * sg.max_steer_rad[sg.first_steered];
   return std::clamp(handling_->steer_for(kappa - k_excess_per_m_, std::max(v, 0.5), mu), -steer_max,
@@ -321,15 +380,20 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // is left to the feedback, capped by the friction).
   const double v_target_next = below(profile_min(s_cg + 1.0, s_cg + 1.0 + reach));
   const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
-  // What the controls do to the speed: the motors' envelope force and the friction brakes'
-  // force at full demand (f_brake_n_), on the equivalent mass of body and wheels (m_eff_kg_).
+  // What the controls do to the speed: the motors' envelope force driving (through the gear
+  // at η) and regenerating (at 1/η, fading near standstill as the motor model does, SPEC §2.1),
+  // and the friction brakes' force at full demand (f_brake_n_), on the equivalent mass of body
+  // and wheels (m_eff_kg_).
   const double r_w = vd.tyre.rolling_radius_m;
-  const double omega_m = vd.gear.ratio * std::max(v, 0.1) / r_w;
-  const double f_env = m.layout().n_motors * vd.gear.ratio * vd.gear.efficiency *
-                       core::motor_torque_limit_nm(vd.motor, omega_m) / r_w;
+  const double omega_w = std::max(v, 0.1) / r_w;
+  const double f_motors = m.layout().n_motors * vd.gear.ratio *
+                          core::motor_torque_limit_nm(vd.motor, vd.gear.ratio * omega_w) / r_w;
+  const double f_env = f_motors * vd.gear.efficiency;
+  const double f_regen =
+      f_motors / vd.gear.efficiency * core::smooth_sign(omega_w, vd.motor.regen_omega_eps_radps);
   const double f_brake = f_brake_n_, m_eff = m_eff_kg_;
   const auto control_accel = [&](double h, double brake) {
-    return (f_env * h - f_brake * brake) / m_eff;
+    return ((h >= 0.0 ? f_env : f_regen) * h - f_brake * brake) / m_eff;
   };
   // The resistance the driver feels: the measured acceleration less what the controls gave,
   // smoothed over resistance_s (rolling resistance, grade, drag). What the controls gave is the
@@ -372,21 +436,30 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // diamond, which lies within it). Braking harder
   // would lock the friction-braked wheels on a slippery road and the vehicle would slide on
   // straight ahead (there is no anti-lock on the friction brakes).
-  const double g_mu = p_.k_mu * here.mu * core::kGravity_mps2;
+  const double g_mu = here.g_mu_mps2;
   const double a_lat = v * v * std::fabs(here.k_per_m);
   const double a_cap = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0));
-  constexpr double kMinDecel = 0.1;  // some braking is always possible [m/s²], as in the plan
-  const double a_dem =
-      std::clamp(a_ff + p_.speed_gain_per_s * e, -std::max(a_cap, kMinDecel), a_cap);
+  // On a descent steeper than that budget can hold (the plan crawls there), the wheels brake
+  // with the friction the road gives, μ g.
+  const double g_full = g_mu / p_.k_mu;
+  const double a_brake = g_mu + here.grade_mps2 < kMinDecel
+                             ? std::sqrt(std::max(g_full * g_full - a_lat * a_lat, 0.0))
+                             : a_cap;
+  // The caps bound what the wheels do: braking of a_brake beyond what the resistance (grade,
+  // rolling, drag) already gives.
+  const double a_dem = std::clamp(a_ff + p_.speed_gain_per_s * e,
+                                  std::min(a_res_mps2_ - a_brake, -kMinDecel), a_cap);
   // Force asked of the wheels; what regeneration cannot give goes to the friction brakes.
   const double f_need = m_eff * (a_dem - a_res_mps2_);
   core::DriverInput cmd;
-  if (f_env > 0 && f_need >= -f_env) {
-    cmd.h = std::clamp(f_need / f_env, -1.0, 1.0);
+  if (f_need >= 0.0) {
+    cmd.h = f_env > 0 ? std::min(f_need / f_env, 1.0) : 0.0;
+  } else if (f_need >= -f_regen) {
+    cmd.h = std::max(f_need / f_regen, -1.0);
   } else {
     cmd.h = -1.0;
     cmd.brake =
-        f_brake > 0 ? std::clamp(p_.brake_gain * (-f_need - f_env) / f_brake, 0.0, 1.0) : 0.0;
+        f_brake > 0 ? std::clamp(p_.brake_gain * (-f_need - f_regen) / f_brake, 0.0, 1.0) : 0.0;
   }
   return cmd;
 }

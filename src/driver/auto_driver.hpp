@@ -22,6 +22,9 @@ struct AutoDriverParams {
   double preview_s = 1.0;      ///< preview time of the steering target [s], (0, 10]
   double preview_min_m = 6.0;  ///< shortest preview distance, about a vehicle length [m], > 0
   double k_mu = 0.55;  ///< largest share of the friction any wheel may use laterally [-], (0, 1]
+  /// Share of k_μ the speed plan keeps free for steering corrections and for the vehicle
+  /// turning in when it slows [-], [0, 0.9]: steady turns are planned at k_μ (1 − reserve).
+  double lateral_reserve = 0.25;
   double ay_max_mps2 = 2.5;  ///< lateral acceleration the driver accepts [m/s²], > 0
   double a_dec_mps2 = 1.5;   ///< braking deceleration used to slow for what is ahead [m/s²], > 0
   double v_max_kmh = 90.0;   ///< highest speed the driver chooses [km/h], > 0
@@ -34,10 +37,13 @@ struct AutoDriverParams {
   double pedal_rate_per_s = 2.0;  ///< fastest change of h and of brake a foot makes [1/s], > 0
   double steer_rate_radps = 6.0;  ///< fastest steering-wheel speed [rad/s], > 0
   /// How fast the driver notices that the vehicle turns more or less than he expects [s], > 0.
-  /// Quicker for a quicker driver: slower than about τ/0.8 it lags braking in turns, quicker
-  /// than τ it chases its own delayed corrections.
-  double turn_observer_s = 0.3;
-  double yaw_lag_s = 0.3;  ///< the driver's idea of how fast the turn follows the steering [s], > 0
+  /// Quicker for a quicker driver (presets τ/2.4 to τ/2.7); slower, it lags the turn-in under
+  /// braking. Its internal model follows the vehicle's measured step-steer response, so a quick
+  /// observer does not chase the driver's own delayed corrections.
+  double turn_observer_s = 0.15;
+  /// Shortest time the driver allows the vehicle to answer the steering [s], > 0; it uses the
+  /// vehicle's step-steer settling time (handling map, t95) where that is longer.
+  double yaw_lag_s = 0.3;
 };
 
 /// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.
@@ -81,7 +87,7 @@ class AutoDriver final : public core::Driver {
   double profile_at(double s_m) const;
   /// Lowest profile speed over [s_from, s_to] [m/s].
   double profile_min(double s_from_m, double s_to_m) const;
-  double steer_command(const core::Simulator& sim, double v_mps, double mu);
+  double steer_command(const core::Simulator& sim, double v_mps, double mu, double g_mu_mps2);
   struct GridPoint;
   core::DriverInput pedal_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
 
@@ -91,10 +97,12 @@ class AutoDriver final : public core::Driver {
   std::shared_ptr<const HandlingMap> handling_;
   // Road ahead on a 1 m grid of centre-line arc length from grid_s0_ on.
   struct GridPoint {
-    double k_per_m;    // k(s)
-    double mu;         // μ(s)
-    double v_lim_mps;  // local limit v_lim(s); 0 until both neighbours are known
-    double g_mu_mps2;  // k_μ μ(s) g: the friction budget the driver uses
+    double k_per_m;     // k(s)
+    double mu;          // μ(s)
+    double v_lim_mps;   // local limit v_lim(s); 0 until both neighbours are known
+    double g_mu_mps2;   // k_μ μ g with the lowest μ under the wheels: the friction budget the
+                        // driver uses; 0 until the neighbours are known
+    double grade_mps2;  // deceleration the grade gives, g sin α
   };
   /// Grid values interpolated at `s_m` (the route itself outside the grid).
   GridPoint grid_at(double s_m) const;
@@ -109,17 +117,18 @@ class AutoDriver final : public core::Driver {
     double k_ss_per_m;
   };
   std::deque<Pending> delay_;
-  core::DriverInput last_{};     // what the controls do now
-  double k_last_per_m_ = 0.0;    // steady path curvature of last_.steer_wheel_rad
-  double k_model_per_m_ = 0.0;   // internal model: curvature the applied steering gives by now
-  double k_excess_per_m_ = 0.0;  // observed curvature beyond the internal model
-  double a_res_mps2_ = 0.0;      // felt resistance: measured acceleration less the controls' share
+  core::DriverInput last_{};       // what the controls do now
+  double k_last_per_m_ = 0.0;      // steady path curvature of last_.steer_wheel_rad
+  double k_model_per_m_ = 0.0;     // internal model: curvature the applied steering gives by now
+  double k_excess_per_m_ = 0.0;    // observed curvature beyond the internal model
+  double kappa_prev_per_m_ = 0.0;  // path curvature of the last steering decision [1/m]
+  double a_res_mps2_ = 0.0;  // felt resistance: measured acceleration less the controls' share
   double v_prev_ = 0.0;
-  core::Outputs out_;  // scratch: what the vehicle does now
-  double yaw_use_s2_ = 0.0;
-  double f_brake_n_ = 0.0;  // friction brake force at full demand [N]
-  double m_eff_kg_ = 0.0;   // equivalent mass of body and wheels [kg]  // lateral use per yaw
-                            // acceleration and friction, × μ [s²]
+  core::Outputs out_;        // scratch: what the vehicle does now
+  double yaw_use_s2_ = 0.0;  // lateral use per yaw acceleration and friction, × μ [s²]
+  double f_brake_n_ = 0.0;   // friction brake force at full demand [N]
+  double m_eff_kg_ = 0.0;    // equivalent mass of body and wheels [kg]
+  long footprint_behind_ = 0, footprint_ahead_ = 0;  // wheels behind / ahead of the CG [grid m]
   bool vehicle_known_ = false;
   double s_route_ = 0.0, lateral_m_ = 0.0, planned_mps_ = 0.0, local_limit_mps_ = 0.0;
   bool started_ = false;

@@ -185,6 +185,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
       p.preview_s = d.number("preview_s", Range::open_closed(0, 10), p.preview_s);
       p.preview_min_m = d.number("preview_min_m", Range::positive(), p.preview_min_m);
       p.k_mu = d.number("k_mu", Range::open_closed(0, 1), p.k_mu);
+      p.lateral_reserve = d.number("lateral_reserve", Range::closed(0, 0.9), p.lateral_reserve);
       p.ay_max_mps2 = d.number("ay_max_mps2", Range::open_closed(0, 15), p.ay_max_mps2);
       p.a_dec_mps2 = d.number("a_dec_mps2", Range::open_closed(0, 10), p.a_dec_mps2);
       p.v_max_kmh = d.number("v_max_kmh", Range::open_closed(0, 250), p.v_max_kmh);

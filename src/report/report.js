@@ -96,7 +96,7 @@
     if (!series.length) return noData('speed', 'no time series and no running average recorded');
     if (ra && ra.final_kmh) {
       series[series.length - 1].markLine = { symbol: 'none', data: [{ yAxis: ra.final_kmh, name: 'final' }],
-        label: { formatter: `final ${ra.final_kmh.toFixed(1)} km/h` } };
+        label: { position: 'insideEndTop', formatter: `final ${ra.final_kmh.toFixed(1)} km/h` } };
     }
     timeChart('speed', 'v [km/h]', series);
   }

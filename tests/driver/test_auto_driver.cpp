@@ -1,11 +1,13 @@
 // Automatic driver (SPEC §7) on the preset roads: stays within half a lane of the centre line,
 // never drives faster than it planned, and keeps every wheel's lateral friction use within its
-// k_μ where it plans (steady turns, checked in test_handling_map.cpp) and below sliding in the
-// transients between (see the note at the assertions).
+// k_μ, transients included, wherever any speed can (see NoviceCannotMeetItsKmuInTheTightestBends).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "core/simulator.hpp"
 #include "core/units.hpp"
@@ -20,6 +22,7 @@ namespace {
 
 struct DriveResult {
   double max_lateral_m = 0, max_lateral_use = 0, max_over_plan_mps = -1e9, avg_kmh = 0;
+  double max_speed_over_kmu_mps = 0;  // fastest speed at which a wheel used more than k_μ
 };
 
 DriveResult drive(const std::string& preset, const std::string& qualification, std::uint64_t seed,
@@ -33,6 +36,8 @@ DriveResult drive(const std::string& preset, const std::string& qualification, s
   driver::AutoDriver drv(driver::auto_driver_preset(qualification), *route, std::move(map));
   DriveResult r;
   core::Outputs out;
+  const double k_mu = driver::auto_driver_preset(qualification).k_mu;
+  bool started = false;
   while (sim.state()[core::kDistance] < length_m) {
     const core::DriverInput in = drv.command(sim);
     // The limit the driver planned for where it is now, against the speed it has now.
@@ -41,11 +46,18 @@ DriveResult drive(const std::string& preset, const std::string& qualification, s
     r.max_lateral_m = std::max(r.max_lateral_m, std::fabs(drv.lateral_offset_m()));
     sim.step_frame(in);
     sim.evaluate(out);
-    if (sim.state()[core::kVx] > 2.0)  // starting from rest the slip limiter owns the wheels
+    // Starting from rest the slip limiter owns the wheels: counted from the first 2 m/s on, at
+    // every speed above a walk (crawls through the tightest bends included).
+    started = started || sim.state()[core::kVx] > 2.0;
+    if (started && sim.state()[core::kVx] > 0.3)
       for (int i = 0; i < model.layout().n_wheels; ++i) {
         const auto& w = out.wheel[i];
-        if (w.fz_n > 0)
-          r.max_lateral_use = std::max(r.max_lateral_use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+        if (!(w.fz_n > 0)) continue;
+        const double use = std::fabs(w.fy_n) / (w.mu * w.fz_n);
+        r.max_lateral_use = std::max(r.max_lateral_use, use);
+        if (use > k_mu)
+          r.max_speed_over_kmu_mps = std::max(
+              r.max_speed_over_kmu_mps, std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]));
       }
     if (sim.time_s() > 3600) break;
   }
@@ -60,32 +72,68 @@ TEST(AutoDriver, StaysOnThePresetRoadsBelowItsPlan) {
   const auto map = std::make_shared<const driver::HandlingMap>(driver::HandlingMap::measure(model));
   std::printf(
       "road              driver   avg km/h  max |lateral| m  max v - v_plan m/s  max wheel lateral "
-      "use (k_mu)\n");
-  struct Case {
-    const char* road;
-    const char* driver;
-  };
-  std::vector<Case> cases;
-  for (const char* road : {"soil-compacted", "highway-dry", "highway-wet", "secondary-paved",
-                           "gravel", "offroad-track"})
-    cases.push_back({road, "average"});
-  for (const char* q : {"novice", "expert"})
-    for (const char* road : {"soil-compacted", "offroad-track"}) cases.push_back({road, q});
-  for (const Case& c : cases) {
-    const DriveResult r = drive(c.road, c.driver, 3, 1500.0, map);
-    const double k_mu = driver::auto_driver_preset(c.driver).k_mu;
-    std::printf("%-16s  %-7s  %8.2f  %15.3f  %18.3f  %10.3f (%.2f)\n", c.road, c.driver, r.avg_kmh,
-                r.max_lateral_m, r.max_over_plan_mps, r.max_lateral_use, k_mu);
-    EXPECT_LT(r.max_lateral_m, 1.75) << c.road << " " << c.driver;  // half a 3.5 m lane
-    // The driver holds 6 % (at least 0.25 m/s) below its plan; what is left of tracking error
-    // measured up to 0.07 m/s over seeds 1-5 (novice, off-road track, crawling through its
-    // tightest turns).
-    EXPECT_LT(r.max_over_plan_mps, 0.1) << c.road << " " << c.driver;
-    // Where the driver plans, no wheel uses more than k_μ laterally in the steady turn
-    // (HandlingMap.SpeedLimitGivesTheWheelUseAskedFor). In the transients between — yaw
-    // acceleration in S-bends, the turn-in of this vehicle under braking, the driver's own
-    // corrections — single wheels go beyond k_μ (issue 4 left open for it; docs/validation.md);
-    // asserted here is that none slides.
-    EXPECT_LT(r.max_lateral_use, 1.0) << c.road << " " << c.driver;
+      "use (k_mu)  fastest v with use > k_mu\n");
+  const std::vector<const char*> roads = {"soil-compacted",  "highway-dry", "highway-wet",
+                                          "secondary-paved", "gravel",      "offroad-track"};
+  for (const char* q : {"average", "expert", "novice"})
+    for (const char* road : roads) {
+      const DriveResult r = drive(road, q, 3, 1500.0, map);
+      const double k_mu = driver::auto_driver_preset(q).k_mu;
+      std::printf("%-16s  %-7s  %8.2f  %15.3f  %18.3f  %10.3f (%.2f)  %.2f\n", road, q, r.avg_kmh,
+                  r.max_lateral_m, r.max_over_plan_mps, r.max_lateral_use, k_mu,
+                  r.max_speed_over_kmu_mps);
+      EXPECT_LT(r.max_lateral_m, 1.75) << road << " " << q;  // half a 3.5 m lane
+      // The driver holds 6 % (at least 0.25 m/s) below its plan. Over seeds 1-10 on all six
+      // roads the largest excess was 0.05 m/s (average) and 0.18 m/s (novice creeping down an
+      // 18 % descent on mud at the wheels' friction limit, off-road seed 9); 0 here (seed 3).
+      EXPECT_LE(r.max_over_plan_mps, 0.0) << road << " " << q;
+      if (std::string(q) == "novice" && std::string(road) == "offroad-track") {
+        // The novice's k_μ = 0.4 is below the scrub of this vehicle's unsteered axles in the
+        // track's tightest bends at any speed (NoviceCannotMeetItsKmuInTheTightestBends): there
+        // it crawls, and only there (at the crawl speed of 1 m/s) does a wheel go beyond k_μ.
+        EXPECT_LT(r.max_speed_over_kmu_mps, 1.25) << road << " " << q;
+        EXPECT_LT(r.max_lateral_use, 1.0) << road << " " << q;  // and none slides
+      } else {
+        EXPECT_LE(r.max_lateral_use, k_mu) << road << " " << q;
+      }
+    }
+}
+
+// Independent of the driver: the paper's 8x8 turning steadily at 1 m/s on the off-road track's
+// smallest radius (15 m) already uses more than the novice's k_μ = 0.4 on some wheel (the scrub
+// of the axles the steering does not turn), on any friction level (the scrub's slip is set by
+// the geometry).
+TEST(AutoDriver, NoviceCannotMeetItsKmuInTheTightestBends) {
+  io::Diagnostics diag;
+  const road::RoadDef def = io::load_road("offroad-track", ".", diag);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  const double k_tight = 1.0 / def.curvature.min_radius_m;
+  const core::VehicleModel model(core::paper_8x8(), {});
+  for (const double mu : {0.3, 0.6}) {
+    core::RoadPoint rp;
+    rp.mu = mu;
+    const core::ConstantRoute road(rp, 1e6);
+    core::Outputs out;
+    // Steering wheel turned until the path is as tight as the bend (bisection on the angle).
+    double lo = 0.0, hi = 8.0, use = 0.0, k = 0.0;
+    for (int it = 0; it < 30; ++it) {
+      const double sw = 0.5 * (lo + hi);
+      core::Simulator s2(model, road, {}, model.initial_state(1.0));
+      for (int f = 0; f < 200; ++f) {  // 10 s: steady at this speed
+        const double v = s2.state()[core::kVx];
+        s2.step_frame({std::clamp(0.1 + 2.0 * (1.0 - v), -1.0, 1.0), sw, 0.0});
+      }
+      s2.evaluate(out);
+      k = s2.state()[core::kYawRate] / std::hypot(s2.state()[core::kVx], s2.state()[core::kVy]);
+      use = 0.0;
+      for (int i = 0; i < model.layout().n_wheels; ++i)
+        use = std::max(use, std::fabs(out.wheel[i].fy_n) / (out.wheel[i].mu * out.wheel[i].fz_n));
+      (k < k_tight ? lo : hi) = sw;
+      if (hi - lo < 1e-3) break;
+    }
+    std::printf("mu %.1f: steady 1 m/s turn at k %.4f 1/m (R %.1f m): largest wheel use %.3f\n", mu,
+                k, 1.0 / k, use);
+    EXPECT_NEAR(k, k_tight, 0.02 * k_tight);
+    EXPECT_GT(use, driver::auto_driver_preset("novice").k_mu);
   }
 }

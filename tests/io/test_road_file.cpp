@@ -58,7 +58,8 @@ TEST(RoadFile, SoilPresetHoldsThePaperAndSpecNumbers) {
   EXPECT_EQ(r.mu.max, 0.85);
   EXPECT_EQ(r.f.min, 0.015);
   EXPECT_EQ(r.f.max, 0.14);
-  EXPECT_EQ(r.curvature.sigma_k_per_m, 0.016);  // calibrated against 34.7 km/h (docs/validation.md)
+  EXPECT_EQ(r.curvature.sigma_k_per_m,
+            0.0115);  // calibrated against 34.7 km/h (docs/validation.md)
   EXPECT_EQ(r.curvature.min_radius_m, 30.0);
   EXPECT_EQ(r.curvature.correlation.model, road::CorrelationModel::exponential_cosine);
   EXPECT_EQ(r.curvature.correlation.correlation_length_m, 80.0);

@@ -93,7 +93,7 @@ TEST(RouteCsv, FileForAFixedSeedHasTheRecordedHash) {
   for (unsigned char ch : slurp(temp_dir() / "hash.csv")) h = (h ^ ch) * 0x100000001b3ULL;
   std::printf("FNV-1a of soil-compacted seed 1, 1000 m: 0x%016llx\n",
               static_cast<unsigned long long>(h));
-  EXPECT_EQ(h, 0x0b2ca4a6cf6cec65ULL);  // sigma_k 0.016 (calibrated)
+  EXPECT_EQ(h, 0x1ff026d20ca21fd4ULL);  // sigma_k 0.0115 (calibrated)
 }
 
 TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
