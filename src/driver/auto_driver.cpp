@@ -53,11 +53,12 @@ AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route,
 
 double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const {
   // v_lim(s) = min(v_max, v_μ, √(a_y,max/|k|)) (SPEC §7). v_μ is the speed at which following
-  // the road makes the wheel that works hardest use k_μ of the friction laterally: its share in
-  // the steady turn (handling map) plus its share of the yaw acceleration v² |dk/ds| that a
-  // changing curvature asks for. SPEC §7 writes v_μ = √(k_μ μ g/|k|), which is that speed when
-  // every wheel does the same share in a steady turn; on a multi-axle vehicle the unsteered
-  // axles scrub, and in S-bends the outer axles also turn the body.
+  // the road makes the wheel that works hardest use k_μ (1 − lateral_reserve) of the friction
+  // laterally: its share in the steady turn (handling map) plus its share of the yaw
+  // acceleration v² |dk/ds| that a changing curvature asks for. SPEC §7 writes v_μ = √(k_μ μ
+  // g/|k|), which is that speed when every wheel does the same share in a steady turn; on a
+  // multi-axle vehicle the unsteered axles scrub, and in S-bends the outer axles also turn the
+  // body.
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
   double v = v_max;
   if (k_abs > 1e-9) v = std::min(v, std::sqrt(p_.ay_max_mps2 / k_abs));
@@ -69,7 +70,7 @@ double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const 
   const double u_plan = p_.k_mu * (1.0 - p_.lateral_reserve);
   if (use(v) <= u_plan) return v;
   if (v <= kCrawl_mps || use(kCrawl_mps) > u_plan) return std::min(kCrawl_mps, v);
-  double lo = kCrawl_mps, hi = v;  // use(lo) <= k_μ < use(hi); use grows with speed
+  double lo = kCrawl_mps, hi = v;  // use(lo) <= u_plan < use(hi); use grows with speed
   for (int it = 0; it < 30 && hi - lo > 1e-3; ++it) {
     const double mid = 0.5 * (lo + hi);
     (use(mid) <= u_plan ? lo : hi) = mid;
@@ -127,7 +128,11 @@ void AutoDriver::update_profile(double s) {
   // counted on: it varies, and it shifts the load forward as braking does. The profile changes
   // only when the grid does.
   // The horizon is the distance to stop from v_max at the deceleration the plan may be left
-  // with on slippery ground (k_μ μ g with μ = 0.2, the lowest of the preset roads).
+  // with on slippery ground (k_μ μ g with μ = 0.2, the lowest of the preset roads) on the flat.
+  // In a curve, or downhill, the plan may brake less than that (the lateral share and the grade
+  // come off the budget), so a long descent or a slippery bend just beyond the horizon can be
+  // seen late; on the preset roads this has not happened (docs/validation.md: no excess over the
+  // plan at speed).
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
   constexpr double kMuFloor = 0.2;
   const double a_horizon = std::min(p_.a_dec_mps2, p_.k_mu * kMuFloor * core::kGravity_mps2);
@@ -432,19 +437,19 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // because it follows what the vehicle does, not the error.
   const double e = v_target - v_pred;
   // The driver uses at most k_μ of the friction for driving and braking: what a curve takes
-  // laterally is not available along the path (friction circle; the plan keeps inside the
-  // diamond, which lies within it). Braking harder
-  // would lock the friction-braked wheels on a slippery road and the vehicle would slide on
-  // straight ahead (there is no anti-lock on the friction brakes).
+  // laterally is not available along the path (friction circle; the plan keeps inside its
+  // per-wheel diamond, which lies within it). Braking harder would lock the friction-braked
+  // wheels on a slippery road and the vehicle would slide on straight ahead (there is no
+  // anti-lock on the friction brakes).
   const double g_mu = here.g_mu_mps2;
   const double a_lat = v * v * std::fabs(here.k_per_m);
   const double a_cap = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0));
-  // On a descent steeper than that budget can hold (the plan crawls there), the wheels brake
-  // with the friction the road gives, μ g.
+  // Only on a descent steeper than that budget can hold does the driver brake harder: as hard
+  // as it takes to slow at kMinDecel against the grade, up to the friction the road gives
+  // (μ g beside the lateral share). Continuous in the grade: where the budget holds, a_cap.
   const double g_full = g_mu / p_.k_mu;
-  const double a_brake = g_mu + here.grade_mps2 < kMinDecel
-                             ? std::sqrt(std::max(g_full * g_full - a_lat * a_lat, 0.0))
-                             : a_cap;
+  const double a_full = std::sqrt(std::max(g_full * g_full - a_lat * a_lat, 0.0));
+  const double a_brake = std::clamp(kMinDecel - here.grade_mps2, a_cap, std::max(a_cap, a_full));
   // The caps bound what the wheels do: braking of a_brake beyond what the resistance (grade,
   // rolling, drag) already gives.
   const double a_dem = std::clamp(a_ff + p_.speed_gain_per_s * e,

@@ -42,7 +42,9 @@ struct AutoDriverParams {
   /// observer does not chase the driver's own delayed corrections.
   double turn_observer_s = 0.15;
   /// Shortest time the driver allows the vehicle to answer the steering [s], > 0; it uses the
-  /// vehicle's step-steer settling time (handling map, t95) where that is longer.
+  /// vehicle's step-steer settling time (handling map, t95) where that is longer. (Below the
+  /// default the map's t95 is used at mid speeds too, where it is up to 70 % off the vehicle's:
+  /// HandlingMap.TurnResponseTimesMatchAStepSteer.)
   double yaw_lag_s = 0.3;
 };
 
@@ -99,7 +101,7 @@ class AutoDriver final : public core::Driver {
   struct GridPoint {
     double k_per_m;     // k(s)
     double mu;          // μ(s)
-    double v_lim_mps;   // local limit v_lim(s); 0 until both neighbours are known
+    double v_lim_mps;   // local limit v_lim(s); 0 until the neighbours ahead are known
     double g_mu_mps2;   // k_μ μ g with the lowest μ under the wheels: the friction budget the
                         // driver uses; 0 until the neighbours are known
     double grade_mps2;  // deceleration the grade gives, g sin α

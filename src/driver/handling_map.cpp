@@ -24,8 +24,8 @@ double interp(const std::vector<double>& xs, const std::vector<double>& ys, doub
 
 }  // namespace
 
-// Step-steer test at v_test: the times the pole point's path curvature r/v takes to reach 63 %
-// and 95 % of its settled value (linear between frames).
+// Step-steer test at v_test: the times the path curvature r/v (yaw rate over the speed of the
+// centre of mass) takes to reach 63 % and 95 % of its settled value (linear between frames).
 void HandlingMap::step_response(const core::VehicleModel& m, const core::Route& road, double v_test,
                                 const HandlingMapSettings& s, Run& run) {
   core::SolverSettings solver;
@@ -44,6 +44,7 @@ void HandlingMap::step_response(const core::VehicleModel& m, const core::Route& 
   const int tail = n / 6;
   for (int f = n - tail + 1; f <= n; ++f) k_end += k[static_cast<std::size_t>(f)] / tail;
   const auto reach = [&](double share) {
+    if (!(k_end > 0.0)) return t.back();  // no turn at all: the slowest answer
     for (std::size_t f = 1; f < t.size(); ++f)
       if (k[f] >= share * k_end)
         return t[f - 1] + (share * k_end - k[f - 1]) / (k[f] - k[f - 1]) * (t[f] - t[f - 1]);

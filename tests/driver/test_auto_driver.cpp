@@ -83,9 +83,10 @@ TEST(AutoDriver, StaysOnThePresetRoadsBelowItsPlan) {
                   r.max_lateral_m, r.max_over_plan_mps, r.max_lateral_use, k_mu,
                   r.max_speed_over_kmu_mps);
       EXPECT_LT(r.max_lateral_m, 1.75) << road << " " << q;  // half a 3.5 m lane
-      // The driver holds 6 % (at least 0.25 m/s) below its plan. Over seeds 1-10 on all six
-      // roads the largest excess was 0.05 m/s (average) and 0.18 m/s (novice creeping down an
-      // 18 % descent on mud at the wheels' friction limit, off-road seed 9); 0 here (seed 3).
+      // The driver holds 6 % (at least 0.25 m/s) below its plan; the closest here (seed 3) is
+      // 0.04 m/s below it. Over seeds 1-20 on all six roads the only excess is on the off-road
+      // track's steepest descents (18-20 % on mud), where the wheels are at their friction
+      // limit at the 1 m/s crawl: up to 0.16 m/s (docs/validation.md).
       EXPECT_LE(r.max_over_plan_mps, 0.0) << road << " " << q;
       if (std::string(q) == "novice" && std::string(road) == "offroad-track") {
         // The novice's k_μ = 0.4 is below the scrub of this vehicle's unsteered axles in the
@@ -126,8 +127,11 @@ TEST(AutoDriver, NoviceCannotMeetItsKmuInTheTightestBends) {
       s2.evaluate(out);
       k = s2.state()[core::kYawRate] / std::hypot(s2.state()[core::kVx], s2.state()[core::kVy]);
       use = 0.0;
-      for (int i = 0; i < model.layout().n_wheels; ++i)
-        use = std::max(use, std::fabs(out.wheel[i].fy_n) / (out.wheel[i].mu * out.wheel[i].fz_n));
+      for (int i = 0; i < model.layout().n_wheels; ++i) {
+        const auto& w = out.wheel[i];
+        ASSERT_GT(w.fz_n, 0.0) << "wheel " << i << " lifted";
+        use = std::max(use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+      }
       (k < k_tight ? lo : hi) = sw;
       if (hi - lo < 1e-3) break;
     }

@@ -140,9 +140,13 @@ TEST(HandlingMap, TurnResponseTimesMatchAStepSteer) {
     std::printf("v %4.1f m/s on mu 0.8: t63 sim %.3f map %.3f s, t95 sim %.3f map %.3f s\n", v, t63,
                 m63, t95, m95);
     // Residuals: t63 within 14 %; t95, the slow tail, 27 %, 68 % and 10 % — the similarity holds
-    // less well for it. The driver uses t95 only above its own 0.3 s answer time
-    // (AutoDriverParams::yaw_lag_s), which is what is asserted for it.
+    // less well for it. The driver uses t95 only where it is longer than its own answer time
+    // (AutoDriverParams::yaw_lag_s, 0.3 s): there (23 m/s) it is asserted within 20 %; below,
+    // only that map and vehicle agree it is shorter than 0.36 s.
     EXPECT_NEAR(m63, t63, 0.3 * t63);
-    EXPECT_NEAR(std::max(m95, 0.3), std::max(t95, 0.3), 0.2 * std::max(t95, 0.3));
+    if (t95 > 0.3)
+      EXPECT_NEAR(m95, t95, 0.2 * t95);
+    else
+      EXPECT_LT(m95, 0.36);
   }
 }
