@@ -15,6 +15,10 @@ namespace iwdsim::driver {
 namespace {
 constexpr double kCrawl_mps = 1.0;  // where even a crawl is too much, the driver crawls [m/s]
 constexpr double kMinDecel = 0.1;   // some braking is always possible [m/s²]
+// Deceleration the grade gives, g sin α with tan α = grade [m/s²] (negative downhill).
+double grade_decel_mps2(double grade) {
+  return core::kGravity_mps2 * grade / std::sqrt(1.0 + grade * grade);
+}
 }  // namespace
 
 AutoDriverParams auto_driver_preset(const std::string& q) {
@@ -158,9 +162,8 @@ void AutoDriver::update_profile(double s) {
     // Past the end of a finite route the road is its end values, and the driver keeps its speed
     // (the run stops there).
     const core::RoadPoint rp = route_.at(std::min(sg, end));
-    const double cos_a = 1.0 / std::sqrt(1.0 + rp.grade * rp.grade);
-    grid_.push_back({rp.curvature_per_m, rp.mu, sg <= end ? 0.0 : v_max, 0.0,
-                     core::kGravity_mps2 * rp.grade * cos_a});  // g sin α
+    grid_.push_back(
+        {rp.curvature_per_m, rp.mu, sg <= end ? 0.0 : v_max, 0.0, grade_decel_mps2(rp.grade)});
     changed = true;
   }
   // Local limits where the neighbours are known: |dk/ds| by central differences over ±1 m (the
@@ -209,8 +212,7 @@ AutoDriver::GridPoint AutoDriver::grid_at(double s) const {
   if (u < 0.0 || u > static_cast<double>(n - 1)) {
     const core::RoadPoint rp = route_.at(s);  // outside the grid (rare): ask the route
     return {rp.curvature_per_m, rp.mu, local_limit(std::fabs(rp.curvature_per_m), 0.0, rp.mu),
-            p_.k_mu * rp.mu * core::kGravity_mps2,
-            core::kGravity_mps2 * rp.grade / std::sqrt(1.0 + rp.grade * rp.grade)};
+            p_.k_mu * rp.mu * core::kGravity_mps2, grade_decel_mps2(rp.grade)};
   }
   const auto i = std::min(static_cast<std::size_t>(u), n - 2);
   const double w = u - static_cast<double>(i);
