@@ -98,18 +98,15 @@ void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
   const double weight = m.def().mass_kg * core::kGravity_mps2;
   core::solve_normal_loads(n, x.data(), y.data(), zero.data(), zero.data(), weight,
                            m.def().cg_height_m, load.data());
-  double sum = 0.0, x_max = 0.0;
+  double sum = 0.0, x_lo = 0.0, x_hi = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     sum += load[i] * x[i] * x[i];
-    x_max = std::max(x_max, std::fabs(x[i]));
-  }
-  yaw_use_s2_ = sum > 0 ? m.def().yaw_inertia_kgm2 * x_max / sum : 0.0;
-  // Where the wheels are along the road, from the centre of mass, on the 1 m grid.
-  double x_lo = 0.0, x_hi = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
     x_lo = std::min(x_lo, x[i]);
     x_hi = std::max(x_hi, x[i]);
   }
+  const double x_max = std::max(-x_lo, x_hi);
+  yaw_use_s2_ = sum > 0 ? m.def().yaw_inertia_kgm2 * x_max / sum : 0.0;
+  // Where the wheels are along the road, from the centre of mass, on the 1 m grid.
   footprint_behind_ = static_cast<long>(std::ceil(-x_lo));
   footprint_ahead_ = static_cast<long>(std::ceil(x_hi));
   // What the pedals can do: full friction-brake force and the equivalent mass of body and wheels.
@@ -262,7 +259,7 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   planned_mps_ = std::min(profile_at(s_route_), local_limit_mps_);
 
   core::DriverInput cmd = pedal_command(sim, v, here);
-  cmd.steer_wheel_rad = steer_command(sim, v, here.mu, here.g_mu_mps2);
+  cmd.steer_wheel_rad = steer_command(sim, v, here);
   started_ = true;
 
   // Reaction delay: what the driver decided τ ago reaches the controls now.
@@ -285,8 +282,7 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   return out;
 }
 
-double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu,
-                                 double g_mu_mps2) {
+double AutoDriver::steer_command(const core::Simulator& sim, double v, const GridPoint& here) {
   // Two-level steering (anticipatory and compensatory, Donges 1978) from where the steering
   // pole point (the body point without side slip in the Ackermann geometry, SPEC §1.2) will be
   // when this decision has reached the wheels (τ) and the vehicle has answered it: the answer
@@ -298,6 +294,7 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu
   const core::VehicleModel& m = sim.model();
   const core::SteeringGeometry& sg = m.steering();
   const double frame = sim.settings().frame_s;
+  const double mu = here.mu;
   const double yaw = y[core::kYaw], r0 = y[core::kYawRate];
   const double pole_ahead = sg.pole_x_m - m.def().cg_x_from_rear_m;  // pole relative to the CG
   double px = y[core::kX] + pole_ahead * std::cos(yaw);
@@ -349,7 +346,7 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, double mu
   // wheel at k_μ at this speed on the lowest friction under the wheels (unless the road itself
   // asks for more), and change it no faster than the yaw acceleration that the rest of the
   // budget allows (as in the plan's S-bend term, ψ̈ = v dk/dt).
-  const double mu_fp = g_mu_mps2 / (p_.k_mu * core::kGravity_mps2);
+  const double mu_fp = here.g_mu_mps2 / (p_.k_mu * core::kGravity_mps2);
   const double k_cap =
       std::max(handling_->curvature_limit(v_map, mu_fp, p_.k_mu), std::fabs(k_road));
   kappa = std::clamp(kappa, -k_cap, k_cap);
@@ -387,17 +384,18 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // is left to the feedback, capped by the friction).
   const double v_target_next = below(profile_min(s_cg + 1.0, s_cg + 1.0 + reach));
   const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
-  // What the controls do to the speed: the motors' envelope force driving (through the gear
-  // at η) and regenerating (at 1/η, fading near standstill as the motor model does, SPEC §2.1),
+  // What the controls do to the speed: the motors' envelope force driving and regenerating,
+  // from the motor and gear models themselves (η driving, 1/η regenerating, the regeneration
+  // fading near standstill; SPEC §2.1),
   // and the friction brakes' force at full demand (f_brake_n_), on the equivalent mass of body
   // and wheels (m_eff_kg_).
   const double r_w = vd.tyre.rolling_radius_m;
   const double omega_w = std::max(v, 0.1) / r_w;
-  const double f_motors = m.layout().n_motors * vd.gear.ratio *
-                          core::motor_torque_limit_nm(vd.motor, vd.gear.ratio * omega_w) / r_w;
-  const double f_env = f_motors * vd.gear.efficiency;
-  const double f_regen =
-      f_motors / vd.gear.efficiency * core::smooth_sign(omega_w, vd.motor.regen_omega_eps_radps);
+  const auto wheel_force = [&](double h) {  // all motors at h, through the gear, at the wheels
+    const double t_motor = core::motor_torque_nm(vd.motor, vd.gear.ratio, h, omega_w);
+    return m.layout().n_motors * core::wheel_torque_nm(vd.gear, t_motor, omega_w) / r_w;
+  };
+  const double f_env = wheel_force(1.0), f_regen = -wheel_force(-1.0);
   const double f_brake = f_brake_n_, m_eff = m_eff_kg_;
   const auto control_accel = [&](double h, double brake) {
     return ((h >= 0.0 ? f_env : f_regen) * h - f_brake * brake) / m_eff;

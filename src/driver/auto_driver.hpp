@@ -89,8 +89,8 @@ class AutoDriver final : public core::Driver {
   double profile_at(double s_m) const;
   /// Lowest profile speed over [s_from, s_to] [m/s].
   double profile_min(double s_from_m, double s_to_m) const;
-  double steer_command(const core::Simulator& sim, double v_mps, double mu, double g_mu_mps2);
   struct GridPoint;
+  double steer_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
   core::DriverInput pedal_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
 
   AutoDriverParams p_;

@@ -183,6 +183,10 @@ double HandlingMap::blend(double v, double mu, F of_run) const {
   return (1.0 - w) * a + w * b;
 }
 
+double HandlingMap::tightest(const Run& r) {
+  return std::min(r.k_force_per_m.back(), r.k_per_m.back());
+}
+
 double HandlingMap::use_of_run(const Run& r, double ka) {
   // The ramp is close to steady, not steady, and the two ways of pairing a sample's wheel use
   // with a curvature err in opposite directions: at speed the side forces lag the yaw, so the
@@ -190,7 +194,7 @@ double HandlingMap::use_of_run(const Run& r, double ka) {
   // up with the steering, and the side force that builds it inflates a_y/v² while the wheels'
   // use is mostly the scrub the turn's geometry sets. The larger of the two is kept (both are
   // the same in a steady turn). Beyond the tightest turn of the test: 1.
-  if (ka > std::min(r.k_force_per_m.back(), r.k_per_m.back())) return 1.0;
+  if (ka > tightest(r)) return 1.0;
   return std::max(interp(r.k_force_per_m, r.wheel_use, ka), interp(r.k_per_m, r.wheel_use, ka));
 }
 
@@ -222,7 +226,7 @@ double HandlingMap::wheel_use(double ka, double v, double mu) const {
 
 double HandlingMap::curvature_limit(double v, double mu, double use_max) const {
   double hi = 0.0;  // beyond every test's tightest turn the use is 1
-  for (const Run& r : runs_) hi = std::max(hi, std::min(r.k_force_per_m.back(), r.k_per_m.back()));
+  for (const Run& r : runs_) hi = std::max(hi, tightest(r));
   if (wheel_use(hi, v, mu) <= use_max) return hi;
   double lo = 0.0;  // wheel_use(lo) <= use_max < wheel_use(hi); the use grows with |k|
   if (wheel_use(lo, v, mu) > use_max) return 0.0;

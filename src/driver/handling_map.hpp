@@ -79,6 +79,8 @@ class HandlingMap {
   // of_run(run) blended between the runs that bracket v on μ.
   template <class F>
   double blend(double v_mps, double mu, F of_run) const;
+  // Tightest curvature of a run by both of its measures [1/m].
+  static double tightest(const Run& r);
   // Wheel use of one run at |k| (1 beyond its tightest turn).
   static double use_of_run(const Run& r, double k_abs_per_m);
   std::vector<Run> runs_;
