@@ -1,4 +1,4 @@
-// Benchmark (issue 2): the paper's 8x8 on a 200 s open-loop manoeuvre, rtol 1e-6, 10 ms frames,
+// Benchmark: the paper's 8x8 on a 200 s open-loop manoeuvre, rtol 1e-6, 10 ms frames,
 // single-threaded, no recording. Prints the realtime factor and the right-hand-side cost.
 #include <benchmark/benchmark.h>
 
@@ -7,58 +7,41 @@
 
 #include "core/simulator.hpp"
 #include "core/vehicle_params.hpp"
-#include "driver/open_loop.hpp"
+#include "sim/session.hpp"
 
 using namespace iwdsim;
 
 namespace {
 
 // 200 s: accelerate, lane changes at speed, a long curve, regenerative and friction braking.
-driver::OpenLoopDriver manoeuvre() {
-  return driver::OpenLoopDriver(
-      driver::TimeTable({{0, 0},
-                         {1, 1},
-                         {30, 1},
-                         {31, 0.3},
-                         {90, 0.3},
-                         {91, -0.5},
-                         {110, -0.5},
-                         {111, 0.6},
-                         {150, 0.6},
-                         {151, -0.8},
-                         {170, -0.8},
-                         {171, 0.4},
-                         {200, 0.4}}),
-      driver::TimeTable({{0, 0},
-                         {40, 0},
-                         {41, 1.2},
-                         {43, -1.2},
-                         {45, 0},
-                         {60, 0},
-                         {62, 1.5},
-                         {80, 1.5},
-                         {82, 0},
-                         {120, 0},
-                         {121, -1.0},
-                         {123, 1.0},
-                         {125, 0}}),
-      driver::TimeTable({{0, 0}, {160, 0}, {161, 0.2}, {168, 0.2}, {169, 0}}));
+sim::Scenario manoeuvre() {
+  sim::Scenario sc;
+  sc.vehicle = core::paper_8x8();
+  sc.route = std::make_shared<const core::ConstantRoute>(core::RoadPoint{0, 0, 0.8, 0.015}, 1e9);
+  sc.solver.rtol = 1e-6;
+  sc.solver.frame_s = 0.01;
+  sc.stop.time_s = 200.0;
+  sc.output.rate_hz = 0;
+  sc.driver.type = "open_loop";
+  sc.driver.h = {{0, 0},      {1, 1},      {30, 1},    {31, 0.3},  {90, 0.3},
+                 {91, -0.5},  {110, -0.5}, {111, 0.6}, {150, 0.6}, {151, -0.8},
+                 {170, -0.8}, {171, 0.4},  {200, 0.4}};
+  sc.driver.steer_wheel_rad = {{0, 0},      {40, 0},    {41, 1.2}, {43, -1.2}, {45, 0},
+                               {60, 0},     {62, 1.5},  {80, 1.5}, {82, 0},    {120, 0},
+                               {121, -1.0}, {123, 1.0}, {125, 0}};
+  sc.driver.brake = {{0, 0}, {160, 0}, {161, 0.2}, {168, 0.2}, {169, 0}};
+  return sc;
 }
 
+// The whole session (driver, integrator, statistics), as a batch run steps it.
 void BM_Paper8x8OpenLoop200s(benchmark::State& state) {
-  const core::VehicleDef def = core::paper_8x8();
-  const core::VehicleModel model(def, {});
-  const core::ConstantRoute route({0, 0, 0.8, 0.015}, 1e9);
-  core::SolverSettings s;
-  s.rtol = 1e-6;
-  s.frame_s = 0.01;
+  const sim::Scenario sc = manoeuvre();
   core::SolverStats last;
   for (auto _ : state) {
-    core::Simulator sim(model, route, s, model.initial_state(0.0));
-    auto drv = manoeuvre();
-    for (int k = 0; k < 20000; ++k) sim.step_frame(drv.command(sim));
-    last = sim.stats();
-    benchmark::DoNotOptimize(sim.state().data());
+    sim::Session session(sc);
+    while (!session.done()) session.step();
+    last = session.finish().solver;
+    benchmark::DoNotOptimize(session.state().data());
   }
   // Simulated seconds per wall second, averaged over all iterations.
   state.counters["realtime_factor"] =

@@ -1,6 +1,7 @@
-// The paper's experiment over seeds 1–10 for each driver qualification (issue: driver and
-// cooling): mean and spread of the average speed and of the peak motor-outlet coolant
-// temperature, beside the paper's 34.7 km/h and <= 65 °C. Prints a Markdown table.
+// The paper's experiment over seeds 1–10 for each driver qualification (docs/validation.md),
+// run in-process (one session per seed, no files): mean and spread of the average speed and of the
+// peak motor-outlet coolant temperature, beside the paper's 34.7 km/h and <= 65 °C. Prints a
+// Markdown table.
 //   build/release/bench/paper_validation [scenario] [seeds] [qualifications, comma-separated]
 // Default qualifications: novice, average and expert.
 #include <fmt/format.h>
@@ -12,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "io/batch.hpp"
+#include "core/units.hpp"
 #include "io/scenario.hpp"
+#include "sim/session.hpp"
 
 using namespace iwdsim;
 
@@ -31,7 +33,6 @@ int main(int argc, char** argv) {
       a = b + 1;
     }
   }
-  const auto out = std::filesystem::temp_directory_path() / "iwdsim-paper-validation";
   fmt::print(
       "| driver | average speed km/h: mean ± sd (min–max) | peak motor outlet °C: mean ± sd "
       "(min–max) | energy kWh/km | wall s per run |\n|---|---|---|---|---|\n");
@@ -42,11 +43,13 @@ int main(int argc, char** argv) {
       const io::Scenario s =
           io::load_scenario(file, {{"driver.qualification", q}, {"output.rate_hz", "0"}},
                             static_cast<std::uint64_t>(seed));
-      const auto r = io::run_batch(s, out);
-      v.push_back(r.summary["average_speed_kmh"].get<double>());
-      t.push_back(r.summary["coolant"]["max_motor_outlet_c"].get<double>());
-      e.push_back(r.summary["energy"]["kwh_per_km"].get<double>());
-      wall += r.stats.wall_s;
+      sim::Session session(s);
+      while (!session.done()) session.step();
+      const sim::RunResult r = session.finish();
+      v.push_back(core::mps_to_kmh(r.average_speed_mps()));
+      t.push_back(r.duty.cooling.max_motor_outlet_c);
+      e.push_back(r.kwh_per_km());
+      wall += r.solver.wall_s;
     }
     auto stats = [](const std::vector<double>& x) {
       double m = 0, sd = 0, lo = 1e300, hi = -1e300;
@@ -65,6 +68,5 @@ int main(int argc, char** argv) {
     fmt::print("| {} | {} | {} | {:.2f} | {:.2f} |\n", q, stats(v), stats(t), em,
                wall / static_cast<double>(seeds));
   }
-  std::filesystem::remove_all(out);
   return 0;
 }

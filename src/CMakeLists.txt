@@ -1,9 +1,11 @@
-# Layering: core (pure models, integrator) <- road, driver <- io, analysis <- report <- cli.
+# Layering (docs/architecture.md): core (pure models, integrator) <- road, driver, analysis
+# <- sim (sessions) <- io (files) <- report <- cli.
 iwdsim_library(iwdsim_core core SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 iwdsim_library(iwdsim_road road iwdsim_core)
 iwdsim_library(iwdsim_driver driver iwdsim_core iwdsim_road)
 iwdsim_library(iwdsim_analysis analysis iwdsim_core)
-iwdsim_library(iwdsim_io io iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis yaml-cpp
+iwdsim_library(iwdsim_sim sim iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis fmt::fmt)
+iwdsim_library(iwdsim_io io iwdsim_sim iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis yaml-cpp
   nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
 include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in

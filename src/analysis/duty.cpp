@@ -136,6 +136,7 @@ struct DutyAnalyzer::Impl {
   std::size_t sustained_idx = 0;
   bool started = false;
   double t0 = 0.0, t_last = 0.0, distance = 0.0, max_speed = 0.0;
+  double running_avg = 0.0;  // v̄ = s/t after the last frame [m/s]
   std::size_t frames = 0;
   std::vector<UnitResults> units;
   Histogram hist_all;
@@ -332,6 +333,7 @@ struct DutyAnalyzer::Impl {
     // Running average v̄ = s / t
     const double elapsed = f.t_s - t0;
     const double avg = elapsed > 0.0 ? f.distance_m / elapsed : 0.0;
+    running_avg = avg;
     open.t_s = f.t_s;
     open.s_m = f.distance_m;
     open.avg = avg;
@@ -462,6 +464,17 @@ struct DutyAnalyzer::Impl {
 
 DutyAnalyzer::DutyAnalyzer(const Config& config) : impl_(std::make_unique<Impl>(config)) {}
 DutyAnalyzer::~DutyAnalyzer() = default;
+DutyAnalyzer::DutyAnalyzer(const DutyAnalyzer& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+DutyAnalyzer& DutyAnalyzer::operator=(const DutyAnalyzer& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+double DutyAnalyzer::running_average_mps() const {
+  return impl_->running_avg;
+}
+double DutyAnalyzer::max_speed_mps() const {
+  return impl_->max_speed;
+}
 void DutyAnalyzer::add(const FrameSample& sample) {
   impl_->add(sample);
 }

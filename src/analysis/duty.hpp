@@ -158,13 +158,14 @@ struct Results {
 };
 
 /// Streaming analyser: memory is bounded by the longest window (one prefix-sum ring per
-/// quantity), independent of run length. Not thread-safe; one per run.
+/// quantity), independent of run length. Not thread-safe; one per run. Copies are independent
+/// (a session snapshot holds one).
 class DutyAnalyzer {
  public:
   explicit DutyAnalyzer(const Config& config);
   ~DutyAnalyzer();
-  DutyAnalyzer(const DutyAnalyzer&) = delete;
-  DutyAnalyzer& operator=(const DutyAnalyzer&) = delete;
+  DutyAnalyzer(const DutyAnalyzer& other);
+  DutyAnalyzer& operator=(const DutyAnalyzer& other);
 
   /// Adds one frame. Throws std::invalid_argument on a wrong motor count, dt <= 0 or time going
   /// back.
@@ -172,6 +173,10 @@ class DutyAnalyzer {
   /// Results over all frames so far (callable any time; does not change the analyser).
   Results finish() const;
   const Config& config() const;
+  /// Running average speed v̄ = s/t after the last frame (0 before the first) [m/s].
+  double running_average_mps() const;
+  /// Highest speed so far [m/s].
+  double max_speed_mps() const;
 
  private:
   struct Impl;

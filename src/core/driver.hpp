@@ -1,27 +1,46 @@
-// Driver interface (SPEC §7): every driver — automatic, open loop, replay, a person — turns the
-// situation at a frame start into one normalised DriverInput, held over the frame (SPEC §5).
+// Driver interface (docs/model.md §7): every driver — automatic, open loop, replay, a person —
+// turns one observation at a frame start into one normalised DriverInput, held over the frame
+// (docs/model.md §5). Drivers never see the integrator.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/route.hpp"
+#include "core/state_view.hpp"
 #include "core/vehicle_model.hpp"
 
 namespace iwdsim::core {
 
-class Simulator;
+/// What a driver sees at the start of a frame. Built by the session once per frame; every
+/// pointer is valid for the duration of the command() call only.
+struct Observation {
+  double t_s = 0.0;      ///< simulated time at the frame start [s]
+  double frame_s = 0.0;  ///< length of the frame the input will be held over [s]
+  long frame = 0;        ///< index of the frame that starts now (0 for the first)
+  StateView state;       ///< the state at the frame start
+  /// What the vehicle does now: the model evaluated at this state under the inputs held over
+  /// the frame that just ended (wheel torques, loads, forces). Of the first frame: under zero
+  /// inputs.
+  const Outputs* outputs = nullptr;
+  const VehicleModel* model = nullptr;  ///< the vehicle (immutable)
+  const Route* route = nullptr;         ///< the road ahead (immutable)
+};
 
 class Driver {
  public:
   virtual ~Driver() = default;
-  /// Input for the frame that starts at sim.time_s(). Called exactly once per frame, in order.
-  virtual DriverInput command(const Simulator& sim) = 0;
+  /// Input for the frame that starts at obs.t_s. Called exactly once per frame, in order.
+  virtual DriverInput command(const Observation& obs) = 0;
   /// Short description for the summary ("open_loop", "auto average", …).
   virtual std::string describe() const = 0;
   /// Names (with units) of extra quantities the driver records each frame, e.g. its planned speed.
   virtual std::vector<std::string> channel_names() const { return {}; }
   /// Values of those quantities after the last command(), in channel_names() order.
   virtual void channels(double* /*out*/) const {}
+  /// A copy of the driver with all of its state (for session snapshots: pause, rewind, branch).
+  virtual std::unique_ptr<Driver> clone() const = 0;
 };
 
 }  // namespace iwdsim::core

@@ -17,6 +17,17 @@ class RoadGrid {
 
   /// Samples of `route` (which must outlive the grid).
   explicit RoadGrid(const Route& route) : route_(&route) {}
+  RoadGrid(const RoadGrid& o) { *this = o; }
+  RoadGrid& operator=(const RoadGrid& o) {
+    route_ = o.route_;
+    k0_ = o.k0_;
+    head_ = o.head_;
+    pts_ = o.pts_;
+    live_ = pts_.empty() ? nullptr : pts_.data() + head_;  // into this grid's own samples
+    s0_units_ = o.s0_units_;
+    u_max_ = o.u_max_;
+    return *this;
+  }
 
   /// Makes sure samples cover [s_lo, s_hi] [m]; drops samples behind s_lo.
   void cover(double s_lo, double s_hi);

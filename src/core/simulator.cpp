@@ -168,6 +168,23 @@ Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettin
 
 Simulator::~Simulator() = default;
 
+SimulatorState Simulator::snapshot() const {
+  return {t_, y_, last_step_s_, fi_, prepared_, road_, stats_};
+}
+
+void Simulator::restore(const SimulatorState& s) {
+  if (s.y.size() != y_.size())
+    throw std::invalid_argument("Simulator::restore: a snapshot of another vehicle");
+  t_ = s.t_s;
+  y_ = s.y;
+  last_step_s_ = s.last_step_s;
+  road_ = s.road;
+  fi_ = s.held;
+  fi_.road = &road_;
+  prepared_ = s.prepared;
+  stats_ = s.stats;
+}
+
 void Simulator::set_input(const DriverInput& input) {
   model_.prepare_frame(input, road_, y_.data(), settings_.frame_s, fi_);
   prepared_ = true;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/route.hpp"
+#include "core/state_view.hpp"
 #include "core/vehicle_model.hpp"
 
 namespace iwdsim::core {
@@ -53,12 +54,26 @@ struct OdeFunction {
 SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y, double rtol,
                           double atol, double fixed_step_s = 0.0);
 
+/// Everything of a Simulator that decides what comes next (plain data, copyable): time, ODE
+/// state, the last step size, the frame's held inputs and the road grid under the wheels.
+struct SimulatorState {
+  double t_s = 0.0;
+  std::vector<double> y;
+  double last_step_s = 0.0;
+  FrameInputs held;
+  bool prepared = false;
+  RoadGrid road;
+  SolverStats stats;
+};
+
 /// Owns the integrator for one vehicle on one route.
 class Simulator {
  public:
-  /// `model` and `route` must outlive the simulator.
+  /// `model` and `route` must outlive the simulator (temporaries are refused at compile time).
   Simulator(const VehicleModel& model, const Route& route, SolverSettings settings,
             std::vector<double> initial_state);
+  Simulator(VehicleModel&&, const Route&, SolverSettings, std::vector<double>) = delete;
+  Simulator(const VehicleModel&, Route&&, SolverSettings, std::vector<double>) = delete;
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -68,6 +83,8 @@ class Simulator {
 
   double time_s() const { return t_; }
   const std::vector<double>& state() const { return y_; }
+  /// Named access to the current state.
+  StateView view() const { return StateView(y_.data(), model_.layout()); }
   const VehicleModel& model() const { return model_; }
   const Route& route() const { return route_; }
   const SolverSettings& settings() const { return settings_; }
@@ -78,6 +95,11 @@ class Simulator {
   /// Quantities at the current state under the current frame's inputs.
   void evaluate(Outputs& out, std::vector<double>* ydot = nullptr) const;
   SolverStats stats() const { return stats_; }
+
+  /// Everything that decides what comes next; restore() puts it back, after which the
+  /// simulator continues bit for bit as it did from the snapshot.
+  SimulatorState snapshot() const;
+  void restore(const SimulatorState& s);
 
   /// Called by ARKODE; public for the C callback.
   int rhs(double t, const double* y, double* ydot);

@@ -28,6 +28,7 @@ struct DriverInput {
 /// Conditions around the vehicle.
 struct Environment {
   double ambient_c = 40.0;  ///< ambient air temperature [°C]
+  bool operator==(const Environment&) const = default;
 };
 
 /// Indices of the body states (SPEC §1).

@@ -18,6 +18,7 @@ struct AxleDef {
   bool driven = true;          ///< one motor per wheel on this axle
   double brake_max_torque_nm =
       20000.0;  ///< friction brake torque per wheel at brake = 1 [N·m], >= 0
+  bool operator==(const AxleDef&) const = default;
 };
 
 /// Tyre and contact patch (SPEC §3).
@@ -37,6 +38,7 @@ struct TyreDef {
   double turning_m0_factor = 0.3;  ///< M0 = factor · μ_max · N · L [-], >= 0
   double turning_c = 0.3;          ///< c in M_c [-], > 0
   double rolling_omega_eps_radps = 0.1;  ///< sign smoothing of M_f near ω = 0 [rad/s], > 0
+  bool operator==(const TyreDef&) const = default;
 };
 
 /// Motor loss model (SPEC §2.3). Either the five-term formula or a loss map.
@@ -51,6 +53,7 @@ struct MotorLossDef {
   std::vector<double> map_torque_nm;    ///< increasing, >= 0
   std::vector<double> map_speed_radps;  ///< increasing, >= 0
   std::vector<double> map_loss_w;       ///< row-major [torque][speed], >= 0
+  bool operator==(const MotorLossDef&) const = default;
 };
 
 /// Traction motor with torque envelope (paper eq. (2), SPEC §2.1).
@@ -64,12 +67,14 @@ struct MotorDef {
   double regen_omega_eps_radps =
       1.0;  ///< smoothing of regenerative torque sign near standstill (wheel speed) [rad/s], > 0
   MotorLossDef loss;
+  bool operator==(const MotorDef&) const = default;
 };
 
 /// Reduction gear between motor and wheel (SPEC §2).
 struct GearDef {
   double ratio = 10.0;       ///< i_g = ω_motor/ω_wheel [-], > 0
   double efficiency = 0.97;  ///< η_g, applied in the direction of power flow, (0, 1]
+  bool operator==(const GearDef&) const = default;
 };
 
 /// Per-wheel slip limiter: traction control in drive, anti-lock in braking (SPEC §2.2).
@@ -77,6 +82,7 @@ struct SlipLimiterDef {
   bool enabled = true;
   double slip_threshold = 0.15;  ///< longitudinal slip where the cut begins [-], (0, 1)
   double slip_band = 0.10;       ///< slip over which h_i falls smoothly to 0 [-], > 0
+  bool operator==(const SlipLimiterDef&) const = default;
 };
 
 /// Steering law (SPEC §1.2).
@@ -84,12 +90,14 @@ struct SteeringDef {
   double ratio = 10.0;      ///< steering-wheel angle / mean angle of the first steered axle, > 0
   bool pole_given = false;  ///< use pole_x_from_rear_m instead of the default pole
   double pole_x_from_rear_m = 0.0;  ///< pole position ahead of the rear axle [m]
+  bool operator==(const SteeringDef&) const = default;
 };
 
 /// Aerodynamic drag (SPEC §1).
 struct AeroDef {
   double cda_m2 = 6.0;             ///< C_d·A [m²], >= 0
   double air_density_kgpm3 = 1.2;  ///< ρ_air [kg/m³], > 0
+  bool operator==(const AeroDef&) const = default;
 };
 
 /// Cooling loop, paper eq. (3) and SPEC §4. Defaults: the paper's loop.
@@ -116,6 +124,7 @@ struct CoolingDef {
   double r_winding_stator_kpw = 0.02;    ///< R_ws [K/W], > 0
   double r_stator_coolant_kpw = 0.003;   ///< R_sc [K/W], > 0
   double winding_limit_c = 155.0;        ///< insulation class limit [°C] (F: 155)
+  bool operator==(const CoolingDef&) const = default;
 };
 
 /// A whole vehicle. Any number of axles from 2 to 6 (SPEC §1, issue: generality).
@@ -134,6 +143,7 @@ struct VehicleDef {
   SteeringDef steering;
   AeroDef aero;
   CoolingDef cooling;
+  bool operator==(const VehicleDef&) const = default;
 };
 
 /// The paper's 8x8 (Table 1, SPEC §9).

@@ -53,7 +53,9 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
 
 AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route,
                        std::shared_ptr<const HandlingMap> handling)
-    : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {}
+    : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {
+  if (!handling_) throw std::invalid_argument("AutoDriver: needs the vehicle's handling map");
+}
 
 double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const {
   // v_lim(s) = min(v_max, v_μ, √(a_y,max/|k|)) (SPEC §7). v_μ is the speed at which following
@@ -83,7 +85,6 @@ double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const 
 }
 
 void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
-  if (!handling_) handling_ = std::make_shared<const HandlingMap>(HandlingMap::measure(m));
   // Lateral use a yaw acceleration adds to the wheel farthest from the centre of mass: the
   // extra side forces that turn the body are taken proportional to load and lever,
   // ΔF_i = c N_i x_i, so J ψ̈ = c Σ N_i x_i² and the largest extra use is
@@ -238,15 +239,14 @@ double AutoDriver::profile_min(double s_from, double s_to) const {
   return v;
 }
 
-core::DriverInput AutoDriver::command(const core::Simulator& sim) {
-  const core::VehicleModel& m = sim.model();
+core::DriverInput AutoDriver::command(const core::Observation& obs) {
+  const core::VehicleModel& m = *obs.model;
   if (!vehicle_known_) learn_vehicle(m);
-  const auto& y = sim.state();
-  const double frame = sim.settings().frame_s;
-  const double v = std::hypot(y[core::kVx], y[core::kVy]);
+  const core::StateView& y = obs.state;
+  const double frame = obs.frame_s;
+  const double v = y.speed_mps();
   // Where the vehicle is on the route.
-  const auto pr =
-      geometry_.project(y[core::kX], y[core::kY], started_ ? s_route_ : y[core::kDistance]);
+  const auto pr = geometry_.project(y.x_m(), y.y_m(), started_ ? s_route_ : y.distance_m());
   s_route_ = pr.s_m;
   lateral_m_ = pr.lateral_m;
   // What lies well behind is not looked at again (constant memory on endless routes).
@@ -258,8 +258,8 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   local_limit_mps_ = here.v_lim_mps;
   planned_mps_ = std::min(profile_at(s_route_), local_limit_mps_);
 
-  core::DriverInput cmd = pedal_command(sim, v, here);
-  cmd.steer_wheel_rad = steer_command(sim, v, here);
+  core::DriverInput cmd = pedal_command(obs, v, here);
+  cmd.steer_wheel_rad = steer_command(obs, v, here);
   started_ = true;
 
   // Reaction delay: what the driver decided τ ago reaches the controls now.
@@ -282,7 +282,7 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
   return out;
 }
 
-double AutoDriver::steer_command(const core::Simulator& sim, double v, const GridPoint& here) {
+double AutoDriver::steer_command(const core::Observation& obs, double v, const GridPoint& here) {
   // Two-level steering (anticipatory and compensatory, Donges 1978) from where the steering
   // pole point (the body point without side slip in the Ackermann geometry, SPEC §1.2) will be
   // when this decision has reached the wheels (τ) and the vehicle has answered it: the answer
@@ -290,18 +290,18 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, const Gri
   // The driver knows what he has already set in motion: the path is predicted from the
   // decisions on their way, their path curvature taken from the handling map, with the
   // curvature relaxing to it over the answer time from what the vehicle does now.
-  const auto& y = sim.state();
-  const core::VehicleModel& m = sim.model();
+  const core::StateView& y = obs.state;
+  const core::VehicleModel& m = *obs.model;
   const core::SteeringGeometry& sg = m.steering();
-  const double frame = sim.settings().frame_s;
+  const double frame = obs.frame_s;
   const double mu = here.mu;
-  const double yaw = y[core::kYaw], r0 = y[core::kYawRate];
+  const double yaw = y.yaw_rad(), r0 = y.yaw_rate_radps();
   const double pole_ahead = sg.pole_x_m - m.def().cg_x_from_rear_m;  // pole relative to the CG
-  double px = y[core::kX] + pole_ahead * std::cos(yaw);
-  double py = y[core::kY] + pole_ahead * std::sin(yaw);
+  double px = y.x_m() + pole_ahead * std::cos(yaw);
+  double py = y.y_m() + pole_ahead * std::sin(yaw);
   // Direction of the pole point's velocity (heading plus its side slip) [rad].
   double course = yaw;
-  if (v > 0.5) course += std::atan2(y[core::kVy] + r0 * pole_ahead, y[core::kVx]);
+  if (v > 0.5) course += std::atan2(y.vy_mps() + r0 * pole_ahead, y.vx_mps());
   double k = v > 0.5 ? r0 / v : k_last_per_m_;
   const double v_map = std::max(v, 0.5);
   const double yaw_lag = std::max(p_.yaw_lag_s, handling_->turn_response_s(v_map, mu, true));
@@ -362,15 +362,15 @@ double AutoDriver::steer_command(const core::Simulator& sim, double v, const Gri
                     steer_max);
 }
 
-core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v,
+core::DriverInput AutoDriver::pedal_command(const core::Observation& obs, double v,
                                             const GridPoint& here) {
-  const core::VehicleModel& m = sim.model();
+  const core::VehicleModel& m = *obs.model;
   const core::VehicleDef& vd = m.def();
-  const double frame = sim.settings().frame_s;
+  const double frame = obs.frame_s;
   const double tau = p_.reaction_s;
   const double s_cg = s_route_;
   // The speed loop works on the signed forward speed: rolling back on a grade is not speed.
-  const double v_long = sim.state()[core::kVx];
+  const double v_long = obs.state.vx_mps();
   // Speed: the driver aims at the lowest speed it has planned for the stretch it covers before
   // its controls act (τ) and over an anticipation time beyond, so that the delayed,
   // rate-limited feet reach the plan from below instead of overshooting it where it falls
@@ -407,10 +407,9 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   // locked wheel is mistaken for resistance, which would have the driver press on and lock the
   // friction-braked wheels.
   if (started_) {
-    sim.evaluate(out_);
     double f_drive = 0.0, f_braked = 0.0;
     for (int i = 0; i < m.layout().n_wheels; ++i) {
-      const core::WheelOutputs& w = out_.wheel[static_cast<std::size_t>(i)];
+      const core::WheelOutputs& w = obs.outputs->wheel[static_cast<std::size_t>(i)];
       f_drive += w.wheel_torque_nm / r_w;
       f_braked += w.brake_torque_nm / r_w;
     }

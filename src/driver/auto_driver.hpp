@@ -53,11 +53,15 @@ AutoDriverParams auto_driver_preset(const std::string& qualification);
 
 class AutoDriver final : public core::Driver {
  public:
-  /// `route` must outlive the driver. Without `handling` the driver measures its vehicle's
-  /// handling map at the first command (HandlingMap::measure); pass one to share it.
+  /// `route` must outlive the driver; `handling` is the map of the vehicle it will drive
+  /// (HandlingMap::measure, shared by every driver of that vehicle: sim::HandlingMaps).
   AutoDriver(AutoDriverParams p, const core::Route& route,
-             std::shared_ptr<const HandlingMap> handling = nullptr);
-  core::DriverInput command(const core::Simulator& sim) override;
+             std::shared_ptr<const HandlingMap> handling);
+  AutoDriver(AutoDriverParams, core::Route&&, std::shared_ptr<const HandlingMap>) = delete;
+  core::DriverInput command(const core::Observation& obs) override;
+  std::unique_ptr<core::Driver> clone() const override {
+    return std::make_unique<AutoDriver>(*this);
+  }
   std::string describe() const override { return "auto " + p_.qualification; }
   std::vector<std::string> channel_names() const override {
     return {"driver_planned_speed_kmh", "driver_local_limit_kmh", "driver_lateral_offset_m",
@@ -90,8 +94,9 @@ class AutoDriver final : public core::Driver {
   /// Lowest profile speed over [s_from, s_to] [m/s].
   double profile_min(double s_from_m, double s_to_m) const;
   struct GridPoint;
-  double steer_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
-  core::DriverInput pedal_command(const core::Simulator& sim, double v_mps, const GridPoint& here);
+  double steer_command(const core::Observation& obs, double v_mps, const GridPoint& here);
+  core::DriverInput pedal_command(const core::Observation& obs, double v_mps,
+                                  const GridPoint& here);
 
   AutoDriverParams p_;
   const core::Route& route_;
@@ -126,7 +131,6 @@ class AutoDriver final : public core::Driver {
   double kappa_prev_per_m_ = 0.0;  // path curvature of the last steering decision [1/m]
   double a_res_mps2_ = 0.0;  // felt resistance: measured acceleration less the controls' share
   double v_prev_ = 0.0;
-  core::Outputs out_;        // scratch: what the vehicle does now
   double yaw_use_s2_ = 0.0;  // lateral use per yaw acceleration and friction, × μ [s²]
   double f_brake_n_ = 0.0;   // friction brake force at full demand [N]
   double m_eff_kg_ = 0.0;    // equivalent mass of body and wheels [kg]

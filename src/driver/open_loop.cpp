@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/simulator.hpp"
-
 namespace iwdsim::driver {
 
 TimeTable::TimeTable(std::vector<std::pair<double, double>> points) : pts_(std::move(points)) {
@@ -26,8 +24,8 @@ double TimeTable::at(double t) const {
   return a.second + (t - a.first) / (b.first - a.first) * (b.second - a.second);
 }
 
-core::DriverInput OpenLoopDriver::command(const core::Simulator& sim) {
-  const double t = sim.time_s();
+core::DriverInput OpenLoopDriver::command(const core::Observation& obs) {
+  const double t = obs.t_s;
   return {h_.at(t), steer_.at(t), brake_.at(t)};
 }
 
@@ -37,9 +35,9 @@ ReplayDriver::ReplayDriver(std::vector<double> t_s, std::vector<core::DriverInpu
     throw std::invalid_argument("ReplayDriver: needs one input per time, at least one");
 }
 
-core::DriverInput ReplayDriver::command(const core::Simulator& sim) {
+core::DriverInput ReplayDriver::command(const core::Observation& obs) {
   // Row times were written with finite precision: accept a row up to a micro-second early.
-  const double t = sim.time_s() + 1e-6;
+  const double t = obs.t_s + 1e-6;
   while (next_ + 1 < t_.size() && t_[next_ + 1] <= t) ++next_;
   return in_[next_];
 }

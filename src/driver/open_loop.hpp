@@ -25,8 +25,11 @@ class OpenLoopDriver final : public core::Driver {
  public:
   OpenLoopDriver(TimeTable h, TimeTable steer_wheel_rad, TimeTable brake)
       : h_(std::move(h)), steer_(std::move(steer_wheel_rad)), brake_(std::move(brake)) {}
-  core::DriverInput command(const core::Simulator& sim) override;
+  core::DriverInput command(const core::Observation& obs) override;
   std::string describe() const override { return "open_loop"; }
+  std::unique_ptr<core::Driver> clone() const override {
+    return std::make_unique<OpenLoopDriver>(*this);
+  }
 
  private:
   TimeTable h_, steer_, brake_;
@@ -38,8 +41,11 @@ class OpenLoopDriver final : public core::Driver {
 class ReplayDriver final : public core::Driver {
  public:
   ReplayDriver(std::vector<double> t_s, std::vector<core::DriverInput> inputs);
-  core::DriverInput command(const core::Simulator& sim) override;
+  core::DriverInput command(const core::Observation& obs) override;
   std::string describe() const override { return "replay"; }
+  std::unique_ptr<core::Driver> clone() const override {
+    return std::make_unique<ReplayDriver>(*this);
+  }
   double end_s() const { return t_.empty() ? 0.0 : t_.back(); }
 
  private:

@@ -13,17 +13,21 @@
 #include "core/units.hpp"
 
 namespace iwdsim::io {
+
+double significant(double x, int digits) {
+  if (x == 0.0 || !std::isfinite(x)) return x;
+  const double p =
+      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
+  return std::round(x * p) / p;
+}
+
 namespace {
 
 using nlohmann::json;
 constexpr double kJ_per_kWh = 3.6e6;
 
-/// Rounds to `digits` significant digits so the JSON stays small and readable.
 double sig(double x, int digits = 6) {
-  if (x == 0.0 || !std::isfinite(x)) return x;
-  const double p =
-      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
-  return std::round(x * p) / p;
+  return significant(x, digits);
 }
 
 json maybe(double x) {
@@ -34,10 +38,6 @@ json histogram_cells(const analysis::Histogram& h) {
   json a = json::array();
   for (double s : h.seconds) a.push_back(std::round(s * 1000.0) / 1000.0);
   return a;
-}
-
-void set_if_missing(json& obj, const char* key, json value) {
-  if (!obj.contains(key)) obj[key] = std::move(value);
 }
 
 }  // namespace
@@ -155,15 +155,7 @@ json vehicle_json(const analysis::Config& c) {
 
 }  // namespace
 
-void merge_into_summary(json& summary, const analysis::Results& r, const analysis::Config& c) {
-  if (!summary.is_object()) summary = json::object();
-  const double km = r.distance_m / 1e3;
-  set_if_missing(summary, "distance_m", sig(r.distance_m, 9));
-  set_if_missing(summary, "duration_s", sig(r.duration_s, 9));
-  set_if_missing(summary, "average_speed_kmh",
-                 sig(r.duration_s > 0 ? core::mps_to_kmh(r.distance_m / r.duration_s) : 0.0));
-  set_if_missing(summary, "max_speed_kmh", sig(core::mps_to_kmh(r.max_speed_mps)));
-
+void add_analysis(json& summary, const analysis::Results& r, const analysis::Config& c) {
   double tr = 0, rg = 0, loss = 0, in = 0, out = 0;
   for (const auto& u : r.motors) {
     tr += u.traction_j;
@@ -172,15 +164,10 @@ void merge_into_summary(json& summary, const analysis::Results& r, const analysi
     in += u.elec_drawn_j;
     out += u.elec_returned_j;
   }
+  // Frame-sampled energies of the duty analysis (consistent with its windows and shares); the
+  // ODE's exact integrals are the runner's keys of the same object.
   json& e = summary["energy"];
   if (!e.is_object()) e = json::object();
-  set_if_missing(e, "motor_mech_kwh", sig((tr - rg) / kJ_per_kWh));
-  set_if_missing(e, "motor_elec_kwh", sig(r.elec_net_j / kJ_per_kWh));
-  set_if_missing(e, "regen_kwh", sig(rg / kJ_per_kWh));
-  set_if_missing(e, "loss_kwh", sig(loss / kJ_per_kWh));
-  set_if_missing(e, "kwh_per_km",
-                 km > 0 ? json(sig(r.elec_net_j / kJ_per_kWh / km)) : json(nullptr));
-  set_if_missing(e, "balance_error", in > 0 ? sig((tr - rg + loss - r.elec_net_j) / in, 3) : 0.0);
   e["traction_kwh"] = sig(tr / kJ_per_kWh);
   e["regen_mech_kwh"] = sig(rg / kJ_per_kWh);
   e["elec_drawn_kwh"] = sig(in / kJ_per_kWh);
@@ -194,8 +181,6 @@ void merge_into_summary(json& summary, const analysis::Results& r, const analysi
   const auto& k = r.cooling;
   json& co = summary["coolant"];
   if (!co.is_object()) co = json::object();
-  set_if_missing(co, "max_motor_outlet_c", sig(k.max_motor_outlet_c));
-  set_if_missing(co, "max_radiator_c", sig(k.max_t4_c));
   co["max_node_c"] = {{"t1", sig(k.max_t1_c)}, {"t3", sig(k.max_t3_c)}, {"t4", sig(k.max_t4_c)}};
   json t2 = json::object();
   for (std::size_t m = 0; m < r.motors.size() && m < k.max_t2_c.size(); ++m)

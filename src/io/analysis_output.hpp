@@ -13,18 +13,19 @@
 
 namespace iwdsim::io {
 
+/// Rounds to `digits` significant digits so the JSON stays small and readable.
+double significant(double x, int digits = 6);
+
 /// The motor object of summary.json `motors.<name>` (units in key names).
 nlohmann::json unit_to_json(const analysis::UnitResults& u);
 
 /// The whole analysis: motors, axles, histograms, running average, cooling, energy, envelope.
 nlohmann::json to_json(const analysis::Results& r, const analysis::Config& c);
 
-/// Fills a summary object: sets `motors`, `vehicle`, `analysis`, `running_average`,
-/// `requirements`; adds analysis keys to `energy` and `coolant` without overwriting keys that
-/// are already there (the runner's base keys of SPEC §8 win); sets the base keys that are
-/// missing (distance_m, duration_s, average/max speed, energy.*, coolant.*) from the analysis.
-void merge_into_summary(nlohmann::json& summary, const analysis::Results& r,
-                        const analysis::Config& c);
+/// Adds the duty analysis to a summary object: sets `motors`, `vehicle`, `analysis`,
+/// `running_average`, `requirements`, the frame-sampled energies and shares under `energy` and
+/// the cooling figures under `coolant` (the run's own keys there are summary_json's).
+void add_analysis(nlohmann::json& summary, const analysis::Results& r, const analysis::Config& c);
 
 /// requirements.csv as text: header `unit,kind,window_label,window_s,window_full,rms_torque_nm,
 /// mean_loss_w,t_end_s`; for every motor (kind `motor`) and axle (kind `axle`) one `peak` row

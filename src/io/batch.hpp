@@ -1,13 +1,14 @@
-// Batch runs (SPEC §5, §8): drive a scenario frame by frame through core::Simulator, record
-// timeseries.csv at output.rate_hz and write summary.json, all atomically.
+// Batch runs (docs/interface.md): a scenario's session stepped to its end, its outputs written
+// into a folder (summary.json, timeseries.csv, route.csv, requirements.csv), each atomically.
 #pragma once
 
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "core/simulator.hpp"
 #include "io/scenario.hpp"
+#include "sim/run_result.hpp"
+#include "sim/session.hpp"
 
 namespace iwdsim::io {
 
@@ -18,25 +19,20 @@ struct Progress {
 
 struct BatchOptions {
   std::function<void(const Progress&)> progress;
+  sim::HandlingMaps* handling_maps = nullptr;  ///< shared maps; the process's when null
 };
 
-/// Result of a run: the summary as written, and the solver statistics.
+/// Result of a run: the typed result and the summary as written.
 struct BatchResult {
+  sim::RunResult result;
   nlohmann::json summary;
-  core::SolverStats stats;
   std::filesystem::path out_dir;
 };
 
-/// Energy balance of a state (SPEC §8 `energy.balance_error`): motor mechanical energy against
-/// the change of kinetic energy plus every dissipation and the grade work, relative to the
-/// energy throughput (half the sum of the absolute values of all terms).
-struct EnergyBalance {
-  double motor_mech_j = 0, kinetic_change_j = 0, gear_j = 0, rolling_j = 0, aero_j = 0, slip_j = 0,
-         turning_j = 0, grade_j = 0, brake_j = 0;
-  double residual_j = 0, relative_error = 0;
-};
-EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<double>& y0,
-                             const std::vector<double>& y1);
+/// The files of a finished session: route.csv (the route as driven, every metre),
+/// requirements.csv and summary.json, atomically. Returns the summary.
+nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResult& result,
+                                 const std::filesystem::path& out_dir);
 
 /// Runs the scenario, writing into out_dir (created if needed). Throws core::NumericalError
 /// (nothing is left half-written) or std::runtime_error on I/O failure.

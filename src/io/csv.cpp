@@ -97,7 +97,10 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::commit() {
   out_.flush();
   if (!out_) throw std::runtime_error("write failed: " + tmp_.string());
+  // A writer that went back (rewind) ends where its stream position is now.
+  const auto end = static_cast<std::uintmax_t>(out_.tellp());
   out_.close();
+  if (std::filesystem::file_size(tmp_) != end) std::filesystem::resize_file(tmp_, end);
   std::filesystem::rename(tmp_, file_);
   committed_ = true;
 }

@@ -31,7 +31,8 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   std::ofstream& stream() { return out_; }
-  /// Flushes, closes and renames; throws std::runtime_error on I/O failure.
+  /// Flushes, closes and renames; throws std::runtime_error on I/O failure. A stream that was
+  /// moved back (seekp) is cut at its position.
   void commit();
 
  private:

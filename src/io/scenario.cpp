@@ -293,14 +293,4 @@ std::string check_file(const fs::path& file) {
   throw InputError(diag);
 }
 
-std::unique_ptr<core::Driver> make_driver(const Scenario& s) {
-  if (s.driver.type == "auto")
-    return std::make_unique<driver::AutoDriver>(s.driver.auto_params, *s.route);
-  if (s.driver.type == "replay")
-    return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
-  return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),
-                                                  driver::TimeTable(s.driver.steer_wheel_rad),
-                                                  driver::TimeTable(s.driver.brake));
-}
-
 }  // namespace iwdsim::io

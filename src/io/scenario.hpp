@@ -16,55 +16,18 @@
 #include "core/simulator.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#include "sim/scenario.hpp"
 
 namespace iwdsim::io {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
-/// Stop when the running average speed has settled (the paper's Figure 7 argument): its range
-/// over the last `window_m` of distance is below `tolerance_kmh`.
-struct ConvergenceSpec {
-  double window_m = 1000.0;    ///< distance window over which the average must hold [m]
-  double tolerance_kmh = 0.5;  ///< allowed max − min of the running average in the window [km/h]
-  double min_distance_m = 2000.0;    ///< never stop before this distance [m]
-  double max_distance_m = 100000.0;  ///< give up (and say so) after this distance [m]
-};
-
-/// When a run ends (whichever comes first).
-struct StopSpec {
-  double distance_m = std::numeric_limits<double>::infinity();
-  double time_s = std::numeric_limits<double>::infinity();
-  std::optional<ConvergenceSpec> convergence;
-};
-
-/// What a run records.
-struct OutputSpec {
-  double rate_hz = 50.0;  ///< timeseries.csv rows per second; 0 = no time series
-};
-
-/// Driver description; the driver object is made by make_driver().
-struct DriverSpec {
-  std::string type = "open_loop";                                    ///< auto | open_loop | replay
-  driver::AutoDriverParams auto_params;                              ///< auto
-  std::vector<std::pair<double, double>> h, steer_wheel_rad, brake;  ///< open_loop tables
-  std::vector<double> replay_t_s;
-  std::vector<core::DriverInput> replay_inputs;
-};
-
-/// A validated scenario, ready to run.
-struct Scenario {
-  std::string file;
-  core::VehicleDef vehicle;
-  std::shared_ptr<const core::Route> route;
-  std::string route_description;
-  std::uint64_t seed = 1;
-  DriverSpec driver;
-  core::Environment environment;
-  core::SolverSettings solver;
-  StopSpec stop;
-  OutputSpec output;
-  double initial_speed_mps = 0.0;
-};
+// The scenario types live in the session layer (plain data); io reads them from YAML.
+using sim::ConvergenceSpec;
+using sim::DriverSpec;
+using sim::OutputSpec;
+using sim::Scenario;
+using sim::StopSpec;
 
 /// Loads and validates a scenario; throws InputError with every problem found.
 /// `seed` (from --seed) replaces the route's seed.
@@ -74,8 +37,5 @@ Scenario load_scenario(const std::filesystem::path& file, const Overrides& overr
 /// Validates any iwdsim YAML file (scenario, vehicle or road, told apart by their keys);
 /// returns a one-line description of what it is. Throws InputError.
 std::string check_file(const std::filesystem::path& file);
-
-/// Makes the driver of a scenario.
-std::unique_ptr<core::Driver> make_driver(const Scenario& s);
 
 }  // namespace iwdsim::io

@@ -1,5 +1,6 @@
-// `iwdsim run` and `iwdsim check` end to end (SPEC §8): outputs, determinism, replay,
-// overrides, energy balance of whole runs, and the error contract (exit 2 / exit 3).
+// `iwdsim run` and `iwdsim check` end to end (docs/interface.md): outputs, overrides, energy
+// balance of whole runs, and the error contract (exit 2 / exit 3). The run loop itself is
+// tested in-process in tests/sim.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -76,40 +77,6 @@ TEST(Run, WritesOutputsAndEnergyBalanceClosesFor8x8And4x4) {
   }
 }
 
-TEST(Run, SameScenarioGivesByteIdenticalTimeseries) {
-  const fs::path d = test::scratch("determinism");
-  test::write_text(d / "s.yaml",
-                   scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d)
-                .status,
-            0);
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "b").string() + "'", d)
-                .status,
-            0);
-  const std::string a = test::read_text(d / "a" / "timeseries.csv");
-  const std::string b = test::read_text(d / "b" / "timeseries.csv");
-  EXPECT_GT(a.size(), 100000u);
-  EXPECT_TRUE(a == b) << "timeseries.csv differs between two runs of the same scenario";
-}
-
-TEST(Run, ReplayReproducesTheRecordedRun) {
-  const fs::path d = test::scratch("replay");
-  test::write_text(d / "s.yaml",
-                   scenario(std::string(IWDSIM_SOURCE_DIR) + "/vehicles/paper-8x8.yaml"));
-  ASSERT_EQ(test::iwdsim("run '" + (d / "s.yaml").string() + "' -o '" + (d / "a").string() + "'", d)
-                .status,
-            0);
-  std::string rep = test::read_text(d / "s.yaml");
-  const auto b = rep.find("driver:"), e = rep.find("solver:");
-  rep.replace(b, e - b, "driver: { type: replay, file: a/timeseries.csv }\n");
-  test::write_text(d / "r.yaml", rep);
-  const auto r =
-      test::iwdsim("run '" + (d / "r.yaml").string() + "' -o '" + (d / "b").string() + "'", d);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(test::read_text(d / "a" / "timeseries.csv") ==
-              test::read_text(d / "b" / "timeseries.csv"));
-}
-
 TEST(Run, SetOverridesAnyKeyAndSeedIsAccepted) {
   const fs::path d = test::scratch("set");
   test::write_text(d / "s.yaml",
@@ -138,89 +105,4 @@ TEST(Check, AcceptsShippedFiles) {
     const auto r = test::iwdsim(std::string("check ") + f, d);
     EXPECT_EQ(r.status, 0) << f << ": " << r.err;
   }
-}
-
-namespace {
-
-// Rows (t [s], s [m]) of a timeseries.csv.
-std::vector<std::pair<double, double>> time_distance(const fs::path& file) {
-  std::istringstream in(test::read_text(file));
-  std::string line;
-  std::getline(in, line);  // header: t_s,s_m,...
-  std::vector<std::pair<double, double>> rows;
-  while (std::getline(in, line)) {
-    double t = 0, s = 0;
-    if (std::sscanf(line.c_str(), "%lf,%lf", &t, &s) == 2) rows.emplace_back(t, s);
-  }
-  return rows;
-}
-
-// Range (max − min) of the running average s/t [km/h] over rows with s in [d − window, d].
-double running_average_range(const std::vector<std::pair<double, double>>& rows, double d,
-                             double window) {
-  double lo = 1e300, hi = -1e300;
-  for (const auto& [t, s] : rows)
-    if (t > 0 && s >= d - window && s <= d) {
-      lo = std::min(lo, s / t * 3.6);
-      hi = std::max(hi, s / t * 3.6);
-    }
-  return hi - lo;
-}
-
-}  // namespace
-
-TEST(Run, ConvergenceStopEndsWhereTheRunningAverageHasSettled) {
-  // The paper's argument (Figure 7): run until the running average speed changes less than a
-  // tolerance over a distance window, on a route generated as the vehicle goes (no length).
-  // The stop point is recomputed independently from the recorded time and distance.
-  const fs::path dir = test::scratch("convergence");
-  const double window = 400, tol = 0.8;
-  test::write_text(dir / "s.yaml", fmt::format(R"(
-vehicle: {}/vehicles/paper-8x8.yaml
-route: {{ road: soil-compacted, seed: 2 }}
-driver: {{ type: auto, qualification: average }}
-stop: {{ convergence: {{ window_m: {}, tolerance_kmh: {}, min_distance_m: 800, max_distance_m: 8000 }} }}
-output: {{ rate_hz: 20 }}
-)",
-                                               IWDSIM_SOURCE_DIR, window, tol));
-  const auto r = test::iwdsim(
-      "run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "'", dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = summary(dir / "out");
-  ASSERT_TRUE(j["convergence"]["converged"].get<bool>()) << j.dump(2);
-  EXPECT_NE(j["stop_reason"].get<std::string>().find("settled"), std::string::npos);
-  const double d_stop = j["convergence"]["distance_m"].get<double>();
-  EXPECT_GE(d_stop, 800.0);
-  EXPECT_LT(d_stop, 8000.0);
-  // Recomputed: settled over the last window, not yet settled 30 m before the stop (the stop
-  // checks every metre; the record, sampled at 20 Hz, sees the running average between those
-  // samples too, hence the small allowance).
-  const auto rows = time_distance(dir / "out" / "timeseries.csv");
-  const double at_stop = running_average_range(rows, d_stop, window);
-  const double before = running_average_range(rows, d_stop - 30.0, window);
-  std::printf(
-      "stopped at %.0f m: running-average range %.3f km/h over the last %.0f m (tolerance "
-      "%.1f), %.3f km/h 30 m before\n",
-      d_stop, at_stop, window, tol, before);
-  EXPECT_LT(at_stop, tol + 0.02);
-  EXPECT_GT(before, tol);
-}
-
-TEST(Run, ConvergenceStopSaysSoWhenTheAverageDoesNotSettle) {
-  const fs::path dir = test::scratch("convergence-max");
-  test::write_text(dir / "s.yaml", fmt::format(R"(
-vehicle: {}/vehicles/paper-8x8.yaml
-route: {{ road: soil-compacted, seed: 2 }}
-driver: {{ type: auto, qualification: average }}
-stop: {{ convergence: {{ window_m: 300, tolerance_kmh: 0.01, min_distance_m: 300, max_distance_m: 900 }} }}
-output: {{ rate_hz: 0 }}
-)",
-                                               IWDSIM_SOURCE_DIR));
-  const auto r = test::iwdsim(
-      "run '" + (dir / "s.yaml").string() + "' -o '" + (dir / "out").string() + "'", dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = summary(dir / "out");
-  EXPECT_FALSE(j["convergence"]["converged"].get<bool>());
-  EXPECT_NE(j["stop_reason"].get<std::string>().find("did not settle"), std::string::npos);
-  EXPECT_NEAR(j["distance_m"].get<double>(), 900.0, 1.0);
 }

@@ -1,5 +1,5 @@
-// Tests of summary.json merging and requirements.csv (issue 5; SPEC §8 names).
-// The runner's base keys must survive; every motor and axle gets peak, window and run rows.
+// Tests of the analysis part of summary.json and of requirements.csv (docs/interface.md).
+// The runner's keys must survive; every motor and axle gets peak, window and run rows.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,14 +31,16 @@ ia::Results small_run(ia::Config& c) {
 }
 }  // namespace
 
-TEST(AnalysisOutput, MergeKeepsBaseKeysAndAddsAnalysis) {
+TEST(AnalysisOutput, AnalysisKeepsTheRunnersKeysAndAddsItsOwn) {
   ia::Config c;
   const ia::Results r = small_run(c);
   nlohmann::json s = {{"distance_m", 123.0}, {"energy", {{"loss_kwh", 9.0}}}};
-  iwdsim::io::merge_into_summary(s, r, c);
-  EXPECT_EQ(s["distance_m"], 123.0);  // runner's value wins
+  iwdsim::io::add_analysis(s, r, c);
+  EXPECT_EQ(s["distance_m"], 123.0);  // the runner's keys are left alone
   EXPECT_EQ(s["energy"]["loss_kwh"], 9.0);
-  EXPECT_NEAR(s["duration_s"].get<double>(), 5.0, 1e-9);  // filled when missing
+  EXPECT_FALSE(s.contains("duration_s"));  // not the analysis's key
+  // The frame-sampled motor loss: 4 motors × 1000 W × 5 s (written to 6 significant digits).
+  EXPECT_NEAR(s["energy"]["motor_loss_kwh"].get<double>(), 4 * 1000.0 * 5.0 / 3.6e6, 5e-8);
   ASSERT_TRUE(s["motors"].contains("2R"));
   EXPECT_NEAR(s["motors"]["2R"]["rms_torque_nm"].get<double>(), 200.0, 1e-6);
   EXPECT_NEAR(s["motors"]["2R"]["time_shares"]["constant_power"].get<double>(), 1.0, 1e-9);

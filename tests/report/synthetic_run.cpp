@@ -16,6 +16,7 @@
 #include "core/motor.hpp"
 #include "core/units.hpp"
 #include "io/analysis_output.hpp"
+#include "io/summary.hpp"
 
 namespace iwdsim::testing {
 namespace {
@@ -211,19 +212,24 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
   }
 
   const analysis::Results res = an.finish();
-  nlohmann::json summary = {
-      {"distance_m", s},
-      {"duration_s", t},
-      {"average_speed_kmh", core::mps_to_kmh(s / t)},
-      {"max_speed_kmh", core::mps_to_kmh(res.max_speed_mps)},
-      {"solver",
-       {{"steps", frame},
-        {"rejected_steps", 0},
-        {"rhs_evals", 0},
-        {"wall_s", 0},
-        {"realtime_factor", 0}}},
-      {"synthetic", "tests/report/synthetic_run.cpp: not a simulation of the vehicle model"}};
-  io::merge_into_summary(summary, res, cfg);
+  sim::RunResult run;
+  run.distance_m = s;
+  run.duration_s = t;
+  run.max_speed_mps = res.max_speed_mps;
+  run.solver.steps = frame;
+  run.solver.frames = frame;
+  double traction = 0, regen = 0, loss = 0;
+  for (const auto& u : res.motors) {
+    traction += u.traction_j;
+    regen += u.regen_j;
+    loss += u.loss_j;
+  }
+  run.motors = {traction - regen, res.elec_net_j, regen, loss};
+  run.heat = sim::HeatBalance{loss, 0.0, res.cooling.heat_rejected_j, 0.0};
+  run.duty = res;
+  run.duty_config = cfg;
+  nlohmann::json summary = io::summary_json(run);
+  summary["synthetic"] = "tests/report/synthetic_run.cpp: not a simulation of the vehicle model";
   io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
   io::write_requirements_csv(dir / "requirements.csv", res, cfg);
 }

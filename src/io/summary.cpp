@@ -1,0 +1,69 @@
+// summary.json (docs/interface.md "summary.json").
+#include "io/summary.hpp"
+
+#include <cmath>
+
+#include "core/units.hpp"
+#include "io/analysis_output.hpp"
+#include "sim/schema.hpp"
+
+namespace iwdsim::io {
+
+nlohmann::json summary_json(const sim::RunResult& r) {
+  namespace k = sim::schema::summary;
+  using nlohmann::json;
+  constexpr double kwh = 1.0 / 3.6e6;  // per J
+  json j;
+  j[k::kScenario] = r.scenario_file;
+  j[k::kRoute] = r.route_description;
+  j[k::kSeed] = r.seed;
+  j[k::kStopReason] = r.stop_reason;
+  if (r.convergence)
+    j[k::kConvergence] = {{"converged", r.convergence->converged},
+                          {"distance_m", r.convergence->distance_m},
+                          {"window_m", r.convergence->window_m},
+                          {"tolerance_kmh", r.convergence->tolerance_kmh}};
+  j[k::kDistance] = r.distance_m;
+  j[k::kDuration] = r.duration_s;
+  j[k::kAverageSpeed] = core::mps_to_kmh(r.average_speed_mps());
+  j[k::kMaxSpeed] = core::mps_to_kmh(r.max_speed_mps);
+  const sim::EnergyBalance& eb = r.energy;
+  j[k::kEnergy] = {{"motor_mech_kwh", r.motors.mech_j * kwh},
+                   {"motor_elec_kwh", r.motors.elec_j * kwh},
+                   {"regen_kwh", r.motors.regen_j * kwh},
+                   {"loss_kwh", r.motors.loss_j * kwh},
+                   {"kwh_per_km", r.kwh_per_km()},
+                   {"balance_error", eb.relative_error},
+                   {"balance",
+                    {{"kinetic_change_kwh", eb.kinetic_change_j * kwh},
+                     {"gear_loss_kwh", eb.gear_j * kwh},
+                     {"rolling_kwh", eb.rolling_j * kwh},
+                     {"aero_kwh", eb.aero_j * kwh},
+                     {"slip_kwh", eb.slip_j * kwh},
+                     {"turning_kwh", eb.turning_j * kwh},
+                     {"grade_kwh", eb.grade_j * kwh},
+                     {"friction_brake_kwh", eb.brake_j * kwh},
+                     {"residual_kwh", eb.residual_j * kwh}}}};
+  const analysis::CoolingResults& cool = r.duty.cooling;
+  if (r.heat) {
+    j[k::kCoolant] = {{"max_motor_outlet_c", cool.max_motor_outlet_c},
+                      {"max_radiator_c", cool.max_t4_c},
+                      {"heat_stored_kwh", r.heat->stored_j * kwh},
+                      {"heat_balance_error", r.heat->relative_error}};
+  } else {  // no cooling loop: the analysis's figures of the (absent) coolant, rounded
+    j[k::kCoolant] = {{"max_motor_outlet_c", significant(cool.max_motor_outlet_c)},
+                      {"max_radiator_c", significant(cool.max_t4_c)}};
+  }
+  const core::SolverStats& st = r.solver;
+  j[k::kSolver] = {{"steps", st.steps},
+                   {"rejected_steps", st.rejected_steps},
+                   {"rhs_evals", st.rhs_evals},
+                   {"frames", st.frames},
+                   {"wall_s", st.wall_s},
+                   {"realtime_factor", st.wall_s > 0 ? r.duration_s / st.wall_s : 0.0}};
+  add_analysis(j, r.duty, r.duty_config);
+  j[k::kVehicle]["name"] = r.vehicle_name;
+  return j;
+}
+
+}  // namespace iwdsim::io

@@ -1,0 +1,82 @@
+// timeseries.csv recorder (docs/interface.md).
+#include "io/timeseries_recorder.hpp"
+
+#include <fmt/format.h>
+
+#include "core/units.hpp"
+#include "sim/schema.hpp"
+
+namespace iwdsim::io {
+
+namespace {
+
+void add(std::string& line, double x) {
+  if (!line.empty()) line += ',';
+  fmt::format_to(std::back_inserter(line), "{:.10g}", x);
+}
+
+}  // namespace
+
+TimeseriesRecorder::TimeseriesRecorder(const std::filesystem::path& file,
+                                       const core::VehicleModel& model, const core::Driver& driver,
+                                       long frames_per_row)
+    : file_(file), model_(model), frames_per_row_(frames_per_row) {
+  const auto names = driver.channel_names();
+  channels_.resize(names.size());
+  std::string h;
+  for (const auto& c : sim::schema::timeseries_columns(model, names)) {
+    if (!h.empty()) h += ',';
+    h += c;
+  }
+  file_.stream() << h << "\n";
+}
+
+void TimeseriesRecorder::on_frame_start(const sim::FrameStart& f) {
+  if (f.index % frames_per_row_ == 0) write_row(f);
+}
+
+void TimeseriesRecorder::on_finish(const sim::FrameStart& last) {
+  write_row(last);
+}
+
+void TimeseriesRecorder::write_row(const sim::FrameStart& f) {
+  const core::StateView& y = f.state;
+  const core::Outputs& out = f.outputs();
+  line_.clear();
+  for (double x : {f.t_s, y.distance_m(), y.x_m(), y.y_m(), y.yaw_rad(), y.vx_mps(), y.vy_mps(),
+                   y.yaw_rate_radps(), core::mps_to_kmh(y.speed_mps())})
+    add(line_, x);
+  const core::DriverInput& in = *f.input;
+  // Inputs in shortest round-trip form, so that a replay reproduces them bit for bit.
+  fmt::format_to(std::back_inserter(line_), ",{},{},{}", in.h, in.steer_wheel_rad, in.brake);
+  for (int i = 0; i < y.n_wheels(); ++i) {
+    const auto& w = out.wheel[static_cast<std::size_t>(i)];
+    for (double x :
+         {y.wheel_omega_radps(i), w.motor_torque_nm, core::radps_to_rpm(w.motor_speed_radps),
+          w.fz_n, w.fx_n, w.fy_n, w.slip, w.motor_loss_w})
+      add(line_, x);
+  }
+  if (y.has_cooling()) {
+    for (int k = 0; k < y.n_coolant_nodes(); ++k) add(line_, core::k_to_c(y.coolant_node_k(k)));
+    add(line_, out.q_rad_w);
+    if (y.has_windings())
+      for (int k = 0; k < y.n_motors(); ++k) {
+        add(line_, core::k_to_c(y.winding_k(k)));
+        add(line_, core::k_to_c(y.stator_k(k)));
+      }
+  }
+  f.driver->channels(channels_.data());
+  for (double x : channels_) add(line_, x);
+  line_ += '\n';
+  file_.stream() << line_;
+}
+
+std::any TimeseriesRecorder::save() const {
+  return static_cast<std::streamoff>(file_.stream().tellp());
+}
+
+void TimeseriesRecorder::restore(const std::any& saved) {
+  file_.stream().seekp(std::any_cast<std::streamoff>(saved));
+}
+
+}  // namespace iwdsim::io

@@ -1,0 +1,71 @@
+// The typed result of a run (docs/interface.md "summary.json"): what io turns into
+// summary.json and requirements.csv.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "analysis/duty.hpp"
+#include "core/simulator.hpp"
+
+namespace iwdsim::sim {
+
+/// Energy balance of the run (docs/model.md §2, summary.json `energy.balance`): the motors'
+/// mechanical energy against the change of kinetic energy plus every dissipation and the
+/// grade work, relative to the throughput (half the sum of the absolute values of all terms).
+/// All from the ODE's energy integrals [J].
+struct EnergyBalance {
+  double motor_mech_j = 0, kinetic_change_j = 0, gear_j = 0, rolling_j = 0, aero_j = 0, slip_j = 0,
+         turning_j = 0, grade_j = 0, brake_j = 0;
+  double residual_j = 0, relative_error = 0;
+};
+
+/// The motors' electrical side from the ODE's energy integrals [J].
+struct MotorEnergy {
+  double mech_j = 0;   ///< ∫ Σ T ω dt
+  double elec_j = 0;   ///< ∫ Σ (T ω + P_loss) dt
+  double regen_j = 0;  ///< ∫ Σ max(−T ω, 0) dt
+  double loss_j = 0;   ///< ∫ Σ P_loss dt
+};
+
+/// Heat balance of the cooling loop (docs/model.md §4): motor heat = heat stored in coolant
+/// and motor nodes + heat rejected by the radiator [J].
+struct HeatBalance {
+  double loss_j = 0, stored_j = 0, rejected_j = 0;
+  double relative_error = 0;
+};
+
+/// Outcome of the convergence stop rule.
+struct ConvergenceOutcome {
+  bool converged = false;
+  double distance_m = 0;  ///< where it settled, or the distance driven when it did not
+  double window_m = 0, tolerance_kmh = 0;
+};
+
+struct RunResult {
+  std::string scenario_file, route_description, vehicle_name, driver;
+  std::uint64_t seed = 0;
+  std::string stop_reason;
+  std::optional<ConvergenceOutcome> convergence;
+  double distance_m = 0.0;  ///< arc length travelled [m]
+  double duration_s = 0.0;  ///< simulated time [s]
+  double max_speed_mps = 0.0;
+  MotorEnergy motors;
+  EnergyBalance energy;
+  std::optional<HeatBalance> heat;  ///< without a cooling loop: none
+  core::SolverStats solver;         ///< wall_s: the whole run loop
+  analysis::Results duty;           ///< motors, axles, windows, histograms, running average
+  analysis::Config duty_config;
+  double average_speed_mps() const { return duration_s > 0 ? distance_m / duration_s : 0.0; }
+  /// Net electrical energy of the motors per distance [kWh/km].
+  double kwh_per_km() const {
+    return distance_m > 0 ? motors.elec_j * (1.0 / 3.6e6) / (distance_m / 1e3) : 0.0;
+  }
+};
+
+/// Energy balance between two states of `model` (docs/model.md §2).
+EnergyBalance energy_balance(const core::VehicleModel& model, const std::vector<double>& y0,
+                             const std::vector<double>& y1);
+
+}  // namespace iwdsim::sim

@@ -1,0 +1,233 @@
+// The simulation session (docs/architecture.md).
+#include "sim/session.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "driver/auto_driver.hpp"
+#include "driver/open_loop.hpp"
+
+namespace iwdsim::sim {
+
+std::unique_ptr<core::Driver> make_driver(const Scenario& s, const core::VehicleModel& model,
+                                          const std::shared_ptr<const core::Route>& route,
+                                          HandlingMaps& maps) {
+  if (s.driver.type == "auto")
+    return std::make_unique<driver::AutoDriver>(s.driver.auto_params, *route, maps.get(model));
+  if (s.driver.type == "replay")
+    return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
+  return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),
+                                                  driver::TimeTable(s.driver.steer_wheel_rad),
+                                                  driver::TimeTable(s.driver.brake));
+}
+
+EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<double>& y0,
+                             const std::vector<double>& y1) {
+  const core::StateView a(y0.data(), m.layout()), b(y1.data(), m.layout());
+  auto d = [&](core::EnergyState k) { return b.energy_j(k) - a.energy_j(k); };
+  EnergyBalance e;
+  e.motor_mech_j = d(core::kEMotorMech);
+  e.kinetic_change_j = m.kinetic_energy_j(y1.data()) - m.kinetic_energy_j(y0.data());
+  e.gear_j = d(core::kEGearLoss);
+  e.rolling_j = d(core::kERolling);
+  e.aero_j = d(core::kEAero);
+  e.slip_j = d(core::kESlip);
+  e.turning_j = d(core::kETurning);
+  e.grade_j = d(core::kEGrade);
+  e.brake_j = d(core::kEBrake);
+  const double sinks[] = {e.kinetic_change_j, e.gear_j,    e.rolling_j, e.aero_j,
+                          e.slip_j,           e.turning_j, e.grade_j,   e.brake_j};
+  double out = 0, throughput = std::fabs(e.motor_mech_j);
+  for (double x : sinks) {
+    out += x;
+    throughput += std::fabs(x);
+  }
+  e.residual_j = e.motor_mech_j - out;
+  e.relative_error = throughput > 0 ? e.residual_j / (0.5 * throughput) : 0.0;
+  return e;
+}
+
+Session::Session(const Scenario& s, HandlingMaps& maps)
+    : scenario_(s),
+      model_(std::make_shared<const core::VehicleModel>(s.vehicle, s.environment)),
+      route_(s.route) {
+  if (!route_) throw std::invalid_argument("Session: the scenario has no route");
+  sim_ = std::make_unique<core::Simulator>(*model_, *route_, s.solver,
+                                           model_->initial_state(s.initial_speed_mps));
+  y0_ = sim_->state();
+  stops_ = make_stop_rules(s);
+  driver_ = make_driver(s, *model_, route_, maps);
+  stats_ = std::make_unique<RunStatistics>(
+      *model_, analysis::make_config(s.vehicle, s.environment.ambient_c));
+  sim_->evaluate(outputs_);
+  check_stop();
+}
+
+Session::~Session() = default;
+
+void Session::add_observer(FrameObserver& observer) {
+  observers_.push_back(&observer);
+}
+
+core::Observation Session::observation() const {
+  core::Observation o;
+  o.t_s = sim_->time_s();
+  o.frame_s = sim_->settings().frame_s;
+  o.frame = frames_;
+  o.state = sim_->view();
+  o.outputs = &outputs_;
+  o.model = model_.get();
+  o.route = route_.get();
+  return o;
+}
+
+void Session::step() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const core::DriverInput in = driver_->command(observation());
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  step(in);
+}
+
+void Session::step(const core::DriverInput& in) {
+  if (done()) throw std::logic_error("Session::step: the run has ended (" + stop_reason_ + ")");
+  const auto wall0 = std::chrono::steady_clock::now();
+  last_input_ = in;
+  sim_->set_input(in);
+  if (!observers_.empty()) {
+    bool evaluated = false;
+    FrameStart fs;
+    fs.index = frames_;
+    fs.t_s = sim_->time_s();
+    fs.frame_s = sim_->settings().frame_s;
+    fs.state = sim_->view();
+    fs.input = &last_input_;
+    fs.driver = driver_.get();
+    fs.outputs = [this, &evaluated]() -> const core::Outputs& {
+      if (!evaluated) sim_->evaluate(start_outputs_);
+      evaluated = true;
+      return start_outputs_;
+    };
+    for (FrameObserver* o : observers_) o->on_frame_start(fs);
+  }
+  sim_->step_frame(in);
+  ++frames_;
+  sim_->evaluate(outputs_);
+  FrameEnd fe;
+  fe.frames = frames_;
+  fe.t_s = sim_->time_s();
+  fe.frame_s = sim_->settings().frame_s;
+  fe.state = sim_->view();
+  fe.outputs = &outputs_;
+  fe.input = &last_input_;
+  stats_->add(fe);
+  for (FrameObserver* o : observers_) o->on_frame_end(fe);
+  check_stop();
+  wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+StopContext Session::stop_context() const {
+  return {sim_->time_s(), sim_->view(), stats_.get()};
+}
+
+void Session::check_stop() {
+  const StopContext c = stop_context();
+  for (auto& rule : stops_)
+    if (auto why = rule->check(c)) {
+      stop_reason_ = *why;
+      return;
+    }
+}
+
+double Session::progress() const {
+  const StopContext c = stop_context();
+  double f = 0.0;
+  for (const auto& rule : stops_) f = std::max(f, rule->fraction(c));
+  return f;
+}
+
+RunResult Session::finish() {
+  if (!observers_.empty()) {
+    // The final state under the last input, as the recorder's last row.
+    sim_->set_input(last_input_);
+    bool evaluated = false;
+    FrameStart fs;
+    fs.index = frames_;
+    fs.t_s = sim_->time_s();
+    fs.frame_s = sim_->settings().frame_s;
+    fs.state = sim_->view();
+    fs.input = &last_input_;
+    fs.driver = driver_.get();
+    fs.outputs = [this, &evaluated]() -> const core::Outputs& {
+      if (!evaluated) sim_->evaluate(start_outputs_);
+      evaluated = true;
+      return start_outputs_;
+    };
+    for (FrameObserver* o : observers_) o->on_finish(fs);
+  }
+  RunResult r;
+  r.scenario_file = scenario_.file;
+  r.route_description = scenario_.route_description;
+  r.vehicle_name = scenario_.vehicle.name;
+  r.driver = driver_->describe();
+  r.seed = scenario_.seed;
+  r.stop_reason = stop_reason_;
+  const std::vector<double>& y1 = sim_->state();
+  r.distance_m = sim_->view().distance_m();
+  r.duration_s = sim_->time_s();
+  r.max_speed_mps = stats_->max_speed_mps();
+  if (scenario_.stop.convergence) {
+    const ConvergenceSpec& c = *scenario_.stop.convergence;
+    double at = -1.0;
+    for (const auto& rule : stops_)
+      if (const auto* cs = dynamic_cast<const ConvergenceStop*>(rule.get()))
+        at = cs->settled_at_m();
+    r.convergence =
+        ConvergenceOutcome{at >= 0, at >= 0 ? at : r.distance_m, c.window_m, c.tolerance_kmh};
+  }
+  const core::StateView a(y0_.data(), model_->layout()), b = sim_->view();
+  auto d = [&](core::EnergyState k) { return b.energy_j(k) - a.energy_j(k); };
+  r.motors = {d(core::kEMotorMech), d(core::kEMotorElec), d(core::kEMotorRegen),
+              d(core::kEMotorLoss)};
+  r.energy = energy_balance(*model_, y0_, y1);
+  if (b.has_cooling()) {
+    HeatBalance h;
+    h.loss_j = d(core::kEMotorLoss);
+    h.stored_j = model_->thermal_energy_j(y1.data()) - model_->thermal_energy_j(y0_.data());
+    h.rejected_j = d(core::kEHeatRejected);
+    const double scale =
+        0.5 * (std::fabs(h.loss_j) + std::fabs(h.stored_j) + std::fabs(h.rejected_j));
+    h.relative_error = scale > 0 ? (h.loss_j - h.stored_j - h.rejected_j) / scale : 0.0;
+    r.heat = h;
+  }
+  r.solver = sim_->stats();
+  r.solver.wall_s = wall_s_;
+  r.duty = stats_->results();
+  r.duty_config = stats_->config();
+  return r;
+}
+
+Session::Snapshot Session::snapshot() const {
+  Snapshot s{sim_->snapshot(), driver_->clone(), {},      *stats_,     {},
+             outputs_,         last_input_,      frames_, stop_reason_};
+  for (const auto& rule : stops_) s.stops.push_back(rule->clone());
+  for (const FrameObserver* o : observers_) s.observers.push_back(o->save());
+  return s;
+}
+
+void Session::restore(const Snapshot& s) {
+  if (s.observers.size() != observers_.size())
+    throw std::invalid_argument("Session::restore: the snapshot has other observers");
+  sim_->restore(s.simulator);
+  driver_ = s.driver->clone();
+  stops_.clear();
+  for (const auto& rule : s.stops) stops_.push_back(rule->clone());
+  *stats_ = s.statistics;
+  for (std::size_t i = 0; i < observers_.size(); ++i) observers_[i]->restore(s.observers[i]);
+  outputs_ = s.outputs;
+  last_input_ = s.last_input;
+  frames_ = s.frames;
+  stop_reason_ = s.stop_reason;
+}
+
+}  // namespace iwdsim::sim

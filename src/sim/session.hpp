@@ -1,0 +1,113 @@
+// The simulation session (docs/architecture.md): one vehicle on one route with one driver,
+// advanced a frame at a time through core::Simulator. Batch runs, the real-time window and
+// campaigns all step the same Session and get the same statistics and results.
+#pragma once
+
+#include <any>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/driver.hpp"
+#include "core/simulator.hpp"
+#include "sim/frame.hpp"
+#include "sim/handling_maps.hpp"
+#include "sim/run_result.hpp"
+#include "sim/scenario.hpp"
+#include "sim/statistics.hpp"
+#include "sim/stop_rules.hpp"
+
+namespace iwdsim::sim {
+
+/// The driver a scenario names (auto, open loop, replay); an automatic driver gets its
+/// vehicle's handling map from `maps`.
+std::unique_ptr<core::Driver> make_driver(const Scenario& s, const core::VehicleModel& model,
+                                          const std::shared_ptr<const core::Route>& route,
+                                          HandlingMaps& maps);
+
+class Session {
+ public:
+  /// Everything of a session that decides what comes next (opaque; copyable).
+  struct Snapshot;
+
+  /// A session of scenario `s`: builds the vehicle model (throws std::invalid_argument for an
+  /// invalid vehicle), the driver and the stop rules. Model and route are held by shared
+  /// ownership, so nothing the session refers to can go away under it.
+  explicit Session(const Scenario& s, HandlingMaps& maps = HandlingMaps::process());
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// Observers see every frame from the next one on; `observer` must outlive the session.
+  void add_observer(FrameObserver& observer);
+
+  /// True once a stop rule has said so (then stop_reason() says why).
+  bool done() const { return !stop_reason_.empty(); }
+  const std::string& stop_reason() const { return stop_reason_; }
+
+  /// Advances one frame with the session's own driver.
+  void step();
+  /// Advances one frame with `input` from the caller (a person, a script).
+  void step(const core::DriverInput& input);
+
+  /// The observation a driver gets at the present frame start.
+  core::Observation observation() const;
+
+  /// Ends the run (observers' on_finish) and returns its result; the session can still be
+  /// restored from a snapshot and run on.
+  RunResult finish();
+
+  Snapshot snapshot() const;
+  void restore(const Snapshot& snap);
+
+  double time_s() const { return sim_->time_s(); }
+  long frames() const { return frames_; }
+  core::StateView state() const { return sim_->view(); }
+  /// The model at the present state under the inputs held over the last frame.
+  const core::Outputs& outputs() const { return outputs_; }
+  const core::DriverInput& last_input() const { return last_input_; }
+  const RunStatistics& statistics() const { return *stats_; }
+  const core::VehicleModel& model() const { return *model_; }
+  const core::Route& route() const { return *route_; }
+  const core::Driver& driver() const { return *driver_; }
+  const Scenario& scenario() const { return scenario_; }
+  /// Share of the way to the nearest stop [0, 1].
+  double progress() const;
+  /// Wall time spent in the session's steps so far [s].
+  double wall_s() const { return wall_s_; }
+
+ private:
+  StopContext stop_context() const;
+  void check_stop();
+
+  Scenario scenario_;
+  std::shared_ptr<const core::VehicleModel> model_;
+  std::shared_ptr<const core::Route> route_;
+  std::unique_ptr<core::Simulator> sim_;
+  std::unique_ptr<core::Driver> driver_;
+  std::vector<std::unique_ptr<StopRule>> stops_;
+  std::unique_ptr<RunStatistics> stats_;
+  std::vector<FrameObserver*> observers_;
+  std::vector<double> y0_;
+  core::Outputs outputs_;
+  core::Outputs start_outputs_;  // scratch of FrameStart::outputs
+  core::DriverInput last_input_;
+  long frames_ = 0;
+  std::string stop_reason_;
+  double wall_s_ = 0.0;
+};
+
+struct Session::Snapshot {
+  core::SimulatorState simulator;
+  std::shared_ptr<const core::Driver> driver;
+  std::vector<std::shared_ptr<const StopRule>> stops;
+  RunStatistics statistics;
+  std::vector<std::any> observers;
+  core::Outputs outputs;
+  core::DriverInput last_input;
+  long frames = 0;
+  std::string stop_reason;
+};
+
+}  // namespace iwdsim::sim

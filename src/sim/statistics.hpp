@@ -1,0 +1,36 @@
+// Running statistics of a run, fed once per frame (docs/report.md §1): the one source of every
+// figure in summary.json, the report and the window's dashboard.
+#pragma once
+
+#include "analysis/duty.hpp"
+#include "core/vehicle_model.hpp"
+#include "sim/frame.hpp"
+
+namespace iwdsim::sim {
+
+/// The duty analysis of the motors and the cooling loop (analysis::DutyAnalyzer), fed from
+/// each completed frame, with live figures for a dashboard. Copyable (snapshots).
+class RunStatistics {
+ public:
+  RunStatistics(const core::VehicleModel& model, const analysis::Config& config);
+
+  /// Adds one completed frame.
+  void add(const FrameEnd& frame);
+
+  /// Live figures after the last frame.
+  double running_average_mps() const { return duty_.running_average_mps(); }  ///< v̄ = s/t
+  double max_speed_mps() const { return duty_.max_speed_mps(); }
+  long frames() const { return frames_; }
+
+  /// The duty analysis over all frames so far.
+  analysis::Results results() const { return duty_.finish(); }
+  const analysis::Config& config() const { return duty_.config(); }
+
+ private:
+  analysis::DutyAnalyzer duty_;
+  analysis::FrameSample sample_;
+  std::vector<int> motor_of_wheel_;
+  long frames_ = 0;
+};
+
+}  // namespace iwdsim::sim

@@ -1,0 +1,70 @@
+// Stop rules (docs/interface.md "stop").
+#include "sim/stop_rules.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace iwdsim::sim {
+
+std::optional<std::string> DistanceStop::check(const StopContext& c) {
+  if (c.state.distance_m() >= limit_m_) return reason_;
+  return std::nullopt;
+}
+
+double DistanceStop::fraction(const StopContext& c) const {
+  return c.state.distance_m() / limit_m_;
+}
+
+std::optional<std::string> TimeStop::check(const StopContext& c) {
+  if (c.t_s >= limit_s_ - 1e-9) return std::string("time reached");
+  return std::nullopt;
+}
+
+double TimeStop::fraction(const StopContext& c) const {
+  return c.t_s / limit_s_;
+}
+
+std::optional<std::string> ConvergenceStop::check(const StopContext& c) {
+  const double d = c.state.distance_m(), t = c.t_s;
+  if (d < next_sample_m_ || t <= 0) return std::nullopt;
+  next_sample_m_ = d + 1.0;
+  samples_.emplace_back(d, c.statistics->running_average_mps() * 3.6);
+  while (!samples_.empty() && samples_.front().first < d - spec_.window_m) samples_.pop_front();
+  if (d < spec_.min_distance_m || d < spec_.window_m) return std::nullopt;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& p : samples_) {
+    lo = std::min(lo, p.second);
+    hi = std::max(hi, p.second);
+  }
+  if (hi - lo < spec_.tolerance_kmh) {
+    settled_at_m_ = d;
+    return fmt::format("running average speed settled within {:g} km/h over {:g} m",
+                       spec_.tolerance_kmh, spec_.window_m);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
+  double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
+  if (s.stop.convergence)
+    stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
+  if (!std::isfinite(stop_distance) && !std::isfinite(s.stop.time_s))
+    throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
+  std::vector<std::unique_ptr<StopRule>> rules;
+  if (s.stop.convergence) rules.push_back(std::make_unique<ConvergenceStop>(*s.stop.convergence));
+  if (std::isfinite(stop_distance)) {
+    std::string reason;
+    if (s.stop.convergence && stop_distance >= s.stop.convergence->max_distance_m)
+      reason = "running average speed did not settle before convergence.max_distance_m";
+    else
+      reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
+    rules.push_back(std::make_unique<DistanceStop>(stop_distance, std::move(reason)));
+  }
+  if (std::isfinite(s.stop.time_s)) rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+  return rules;
+}
+
+}  // namespace iwdsim::sim
