@@ -20,6 +20,7 @@
 #include "io/analysis_output.hpp"
 #include "io/diagnostics.hpp"
 #include "report/assets.hpp"
+#include "sim/schema.hpp"
 
 namespace iwdsim::report {
 namespace {
@@ -141,26 +142,30 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   if (!std::getline(in, line)) return json{{"present", false}};
   const auto header = split_csv(line);
   const auto col = column_index(header);
-  if (!col.count("t_s")) bad_input(file, "no t_s column", "timeseries.csv of SPEC §8");
+  if (!col.count(sim::schema::kTime)) bad_input(file, "no t_s column", "timeseries.csv of SPEC §8");
+  namespace schema = sim::schema;
+  using schema::WheelColumn;
+  // Wheels are told by their motor-torque columns (prefix + wheel name + suffix).
+  const auto [tq_prefix, tq_suffix] = schema::wheel_column_parts(WheelColumn::kMotorTorque);
   std::vector<std::string> wheels;
   for (const auto& h : header)
-    if (h.rfind("motor_torque_", 0) == 0 && h.size() > 16 && h.substr(h.size() - 3) == "_nm")
-      wheels.push_back(h.substr(13, h.size() - 16));
+    if (h.size() > tq_prefix.size() + tq_suffix.size() && h.rfind(tq_prefix, 0) == 0 &&
+        h.compare(h.size() - tq_suffix.size(), tq_suffix.size(), tq_suffix) == 0)
+      wheels.push_back(h.substr(tq_prefix.size(), h.size() - tq_prefix.size() - tq_suffix.size()));
+  // Series are named by their columns; report.js builds the same names from data.schema.
   std::vector<Column> cols;
-  const auto want = [&](const std::string& key, const std::string& name, int digits) {
-    if (col.count(name)) cols.push_back({key, col.at(name), digits});
+  const auto want = [&](const std::string& name, int digits) {
+    if (col.count(name)) cols.push_back({name, col.at(name), digits});
   };
-  want("speed_kmh", "speed_kmh", 4);
-  for (const auto& w : wheels) want("torque_" + w, "motor_torque_" + w + "_nm", 4);
-  for (const auto& w : wheels) want("rpm_" + w, "motor_speed_" + w + "_rpm", 4);
-  want("t1_c", "t1_c", 5);
-  for (const auto& w : wheels) want("t2_" + w + "_c", "t2_" + w + "_c", 5);
-  want("t3_c", "t3_c", 5);
-  want("t4_c", "t4_c", 5);
-  want("q_rad_w", "q_rad_w", 4);
-  const std::size_t it = col.at("t_s");
-  const bool has_s = col.count("s_m") > 0;
-  const std::size_t is = has_s ? col.at("s_m") : 0;
+  want(schema::kSpeedKmh, 4);
+  for (const auto& w : wheels) want(schema::wheel_column(WheelColumn::kMotorTorque, w), 4);
+  for (const auto& w : wheels) want(schema::wheel_column(WheelColumn::kMotorSpeed, w), 4);
+  want(schema::kT1, 5);
+  for (const auto& w : wheels) want(schema::wheel_column(WheelColumn::kCoolantOutlet, w), 5);
+  want(schema::kT3, 5);
+  want(schema::kT4, 5);
+  want(schema::kRadiatorHeat, 4);
+  const std::size_t it = col.at(schema::kTime);
 
   double t_end = duration_hint;
   if (!(t_end > 0.0)) {  // no duration in the summary: one extra pass for the time range
@@ -175,7 +180,6 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
     std::getline(in, l);
   }
   std::vector<MinMaxDecimator> dec(cols.size(), MinMaxDecimator(0.0, t_end, buckets));
-  MinMaxDecimator avg(0.0, t_end, buckets);
   std::vector<double> v;
   std::size_t rows = 0;
   while (std::getline(in, line)) {
@@ -186,12 +190,10 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
     const double t = v[it];
     for (std::size_t c = 0; c < cols.size(); ++c)
       if (cols[c].index < v.size()) dec[c].add(t, v[cols[c].index]);
-    if (has_s && is < v.size() && t > 0.0) avg.add(t, 3.6 * v[is] / t);
   }
   json series = json::object();
   for (std::size_t c = 0; c < cols.size(); ++c)
     series[cols[c].key] = dec[c].to_json(cols[c].digits);
-  if (has_s) series["running_avg_kmh"] = avg.to_json(5);
   return {{"present", rows > 0}, {"rows", rows}, {"wheels", wheels}, {"series", std::move(series)}};
 }
 
@@ -382,6 +384,31 @@ std::string tables(const json& s) {
   return h;
 }
 
+/// The output names report.js needs, from sim/schema.hpp.
+json schema_json() {
+  namespace schema = sim::schema;
+  using schema::WheelColumn;
+  const auto parts = [](WheelColumn c) {
+    const auto [prefix, suffix] = schema::wheel_column_parts(c);
+    return json::array({prefix, suffix});
+  };
+  return {{"columns",
+           {{"speed", schema::kSpeedKmh},
+            {"t1", schema::kT1},
+            {"t3", schema::kT3},
+            {"t4", schema::kT4},
+            {"q_rad", schema::kRadiatorHeat}}},
+          {"wheel",
+           {{"motor_torque", parts(WheelColumn::kMotorTorque)},
+            {"motor_speed", parts(WheelColumn::kMotorSpeed)},
+            {"coolant_outlet", parts(WheelColumn::kCoolantOutlet)}}},
+          {"summary",
+           {{"running_average", schema::summary::kRunningAverage},
+            {"coolant", schema::summary::kCoolant},
+            {"analysis", schema::summary::kAnalysis},
+            {"vehicle", schema::summary::kVehicle}}}};
+}
+
 std::string script_safe(std::string s) {
   // "</" would end the <script> element early.
   for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3)
@@ -406,6 +433,7 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
   data["summary"] = summary;
   data["route"] = read_route(run_dir / "route.csv", opt);
   data["timeseries"] = read_timeseries(run_dir / "timeseries.csv", duration, opt.time_buckets);
+  data["schema"] = schema_json();
 
   std::string html;
   html.reserve(assets::echarts_js().size() + 2'000'000);

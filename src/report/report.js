@@ -7,6 +7,10 @@
   const S = data.summary || {};
   const TS = data.timeseries || {};
   const R = data.route || {};
+  // Column and key names of the output contract (sim/schema.hpp), as the report embeds them.
+  const SC = data.schema;
+  const wheelCol = (kind, w) => SC.wheel[kind][0] + w + SC.wheel[kind][1];
+  const SK = SC.summary;
   const state = { ready: false, charts: [], errors: [], timing_ms: { parse: performance.now() - tStart } };
   window.__iwdsimReport = state;
   const charts = [];
@@ -85,12 +89,12 @@
   }
 
   function speed() {
-    const ra = S.running_average;
+    const ra = S[SK.running_average];
     const series = [];
-    if (TS.present && TS.series.speed_kmh) series.push({ name: 'speed', data: pairs(TS.series.speed_kmh) });
-    if (TS.present && TS.series.running_avg_kmh) {
-      series.push({ name: 'running average s/t', data: pairs(TS.series.running_avg_kmh) });
-    } else if (ra && ra.t_s) {
+    const v = TS.present && TS.series[SC.columns.speed];
+    if (v) series.push({ name: 'speed', data: pairs(v) });
+    // The run's own running average (summary.json), not one recomputed from the record.
+    if (ra && ra.t_s) {
       series.push({ name: 'running average s/t', data: ra.t_s.map((t, i) => [t, ra.avg_kmh[i]]) });
     }
     if (!series.length) return noData('speed', 'no time series and no running average recorded');
@@ -101,18 +105,21 @@
     timeChart('speed', 'v [km/h]', series);
   }
 
-  function perWheel(id, prefix, yName) {
+  function perWheel(id, kind, yName) {
     if (!TS.present) return noData(id, 'no timeseries.csv (output.rate_hz = 0): see the tables');
-    const series = TS.wheels.filter((w) => TS.series[prefix + w]).map((w) => ({ name: w, data: pairs(TS.series[prefix + w]) }));
+    const series = TS.wheels.filter((w) => TS.series[wheelCol(kind, w)])
+      .map((w) => ({ name: w, data: pairs(TS.series[wheelCol(kind, w)]) }));
     timeChart(id, yName, series);
   }
 
   function coolant() {
     if (!TS.present) return noData('coolant', 'no timeseries.csv (output.rate_hz = 0): see the tables');
-    const keys = ['t1_c'].concat(TS.wheels.map((w) => 't2_' + w + '_c'), ['t3_c', 't4_c']);
-    const names = { t1_c: 'T1 radiator → motors', t3_c: 'T3 motors → radiator', t4_c: 'T4 radiator' };
-    const series = keys.filter((k) => TS.series[k]).map((k) => ({ name: names[k] || 'T2 ' + k.slice(3, -2), data: pairs(TS.series[k]) }));
-    const c = S.coolant || {};
+    const C = SC.columns;
+    const nodes = [[C.t1, 'T1 radiator → motors']]
+      .concat(TS.wheels.map((w) => [wheelCol('coolant_outlet', w), 'T2 ' + w]),
+        [[C.t3, 'T3 motors → radiator'], [C.t4, 'T4 radiator']]);
+    const series = nodes.filter(([k]) => TS.series[k]).map(([k, name]) => ({ name, data: pairs(TS.series[k]) }));
+    const c = S[SK.coolant] || {};
     if (series.length && c.target_outlet_c !== undefined) {
       series[0].markLine = { symbol: 'none', lineStyle: { type: 'dashed' },
         data: [{ yAxis: c.target_outlet_c, name: 'target' }, { yAxis: c.ambient_c, name: 'ambient' }],
@@ -122,8 +129,8 @@
   }
 
   function heatmap() {
-    const H = S.analysis && S.analysis.histogram;
-    const V = S.vehicle;
+    const H = S[SK.analysis] && S[SK.analysis].histogram;
+    const V = S[SK.vehicle];
     if (!H || !V) return noData('heatmap', 'summary.json has no analysis.histogram / vehicle');
     const sel = document.getElementById('heatmap-unit');
     const units = ['all'].concat(Object.keys(H.per_motor));
@@ -183,8 +190,8 @@
     () => routeMap('route-mu', 'mu', 'μ', ['#a50026', '#f46d43', '#fdae61', '#fee08b', '#a6d96a', '#1a9850']),
     () => routeMap('route-f', 'f', 'f', ['#1a9850', '#a6d96a', '#fee08b', '#fdae61', '#f46d43', '#a50026']),
     curvature, speed,
-    () => perWheel('torque', 'torque_', 'T [N·m]'),
-    () => perWheel('rotor', 'rpm_', 'n [rpm]'),
+    () => perWheel('torque', 'motor_torque', 'T [N·m]'),
+    () => perWheel('rotor', 'motor_speed', 'n [rpm]'),
     coolant, heatmap,
   ];
   for (const step of steps) {

@@ -108,7 +108,7 @@ TEST(Report, DecimatesPlottedSeriesButKeepsTheirPeaks) {
   const auto a = html.find("id=\"iwdsim-data\">") + 17;
   const auto data = nlohmann::json::parse(html.substr(a, html.find("</script>", a) - a));
   const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
-  const auto& tq = data["timeseries"]["series"]["torque_4L"];
+  const auto& tq = data["timeseries"]["series"]["motor_torque_4L_nm"];
   EXPECT_LE(tq["v"].size(), 400u);
   double peak = 0;
   for (const auto& v : tq["v"]) peak = std::max(peak, std::fabs(v.get<double>()));
