@@ -1,5 +1,5 @@
-// Speed of typical routes (SPEC §6.1): evaluating all four route functions at a point, building
-// the geometry, and writing a 100 km route CSV at 1 m spacing.
+// Speed of typical routes (docs/model.md §6.1): evaluating all four route functions at a point,
+// building the geometry, and writing a 100 km route CSV at 1 m spacing.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -66,7 +66,8 @@ void BM_GeometryAt(benchmark::State& state) {
 }
 BENCHMARK(BM_GeometryAt);
 
-// The figure: a 100 km route integrated and written at 1 m spacing (100 001 rows).
+// The figure of docs/routes.md §6: a 100 km route integrated and written at 1 m spacing
+// (100 001 rows).
 void BM_WriteCsv100km(benchmark::State& state) {
   const iwdsim::road::RoadDef road = soil();
   const auto file = std::filesystem::temp_directory_path() / "iwdsim_bench_route.csv";

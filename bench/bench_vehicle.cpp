@@ -1,4 +1,4 @@
-// Benchmark (issue 2): the paper's 8x8 on a 200 s open-loop manoeuvre, rtol 1e-6, 10 ms frames,
+// Benchmark: the paper's 8x8 on a 200 s open-loop manoeuvre, rtol 1e-6, 10 ms frames,
 // single-threaded, no recording. Prints the realtime factor and the right-hand-side cost.
 #include <benchmark/benchmark.h>
 

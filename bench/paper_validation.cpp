@@ -1,6 +1,6 @@
-// The paper's experiment over seeds 1–10 for each driver qualification (issue: driver and
-// cooling): mean and spread of the average speed and of the peak motor-outlet coolant
-// temperature, beside the paper's 34.7 km/h and <= 65 °C. Prints a Markdown table.
+// The paper's experiment over seeds 1–10 for each driver qualification (docs/validation.md):
+// mean and spread of the average speed and of the peak motor-outlet coolant temperature, beside
+// the paper's 34.7 km/h and <= 65 °C. Prints a Markdown table.
 //   build/release/bench/paper_validation [scenario] [seeds] [qualifications, comma-separated]
 // Default qualifications: novice, average and expert.
 #include <fmt/format.h>

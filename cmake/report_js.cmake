@@ -1,7 +1,8 @@
-# Front-end assets of report.html (issue 5): echarts from npm (scripts/report-js/package-lock.json)
-# is installed into the build tree by scripts/npm-install.sh and, with the report's own JS and CSS,
-# compiled into iwdsim_report as string constants, so the report is one offline file and iwdsim
-# runs from the build tree without data files. playwright-core (browser test) comes with it.
+# Front-end assets of report.html (docs/report.md §3): echarts from npm
+# (scripts/report-js/package-lock.json) is installed into the build tree by scripts/npm-install.sh
+# and, with the report's own JS and CSS, compiled into iwdsim_report as string constants, so the
+# report is one offline file and iwdsim runs from the build tree without data files.
+# playwright-core (browser test) comes with it.
 set(IWDSIM_JS_DIR "${PROJECT_BINARY_DIR}/report-js" CACHE INTERNAL "")
 set(_echarts "${IWDSIM_JS_DIR}/node_modules/echarts/dist/echarts.min.js")
 set(_lock "${PROJECT_SOURCE_DIR}/scripts/report-js/package-lock.json")

@@ -1,6 +1,6 @@
 // Streaming operating-mode analysis: exact moving-window integrals of piecewise-constant frame
-// samples from prefix sums in a window-bounded ring, region shares, histogram (issue 5; SPEC §2,
-// §4).
+// samples from prefix sums in a window-bounded ring, region shares, histogram (docs/report.md §1;
+// docs/model.md §2, §4).
 #include "analysis/duty.hpp"
 
 #include <algorithm>
@@ -401,7 +401,7 @@ struct DutyAnalyzer::Impl {
     res.axles.assign(out.begin() + static_cast<std::ptrdiff_t>(n_motors), out.end());
     res.histogram_all = hist_all;
 
-    // Cooling and the radiator requirement (steady state of SPEC §4, docs/report.md)
+    // Cooling and the radiator requirement (steady state of docs/model.md §4, docs/report.md)
     CoolingResults c = cool;
     if (!started) {
       c.max_t1_c = c.max_t3_c = c.max_t4_c = cfg.ambient_c;
@@ -449,7 +449,8 @@ struct DutyAnalyzer::Impl {
   }
 
   /// ε·C_min so that the hottest motor outlet sits at the target with total heat Q and the
-  /// hottest motor's heat q_i (steady state of SPEC §4): T2i = T_amb + Q/E − Q/C + q_i/(C/n).
+  /// hottest motor's heat q_i (steady state of docs/model.md §4):
+  /// T2i = T_amb + Q/E − Q/C + q_i/(C/n).
   double required_eps_cmin(double q_total, double q_motor) const {
     const double C = cfg.coolant_mdot_c_wpk;
     if (q_total <= 0.0) return 0.0;

@@ -1,6 +1,6 @@
 // Streaming operating-mode analysis of the traction motors and their cooling loop: peaks, RMS,
-// S2-style moving-window ratings, envelope regions, histogram, energy, radiator need (issue 5; SPEC
-// §2, §4, §8).
+// S2-style moving-window ratings, envelope regions, histogram, energy, radiator need
+// (docs/report.md; docs/model.md §2, §4; docs/interface.md).
 #pragma once
 
 #include <cstddef>

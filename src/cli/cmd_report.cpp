@@ -1,4 +1,5 @@
-// `iwdsim report DIR`: rebuilds report.html from a run directory's outputs (issue 5; SPEC §8).
+// `iwdsim report DIR`: rebuilds report.html from a run directory's outputs (docs/interface.md,
+// docs/report.md).
 #include <fmt/format.h>
 
 #include <filesystem>

@@ -1,5 +1,6 @@
 // `iwdsim route`: generates a typical route from a road type and writes it as route CSV and
-// optionally OpenDRIVE, printing the realised statistics beside their targets (SPEC §6, §8).
+// optionally OpenDRIVE, printing the realised statistics beside their targets (docs/model.md §6,
+// docs/interface.md).
 #include <fmt/format.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Turns the core's and io's exceptions into the exit statuses of SPEC §8.
+// Turns the core's and io's exceptions into the exit statuses of docs/interface.md.
 #include <fmt/format.h>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-// Cooling loop, paper eq. (3), radiator by ε-NTU (SPEC §4).
+// Cooling loop, paper eq. (3), radiator by ε-NTU (docs/model.md §4).
 #include "core/cooling.hpp"
 
 #include <algorithm>

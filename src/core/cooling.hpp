@@ -1,5 +1,5 @@
-// Cooling loop of lumped well-stirred coolant nodes, paper eq. (3) (SPEC §4), with the
-// radiator by ε-NTU, cross-flow, both fluids unmixed (SPEC §4.1).
+// Cooling loop of lumped well-stirred coolant nodes, paper eq. (3) (docs/model.md §4), with the
+// radiator by ε-NTU, cross-flow, both fluids unmixed (docs/model.md §4.1).
 #pragma once
 
 #include "core/vehicle_params.hpp"

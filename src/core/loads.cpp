@@ -1,4 +1,4 @@
-// Normal wheel loads by the load plane (SPEC §1.1).
+// Normal wheel loads by the load plane (docs/model.md §1.1).
 #include "core/loads.hpp"
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Normal wheel loads of a rigid body on rigid suspension: the load plane of SPEC §1.1,
-// N_i = c0 + c1 x_i + c2 y_i, with wheel lift (N_i = 0) by an active set.
+// Normal wheel loads of a rigid body on rigid suspension: the load plane of docs/model.md
+// §1.1, N_i = c0 + c1 x_i + c2 y_i, with wheel lift (N_i = 0) by an active set.
 #pragma once
 
 #include <cstddef>
@@ -7,8 +7,8 @@
 namespace iwdsim::core {
 
 /// Solves the load plane exactly. Because every tyre force is proportional to its normal load
-/// (F_i = N_i · g_i, with g_i from the slip kinematics only), the algebraic loop of SPEC §1.1 is
-/// linear in (c0, c1, c2):
+/// (F_i = N_i · g_i, with g_i from the slip kinematics only), the algebraic loop of
+/// docs/model.md §1.1 is linear in (c0, c1, c2):
 ///   Σ N_i = W,   Σ N_i (x_i + h g_x,i) = 0,   Σ N_i (y_i + h g_y,i) = 0,
 /// which is solved directly — no iteration and no dependence on the step size.
 /// Wheels whose load would be negative are lifted (N = 0) and the rest re-solved.

@@ -1,5 +1,5 @@
-// Traction motor torque envelope, paper eq. (2) with the ω_max ramp of SPEC §2.1, and the
-// reduction gear with efficiency in the direction of power flow (SPEC §2).
+// Traction motor torque envelope, paper eq. (2) with the ω_max ramp of docs/model.md §2.1, and
+// the reduction gear with efficiency in the direction of power flow (docs/model.md §2).
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Motor losses (SPEC §2.3).
+// Motor losses (docs/model.md §2.3).
 #include "core/motor_loss.hpp"
 
 #include <algorithm>

@@ -1,12 +1,13 @@
-// Motor losses, the heat for the cooling loop (SPEC §2.3): five-term formula or a loss map.
+// Motor losses, the heat for the cooling loop (docs/model.md §2.3): five-term formula or a loss
+// map.
 #pragma once
 
 #include "core/vehicle_params.hpp"
 
 namespace iwdsim::core {
 
-/// Loss split for the optional winding model (SPEC §4.2): copper loss heats the winding, the
-/// rest (iron, windage, fixed, inverter) the stator.
+/// Loss split for the optional winding model (docs/model.md §4.2): copper loss heats the winding,
+/// the rest (iron, windage, fixed, inverter) the stator.
 struct MotorLoss {
   double total_w = 0.0;
   double copper_w = 0.0;

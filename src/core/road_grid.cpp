@@ -1,4 +1,4 @@
-// Road under the wheels: sliding grid of route samples (SPEC §6).
+// Road under the wheels: sliding grid of route samples (docs/model.md §1).
 #include "core/road_grid.hpp"
 
 namespace iwdsim::core {

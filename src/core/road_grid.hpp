@@ -1,7 +1,8 @@
-// Road under the wheels (SPEC §6): the route functions sampled on a fixed grid of arc length and
-// interpolated linearly, so that the right-hand side of the vehicle ODE needs no route
-// evaluation. The grid is aligned to absolute s (samples at k·Δ), so what a wheel sees does not
-// depend on frame timing, and it slides with the vehicle (memory bounded by the wheelbase).
+// Road under the wheels (docs/model.md §1, route functions §6): the route functions sampled on a
+// fixed grid of arc length and interpolated linearly, so that the right-hand side of the vehicle
+// ODE needs no route evaluation. The grid is aligned to absolute s (samples at k·Δ), so what a
+// wheel sees does not depend on frame timing, and it slides with the vehicle (memory bounded by
+// the wheelbase).
 #pragma once
 
 #include <cmath>

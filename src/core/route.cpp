@@ -1,4 +1,4 @@
-// Route: tabulated route functions, linear interpolation in s (SPEC §6.3).
+// Route: tabulated route functions, linear interpolation in s (docs/model.md §6.3).
 #include "core/route.hpp"
 
 #include <algorithm>

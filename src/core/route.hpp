@@ -1,4 +1,4 @@
-// Route: road functions of arc length along the centre line (SPEC §6).
+// Route: road functions of arc length along the centre line (docs/model.md §6).
 // A route gives curvature k(s), grade(s) = tan α, maximum friction μ(s) and rolling resistance
 // f(s).
 #pragma once
@@ -17,7 +17,7 @@ struct RoadPoint {
   double f = 0.015;              ///< rolling-resistance coefficient [-]
 };
 
-/// A route is an immutable set of functions of arc length s [m] (SPEC §6).
+/// A route is an immutable set of functions of arc length s [m] (docs/model.md §6).
 /// Implementations must be thread-compatible: `at` is const and has no hidden state.
 class Route {
  public:
@@ -41,7 +41,8 @@ class ConstantRoute final : public Route {
   double length_m_;
 };
 
-/// Tabulated road (SPEC §6.3 route file), values linearly interpolated in s, held beyond the ends.
+/// Tabulated road (route file, docs/model.md §6.3), values linearly interpolated in s, held
+/// beyond the ends.
 class TableRoute final : public Route {
  public:
   /// `s_m` must be strictly increasing and the same size as `points` (at least one point).

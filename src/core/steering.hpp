@@ -1,4 +1,4 @@
-// Multi-axle Ackermann steering with gear ratio (SPEC §1.2).
+// Multi-axle Ackermann steering with gear ratio (docs/model.md §1.2).
 // All steered axles turn about one pole on a line perpendicular to the vehicle at x_p.
 #pragma once
 

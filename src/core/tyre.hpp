@@ -1,6 +1,6 @@
-// Tyre–road contact by the friction ellipse: force opposite the slip velocity (SPEC §3.1–§3.2),
-// and the contact patch's turning-resistance moment (SPEC §3.4). Wheel axes: x along the wheel
-// heading, y to its left.
+// Tyre–road contact by the friction ellipse: force opposite the slip velocity (docs/model.md
+// §3.1–§3.2), and the contact patch's turning-resistance moment (§3.4). Wheel axes: x along the
+// wheel heading, y to its left.
 #pragma once
 
 #include <cmath>
@@ -18,7 +18,7 @@ struct TyreForcePerLoad {
   double v_slip_mps = 0.0;  ///< |V_s| [m/s]
 };
 
-/// Normalised slip curve φ(σ) divided by σ, finite as σ → 0 (SPEC §3.2).
+/// Normalised slip curve φ(σ) divided by σ, finite as σ → 0 (docs/model.md §3.2).
 inline double slip_curve_over_slip(const TyreDef& t, double sigma) {
   if (t.slip_curve == TyreDef::SlipCurve::kExponential) {
     const double x = sigma / t.sigma0;
@@ -54,9 +54,9 @@ inline TyreForcePerLoad tyre_force_per_load(const TyreDef& t, double mu_max, dou
   return out;
 }
 
-/// Turning-resistance moment of the patch [N·m] (SPEC §3.4), opposing the patch rotation rate
-/// r_p [rad/s]: M_c = M0 · c L r_p / sqrt(|V_s|² + (c L r_p)² + ε²), M0 = m0_factor μ_max N L.
-/// ε = 1 mm/s keeps it smooth where V_s and r_p vanish together (documented in docs/model.md).
+/// Turning-resistance moment of the patch [N·m] (docs/model.md §3.4), opposing the patch rotation
+/// rate r_p [rad/s]: M_c = M0 · c L r_p / sqrt(|V_s|² + (c L r_p)² + ε²), M0 = m0_factor μ_max N L.
+/// ε = 1 mm/s keeps it smooth where V_s and r_p vanish together.
 inline double turning_moment_nm(const TyreDef& t, double mu_max, double normal_n, double v_slip_mps,
                                 double r_patch_radps) {
   if (!t.turning_moment) return 0.0;

@@ -1,4 +1,5 @@
-// Physical constants and unit conversions used at the edges (SPEC conventions: SI inside).
+// Physical constants and unit conversions used at the edges (docs/model.md conventions: SI
+// inside).
 #pragma once
 
 namespace iwdsim::core {

@@ -1,5 +1,6 @@
-// The vehicle ODE: body eq. (1) (SPEC §1), load plane (§1.1), steering (§1.2), wheels and drive
-// eq. (2) (§2), friction-ellipse tyres (§3), cooling loop eq. (3) (§4), energy bookkeeping.
+// The vehicle ODE (docs/model.md): body eq. (1) (§1), load plane (§1.1), steering (§1.2), wheels
+// and drive eq. (2) (§2), friction-ellipse tyres (§3), cooling loop eq. (3) (§4), energy
+// bookkeeping (§5).
 #include "core/vehicle_model.hpp"
 
 #include <algorithm>
@@ -51,7 +52,8 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
       wheels_.push_back(w);
     }
   }
-  // Steering geometry (SPEC §1.2): pole at the mid-point of the non-steered axles by default.
+  // Steering geometry (docs/model.md §1.2): pole at the mid-point of the non-steered axles by
+  // default.
   steering_.ratio = def_.steering.ratio;
   int n_fixed = 0;
   steering_.first_steered = -1;
@@ -156,7 +158,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const double cos_a = 1.0 / std::sqrt(1.0 + road_cg.grade * road_cg.grade);
   const double sin_a = road_cg.grade * cos_a;
 
-  // 1. Tyre forces per unit load from the slip kinematics (SPEC §3.1–3.2).
+  // 1. Tyre forces per unit load from the slip kinematics (docs/model.md §3.1–§3.2).
   std::array<double, kMaxWheels> x{}, yw{}, gx{}, gy{}, fxw{}, fyw{}, mu{}, f{}, vs{}, slip_x{},
       slip{}, normal{}, u_w{}, w_w{};
   for (int i = 0; i < n; ++i) {
@@ -181,7 +183,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     slip_x[i] = t.slip_x;
     slip[i] = t.slip;
   }
-  // 2. Normal loads by the load plane, exact (SPEC §1.1).
+  // 2. Normal loads by the load plane, exact (docs/model.md §1.1).
   const int lifted = solve_normal_loads(n, x.data(), yw.data(), gx.data(), gy.data(),
                                         m * kGravity_mps2 * cos_a, d.cg_height_m, normal.data());
 
@@ -201,11 +203,9 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     MotorLoss loss;
     if (w.motor >= 0) {
       h_i = h;
-      // Slip limiter (SPEC §2.2): when the motor pushes the wheel towards more slip (drive with
-      // positive, braking with negative longitudinal slip) and the longitudinal slip passes the
-      // threshold, h_i is cut smoothly — traction control and anti-lock. (A limiter on the
-      // combined slip was tried: it halved the speed of turning manoeuvres without keeping the
-      // driver closer to the road.)
+      // Slip limiter (docs/model.md §2.2): when the motor pushes the wheel towards more slip
+      // (drive with positive, braking with negative longitudinal slip) and the longitudinal slip
+      // passes the threshold, h_i is cut smoothly — traction control and anti-lock.
       if (d.slip_limiter.enabled && h != 0.0 && (h > 0) == (slip_x[i] > 0)) {
         const double excess = std::fabs(slip_x[i]) - d.slip_limiter.slip_threshold;
         h_i = h * (1.0 - smoothstep(excess / d.slip_limiter.slip_band));

@@ -1,6 +1,7 @@
-// The whole vehicle as one ODE: body (paper eq. (1), SPEC §1), wheels and drive (eq. (2), §2),
-// tyres (§3), cooling loop (eq. (3), §4) and energy bookkeeping. Parameters are immutable here;
-// state is a flat array described by StateLayout; inputs are held per frame (FrameInputs).
+// The whole vehicle as one ODE (docs/model.md): body (paper eq. (1), §1), wheels and drive
+// (eq. (2), §2), tyres (§3), cooling loop (eq. (3), §4) and energy bookkeeping (§5). Parameters
+// are immutable here; state is a flat array described by StateLayout; inputs are held per frame
+// (FrameInputs).
 // Frames: ISO 8855 body axes (x forward, y left, z up), positions relative to the centre of mass.
 #pragma once
 
@@ -30,7 +31,7 @@ struct Environment {
   double ambient_c = 40.0;  ///< ambient air temperature [°C]
 };
 
-/// Indices of the body states (SPEC §1).
+/// Indices of the body states (docs/model.md §1).
 enum BodyState : int { kVx = 0, kVy, kYawRate, kX, kY, kYaw, kDistance, kBodyStates };
 
 /// Energy integrals carried as ODE states [J] (for the balance in summary.json).
@@ -73,7 +74,7 @@ struct WheelInfo {
   double brake_max_nm = 0.0;
 };
 
-/// Everything held constant over a frame (zero-order hold, SPEC §5).
+/// Everything held constant over a frame (zero-order hold, docs/model.md §5).
 struct FrameInputs {
   DriverInput driver;
   std::array<double, kMaxWheels> steer_rad{};

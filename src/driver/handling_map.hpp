@@ -1,5 +1,5 @@
-// Steady-state handling of a vehicle, as an experienced driver knows it (SPEC §7: the automatic
-// driver's k_μ is read per wheel; its steering goes through the steering law of SPEC §1.2).
+// Steady-state handling of a vehicle, as an experienced driver knows it (docs/model.md §7: the
+// automatic driver's k_μ is read per wheel; its steering goes through the steering law of §1.2).
 //
 // Measured once from the vehicle model by quasi-steady ramp-steer tests at constant speed on a
 // flat road of friction μ_ref (the ISO 4138 "constant speed, varying steer" method): for each
@@ -7,9 +7,9 @@
 // tighter, and each sample records the steering-wheel angle, the path curvature r/v and the
 // largest lateral friction use |F_y|/(μ F_z) of any wheel.
 //
-// Other friction levels follow by similarity: tyre forces are μ F_z φ(σ) (SPEC §3.2), so at the
-// same path curvature and the same a_y/(μ g) the slip state is the same; a speed v on friction μ
-// is looked up at the equivalent test speed v_eq = v √(μ_ref/μ).
+// Other friction levels follow by similarity: tyre forces are μ F_z φ(σ) (docs/model.md §3.2), so
+// at the same path curvature and the same a_y/(μ g) the slip state is the same; a speed v on
+// friction μ is looked up at the equivalent test speed v_eq = v √(μ_ref/μ).
 #pragma once
 
 #include <vector>

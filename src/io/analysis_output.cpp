@@ -1,4 +1,5 @@
-// Writes the duty analysis into summary.json and requirements.csv, atomically (issue 5; SPEC §8).
+// Writes the duty analysis into summary.json and requirements.csv, atomically (docs/report.md §2,
+// docs/interface.md).
 // SI inside; practical units (kW, kWh, rpm, km/h) only in the output names.
 #include "io/analysis_output.hpp"
 #include "io/csv.hpp"

@@ -1,5 +1,6 @@
-// Writes the duty analysis into summary.json (keys of SPEC §8 plus `analysis`, `vehicle`, …) and
-// requirements.csv (one row per unit and window), atomically (issue 5; SPEC §8).
+// Writes the duty analysis into summary.json (keys of docs/interface.md plus `analysis`,
+// `vehicle`, …) and requirements.csv (one row per unit and window), atomically (docs/report.md
+// §2).
 #pragma once
 
 #include "io/csv.hpp"  // write_file_atomic
@@ -21,8 +22,8 @@ nlohmann::json to_json(const analysis::Results& r, const analysis::Config& c);
 
 /// Fills a summary object: sets `motors`, `vehicle`, `analysis`, `running_average`,
 /// `requirements`; adds analysis keys to `energy` and `coolant` without overwriting keys that
-/// are already there (the runner's base keys of SPEC §8 win); sets the base keys that are
-/// missing (distance_m, duration_s, average/max speed, energy.*, coolant.*) from the analysis.
+/// are already there (the runner's base keys of docs/interface.md win); sets the base keys that
+/// are missing (distance_m, duration_s, average/max speed, energy.*, coolant.*) from the analysis.
 void merge_into_summary(nlohmann::json& summary, const analysis::Results& r,
                         const analysis::Config& c);
 

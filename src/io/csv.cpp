@@ -1,4 +1,4 @@
-// Numeric CSV reading and atomic file writing (SPEC §6.3, §8).
+// Numeric CSV reading and atomic file writing (docs/model.md §6.3, docs/interface.md).
 #include "io/csv.hpp"
 
 #include <charconv>

@@ -1,4 +1,5 @@
-// Reading and writing the numeric CSV files of SPEC §6.3 and §8 (header line, then numbers).
+// Reading and writing the numeric CSV files of docs/model.md §6.3 and docs/interface.md (header
+// line, then numbers).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Input diagnostics (SPEC §8 error lines).
+// Input diagnostics (docs/interface.md error lines).
 #include "io/diagnostics.hpp"
 
 namespace iwdsim::io {

@@ -1,5 +1,5 @@
-// Input diagnostics: one line per problem, naming file, key path, line, found and allowed (SPEC
-// §8).
+// Input diagnostics: one line per problem, naming file, key path, line, found and allowed
+// (docs/interface.md, errors).
 #pragma once
 
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Route CSV reader (SPEC §6.3).
+// Route CSV reader (docs/model.md §6.3).
 #include "io/route_csv.hpp"
 
 #include <fmt/format.h>

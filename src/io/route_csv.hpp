@@ -1,5 +1,5 @@
-// Route files (SPEC §6.3): CSV with header s_m,curvature_per_m,grade,mu,f (extra columns
-// allowed), linearly interpolated in s.
+// Route files (docs/model.md §6.3): CSV with header s_m,curvature_per_m,grade,mu,f (extra
+// columns allowed), linearly interpolated in s.
 #pragma once
 
 #include <filesystem>

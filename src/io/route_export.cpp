@@ -1,4 +1,5 @@
-// Route export: route CSV (SPEC §6.3) and OpenDRIVE plan view / elevation / material (SPEC §6.3).
+// Route export: route CSV and OpenDRIVE plan view / elevation / material (docs/model.md §6.3,
+// docs/routes.md §4).
 #include "io/route_export.hpp"
 
 #include <fmt/format.h>

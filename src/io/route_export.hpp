@@ -1,5 +1,6 @@
-// Route export: SPEC §6.3 route CSV with geometry columns, and OpenDRIVE (.xodr) plan view
-// (line/arc/spiral records fitted to k(s)), elevation profile and lane material friction.
+// Route export (docs/model.md §6.3, docs/routes.md §4): route CSV with geometry columns, and
+// OpenDRIVE (.xodr) plan view (line/arc/spiral records fitted to k(s)), elevation profile and
+// lane material friction.
 #pragma once
 
 #include <filesystem>
@@ -12,8 +13,9 @@
 namespace iwdsim::io {
 
 /// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
-/// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (SPEC §6.3). Written to FILE.tmp and
-/// renamed, so no half-written file is left. `length_m` finite > 0, `spacing_m` > 0 [m].
+/// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (docs/model.md §6.3). Written to
+/// FILE.tmp and renamed, so no half-written file is left. `length_m` finite > 0, `spacing_m` > 0
+/// [m].
 /// Streams in constant memory: `geometry` forgets the nodes it has written (forget_before), so
 /// pass a fresh one or one not needed again before length_m.
 /// Throws std::runtime_error on an I/O failure.

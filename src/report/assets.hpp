@@ -1,4 +1,4 @@
-// Front-end files compiled into the executable by cmake/report_js.cmake (issue 5):
+// Front-end files compiled into the executable by cmake/report_js.cmake (docs/report.md §3):
 // echarts from npm (scripts/report-js) and the report's own JS and CSS.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Builds report.html from a run directory: decimated plot series (min/max per bucket, so peaks
-// survive), requirement tables, inlined echarts and report.js (issue 5; SPEC §8).
+// survive), requirement tables, inlined echarts and report.js (docs/report.md §3).
 #include "report/report.hpp"
 
 #include <fmt/format.h>
@@ -141,7 +141,8 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   if (!std::getline(in, line)) return json{{"present", false}};
   const auto header = split_csv(line);
   const auto col = column_index(header);
-  if (!col.count("t_s")) bad_input(file, "no t_s column", "timeseries.csv of SPEC §8");
+  if (!col.count("t_s"))
+    bad_input(file, "no t_s column", "a timeseries.csv written by iwdsim run (docs/interface.md)");
   std::vector<std::string> wheels;
   for (const auto& h : header)
     if (h.rfind("motor_torque_", 0) == 0 && h.size() > 16 && h.substr(h.size() - 3) == "_nm")
@@ -204,7 +205,9 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
   const auto header = split_csv(line);
   const auto col = column_index(header);
   for (const char* k : {"s_m", "curvature_per_m", "mu", "f"})
-    if (!col.count(k)) bad_input(file, std::string("no ") + k + " column", "route.csv of SPEC §8");
+    if (!col.count(k))
+      bad_input(file, std::string("no ") + k + " column",
+                "a route.csv written by iwdsim run (docs/interface.md)");
   const bool has_xy = col.count("x_m") && col.count("y_m");
   std::vector<std::vector<double>> rows;
   std::vector<double> v;
@@ -399,7 +402,8 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
   try {
     in >> summary;
   } catch (const json::exception& e) {
-    bad_input(summary_path, std::string("invalid JSON: ") + e.what(), "summary.json of SPEC §8");
+    bad_input(summary_path, std::string("invalid JSON: ") + e.what(),
+              "a summary.json written by iwdsim run (docs/interface.md)");
   }
   const double duration = summary.value("duration_s", 0.0);
   json data;

@@ -1,5 +1,5 @@
 // report.html: one self-contained, offline file with the route, speed, motor, coolant and
-// operating-point charts and the requirement tables of a run directory (issue 5; SPEC §8).
+// operating-point charts and the requirement tables of a run directory (docs/report.md §3).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,5 @@
-// Draws the charts of report.html with echarts from the JSON block #iwdsim-data (issue 5).
+// Draws the charts of report.html with echarts from the JSON block #iwdsim-data
+// (docs/report.md §3).
 // Sets window.__iwdsimReport = {ready, charts: [{id, points}], errors} when every chart has drawn.
 (function () {
   'use strict';

@@ -1,5 +1,5 @@
 // Random functions of arc length: harmonic sums with stratified frequencies, marginal transforms
-// (SPEC §6.1).
+// (docs/model.md §6.1).
 #include "road/random_function.hpp"
 
 #include <algorithm>

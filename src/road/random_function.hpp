@@ -1,5 +1,6 @@
 // Random functions of arc length by the non-canonical representation: sums of harmonics with
-// stratified random frequencies, and memoryless transforms to bounded marginals (SPEC §6.1).
+// stratified random frequencies, and memoryless transforms to bounded marginals (docs/model.md
+// §6.1, docs/routes.md §1–§2).
 #pragma once
 
 #include <cstdint>
@@ -9,8 +10,8 @@
 
 namespace iwdsim::road {
 
-/// Cumulative distribution of the one-sided spectral density of ρ(τ) (SPEC §6.1), on ω >= 0
-/// [rad/m], before the cut-off: exponential: (2/π) atan(ω/α); exponential-cosine:
+/// Cumulative distribution of the one-sided spectral density of ρ(τ) (docs/routes.md §1), on
+/// ω >= 0 [rad/m], before the cut-off: exponential: (2/π) atan(ω/α); exponential-cosine:
 /// (1/π)[atan((ω−β)/α) + atan((ω+β)/α)].
 double spectral_cdf(const CorrelationDef& c, double omega_radpm);
 /// Inverse of spectral_cdf in closed form: the ω >= 0 [rad/m] with spectral_cdf(ω) = p, p in [0,

@@ -1,4 +1,5 @@
-// Route geometry by Runge–Kutta integration of k(s), grade(s) and Hermite interpolation (SPEC §6).
+// Route geometry by Runge–Kutta integration of k(s), grade(s) and Hermite interpolation
+// (docs/model.md §6, docs/routes.md §3).
 #include "road/route_geometry.hpp"
 
 #include <algorithm>

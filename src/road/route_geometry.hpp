@@ -1,5 +1,6 @@
 // Route geometry: plan position, heading and elevation of the centre line by integration of
-// k(s) and grade(s) (SPEC §6): ψ = ∫k ds, x = ∫cos ψ ds, y = ∫sin ψ ds, z = ∫grade/√(1+grade²) ds.
+// k(s) and grade(s) (docs/model.md §6, docs/routes.md §3): ψ = ∫k ds, x = ∫cos ψ ds,
+// y = ∫sin ψ ds, z = ∫grade/√(1+grade²) ds.
 #pragma once
 
 #include <deque>

@@ -1,4 +1,5 @@
-// Typical route from road statistics: four harmonic processes and their transforms (SPEC §6.1).
+// Typical route from road statistics: four harmonic processes and their transforms
+// (docs/model.md §6.1, docs/routes.md §2).
 #include "road/statistical_route.hpp"
 
 #include <algorithm>

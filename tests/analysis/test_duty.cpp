@@ -1,4 +1,4 @@
-// Tests of the streaming duty analysis against brute force and closed forms (issue 5).
+// Tests of the streaming duty analysis (docs/report.md §1) against brute force and closed forms.
 // Moving windows vs direct integration, constant duty, histogram and energy sums, regions, radiator
 // need.
 #include <gtest/gtest.h>
@@ -230,8 +230,8 @@ TEST(DutyAnalyzer, RegionSharesOfAConstructedDuty) {
 }
 
 TEST(DutyAnalyzer, RequiredRadiatorHoldsHottestOutletAtTargetInSteadyState) {
-  // Unequal constant losses; integrate the loop of SPEC §4 with ε·C_min = the requirement and
-  // check that the hottest motor outlet settles at the target.
+  // Unequal constant losses; integrate the loop of docs/model.md §4 with ε·C_min = the
+  // requirement and check that the hottest motor outlet settles at the target.
   auto c = two_motor_config({10.0});
   c.wheel_names = {"1L", "1R", "2L", "2R"};
   c.ambient_c = 40.0;

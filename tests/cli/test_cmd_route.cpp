@@ -1,5 +1,5 @@
-// `iwdsim route` (SPEC §8): writes the route files, prints statistics; bad input → exit 2 with
-// SPEC §8 error lines.
+// `iwdsim route` (docs/interface.md): writes the route files, prints statistics; bad input →
+// exit 2 with the error lines of docs/interface.md.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>

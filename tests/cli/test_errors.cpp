@@ -1,5 +1,6 @@
-// The error contract (SPEC §8): one line per problem naming file, key path, line, what was found
-// and what is allowed; exit 2 for bad input, exit 3 for a numerical failure with nothing written.
+// The error contract (docs/interface.md): one line per problem naming file, key path, line, what
+// was found and what is allowed; exit 2 for bad input, exit 3 for a numerical failure with
+// nothing written.
 #include <gtest/gtest.h>
 
 #include "cli_fixture.hpp"

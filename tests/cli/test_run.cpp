@@ -1,4 +1,4 @@
-// `iwdsim run` and `iwdsim check` end to end (SPEC §8): outputs, determinism, replay,
+// `iwdsim run` and `iwdsim check` end to end (docs/interface.md): outputs, determinism, replay,
 // overrides, energy balance of whole runs, and the error contract (exit 2 / exit 3).
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(Run, WritesOutputsAndEnergyBalanceClosesFor8x8And4x4) {
         "%s: accelerate/turn/brake energy balance error %.2e, regen %.3f kWh, brake %.3f kWh\n",
         v.c_str(), err, j["energy"]["regen_kwh"].get<double>(),
         j["energy"]["balance"]["friction_brake_kwh"].get<double>());
-    EXPECT_LT(std::fabs(err), 5e-7);  // issue asks 0.5 %; residual 3.6e-8
+    EXPECT_LT(std::fabs(err), 5e-7);  // required: 0.5 %; residual 3.6e-8
     const double heat_err = j["coolant"]["heat_balance_error"];
     std::printf("%s: heat balance error %.2e (losses %.3f kWh, rejected %.3f kWh)\n", v.c_str(),
                 heat_err, j["energy"]["loss_kwh"].get<double>(),

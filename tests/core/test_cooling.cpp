@@ -1,4 +1,4 @@
-// Cooling loop, paper eq. (3) (SPEC §4), and motor losses (SPEC §2.3), against closed forms.
+// Cooling loop, paper eq. (3) (docs/model.md §4), and motor losses (§2.3), against closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,8 +101,8 @@ TEST(MotorLoss, FormulaValues) {
   EXPECT_NEAR(l.total_w, expect, 1e-9);
   const double eff = T * w / (T * w + l.total_w);
   std::printf("loss at 1000 N·m, 500 rpm: %.1f W, efficiency %.3f\n", l.total_w, eff);
-  EXPECT_NEAR(eff, 0.80, 0.01);                                       // SPEC §2.3: ≈ 80 %
-  EXPECT_EQ(core::motor_loss(d, 0.0, 0.0).total_w, 0.0);              // idle at standstill
+  EXPECT_NEAR(eff, 0.80, 0.01);                           // docs/model.md §2.3: ≈ 80 %
+  EXPECT_EQ(core::motor_loss(d, 0.0, 0.0).total_w, 0.0);  // idle at standstill
   EXPECT_NEAR(core::motor_loss(d, -T, -w).total_w, l.total_w, 1e-9);  // symmetric (generating)
   // Peak efficiency over the envelope ≈ 95.5 %.
   core::MotorDef m;

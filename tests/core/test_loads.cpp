@@ -1,4 +1,4 @@
-// Normal loads by the load plane (SPEC §1.1) against hand-computed statics.
+// Normal loads by the load plane (docs/model.md §1.1) against hand-computed statics.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // Longitudinal dynamics against closed forms: full-throttle start through the envelope (2) with
-// the effective mass, and coast-down with rolling resistance and aerodynamic drag (SPEC §1, §2).
+// the effective mass, and coast-down with rolling resistance and aerodynamic drag (docs/model.md
+// §1, §2).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Multi-axle Ackermann steering (SPEC §1.2): geometry, and a steady low-speed circle against the
-// yaw rate v/R of the pole geometry.
+// Multi-axle Ackermann steering (docs/model.md §1.2): geometry, and a steady low-speed circle
+// against the yaw rate v/R of the pole geometry.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Friction-ellipse tyre (SPEC §3): bounded by μN, opposite the slip velocity, continuous
-// through V_s = 0 and at standstill; turning-resistance moment (SPEC §3.4).
+// Friction-ellipse tyre (docs/model.md §3): bounded by μN, opposite the slip velocity, continuous
+// through V_s = 0 and at standstill; turning-resistance moment (docs/model.md §3.4).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,7 @@
-// Automatic driver (SPEC §7) on the preset roads: stays within half a lane of the centre line,
-// never drives faster than it planned, and keeps every wheel's lateral friction use within its
-// k_μ, transients included, wherever any speed can (see NoviceCannotMeetItsKmuInTheTightestBends).
+// Automatic driver (docs/model.md §7) on the preset roads: stays within half a lane of the centre
+// line, never drives faster than it planned, and keeps every wheel's lateral friction use within
+// its k_μ, transients included, wherever any speed can (see
+// NoviceCannotMeetItsKmuInTheTightestBends).
 #include <gtest/gtest.h>
 
 #include <algorithm>

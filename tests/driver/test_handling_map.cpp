@@ -53,7 +53,8 @@ SteadyTurn steady_turn(const core::VehicleModel& m, double sw, double v, double 
 TEST(HandlingMap, SlowTurnOfATwoAxleTruckIsAckermann) {
   // At walking pace the 4x4 (front axle steered, pole at the rear axle) turns on the Ackermann
   // curvature tan δ_1 / (x_1 − x_p): the side slip that carries a_y vanishes with v².
-  // Without the contact patches' turning moments (SPEC §3.4), which widen the turn even at rest.
+  // Without the contact patches' turning moments (docs/model.md §3.4), which widen the turn even
+  // at rest.
   core::VehicleDef def = test::truck_4x4();
   def.tyre.turning_moment = false;
   const core::VehicleModel m(def, {});

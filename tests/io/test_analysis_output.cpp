@@ -1,4 +1,5 @@
-// Tests of summary.json merging and requirements.csv (issue 5; SPEC §8 names).
+// Tests of summary.json merging and requirements.csv (names of docs/interface.md and
+// docs/report.md §2).
 // The runner's base keys must survive; every motor and axle gets peak, window and run rows.
 #include <gtest/gtest.h>
 

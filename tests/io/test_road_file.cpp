@@ -1,4 +1,5 @@
-// Road description files (SPEC §6.2): presets load cleanly; bad files give SPEC §8 error lines.
+// Road description files (docs/model.md §6.2, docs/routes.md §5): presets load cleanly; bad files
+// give the error lines of docs/interface.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

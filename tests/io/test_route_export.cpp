@@ -1,5 +1,5 @@
-// Route export (SPEC §6.3): CSV columns and atomic write, determinism of the file from the seed,
-// OpenDRIVE round trip within the stated position bound.
+// Route export (docs/model.md §6.3): CSV columns and atomic write, determinism of the file from
+// the seed, OpenDRIVE round trip within the stated position bound.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,7 @@
-// Opens report.html in Debian's headless Chromium through playwright-core (issue 5 browser test):
-// fails on any console error, page error, failed or non-file request; checks that every chart drew
-// (canvas with non-background pixels); saves a screenshot of each figure and of the whole page.
+// Opens report.html in Debian's headless Chromium through playwright-core (the browser test of
+// docs/report.md §4): fails on any console error, page error, failed or non-file request; checks
+// that every chart drew (canvas with non-background pixels); saves a screenshot of each figure and
+// of the whole page.
 // Usage: node browser_check.cjs REPORT.html OUT_DIR   (NODE_PATH = build/report-js/node_modules)
 // Prints one JSON line {ok, open_ms, charts: [...], problems: [...]}; exit 1 when not ok.
 'use strict';

@@ -1,5 +1,6 @@
 // A synthetic run directory for the report tests: point-mass 8x8 with the eq. (2) envelope,
-// SPEC §2.3 losses and the SPEC §4 coolant loop, fed frame by frame to the DutyAnalyzer (issue 5).
+// the losses of docs/model.md §2.3 and the coolant loop of §4, fed frame by frame to the
+// DutyAnalyzer.
 #include "synthetic_run.hpp"
 
 #include <fmt/format.h>
@@ -24,7 +25,8 @@ struct Harmonic {
   double w, phi;
 };
 
-/// A smooth random function of s: sum of harmonics (like SPEC §6.1, without its statistics).
+/// A smooth random function of s: sum of harmonics (like docs/model.md §6.1, without its
+/// statistics).
 struct RandomFn {
   std::vector<Harmonic> h;
   double mean, amp;
@@ -65,7 +67,7 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     io::write_file_atomic(dir / "route.csv", txt);
   }
 
-  // Vehicle (SPEC §9) and analyser
+  // Vehicle (docs/model.md §9) and analyser
   core::VehicleDef v;
   v.axles.resize(4);
   v.cooling.initial_c = -1000.0;
@@ -156,7 +158,7 @@ void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOpt
     y += ds * std::sin(psi);
     psi += ds * curvature(s);
     t += dt;
-    // coolant loop, SPEC §4, explicit Euler in sub-steps of ≤ 0.05 s
+    // coolant loop, docs/model.md §4, explicit Euler in sub-steps of ≤ 0.05 s
     const int sub = std::max(1, static_cast<int>(std::ceil(dt / 0.05)));
     const double h = dt / sub;
     double nrad = 0;

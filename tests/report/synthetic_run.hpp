@@ -1,5 +1,6 @@
 // A synthetic run directory (summary.json, timeseries.csv, route.csv, requirements.csv) for the
-// report tests until the paper scenario exists: a point-mass 8x8 on a winding soil road (issue 5).
+// report tests that need a long run quickly (the 100 km report): a point-mass 8x8 on a winding
+// soil road.
 #pragma once
 
 #include <filesystem>
@@ -14,7 +15,8 @@ struct SyntheticRunOptions {
 };
 
 /// Writes the run directory `dir` (created). The motors follow a quasi-static longitudinal
-/// model with the eq. (2) envelope and SPEC §2.3 losses; the coolant follows SPEC §4 (Euler).
+/// model with the eq. (2) envelope and the losses of docs/model.md §2.3; the coolant follows the
+/// loop of §4 (explicit Euler).
 /// Every analysed frame goes through analysis::DutyAnalyzer, as in the batch runner.
 void write_synthetic_run(const std::filesystem::path& dir, const SyntheticRunOptions& options);
 

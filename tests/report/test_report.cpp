@@ -1,6 +1,6 @@
-// Tests of report.html: content and decimation, `iwdsim report DIR`, and the browser test in
-// headless Chromium (no console error, no request, every chart drawn; size and open time) (issue
-// 5).
+// Tests of report.html (docs/report.md §3–§4): content and decimation, `iwdsim report DIR`, and
+// the browser test in headless Chromium (no console error, no request, every chart drawn; size and
+// open time).
 #include <gtest/gtest.h>
 
 #include <chrono>

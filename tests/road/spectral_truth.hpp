@@ -1,5 +1,5 @@
 // Independent truths for the statistical tests: spectral-density quadrature and ensemble
-// statistics with their standard errors (SPEC §6.1).
+// statistics with their standard errors (docs/model.md §6.1).
 #pragma once
 
 #include <cmath>

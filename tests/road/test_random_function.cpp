@@ -1,5 +1,6 @@
-// Tests of the harmonic random functions and the marginal transforms (SPEC §6.1) against closed
-// forms and quadratures of the spectral densities, written here independently of the library.
+// Tests of the harmonic random functions and the marginal transforms (docs/model.md §6.1,
+// docs/routes.md §1–§2) against closed forms and quadratures of the spectral densities, written
+// here independently of the library.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,6 @@
-// Route geometry (SPEC §6) against closed forms: circle, sinusoidal curvature (Jacobi–Anger /
-// Bessel series), constant grade; projection of points onto the centre line.
+// Route geometry (docs/model.md §6, docs/routes.md §3) against closed forms: circle, sinusoidal
+// curvature (Jacobi–Anger / Bessel series), constant grade; projection of points onto the centre
+// line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,7 +61,7 @@ TEST(RouteGeometry, MeanderMatchesBesselSeriesWithin1mmOver10km) {
   }
   std::printf("meander over 10 km: max position error %.3g m, heading %.3g rad, z %.3g m\n",
               max_pos, max_psi, max_z);
-  EXPECT_LT(max_pos, 1e-4);  // issue asks 0.1 m; printed 6.3e-6 m
+  EXPECT_LT(max_pos, 1e-4);  // required: 0.1 m; printed 6.3e-6 m
   EXPECT_LT(max_psi, 1e-8);  // printed 6.9e-10 rad
   EXPECT_LT(max_z, 1e-9);    // printed 4.2e-11 m
 }

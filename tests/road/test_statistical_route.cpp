@@ -1,5 +1,5 @@
-// Ensemble tests of typical routes (SPEC §6.1): bounds, moments, correlations and the μ–f
-// correlation of whole routes against closed forms, and reproducibility from the seed.
+// Ensemble tests of typical routes (docs/model.md §6.1): bounds, moments, correlations and the
+// μ–f correlation of whole routes against closed forms, and reproducibility from the seed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,7 +33,7 @@ double clipped_std_by_quadrature(double sigma, double c) {
 }
 
 RoadDef soil_road() {
-  RoadDef r;  // the defaults are the soil road of SPEC §6.2
+  RoadDef r;  // the defaults are the soil road of docs/model.md §6.2
   r.mu_f_correlation = -0.4;
   return r;
 }
