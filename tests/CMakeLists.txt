@@ -1,5 +1,5 @@
 include(GoogleTest)
 set(_all iwdsim_cli iwdsim_report iwdsim_io iwdsim_analysis iwdsim_driver iwdsim_road iwdsim_core)
-foreach(folder core road driver analysis io report cli)
+foreach(folder core road driver analysis io report cli repo)
   iwdsim_test_folder(${folder} ${_all})
 endforeach()
