@@ -1,5 +1,6 @@
 # iwdsim_library(NAME FOLDER DEPS...): one static library per source folder; every .cpp in the
-# folder belongs to it, so adding a model file needs no edit here.
+# folder belongs to it, so adding a model file needs no edit here. Position-independent, so that a
+# shared module (a Python extension) can link the libraries.
 function(iwdsim_library name folder)
   file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
   if(NOT _src)  # a folder that holds only headers so far
@@ -9,6 +10,7 @@ function(iwdsim_library name folder)
     return()
   endif()
   add_library(${name} STATIC ${_src})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/src")
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE iwdsim_warnings)
 endfunction()
