@@ -5,8 +5,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# Build switches (README, Development).
 option(IWDSIM_WERROR "Treat warnings as errors" OFF)
 option(IWDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IWDSIM_BENCH "Build benchmarks" ON)
+option(IWDSIM_BROWSER_TEST
+  "Build and register the report's browser test (tests/report/*_browser.cpp; needs Chromium)" ON)
 
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -33,7 +37,6 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
-option(IWDSIM_BENCH "Build benchmarks" ON)
 if(IWDSIM_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

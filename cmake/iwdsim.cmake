@@ -15,9 +15,14 @@ function(iwdsim_library name folder)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE iwdsim_warnings)
 endfunction()
 
-# iwdsim_test_folder(FOLDER DEPS...): one GoogleTest executable per test folder.
+# iwdsim_test_folder(FOLDER DEPS...): one GoogleTest executable per test folder. Files named
+# *_browser.cpp drive a browser (Chromium through Node.js) and are left out unless
+# IWDSIM_BROWSER_TEST is on.
 function(iwdsim_test_folder folder)
   file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+  if(NOT IWDSIM_BROWSER_TEST)
+    list(FILTER _src EXCLUDE REGEX "_browser\\.cpp$")
+  endif()
   if(NOT _src)
     return()
   endif()
