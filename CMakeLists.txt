@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-# Build switches (README, Development).
+# Build switches (README, Development). The configure presets turn IWDSIM_WERROR on.
 option(IWDSIM_WERROR "Treat warnings as errors" OFF)
 option(IWDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IWDSIM_BENCH "Build benchmarks" ON)

@@ -5,6 +5,8 @@ PRESET ?= release
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper-8x8-soil.yaml
 DEMO_OUT ?= out/demo
+# Extra configure options, e.g. CMAKE_ARGS=-DIWDSIM_BROWSER_TEST=OFF (README, Development).
+CMAKE_ARGS ?=
 
 .PHONY: all deps build test test-asan bench validation demo format format-check clean
 
@@ -14,16 +16,16 @@ deps:
 	bash scripts/install-deps.sh
 
 build: deps
-	cmake --preset $(PRESET) -DIWDSIM_WERROR=ON
+	cmake --preset $(PRESET) $(CMAKE_ARGS)
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
 test: deps format-check
-	cmake --preset debug -DIWDSIM_WERROR=ON
+	cmake --preset debug $(CMAKE_ARGS)
 	cmake --build --preset debug -j $(JOBS)
 	ctest --preset debug -j $(JOBS)
 
 test-asan: deps
-	cmake --preset asan -DIWDSIM_WERROR=ON -DIWDSIM_BENCH=OFF
+	cmake --preset asan -DIWDSIM_BENCH=OFF $(CMAKE_ARGS)
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
