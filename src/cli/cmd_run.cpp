@@ -1,4 +1,4 @@
-// `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (SPEC §8).
+// `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (docs/interface.md).
 #include <fmt/format.h>
 
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// iwdsim command line (SPEC §8): one executable, one sub-command per file in src/cli.
+// iwdsim command line (docs/interface.md): one executable, one sub-command per file in src/cli.
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"

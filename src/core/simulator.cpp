@@ -1,4 +1,5 @@
-// Time integration and frame stepping with SUNDIALS ARKODE ERKStep, Fehlberg 6-4-5 (SPEC §5).
+// Time integration and frame stepping with SUNDIALS ARKODE ERKStep, Fehlberg 6-4-5 (docs/model.md
+// §5).
 #include "core/simulator.hpp"
 
 #include <arkode/arkode_erkstep.h>

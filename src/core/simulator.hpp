@@ -1,4 +1,4 @@
-// Time integration and frame stepping (SPEC §5): one ODE of every state, advanced by the
+// Time integration and frame stepping (docs/model.md §5): one ODE of every state, advanced by the
 // Runge–Kutta–Fehlberg 4(5) method of SUNDIALS ARKODE (Fehlberg 6-4-5 table) with adaptive step
 // size inside frames during which the driver inputs are held. Batch runs and the real-time
 // simulator both step through Simulator::step_frame, so the same inputs give the same trajectory.

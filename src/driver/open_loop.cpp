@@ -1,4 +1,4 @@
-// Open-loop and replay drivers (SPEC §7).
+// Open-loop and replay drivers (docs/model.md §7).
 #include "driver/open_loop.hpp"
 
 #include <algorithm>

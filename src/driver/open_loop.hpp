@@ -1,4 +1,4 @@
-// Open-loop driver (SPEC §7): h(t), δ_sw(t) and brake(t) from tables of [t_s, value],
+// Open-loop driver (docs/model.md §7): h(t), δ_sw(t) and brake(t) from tables of [t_s, value],
 // linearly interpolated, sampled once per frame at its start, held beyond the ends.
 #pragma once
 

@@ -1,5 +1,6 @@
-// Writes the duty analysis into summary.json (keys of SPEC §8 plus `analysis`, `vehicle`, …) and
-// requirements.csv (one row per unit and window), atomically (issue 5; SPEC §8).
+// Writes the duty analysis into summary.json (keys of docs/interface.md plus `analysis`,
+// `vehicle`, …) and requirements.csv (one row per unit and window), atomically (docs/report.md
+// §2).
 #pragma once
 
 #include "io/csv.hpp"  // write_file_atomic
