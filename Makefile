@@ -8,7 +8,7 @@ DEMO_OUT ?= out/demo
 # Extra configure options, e.g. CMAKE_ARGS=-DIWDSIM_BROWSER_TEST=OFF (README, Development).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-asan bench validation demo format format-check clean
+.PHONY: all deps build test test-asan bench bench-compare validation demo format format-check clean
 
 all: build
 
@@ -39,6 +39,19 @@ demo: build
 	./build/release/src/iwdsim run $(DEMO_SCENARIO) -o $(DEMO_OUT)
 	@echo
 	@echo "report: $(abspath $(DEMO_OUT))/report.html (open it in a browser; it needs no network)"
+
+# Wall time of the paper run against an earlier commit, interleaved runs in one go:
+#   make bench-compare BASELINE=ea21ced [RUNS=11] [SCENARIO=...]
+BASELINE ?= HEAD~1
+RUNS ?= 11
+SCENARIO ?= scenarios/paper-8x8-soil.yaml
+bench-compare: PRESET = release
+bench-compare: build
+	rm -rf build/baseline && git worktree prune
+	git worktree add --detach build/baseline $(BASELINE)
+	cmake -S build/baseline -B build/baseline/build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DIWDSIM_BENCH=OFF
+	cmake --build build/baseline/build -j $(JOBS) --target iwdsim
+	bash scripts/bench-compare.sh build/baseline/build/src/iwdsim build/release/src/iwdsim $(SCENARIO) $(RUNS)
 
 validation: PRESET = release
 validation: build

@@ -18,6 +18,7 @@ class RoadGrid {
 
   /// Samples of `route` (which must outlive the grid).
   explicit RoadGrid(const Route& route) : route_(&route) {}
+  explicit RoadGrid(Route&&) = delete;  // the route must outlive the grid
   RoadGrid(const RoadGrid& o) { *this = o; }
   RoadGrid& operator=(const RoadGrid& o) {
     route_ = o.route_;

@@ -23,6 +23,8 @@
 #include "sim/schema.hpp"
 
 namespace iwdsim::report {
+
+namespace sk = sim::schema::summary;  // summary.json keys
 namespace {
 
 using nlohmann::json;
@@ -282,34 +284,34 @@ std::string num(const json& j, const std::vector<std::string>& path, int decimal
 
 std::string tables(const json& s) {
   std::string h;
-  const json motors = s.value("motors", json::object());
+  const json motors = s.value(sk::kMotors, json::object());
   std::vector<std::string> names;
   for (auto it = motors.begin(); it != motors.end(); ++it) names.push_back(it.key());
-  if (s.contains("vehicle") && s["vehicle"].contains("wheels")) {
+  if (s.contains(sk::kVehicle) && s[sk::kVehicle].contains("wheels")) {
     names.clear();
-    for (const auto& w : s["vehicle"]["wheels"]) names.push_back(w.get<std::string>());
+    for (const auto& w : s[sk::kVehicle]["wheels"]) names.push_back(w.get<std::string>());
   }
   const json axles =
-      s.contains("analysis") ? s["analysis"].value("axles", json::object()) : json::object();
+      s.contains(sk::kAnalysis) ? s[sk::kAnalysis].value("axles", json::object()) : json::object();
 
   h += "<h3>Key figures</h3><table class=\"kv\" id=\"table-key\">";
   const auto kv = [&](const std::string& label, const std::string& value) {
     h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
   };
   kv("distance [km]",
-     s.contains("distance_m") ? fmt::format("{:.3f}", s["distance_m"].get<double>() / 1e3) : "–");
-  kv("duration [s]", num(s, {"duration_s"}, 1));
-  kv("average speed [km/h]", num(s, {"average_speed_kmh"}, 2));
-  kv("max speed [km/h]", num(s, {"max_speed_kmh"}, 2));
-  kv("running average settled at [m] (±" + num(s, {"running_average", "tolerance"}, 2) + ")",
-     num(s, {"running_average", "settled_distance_m"}, 0));
-  kv("net electrical energy per km [kWh/km]", num(s, {"energy", "kwh_per_km"}, 3));
+     s.contains(sk::kDistance) ? fmt::format("{:.3f}", s[sk::kDistance].get<double>() / 1e3) : "–");
+  kv("duration [s]", num(s, {sk::kDuration}, 1));
+  kv("average speed [km/h]", num(s, {sk::kAverageSpeed}, 2));
+  kv("max speed [km/h]", num(s, {sk::kMaxSpeed}, 2));
+  kv("running average settled at [m] (±" + num(s, {sk::kRunningAverage, "tolerance"}, 2) + ")",
+     num(s, {sk::kRunningAverage, "settled_distance_m"}, 0));
+  kv("net electrical energy per km [kWh/km]", num(s, {sk::kEnergy, "kwh_per_km"}, 3));
   kv("traction / regeneration / motor loss [kWh]",
-     num(s, {"energy", "traction_kwh"}, 3) + " / " + num(s, {"energy", "regen_mech_kwh"}, 3) +
-         " / " + num(s, {"energy", "motor_loss_kwh"}, 3));
+     num(s, {sk::kEnergy, "traction_kwh"}, 3) + " / " + num(s, {sk::kEnergy, "regen_mech_kwh"}, 3) +
+         " / " + num(s, {sk::kEnergy, "motor_loss_kwh"}, 3));
   kv("share of spent energy: traction / loss",
-     num(s, {"energy", "shares", "traction_of_spent"}, 3) + " / " +
-         num(s, {"energy", "shares", "loss_of_spent"}, 3));
+     num(s, {sk::kEnergy, "shares", "traction_of_spent"}, 3) + " / " +
+         num(s, {sk::kEnergy, "shares", "loss_of_spent"}, 3));
   h += "</table>";
 
   h += "<h3>Per motor and axle</h3><table id=\"table-motors\"><tr><th>unit</th><th>peak |T| "
@@ -369,20 +371,20 @@ std::string tables(const json& s) {
        "figure.</p>";
 
   h += "<h3>Cooling</h3><table class=\"kv\" id=\"table-cooling\">";
-  kv("max motor outlet T2 [°C]", num(s, {"coolant", "max_motor_outlet_c"}, 2));
-  kv("max T1 / T3 / T4 [°C]", num(s, {"coolant", "max_node_c", "t1"}, 2) + " / " +
-                                  num(s, {"coolant", "max_node_c", "t3"}, 2) + " / " +
-                                  num(s, {"coolant", "max_node_c", "t4"}, 2));
-  kv("heat rejected [kWh]", num(s, {"coolant", "heat_rejected_kwh"}, 3));
+  kv("max motor outlet T2 [°C]", num(s, {sk::kCoolant, "max_motor_outlet_c"}, 2));
+  kv("max T1 / T3 / T4 [°C]", num(s, {sk::kCoolant, "max_node_c", "t1"}, 2) + " / " +
+                                  num(s, {sk::kCoolant, "max_node_c", "t3"}, 2) + " / " +
+                                  num(s, {sk::kCoolant, "max_node_c", "t4"}, 2));
+  kv("heat rejected [kWh]", num(s, {sk::kCoolant, "heat_rejected_kwh"}, 3));
   kv("sustained heat Q<sub>sust</sub> [kW] (window " +
-         num(s, {"coolant", "sustained_window_s"}, 0) +
-         " s, full: " + num(s, {"coolant", "sustained_window_full"}, 0) + ")",
-     num(s, {"coolant", "sustained_heat_kw"}, 2));
-  kv("required ε·C<sub>min</sub> for outlet ≤ " + num(s, {"coolant", "target_outlet_c"}, 0) +
-         " °C at ambient " + num(s, {"coolant", "ambient_c"}, 0) + " °C [W/K]",
-     num(s, {"coolant", "required_eps_cmin_wpk"}, 0));
+         num(s, {sk::kCoolant, "sustained_window_s"}, 0) +
+         " s, full: " + num(s, {sk::kCoolant, "sustained_window_full"}, 0) + ")",
+     num(s, {sk::kCoolant, "sustained_heat_kw"}, 2));
+  kv("required ε·C<sub>min</sub> for outlet ≤ " + num(s, {sk::kCoolant, "target_outlet_c"}, 0) +
+         " °C at ambient " + num(s, {sk::kCoolant, "ambient_c"}, 0) + " °C [W/K]",
+     num(s, {sk::kCoolant, "required_eps_cmin_wpk"}, 0));
   kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]",
-     num(s, {"coolant", "run_eps_cmin_wpk"}, 0));
+     num(s, {sk::kCoolant, "run_eps_cmin_wpk"}, 0));
   h += "</table>";
   return h;
 }
@@ -432,7 +434,7 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
     bad_input(summary_path, std::string("invalid JSON: ") + e.what(),
               "a summary.json written by iwdsim run (docs/interface.md)");
   }
-  const double duration = summary.value("duration_s", 0.0);
+  const double duration = summary.value(sk::kDuration, 0.0);
   json data;
   data["summary"] = summary;
   data["route"] = read_route(run_dir / "route.csv", opt);

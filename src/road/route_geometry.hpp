@@ -32,6 +32,7 @@ class RouteGeometry {
  public:
   static constexpr double kStep_m = 1.0;  ///< node spacing [m]
   explicit RouteGeometry(const core::Route& route);
+  explicit RouteGeometry(core::Route&&) = delete;  // the route must outlive the geometry
 
   /// Centre-line point at arc length `s_m` [m].
   PlanPoint at(double s_m);
