@@ -38,19 +38,16 @@ io::Overrides parse_sets(const std::vector<std::string>& sets) {
   return o;
 }
 
-void print_numerical_failure(const core::NumericalError& e, const io::Scenario& s) {
+void print_numerical_failure(const core::NumericalError& e) {
   fmt::print(stderr, "error: numerical failure at t = {:.6f} s: {}\n", e.t_s, e.what());
-  const auto& y = e.state;
-  if (y.size() >= core::kBodyStates)
-    fmt::print(stderr,
-               "  state: vx = {:.6g} m/s, vy = {:.6g} m/s, yaw rate = {:.6g} rad/s, x = {:.6g} m, "
-               "y = {:.6g} m, yaw = {:.6g} rad, s = {:.6g} m\n",
-               y[core::kVx], y[core::kVy], y[core::kYawRate], y[core::kX], y[core::kY],
-               y[core::kYaw], y[core::kDistance]);
+  const core::StateView y = e.view();
+  fmt::print(stderr,
+             "  state: vx = {:.6g} m/s, vy = {:.6g} m/s, yaw rate = {:.6g} rad/s, x = {:.6g} m, "
+             "y = {:.6g} m, yaw = {:.6g} rad, s = {:.6g} m\n",
+             y.vx_mps(), y.vy_mps(), y.yaw_rate_radps(), y.x_m(), y.y_m(), y.yaw_rad(),
+             y.distance_m());
   std::string w;
-  for (std::size_t i = core::kBodyStates;
-       i < y.size() && i < core::kBodyStates + 2 * s.vehicle.axles.size(); ++i)
-    w += fmt::format(" {:.6g}", y[i]);
+  for (int i = 0; i < y.n_wheels(); ++i) w += fmt::format(" {:.6g}", y.wheel_omega_radps(i));
   fmt::print(stderr, "  wheel speeds [rad/s]:{}\n", w);
   fmt::print(stderr, "  last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
              e.input.h, e.input.steer_wheel_rad, e.input.brake);
@@ -69,7 +66,7 @@ int do_run(const RunArgs& a) {
   try {
     r = io::run_batch(s, a.out, opt);
   } catch (const core::NumericalError& e) {
-    print_numerical_failure(e, s);
+    print_numerical_failure(e);
     return kExitNumerical;
   }
   report::write_report(a.out);

@@ -265,7 +265,8 @@ void Simulator::step_frame(const DriverInput& input) {
   if (flag < 0 || !finite) {
     std::vector<double> bad(y_.size());
     for (std::size_t i = 0; i < y_.size(); ++i) bad[i] = NV_Ith_S(ark_->y, i);
-    throw NumericalError("integration failed (" + flag_text(flag) + ")", t_reached, bad, input);
+    throw NumericalError("integration failed (" + flag_text(flag) + ")", t_reached, bad,
+                         model_.layout(), input);
   }
   for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = NV_Ith_S(ark_->y, i);
   t_ = t_end;

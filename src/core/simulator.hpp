@@ -37,11 +37,19 @@ struct SolverStats {
 /// The integration failed: step-size collapse, too much work in a frame, or a non-finite state.
 class NumericalError : public std::runtime_error {
  public:
-  NumericalError(const std::string& what, double time_s, std::vector<double> y, DriverInput in)
-      : std::runtime_error(what), t_s(time_s), state(std::move(y)), input(in) {}
+  NumericalError(const std::string& what, double time_s, std::vector<double> y,
+                 const StateLayout& state_layout, DriverInput in)
+      : std::runtime_error(what),
+        t_s(time_s),
+        state(std::move(y)),
+        layout(state_layout),
+        input(in) {}
   double t_s;
   std::vector<double> state;
+  StateLayout layout;
   DriverInput input;
+  /// Named access to the failed state.
+  StateView view() const { return StateView(state.data(), layout); }
 };
 
 /// The integrator on a general ODE (used by the convergence test and by Simulator):

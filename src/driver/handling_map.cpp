@@ -34,11 +34,11 @@ void HandlingMap::step_response(const core::VehicleModel& m, const core::Route& 
   const int n = std::max(6, static_cast<int>(std::lround(s.step_time_s / s.step_frame_s)));
   std::vector<double> t(static_cast<std::size_t>(n) + 1, 0.0), k(t.size(), 0.0);
   for (int f = 1; f <= n; ++f) {
-    const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+    const double v = sim.view().speed_mps();
     const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
     sim.step_frame({h, s.step_steer_rad, 0.0});
     t[static_cast<std::size_t>(f)] = f * s.step_frame_s;
-    k[static_cast<std::size_t>(f)] = sim.state()[core::kYawRate] / std::max(v, 0.1);
+    k[static_cast<std::size_t>(f)] = sim.view().yaw_rate_radps() / std::max(v, 0.1);
   }
   double k_end = 0.0;
   const int tail = n / 6;
@@ -104,7 +104,7 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       const double sw = f < settle_frames
                             ? 0.0
                             : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
-      const double v = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+      const double v = sim.view().speed_mps();
       const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
       sim.step_frame({h, sw, 0.0});
       applied.push_back(sw);
@@ -118,11 +118,11 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
       // steering: the yaw rate over its speed. For the wheel use: the curvature the tyres' side
       // forces carry, a_y/v² (averaged over the sample), since the yaw leads the side slip while
       // it builds up. Both are the same in a steady turn, which the slow ramp stays close to.
-      const auto& y = sim.state();
+      const core::StateView y = sim.view();
       const double k =
-          y[core::kYawRate] /
-          std::max(std::hypot(y[core::kVx], y[core::kVy] + y[core::kYawRate] * pole_ahead), 0.1);
-      const double v_now = std::hypot(y[core::kVx], y[core::kVy]);
+          y.yaw_rate_radps() /
+          std::max(std::hypot(y.vx_mps(), y.vy_mps() + y.yaw_rate_radps() * pole_ahead), 0.1);
+      const double v_now = y.speed_mps();
       const double k_force = ay_sum / ay_n / std::max(v_now * v_now, 0.01);
       ay_sum = 0.0;
       ay_n = 0;

@@ -29,18 +29,18 @@ SteadyTurn steady_turn(const core::VehicleModel& m, double sw, double v, double 
   core::Simulator sim(m, road, {}, m.initial_state(v));
   core::Outputs out;
   for (int f = 0; f < 1200; ++f) {
-    const double vv = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+    const double vv = sim.view().speed_mps();
     sim.step_frame({std::clamp(0.05 + 2.0 * (v - vv), -1.0, 1.0), sw, 0.0});
   }
   sim.evaluate(out);
-  const double vv = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+  const double vv = sim.view().speed_mps();
   SteadyTurn t;
   // Steady turn: every body point turns at r about one centre; the pole point's path curvature
   // is r over its speed.
   const core::SteeringGeometry& sg = m.steering();
   const double pole_ahead = sg.pole_x_m - m.def().cg_x_from_rear_m;
-  const double r = sim.state()[core::kYawRate];
-  t.k_per_m = r / std::hypot(sim.state()[core::kVx], sim.state()[core::kVy] + r * pole_ahead);
+  const double r = sim.view().yaw_rate_radps();
+  t.k_per_m = r / std::hypot(sim.view().vx_mps(), sim.view().vy_mps() + r * pole_ahead);
   (void)vv;
   for (int i = 0; i < m.layout().n_wheels; ++i)
     t.wheel_use =
@@ -125,9 +125,9 @@ TEST(HandlingMap, TurnResponseTimesMatchAStepSteer) {
     core::Simulator sim(m, road, solver, m.initial_state(v));
     std::vector<double> k;
     for (int f = 0; f < 800; ++f) {  // 4 s
-      const double vv = std::hypot(sim.state()[core::kVx], sim.state()[core::kVy]);
+      const double vv = sim.view().speed_mps();
       sim.step_frame({std::clamp(0.05 + 2.0 * (v - vv), -1.0, 1.0), 0.03, 0.0});
-      k.push_back(sim.state()[core::kYawRate] / vv);
+      k.push_back(sim.view().yaw_rate_radps() / vv);
     }
     double k_end = 0.0;
     for (std::size_t f = k.size() - 100; f < k.size(); ++f) k_end += k[f] / 100.0;
