@@ -11,7 +11,21 @@ iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlo
 include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in
 iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
 
+if(IWDSIM_WINDOW)
+  # The window: SDL2, OpenGL 3.3 core through libepoxy, Dear ImGui as Debian ships it (static,
+  # backends compiled in; their headers are in imgui/backends). SDL2 after ImGui.
+  iwdsim_library(iwdsim_window window iwdsim_io iwdsim_report iwdsim_sim PkgConfig::IMGUI
+    SDL2::SDL2 PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+  target_include_directories(iwdsim_window PUBLIC "${IMGUI_INCLUDEDIR}/backends")
+  target_compile_definitions(iwdsim_window PUBLIC GLM_FORCE_RADIANS)
+  iwdsim_library(iwdsim_cli_drive cli/drive iwdsim_window iwdsim_cli CLI11::CLI11 fmt::fmt)
+endif()
+
 add_executable(iwdsim cli/main.cxx)
 target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)
+if(IWDSIM_WINDOW)
+  target_link_libraries(iwdsim PRIVATE iwdsim_cli_drive)
+  target_compile_definitions(iwdsim PRIVATE IWDSIM_HAS_WINDOW=1)
+endif()
 # Road presets and other data are found in the source tree unless IWDSIM_DATA_DIR is set.
 target_compile_definitions(iwdsim_io PRIVATE IWDSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")

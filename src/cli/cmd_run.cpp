@@ -23,21 +23,6 @@ struct RunArgs {
   std::vector<std::string> sets;
 };
 
-io::Overrides parse_sets(const std::vector<std::string>& sets) {
-  io::Overrides o;
-  io::Diagnostics diag;
-  for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      diag.add({"--set", s, 0, "'" + s + "'", "key.path=value"});
-      continue;
-    }
-    o.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-  }
-  diag.throw_if_any();
-  return o;
-}
-
 void print_numerical_failure(const core::NumericalError& e) {
   fmt::print(stderr, "error: numerical failure at t = {:.6f} s: {}\n", e.t_s, e.what());
   const core::StateView y = e.view();
@@ -102,6 +87,21 @@ int do_run(const RunArgs& a) {
 }
 
 }  // namespace
+
+io::Overrides parse_sets(const std::vector<std::string>& sets) {
+  io::Overrides o;
+  io::Diagnostics diag;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      diag.add({"--set", s, 0, "'" + s + "'", "key.path=value"});
+      continue;
+    }
+    o.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  diag.throw_if_any();
+  return o;
+}
 
 void register_run(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();

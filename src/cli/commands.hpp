@@ -4,6 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace iwdsim::cli {
 
@@ -22,6 +25,13 @@ void register_run(CLI::App& app, int& status);
 void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
 void register_report(CLI::App& app, int& status);
+
+/// `iwdsim drive SCENARIO.yaml`: the real-time simulator (drive/cmd_drive.cpp; built with the
+/// window, CMake option IWDSIM_WINDOW).
+void register_drive(CLI::App& app, int& status);
+
+/// `--set key.path=value` options as overrides; a malformed one is an InputError naming it.
+std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets);
 
 /// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
 /// status 2.

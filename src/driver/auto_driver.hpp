@@ -74,6 +74,13 @@ class AutoDriver final : public core::Driver {
     out[3] = s_route_;
   }
 
+  /// The controls are handed to this driver while they do `current` (from a person): its hands
+  /// and feet start from there, within their rate limits, instead of from its own last input.
+  void take_controls(const core::DriverInput& current) {
+    last_ = current;
+    k_last_per_m_ = k_model_per_m_;
+  }
+
   /// Speed limit the driver plans for at the centre-of-mass position now [m/s]: the local limit
   /// v_lim(s) smoothed backwards by a_dec.
   double planned_speed_mps() const { return planned_mps_; }

@@ -141,6 +141,7 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
   s.route_description = fmt::format(
       "{} road, {}, seed {}", road_name,
       std::isfinite(length) ? fmt::format("{:g} m", length) : std::string("endless"), s.seed);
+  s.road_surface = def.surface;
   return road::make_statistical_route(def, s.seed, length);
 }
 

@@ -17,6 +17,7 @@ nlohmann::json summary_json(const sim::RunResult& r) {
   j[k::kScenario] = r.scenario_file;
   j[k::kRoute] = r.route_description;
   j[k::kSeed] = r.seed;
+  j[k::kDriver] = r.driver;
   j[k::kStopReason] = r.stop_reason;
   if (r.convergence)
     j[k::kConvergence] = {{"converged", r.convergence->converged},

@@ -79,4 +79,24 @@ void TimeseriesRecorder::restore(const std::any& saved) {
   file_.stream().seekp(std::any_cast<std::streamoff>(saved));
 }
 
+InputsRecorder::InputsRecorder(const std::filesystem::path& file) : file_(file) {
+  file_.stream() << "t_s,h,steer_wheel_rad,brake\n";
+}
+
+void InputsRecorder::on_frame_start(const sim::FrameStart& f) {
+  line_.clear();
+  add(line_, f.t_s);
+  fmt::format_to(std::back_inserter(line_), ",{},{},{}\n", f.input->h, f.input->steer_wheel_rad,
+                 f.input->brake);
+  file_.stream() << line_;
+}
+
+std::any InputsRecorder::save() const {
+  return static_cast<std::streamoff>(file_.stream().tellp());
+}
+
+void InputsRecorder::restore(const std::any& saved) {
+  file_.stream().seekp(std::any_cast<std::streamoff>(saved));
+}
+
 }  // namespace iwdsim::io

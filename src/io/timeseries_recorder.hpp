@@ -35,4 +35,20 @@ class TimeseriesRecorder final : public sim::FrameObserver {
   std::vector<double> channels_;
 };
 
+/// inputs.csv (docs/interface.md): the input of every frame (t_s, h, steer_wheel_rad, brake),
+/// in shortest round-trip form, so that a replay (`driver: { type: replay, file: inputs.csv }`)
+/// reproduces the run bit for bit whatever rate the timeseries was recorded at.
+class InputsRecorder final : public sim::FrameObserver {
+ public:
+  explicit InputsRecorder(const std::filesystem::path& file);
+  void on_frame_start(const sim::FrameStart& f) override;
+  std::any save() const override;
+  void restore(const std::any& saved) override;
+  void commit() { file_.commit(); }
+
+ private:
+  mutable AtomicFile file_;  // save() reads its position
+  std::string line_;
+};
+
 }  // namespace iwdsim::io

@@ -32,6 +32,7 @@ struct StopSpec {
   double distance_m = std::numeric_limits<double>::infinity();
   double time_s = std::numeric_limits<double>::infinity();
   std::optional<ConvergenceSpec> convergence;
+  bool open_end = false;  ///< the run may have no stop rule (a person at the controls ends it)
 };
 
 /// What a run records.
@@ -54,6 +55,8 @@ struct Scenario {
   core::VehicleDef vehicle;
   std::shared_ptr<const core::Route> route;
   std::string route_description;
+  std::string road_surface = "asphalt";  ///< surface label of the road (how the window draws it)
+  double lane_width_m = 3.5;             ///< width of each of the road's two lanes [m]
   std::uint64_t seed = 1;
   DriverSpec driver;
   core::Environment environment;

@@ -49,6 +49,11 @@ EnergyBalance energy_balance(const core::VehicleModel& m, const std::vector<doub
 }
 
 Session::Session(const Scenario& s, HandlingMaps& maps)
+    : Session(s, [&](const core::VehicleModel& m, const std::shared_ptr<const core::Route>& r) {
+        return make_driver(s, m, r, maps);
+      }) {}
+
+Session::Session(const Scenario& s, const DriverFactory& make)
     : scenario_(s),
       model_(std::make_shared<const core::VehicleModel>(s.vehicle, s.environment)),
       route_(s.route) {
@@ -57,7 +62,7 @@ Session::Session(const Scenario& s, HandlingMaps& maps)
                                            model_->initial_state(s.initial_speed_mps));
   y0_ = sim_->state();
   stops_ = make_stop_rules(s);
-  driver_ = make_driver(s, *model_, route_, maps);
+  driver_ = make(*model_, route_);
   stats_ = std::make_unique<RunStatistics>(
       *model_, analysis::make_config(s.vehicle, s.environment.ambient_c));
   sim_->evaluate(outputs_);

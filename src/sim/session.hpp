@@ -4,6 +4,7 @@
 #pragma once
 
 #include <any>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,11 @@ class Session {
   /// invalid vehicle), the driver and the stop rules. Model and route are held by shared
   /// ownership, so nothing the session refers to can go away under it.
   explicit Session(const Scenario& s, HandlingMaps& maps = HandlingMaps::process());
+  /// Makes a driver for the session's model and route (a front end's own, e.g. a person's).
+  using DriverFactory = std::function<std::unique_ptr<core::Driver>(
+      const core::VehicleModel&, const std::shared_ptr<const core::Route>&)>;
+  /// A session whose driver `make` builds instead of the scenario's.
+  Session(const Scenario& s, const DriverFactory& make);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;

@@ -51,7 +51,7 @@ std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
   double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
   if (s.stop.convergence)
     stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
-  if (!std::isfinite(stop_distance) && !std::isfinite(s.stop.time_s))
+  if (!std::isfinite(stop_distance) && !std::isfinite(s.stop.time_s) && !s.stop.open_end)
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
   std::vector<std::unique_ptr<StopRule>> rules;
   if (s.stop.convergence) rules.push_back(std::make_unique<ConvergenceStop>(*s.stop.convergence));

@@ -1,0 +1,90 @@
+// `iwdsim drive SCENARIO.yaml [-o DIR] [--input keyboard|gamepad|wheel] [--input-map FILE]
+// [--seed N] [--set ...]` (docs/drive.md): the real-time simulator with a person at the controls.
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "cli/commands.hpp"
+#include "io/diagnostics.hpp"
+#include "io/scenario.hpp"
+#include "window/drive_app.hpp"
+
+namespace iwdsim::cli {
+
+namespace {
+
+struct DriveArgs {
+  std::string scenario;
+  std::string out = "out/drive";
+  std::string input = "keyboard";
+  std::string input_map, ghost, camera = "driver";
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  bool autopilot = false;
+  // For tests and demonstrations (hidden in --help).
+  bool fake_clock = false;
+  double quit_at_s = -1.0;
+  std::vector<std::string> screenshots;  // T_S:CAMERA:FILE
+  int width = 1280, height = 720;
+};
+
+window::CameraMode camera_mode(const std::string& name, const std::string& option) {
+  if (name == "driver") return window::CameraMode::kDriver;
+  if (name == "chase") return window::CameraMode::kChase;
+  if (name == "top") return window::CameraMode::kTop;
+  io::Diagnostics d;
+  d.add({option, "", 0, "'" + name + "'", "driver, chase or top"});
+  throw io::InputError(d);
+}
+
+int do_drive(const DriveArgs& a) {
+  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+  window::DriveOptions o;
+  o.out = a.out;
+  o.input = a.input;
+  o.input_map = a.input_map;
+  o.ghost = a.ghost;
+  o.camera = camera_mode(a.camera, "--camera");
+  o.autopilot = a.autopilot;
+  o.fake_clock = a.fake_clock;
+  o.quit_at_s = a.quit_at_s;
+  o.width = a.width;
+  o.height = a.height;
+  for (const auto& spec : a.screenshots) {
+    const auto c1 = spec.find(':'), c2 = spec.find(':', c1 == std::string::npos ? c1 : c1 + 1);
+    if (c1 == std::string::npos || c2 == std::string::npos) {
+      io::Diagnostics d;
+      d.add({"--screenshot", "", 0, "'" + spec + "'", "T_S:CAMERA:FILE.png"});
+      throw io::InputError(d);
+    }
+    o.screenshots.push_back({std::stod(spec.substr(0, c1)), spec.substr(c2 + 1),
+                             camera_mode(spec.substr(c1 + 1, c2 - c1 - 1), "--screenshot")});
+  }
+  return window::run_drive(s, o);
+}
+
+}  // namespace
+
+void register_drive(CLI::App& app, int& status) {
+  auto a = std::make_shared<DriveArgs>();
+  CLI::App* c = app.add_subcommand("drive", "Drive a scenario in real time in a window");
+  c->add_option("scenario", a->scenario, "Scenario YAML file")->required();
+  c->add_option("-o,--out", a->out, "Output directory (default: out/drive)");
+  c->add_option("--input", a->input, "keyboard, gamepad or wheel")
+      ->check(CLI::IsMember({"keyboard", "gamepad", "wheel"}));
+  c->add_option("--input-map", a->input_map, "Axis map of a steering wheel and pedals (YAML)");
+  c->add_option("--seed", a->seed, "Seed of the generated route (overrides the scenario)");
+  c->add_option("--set", a->sets, "Override a key: key.path=value (repeatable)");
+  c->add_option("--ghost", a->ghost, "Run folder whose timeseries.csv is drawn as a ghost");
+  c->add_option("--camera", a->camera, "driver, chase or top (key C switches)");
+  c->add_flag("--autopilot", a->autopilot, "Start with the automatic driver at the controls");
+  c->add_flag("--fake-clock", a->fake_clock, "One frame per loop, as fast as it goes (tests)")
+      ->group("");
+  c->add_option("--quit-at-s", a->quit_at_s, "End at this simulated time (tests)")->group("");
+  c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
+  c->add_option("--width", a->width, "Window width")->group("");
+  c->add_option("--height", a->height, "Window height")->group("");
+  c->callback([a, &status] { status = guarded([&] { return do_drive(*a); }); });
+}
+
+}  // namespace iwdsim::cli

@@ -1,0 +1,484 @@
+// `iwdsim drive` (docs/drive.md).
+#include "window/drive_app.hpp"
+
+#include <SDL.h>
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <memory>
+
+#include "core/motor.hpp"
+#include "core/units.hpp"
+#include "driver/human_driver.hpp"
+#include "io/batch.hpp"
+#include "io/csv.hpp"
+#include "io/timeseries_recorder.hpp"
+#include "report/report.hpp"
+#include "sim/realtime.hpp"
+#include "sim/session.hpp"
+#include "window/dashboard.hpp"
+#include "window/png.hpp"
+
+namespace iwdsim::window {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The window, its OpenGL 3.3 core context and Dear ImGui; torn down in reverse order.
+class Window {
+ public:
+  Window(int width, int height, const std::string& title) {
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER) != 0)
+      throw Unavailable(fmt::format("no display for the window ({})", SDL_GetError()));
+    sdl_ = true;
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+    win_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
+                            height, SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN);
+    if (!win_) throw Unavailable(fmt::format("cannot open a window ({})", SDL_GetError()));
+    ctx_ = SDL_GL_CreateContext(win_);
+    if (!ctx_)
+      throw Unavailable(fmt::format(
+          "no OpenGL 3.3 core context on this display ({}); the window needs OpenGL 3.3",
+          SDL_GetError()));
+    if (epoxy_gl_version() < 33)
+      throw Unavailable(fmt::format("OpenGL {}.{} on this display; the window needs 3.3",
+                                    epoxy_gl_version() / 10, epoxy_gl_version() % 10));
+    SDL_GL_MakeCurrent(win_, ctx_);
+    SDL_GL_SetSwapInterval(0);  // the pacer paces; no vsync headless anyway
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplSDL2_InitForOpenGL(win_, ctx_);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    imgui_ = true;
+  }
+  ~Window() {
+    if (imgui_) {
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui_ImplSDL2_Shutdown();
+      ImGui::DestroyContext();
+    }
+    if (ctx_) SDL_GL_DeleteContext(ctx_);
+    if (win_) SDL_DestroyWindow(win_);
+    if (sdl_) SDL_Quit();
+  }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+  SDL_Window* sdl() const { return win_; }
+  void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_, &w, &h); }
+
+  struct Unavailable : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+
+ private:
+  bool sdl_ = false, imgui_ = false;
+  SDL_Window* win_ = nullptr;
+  SDL_GLContext ctx_ = nullptr;
+};
+
+/// Keys held: steering builds up while an arrow is held and returns to centre when released;
+/// throttle and brake ramp up and down.
+class Keyboard {
+ public:
+  void set(SDL_Keycode k, bool down) {
+    if (k == SDLK_LEFT) left_ = down;
+    if (k == SDLK_RIGHT) right_ = down;
+    if (k == SDLK_UP) up_ = down;
+    if (k == SDLK_DOWN) down_ = down;
+  }
+  core::DriverInput sample(double dt, double steer_max_rad) {
+    constexpr double kSteerRate = 0.6, kReturnRate = 1.2, kPedalRise = 1.5, kPedalFall = 3.0;
+    const double target = left_ == right_ ? 0.0 : (left_ ? 1.0 : -1.0);
+    const double rate = target == 0.0 || target * steer_ < 0 ? kReturnRate : kSteerRate;
+    steer_ += std::clamp(target - steer_, -rate * dt, rate * dt);
+    throttle_ = std::clamp(throttle_ + (up_ ? kPedalRise : -kPedalFall) * dt, 0.0, 1.0);
+    brake_ = std::clamp(brake_ + (down_ ? kPedalRise : -kPedalFall) * dt, 0.0, 1.0);
+    core::DriverInput in;
+    in.steer_wheel_rad = steer_ * steer_max_rad;
+    // Brake pedal: regeneration over its first 60 %, friction brakes blended in beyond.
+    in.h = brake_ > 0 ? -std::min(1.0, brake_ / 0.6) : throttle_;
+    in.brake = std::max(0.0, (brake_ - 0.6) / 0.4);
+    return in;
+  }
+  /// Starts from `in` (controls handed back from the autopilot).
+  void seed(const core::DriverInput& in, double steer_max_rad) {
+    steer_ = steer_max_rad > 0 ? std::clamp(in.steer_wheel_rad / steer_max_rad, -1.0, 1.0) : 0.0;
+    throttle_ = std::max(in.h, 0.0);
+    brake_ = in.h < 0 ? 0.6 * std::min(1.0, -in.h) + 0.4 * in.brake : 0.0;
+  }
+
+ private:
+  bool left_ = false, right_ = false, up_ = false, down_ = false;
+  double steer_ = 0, throttle_ = 0, brake_ = 0;
+};
+
+/// An earlier run's positions against time (the ghost).
+struct Ghost {
+  std::vector<double> t, x, y, yaw, s;
+  bool load(const fs::path& file, std::string& why) {
+    io::Diagnostics diag;
+    const io::CsvTable tab = io::read_csv(file, diag);
+    if (!diag.empty()) {
+      why = diag.to_string();
+      return false;
+    }
+    const int ct = tab.column("t_s"), cx = tab.column("x_m"), cy = tab.column("y_m"),
+              cp = tab.column("yaw_rad"), cs = tab.column("s_m");
+    if (ct < 0 || cx < 0 || cy < 0 || cp < 0 || cs < 0) {
+      why = file.string() + ": no t_s, x_m, y_m, yaw_rad, s_m columns (a timeseries.csv)";
+      return false;
+    }
+    for (const auto& r : tab.rows) {
+      t.push_back(r[ct]);
+      x.push_back(r[cx]);
+      y.push_back(r[cy]);
+      yaw.push_back(r[cp]);
+      s.push_back(r[cs]);
+    }
+    return !t.empty();
+  }
+  bool at(double time, double& gx, double& gy, double& gyaw, double& gs) const {
+    if (t.empty() || time > t.back()) return false;
+    const auto it = std::upper_bound(t.begin(), t.end(), time);
+    const std::size_t j = it == t.begin() ? 1 : static_cast<std::size_t>(it - t.begin());
+    if (j >= t.size()) return false;
+    const double w = std::clamp((time - t[j - 1]) / std::max(t[j] - t[j - 1], 1e-9), 0.0, 1.0);
+    gx = x[j - 1] + w * (x[j] - x[j - 1]);
+    gy = y[j - 1] + w * (y[j] - y[j - 1]);
+    gyaw = yaw[j - 1] + w * std::remainder(yaw[j] - yaw[j - 1], 2 * M_PI);
+    gs = s[j - 1] + w * (s[j] - s[j - 1]);
+    return true;
+  }
+};
+
+double steer_range_rad(const core::VehicleModel& m) {
+  const core::SteeringGeometry& sg = m.steering();
+  return sg.first_steered >= 0 ? sg.ratio * sg.max_steer_rad[sg.first_steered] : 0.0;
+}
+
+}  // namespace
+
+int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
+  sim::Scenario scenario = scenario_in;
+  scenario.stop.open_end = true;  // endless routes and no stop rule: the person ends the drive
+  // The person's controls, and the automatic driver to hand them to.
+  auto controls = std::make_shared<driver::HumanControls>();
+  controls->autopilot = opt.autopilot;
+  const std::string device = opt.script ? "script" : opt.input;
+  sim::Scenario auto_spec = scenario;
+  auto_spec.driver.type = "auto";
+  sim::Session session(scenario, [&](const core::VehicleModel& m,
+                                     const std::shared_ptr<const core::Route>& r) {
+    auto a = sim::make_driver(auto_spec, m, r, sim::HandlingMaps::process());
+    std::unique_ptr<driver::AutoDriver> autopilot(dynamic_cast<driver::AutoDriver*>(a.release()));
+    return std::make_unique<driver::HumanDriver>(device, controls, std::move(autopilot));
+  });
+  const auto& human = dynamic_cast<const driver::HumanDriver&>(session.driver());
+  const core::VehicleModel& model = session.model();
+
+  Ghost ghost;
+  if (!opt.ghost.empty()) {
+    std::string why;
+    if (!ghost.load(opt.ghost / "timeseries.csv", why)) {
+      std::fprintf(stderr, "error: --ghost %s: %s\n", opt.ghost.c_str(), why.c_str());
+      return 2;
+    }
+  }
+
+  std::unique_ptr<Window> win;
+  try {
+    win =
+        std::make_unique<Window>(opt.width, opt.height, "iwdsim drive — " + scenario.vehicle.name);
+  } catch (const Window::Unavailable& e) {
+    std::fprintf(stderr,
+                 "error: %s\n  hint: `iwdsim drive` needs a display with OpenGL 3.3 (set DISPLAY, "
+                 "or SDL_VIDEODRIVER=offscreen for a headless EGL display); `iwdsim run` runs the "
+                 "same scenario in batch without a window\n",
+                 e.what());
+    return 2;
+  }
+
+  fs::create_directories(opt.out);
+  std::unique_ptr<io::TimeseriesRecorder> recorder;
+  if (scenario.output.rate_hz > 0) {
+    recorder = std::make_unique<io::TimeseriesRecorder>(
+        opt.out / "timeseries.csv", model, session.driver(),
+        std::max(1L, std::lround(1.0 / (scenario.output.rate_hz * scenario.solver.frame_s))));
+    session.add_observer(*recorder);
+  }
+  io::InputsRecorder inputs(opt.out / "inputs.csv");
+  session.add_observer(inputs);
+
+  Renderer renderer(model);
+  RoadLook look;
+  look.surface = scenario.road_surface;
+  look.lane_width_m = scenario.lane_width_m;
+  RoadScene road(*scenario.route, look);
+
+  sim::SteadyClock steady;
+  sim::FakeClock fake;
+  sim::Clock& clock = opt.fake_clock ? static_cast<sim::Clock&>(fake) : steady;
+  sim::PacerSettings ps;
+  ps.frame_s = scenario.solver.frame_s;
+  sim::RealtimePacer pacer(clock, ps);
+
+  Keyboard keys;
+  const double steer_max = steer_range_rad(model);
+  CameraMode camera = opt.camera;
+  std::deque<sim::Session::Snapshot> history;  // one a second, the last 20 s
+  const sim::Session::Snapshot start = session.snapshot();
+  double next_snapshot_s = 1.0;
+  std::vector<double> spin(model.wheels().size(), 0.0);
+  double last_render_t = 0.0, route_s = 0.0, physics_s = 0.0;
+  long physics_frames = 0;
+  std::vector<DriveOptions::Shot> shots = opt.screenshots;
+  std::string message;
+  double message_until = 0.0;
+  double fps = 0.0, last_render_wall = clock.now_s();
+  // Route plan for the map: the first 5 km (or the whole route).
+  DashboardData dash;
+  {
+    road::RouteGeometry g(*scenario.route);
+    const double len = std::min(
+        std::isfinite(scenario.route->length_m()) ? scenario.route->length_m() : 5000.0, 5000.0);
+    for (double s = 0; s <= len; s += 10.0) {
+      const auto p = g.at(s);
+      dash.map_x.push_back(static_cast<float>(p.x_m));
+      dash.map_y.push_back(static_cast<float>(p.y_m));
+    }
+  }
+  const auto say = [&](const std::string& m) {
+    message = m;
+    message_until = clock.now_s() + 2.0;
+  };
+
+  bool quit = false;
+  while (!quit) {
+    SDL_Event ev;
+    while (SDL_PollEvent(&ev)) {
+      ImGui_ImplSDL2_ProcessEvent(&ev);
+      if (ev.type == SDL_QUIT) quit = true;
+      if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {
+        const bool down = ev.type == SDL_KEYDOWN;
+        const SDL_Keycode k = ev.key.keysym.sym;
+        keys.set(k, down);
+        if (!down || ev.key.repeat) continue;
+        if (k == SDLK_ESCAPE || k == SDLK_q) quit = true;
+        if (k == SDLK_p || k == SDLK_SPACE) pacer.set_paused(!pacer.paused());
+        if (k == SDLK_c) camera = static_cast<CameraMode>((static_cast<int>(camera) + 1) % 3);
+        if (k == SDLK_a && human.has_autopilot()) {
+          controls->autopilot = !controls->autopilot;
+          if (!controls->autopilot) keys.seed(session.last_input(), steer_max);
+          say(controls->autopilot ? "autopilot on" : "you have the controls");
+        }
+        if (k >= SDLK_1 && k <= SDLK_5) {
+          const double scales[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+          pacer.set_time_scale(scales[k - SDLK_1]);
+          say(fmt::format("time x{:g}", scales[k - SDLK_1]));
+        }
+        if (k == SDLK_BACKSPACE || k == SDLK_r) {  // rewind by 10 s
+          const double target = session.time_s() - 10.0;
+          while (!history.empty() && history.back().simulator.t_s > target + 1e-9)
+            history.pop_back();
+          session.restore(history.empty() ? start : history.back());
+          next_snapshot_s = std::floor(session.time_s()) + 1.0;
+          pacer.resync();
+          say(fmt::format("rewound to {:.0f} s", session.time_s()));
+        }
+        if (k == SDLK_HOME) {
+          history.clear();
+          session.restore(start);
+          next_snapshot_s = 1.0;
+          pacer.resync();
+          say("restarted");
+        }
+      }
+    }
+    if (quit) break;
+    switch (pacer.next()) {
+      case sim::RealtimePacer::Action::kStep: {
+        if (session.done()) {
+          quit = true;
+          break;
+        }
+        const double dt = scenario.solver.frame_s;
+        controls->input = opt.script ? opt.script(session.time_s()) : keys.sample(dt, steer_max);
+        const auto w0 = std::chrono::steady_clock::now();
+        session.step();
+        physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        ++physics_frames;
+        pacer.frame_done();
+        if (session.time_s() >= next_snapshot_s - 1e-9) {
+          history.push_back(session.snapshot());
+          if (history.size() > 20) history.pop_front();
+          next_snapshot_s += 1.0;
+        }
+        if (opt.quit_at_s >= 0 && session.time_s() >= opt.quit_at_s - 1e-9) quit = true;
+        break;
+      }
+      case sim::RealtimePacer::Action::kRender: {
+        int w = 0, h = 0;
+        win->size(w, h);
+        const core::StateView y = session.state();
+        const auto pr =
+            road.geometry().project(y.x_m(), y.y_m(), route_s > 0 ? route_s : y.distance_m(), 30.0);
+        route_s = pr.s_m;
+        const bool changed = road.update(route_s);
+        const road::PlanPoint c = road.centre(route_s);
+        const core::RoadPoint rp = scenario.route->at(route_s);
+        VehiclePose pose;
+        pose.position = {y.x_m(), y.y_m(), c.z_m};
+        pose.yaw_rad = y.yaw_rad();
+        pose.pitch_rad = std::atan(rp.grade);
+        const core::Outputs& out = session.outputs();
+        const double dt_sim = session.time_s() - last_render_t;
+        last_render_t = session.time_s();
+        for (std::size_t i = 0; i < spin.size(); ++i) {
+          spin[i] =
+              std::fmod(spin[i] + y.wheel_omega_radps(static_cast<int>(i)) * dt_sim, 2 * M_PI);
+          pose.wheel_steer_rad.push_back(out.wheel[i].steer_rad);
+          pose.wheel_spin_rad.push_back(spin[i]);
+        }
+        VehiclePose ghost_pose;
+        bool has_ghost = false;
+        {
+          double gx, gy, gyaw, gs;
+          if (ghost.at(session.time_s(), gx, gy, gyaw, gs)) {
+            ghost_pose.position = {gx, gy, road.centre(gs).z_m};
+            ghost_pose.yaw_rad = gyaw;
+            ghost_pose.pitch_rad = std::atan(scenario.route->at(gs).grade);
+            has_ghost = true;
+          }
+        }
+        CameraMode cam_mode = camera;
+        fs::path shot_file;
+        for (auto it = shots.begin(); it != shots.end(); ++it)
+          if (session.time_s() >= it->t_s - 1e-9) {
+            shot_file = it->file;
+            cam_mode = it->camera;
+            shots.erase(it);
+            break;
+          }
+        const Camera cam = make_camera(cam_mode, pose, model, opt.eye, w, h);
+        renderer.draw(cam, road, changed, pose, has_ghost ? &ghost_pose : nullptr,
+                      cam_mode != CameraMode::kDriver, w, h);
+        // Dashboard.
+        dash.time_s = session.time_s();
+        dash.speed_kmh = core::mps_to_kmh(y.speed_mps());
+        dash.max_speed_kmh = 10.0 * std::ceil(core::mps_to_kmh(model.def().motor.max_speed_radps /
+                                                               model.def().gear.ratio *
+                                                               model.def().tyre.rolling_radius_m) /
+                                              10.0);
+        dash.average_kmh = core::mps_to_kmh(session.statistics().running_average_mps());
+        dash.distance_m = y.distance_m();
+        dash.remaining_m = std::isfinite(scenario.route->length_m())
+                               ? std::max(0.0, scenario.route->length_m() - route_s)
+                               : -1.0;
+        dash.motors.clear();
+        for (std::size_t i = 0; i < model.wheels().size(); ++i) {
+          const auto& wi = model.wheels()[i];
+          if (wi.motor < 0) continue;
+          const auto& wo = out.wheel[i];
+          DashboardData::Motor m;
+          m.name = wi.name;
+          m.torque_nm = wo.motor_torque_nm;
+          m.limit_nm = core::motor_torque_limit_nm(model.def().motor, wo.motor_speed_radps);
+          m.power_kw = wo.motor_torque_nm * wo.motor_speed_radps / 1e3;
+          m.rpm = core::radps_to_rpm(wo.motor_speed_radps);
+          m.h = wo.h;
+          m.h_commanded = session.last_input().h;
+          m.mu = wo.mu;
+          m.use = wo.fz_n > 0 ? std::hypot(wo.fx_n, wo.fy_n) / (wo.mu * wo.fz_n) : 0.0;
+          dash.motors.push_back(m);
+        }
+        dash.cooling = y.has_cooling();
+        if (dash.cooling) {
+          dash.t1_c = core::k_to_c(y.t1_k());
+          dash.t3_c = core::k_to_c(y.t3_k());
+          dash.t4_c = core::k_to_c(y.t4_k());
+          dash.t2_c.clear();
+          for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.t2_k(k)));
+          dash.ambient_c = scenario.environment.ambient_c;
+        }
+        dash.kwh_per_km = y.distance_m() > 1.0
+                              ? (y.energy_j(core::kEMotorElec) / 3.6e6) / (y.distance_m() / 1e3)
+                              : 0.0;
+        dash.vehicle_x = static_cast<float>(y.x_m());
+        dash.vehicle_y = static_cast<float>(y.y_m());
+        dash.vehicle_yaw = static_cast<float>(y.yaw_rad());
+        dash.ahead_k.clear();
+        dash.ahead_grade.clear();
+        for (double s = route_s; s < route_s + 300.0; s += 10.0) {
+          const core::RoadPoint a = scenario.route->at(s);
+          dash.ahead_k.push_back(static_cast<float>(a.curvature_per_m));
+          dash.ahead_grade.push_back(static_cast<float>(a.grade));
+        }
+        dash.h = session.last_input().h;
+        dash.brake = session.last_input().brake;
+        dash.steer_wheel_rad = session.last_input().steer_wheel_rad;
+        dash.steer_max_rad = steer_max;
+        dash.physics_us_per_frame =
+            physics_frames ? 1e6 * physics_s / static_cast<double>(physics_frames) : 0.0;
+        const double now = clock.now_s();
+        if (now > last_render_wall) fps = 0.9 * fps + 0.1 / (now - last_render_wall);
+        last_render_wall = now;
+        dash.render_fps = fps;
+        dash.time_scale = pacer.time_scale();
+        dash.late_frames = static_cast<long>(pacer.stats().late_frames);
+        dash.frames = static_cast<long>(pacer.stats().frames);
+        dash.paused = pacer.paused();
+        dash.autopilot = human.autopilot_active();
+        dash.camera = camera_name(cam_mode);
+        dash.device = device;
+        dash.message = now < message_until ? message : "";
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplSDL2_NewFrame();
+        ImGui::NewFrame();
+        draw_dashboard(dash, w, h);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!shot_file.empty()) write_png(shot_file, w, h, Renderer::read_pixels(w, h));
+        SDL_GL_SwapWindow(win->sdl());
+        pacer.render_done();
+        break;
+      }
+      case sim::RealtimePacer::Action::kIdle:
+        break;
+    }
+  }
+
+  // The run's files, as `iwdsim run` writes them, and inputs.csv.
+  sim::RunResult r = session.finish();
+  r.solver.wall_s = physics_s;
+  if (recorder) recorder->commit();
+  inputs.commit();
+  io::write_run_outputs(session, r, opt.out);
+  report::write_report(opt.out);
+  std::printf("iwdsim drive: %.1f s, %.1f m, average %.2f km/h; %lld late frames of %lld\n",
+              r.duration_s, r.distance_m, core::mps_to_kmh(r.average_speed_mps()),
+              static_cast<long long>(pacer.stats().late_frames),
+              static_cast<long long>(pacer.stats().frames));
+  std::printf(
+      "  outputs        %s/ (summary.json, timeseries.csv, inputs.csv, route.csv, "
+      "requirements.csv, report.html)\n",
+      opt.out.c_str());
+  return 0;
+}
+
+}  // namespace iwdsim::window

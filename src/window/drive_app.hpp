@@ -1,0 +1,45 @@
+// `iwdsim drive` (docs/drive.md): a person drives the scenario's vehicle in real time through
+// the same session, physics and outputs as a batch run.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/vehicle_model.hpp"
+#include "sim/scenario.hpp"
+#include "window/renderer.hpp"
+
+namespace iwdsim::window {
+
+struct DriveOptions {
+  std::filesystem::path out = "out";
+  std::string input = "keyboard";  ///< keyboard | gamepad | wheel
+  std::filesystem::path input_map;
+  std::filesystem::path ghost;  ///< a run folder whose timeseries.csv is drawn as a ghost
+  int width = 1280, height = 720;
+  CameraMode camera = CameraMode::kDriver;
+  bool autopilot = false;  ///< start with the automatic driver at the controls
+  EyeDef eye;
+  // For tests and demonstrations.
+  bool fake_clock = false;  ///< one physics frame per loop iteration, as fast as it goes
+  double quit_at_s = -1.0;  ///< end the drive at this simulated time [s] (< 0: never)
+  /// Screenshots (simulated time [s], PNG file, camera), taken at the first drawing after it.
+  struct Shot {
+    double t_s;
+    std::filesystem::path file;
+    CameraMode camera;
+  };
+  std::vector<Shot> screenshots;
+  /// Scripted input of a test: the input of the frame starting at t [s]; used instead of the
+  /// devices when set.
+  std::function<core::DriverInput(double)> script;
+};
+
+/// Runs the drive; returns the exit status (0, or 2 for a missing display or OpenGL below 3.3,
+/// with a message on stderr). Writes the run's files into options.out on quit or at the end.
+int run_drive(const sim::Scenario& scenario, const DriveOptions& options);
+
+}  // namespace iwdsim::window

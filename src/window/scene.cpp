@@ -1,0 +1,203 @@
+// Road and vehicle geometry for the window (docs/drive.md).
+#include "window/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace iwdsim::window {
+
+namespace {
+
+void tri(std::vector<Vertex>& v, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 col,
+         float wet = 0.0f) {
+  glm::vec3 n = glm::cross(b - a, c - a);
+  const float l = glm::length(n);
+  n = l > 0 ? n / l : glm::vec3(0, 0, 1);
+  for (const glm::vec3& p : {a, b, c})
+    v.push_back({p.x, p.y, p.z, n.x, n.y, n.z, col.r, col.g, col.b, wet});
+}
+
+// Quad a-b-c-d counter-clockwise seen from the side its normal points to.
+void quad(std::vector<Vertex>& v, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 col,
+          float wet = 0.0f) {
+  tri(v, a, b, c, col, wet);
+  tri(v, a, c, d, col, wet);
+}
+
+// Axis-aligned box from lo to hi.
+void box(std::vector<Vertex>& v, glm::vec3 lo, glm::vec3 hi, glm::vec3 col) {
+  const glm::vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                          {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                          {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  quad(v, p[4], p[5], p[6], p[7], col);         // top
+  quad(v, p[0], p[3], p[2], p[1], col * 0.6f);  // bottom
+  quad(v, p[1], p[2], p[6], p[5], col);         // front (+x)
+  quad(v, p[0], p[4], p[7], p[3], col);         // back
+  quad(v, p[3], p[7], p[6], p[2], col * 0.9f);  // left (+y)
+  quad(v, p[0], p[1], p[5], p[4], col * 0.9f);  // right
+}
+
+}  // namespace
+
+glm::vec3 surface_colour(const std::string& surface, double mu, float& wet) {
+  const float m = static_cast<float>(std::clamp(mu, 0.0, 1.2));
+  if (surface == "soil") {
+    // Dry compacted soil is light brown; slippery wet soil darker and glossy.
+    const float dry = std::clamp((m - 0.3f) / 0.55f, 0.0f, 1.0f);
+    wet = 0.6f * (1.0f - dry);
+    return glm::mix(glm::vec3(0.30f, 0.22f, 0.14f), glm::vec3(0.55f, 0.43f, 0.29f), dry);
+  }
+  if (surface == "gravel") {
+    const float dry = std::clamp((m - 0.35f) / 0.4f, 0.0f, 1.0f);
+    wet = 0.4f * (1.0f - dry);
+    return glm::mix(glm::vec3(0.42f, 0.40f, 0.36f), glm::vec3(0.62f, 0.58f, 0.50f), dry);
+  }
+  // Asphalt: wet (μ below about 0.6) darker with a sheen.
+  const float dry = std::clamp((m - 0.45f) / 0.35f, 0.0f, 1.0f);
+  wet = 1.0f - dry;
+  return glm::mix(glm::vec3(0.13f, 0.13f, 0.15f), glm::vec3(0.26f, 0.26f, 0.28f), dry);
+}
+
+RoadScene::RoadScene(const core::Route& route, RoadLook look)
+    : route_(route), look_(std::move(look)), geometry_(route) {}
+
+bool RoadScene::update(double s_m) {
+  const double s = std::max(s_m, 0.0);
+  // Rebuilt when less than 300 m of road is left ahead, or the vehicle went back.
+  if (s >= built_from_ + look_.behind_m * 0.5 && s + 300.0 <= built_to_) return false;
+  double to = s + look_.ahead_m;
+  if (std::isfinite(route_.length_m())) to = std::min(to, route_.length_m() + 50.0);
+  geometry_.forget_before(std::max(0.0, s - 2.0 * look_.behind_m));
+  build(std::max(0.0, s - look_.behind_m), std::max(to, s + 1.0));
+  return true;
+}
+
+void RoadScene::build(double s_from, double s_to) {
+  verts_.clear();
+  const road::PlanPoint o = geometry_.at(s_from);
+  origin_ = {o.x_m, o.y_m, o.z_m};
+  const double w = look_.lane_width_m;  // half width: one lane each side
+  const bool paved = look_.surface != "soil" && look_.surface != "gravel";
+  struct Section {
+    glm::dvec3 c;   // centre, relative to origin
+    glm::dvec3 n;   // left normal in the plan
+    glm::vec3 col;  // surface colour
+    float wet;
+    double s;
+  };
+  std::vector<Section> sec;
+  for (double s = s_from; s <= s_to + 1e-9; s += look_.step_m) {
+    const road::PlanPoint p = geometry_.at(s);
+    Section x;
+    x.c = {p.x_m - origin_.x, p.y_m - origin_.y, p.z_m - origin_.z};
+    x.n = {-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0};
+    x.col = surface_colour(look_.surface, route_.at(s).mu, x.wet);
+    x.s = s;
+    sec.push_back(x);
+  }
+  const auto at = [](const Section& x, double lateral, double dz) {
+    const glm::dvec3 p = x.c + lateral * x.n + glm::dvec3(0, 0, dz);
+    return glm::vec3(p);
+  };
+  const glm::vec3 shoulder(0.50f, 0.47f, 0.40f), grass(0.30f, 0.45f, 0.20f),
+      grass_far(0.34f, 0.48f, 0.24f), line(0.92f, 0.92f, 0.88f);
+  for (std::size_t i = 0; i + 1 < sec.size(); ++i) {
+    const Section& a = sec[i];
+    const Section& b = sec[i + 1];
+    // Lanes (two strips so the colour can follow μ across the section).
+    quad(verts_, at(a, -w, 0), at(b, -w, 0), at(b, 0, 0), at(a, 0, 0), a.col, a.wet);
+    quad(verts_, at(a, 0, 0), at(b, 0, 0), at(b, w, 0), at(a, w, 0), a.col, a.wet);
+    if (paved) {
+      // Edge lines, and a dashed centre line (3 m of line, 9 m gap).
+      const double e = 0.15, z = 0.01;
+      quad(verts_, at(a, w - 0.3 - e, z), at(b, w - 0.3 - e, z), at(b, w - 0.3, z),
+           at(a, w - 0.3, z), line);
+      quad(verts_, at(a, -w + 0.3, z), at(b, -w + 0.3, z), at(b, -w + 0.3 + e, z),
+           at(a, -w + 0.3 + e, z), line);
+      if (std::fmod(a.s, 12.0) < 3.0)
+        quad(verts_, at(a, -e / 2, z), at(b, -e / 2, z), at(b, e / 2, z), at(a, e / 2, z), line);
+    } else {
+      // Wheel ruts: darker, glossier strips where traffic has compacted the road.
+      const glm::vec3 rut = a.col * 0.78f;
+      for (const double y : {-w + 0.9, -0.9, 0.9, w - 0.9})
+        quad(verts_, at(a, y - 0.3, 0.005), at(b, y - 0.3, 0.005), at(b, y + 0.3, 0.005),
+             at(a, y + 0.3, 0.005), rut, std::min(1.0f, a.wet + 0.15f));
+    }
+    // Shoulders 0.8 m, verges sloping 0.6 m down over 4 m, then grass out to 80 m.
+    for (const double side : {-1.0, 1.0}) {
+      const auto q = [&](double l0, double z0, double l1, double z1, glm::vec3 c) {
+        if (side > 0)
+          quad(verts_, at(a, l0, z0), at(b, l0, z0), at(b, l1, z1), at(a, l1, z1), c);
+        else
+          quad(verts_, at(a, -l1, z1), at(b, -l1, z1), at(b, -l0, z0), at(a, -l0, z0), c);
+      };
+      q(w, 0.0, w + 0.8, -0.05, shoulder);
+      q(w + 0.8, -0.05, w + 4.8, -0.65, grass);
+      q(w + 4.8, -0.65, w + 80.0, -0.9, grass_far);
+    }
+  }
+  // Posts at fixed spacing on both sides: white with a black band and a reflector.
+  const double first = std::ceil(s_from / look_.post_spacing_m) * look_.post_spacing_m;
+  for (double s = first; s <= s_to; s += look_.post_spacing_m) {
+    const road::PlanPoint p = geometry_.at(s);
+    const glm::dvec3 c{p.x_m - origin_.x, p.y_m - origin_.y, p.z_m - origin_.z};
+    const glm::dvec3 n{-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0};
+    const glm::dvec3 t{std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0};
+    for (const double side : {-1.0, 1.0}) {
+      const glm::dvec3 base = c + side * (w + 1.6) * n;
+      const auto post = [&](double z0, double z1, double half, glm::vec3 col) {
+        const glm::vec3 lo = glm::vec3(base - half * t - half * n + glm::dvec3(0, 0, z0));
+        const glm::vec3 dx = glm::vec3(2.0 * half * t), dy = glm::vec3(2.0 * half * n);
+        const glm::vec3 dz(0, 0, static_cast<float>(z1 - z0));
+        const glm::vec3 p0 = lo, p1 = lo + dx, p2 = lo + dx + dy, p3 = lo + dy;
+        quad(verts_, p0 + dz, p1 + dz, p2 + dz, p3 + dz, col);
+        quad(verts_, p0, p1, p1 + dz, p0 + dz, col * 0.85f);
+        quad(verts_, p1, p2, p2 + dz, p1 + dz, col);
+        quad(verts_, p2, p3, p3 + dz, p2 + dz, col * 0.85f);
+        quad(verts_, p3, p0, p0 + dz, p3 + dz, col);
+      };
+      post(-0.3, 1.0, 0.07, glm::vec3(0.95f));
+      post(0.75, 0.95, 0.075, glm::vec3(0.05f));
+      post(0.80, 0.90, 0.076,
+           side > 0 ? glm::vec3(0.95f, 0.25f, 0.1f) : glm::vec3(0.95f, 0.8f, 0.2f));
+    }
+  }
+  built_from_ = s_from;
+  built_to_ = s_to;
+}
+
+VehicleMeshes vehicle_meshes(const core::VehicleModel& model) {
+  VehicleMeshes m;
+  double x_front = -1e9, x_rear = 1e9, y_half = 0.0;
+  for (const auto& w : model.wheels()) {
+    x_front = std::max(x_front, w.x_m);
+    x_rear = std::min(x_rear, w.x_m);
+    y_half = std::max(y_half, std::fabs(w.y_m));
+  }
+  const float r = static_cast<float>(model.def().tyre.rolling_radius_m);
+  const float tw = static_cast<float>(model.def().tyre.width_m);
+  const float xf = static_cast<float>(x_front), xr = static_cast<float>(x_rear);
+  const float yb = static_cast<float>(y_half) + 0.5f * tw;
+  const glm::vec3 olive(0.33f, 0.38f, 0.22f), dark(0.12f, 0.13f, 0.12f), glass(0.15f, 0.2f, 0.25f);
+  box(m.body, {xr - 1.0f, -yb + 0.2f, r + 0.1f}, {xf + 1.6f, yb - 0.2f, r + 0.6f}, dark);  // frame
+  box(m.body, {xf - 0.4f, -yb, r + 0.6f}, {xf + 1.7f, yb, r + 2.2f}, olive);               // cab
+  box(m.body, {xf + 1.0f, -yb + 0.1f, r + 1.4f}, {xf + 1.75f, yb - 0.1f, r + 2.1f}, glass);
+  box(m.body, {xr - 1.0f, -yb, r + 0.6f}, {xf - 0.6f, yb, r + 1.9f}, olive * 0.85f);  // body
+  // Wheel: a 16-sided cylinder along y, with a light stripe on the sidewalls so spin shows.
+  const int n = 16;
+  for (int i = 0; i < n; ++i) {
+    const float a0 = 6.2831853f * static_cast<float>(i) / n;
+    const float a1 = 6.2831853f * static_cast<float>(i + 1) / n;
+    const glm::vec3 p0(r * std::cos(a0), 0, r * std::sin(a0)),
+        p1(r * std::cos(a1), 0, r * std::sin(a1));
+    const glm::vec3 hy(0, 0.5f * tw, 0);
+    const glm::vec3 tread = i % 2 ? glm::vec3(0.08f) : glm::vec3(0.11f);
+    quad(m.wheel, p0 - hy, p1 - hy, p1 + hy, p0 + hy, tread);
+    const glm::vec3 side = i == 0 || i == n / 2 ? glm::vec3(0.85f, 0.8f, 0.2f) : glm::vec3(0.18f);
+    tri(m.wheel, hy, p1 + hy, p0 + hy, side);
+    tri(m.wheel, -hy, p0 - hy, p1 - hy, side);
+  }
+  return m;
+}
+
+}  // namespace iwdsim::window
