@@ -255,6 +255,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
       o.mu = mu[i];
       o.f = f[i];
       o.steer_rad = fi.steer_rad[i];
+      o.turning_moment_nm = m_turn;
     }
   }
 

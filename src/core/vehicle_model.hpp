@@ -95,6 +95,9 @@ struct WheelOutputs {
   double brake_torque_nm = 0;  ///< friction brake torque against the rotation [N·m]
   double mu = 0, f = 0;        ///< road under the wheel
   double steer_rad = 0;
+  /// Turning-resistance moment M_c of the patch (docs/model.md §3.4) [N·m], with the sign of the
+  /// yaw rate: the road puts −M_c about the vertical on the wheel (and through it on the body).
+  double turning_moment_nm = 0;
 };
 
 /// Whole-vehicle quantities of one evaluation.
