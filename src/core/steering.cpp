@@ -42,4 +42,27 @@ std::vector<AxleSteer> steer_angles(const SteeringGeometry& g, double steer_whee
   return out;
 }
 
+std::vector<AxleSteer> steer_angle_rates(const SteeringGeometry& g, double steer_wheel_rad) {
+  const std::size_t n = g.axle_x_m.size();
+  std::vector<AxleSteer> out(n);
+  const double t1 = std::tan(steer_wheel_rad / g.ratio);
+  const double lever1 = g.axle_x_m[g.first_steered] - g.pole_x_m;
+  const double kappa = t1 / lever1;
+  const double dkappa = (1.0 + t1 * t1) / (g.ratio * lever1);  // dκ/dδ_sw
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!g.steered[j]) continue;
+    const double lever = g.axle_x_m[j] - g.pole_x_m;
+    const double a = lever * kappa;
+    // Held at the limit: the clipped mean, and with it both wheels, no longer follow δ_sw.
+    if (std::fabs(std::atan(a)) > g.max_steer_rad[j]) continue;
+    // Unclipped, the axle's own curvature is κ: δ = atan(a), δ_L,R = atan2(a, 1 ∓ κ B/2), and
+    // d atan2(lever κ, 1 − κ b)/dκ = lever/((1 − κ b)² + (lever κ)²).
+    const double half_b = 0.5 * g.track_m[j];
+    const double cl = 1.0 - kappa * half_b, cr = 1.0 + kappa * half_b;
+    out[j] = {lever / (1.0 + a * a) * dkappa, lever / (cl * cl + a * a) * dkappa,
+              lever / (cr * cr + a * a) * dkappa};
+  }
+  return out;
+}
+
 }  // namespace iwdsim::core

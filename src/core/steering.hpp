@@ -33,4 +33,9 @@ double steering_radius_m(const SteeringGeometry& g, double steer_wheel_rad);
 /// its limit, and the left/right angles follow from the clipped mean.
 std::vector<AxleSteer> steer_angles(const SteeringGeometry& g, double steer_wheel_rad);
 
+/// Derivatives of those angles with respect to the steering-wheel angle, dδ/dδ_sw [-], exact
+/// (the chain rule through κ of the same law, docs/model.md §1.3): unsteered axles and axles
+/// held at their limit (|unclipped mean| > max) get 0; axles behind the pole get negative rates.
+std::vector<AxleSteer> steer_angle_rates(const SteeringGeometry& g, double steer_wheel_rad);
+
 }  // namespace iwdsim::core
