@@ -1,20 +1,18 @@
-// Validated reading of YAML mappings (SPEC §8 error lines).
+// Validated reading of YAML mappings (error lines of docs/interface.md).
 #include "io/yaml_reader.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace iwdsim::io {
 
 namespace {
-
-std::string fmt_num(double x) {
-  return fmt::format("{:g}", x);
-}
 
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -43,23 +41,6 @@ int mark_line(const YAML::Node& n) {
 }
 
 }  // namespace
-
-bool Range::contains(double x) const {
-  if (std::isnan(x)) return false;
-  if (min_open ? !(x > min) : !(x >= min)) return false;
-  if (max_open ? !(x < max) : !(x <= max)) return false;
-  return true;
-}
-
-std::string Range::describe() const {
-  const bool has_min = min > -1e299, has_max = max < 1e299;
-  if (!has_min && !has_max) return "a finite number";
-  if (has_min && !has_max)
-    return fmt::format("a number {} {}", min_open ? ">" : ">=", fmt_num(min));
-  if (!has_min) return fmt::format("a number {} {}", max_open ? "<" : "<=", fmt_num(max));
-  return fmt::format("a number in {}{}, {}{}", min_open ? "(" : "[", fmt_num(min), fmt_num(max),
-                     max_open ? ")" : "]");
-}
 
 std::string describe_node(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
@@ -166,6 +147,37 @@ int MapReader::line_of(const std::string& key) const {
   return line();
 }
 
+int MapReader::line_of_path(const std::string& path) const {
+  // A chain of handles, not one reassigned handle: assigning a yaml-cpp node writes the tree.
+  std::vector<YAML::Node> chain{node_};
+  int ln = line();
+  std::size_t from = 0;
+  while (from <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', from), path.size());
+    std::string seg = path.substr(from, dot - from);
+    from = dot + 1;
+    long index = -1;
+    if (const auto br = seg.find('['); br != std::string::npos) {
+      index = std::strtol(seg.c_str() + br + 1, nullptr, 10);
+      seg.resize(br);
+    }
+    const YAML::Node n = chain.back();
+    if (!n.IsMap()) break;
+    auto it = n.begin();
+    while (it != n.end() && !(it->first.IsScalar() && it->first.Scalar() == seg)) ++it;
+    if (it == n.end()) break;
+    ln = mark_line(it->first);
+    chain.push_back(it->second);
+    if (index >= 0) {
+      const YAML::Node list = chain.back();
+      if (!list.IsSequence() || static_cast<std::size_t>(index) >= list.size()) break;
+      chain.push_back(list[static_cast<std::size_t>(index)]);
+      ln = mark_line(chain.back());
+    }
+  }
+  return ln;
+}
+
 void MapReader::problem(const std::string& key, const std::string& found,
                         const std::string& allowed) {
   const int ln = line_of(key);
@@ -201,7 +213,7 @@ double MapReader::number(const std::string& key, Range range, std::optional<doub
 
 int MapReader::integer(const std::string& key, int min, int max, std::optional<int> def) {
   read_.insert(key);
-  const std::string allowed = fmt::format("a whole number in [{}, {}]", min, max);
+  const std::string allowed = Range::closed(min, max).describe_whole();
   if (!has(key)) {
     if (def) return *def;
     problem(key, "no value (missing key)", allowed);

@@ -1,32 +1,26 @@
-// Validated reading of YAML mappings: every problem becomes a Diagnostic (SPEC §8), unknown keys
-// are reported, numbers are range-checked. All file formats of iwdsim read through this.
+// Validated reading of YAML mappings: every problem becomes a Diagnostic (docs/interface.md),
+// unknown keys are reported, numbers are range-checked. All file formats of iwdsim read through
+// this; the fields of a definition struct through its parameter table (read_fields).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "core/param_table.hpp"
 #include "io/diagnostics.hpp"
 
 namespace iwdsim::io {
 
-/// Allowed interval of a number.
-struct Range {
-  double min = -1e300, max = 1e300;
-  bool min_open = false, max_open = false;
-  static Range any() { return {}; }
-  static Range positive() { return {0.0, 1e300, true, false}; }
-  static Range non_negative() { return {0.0, 1e300, false, false}; }
-  static Range closed(double a, double b) { return {a, b, false, false}; }
-  static Range open_closed(double a, double b) { return {a, b, true, false}; }
-  bool contains(double x) const;
-  std::string describe() const;  ///< e.g. "a number > 0", "a number in [0, 1]"
-};
+/// Allowed interval of a number: the parameter tables' own (core/param_table.hpp).
+using core::Range;
 
 /// A YAML document read from a file (or a string, for tests).
 struct YamlFile {
@@ -82,6 +76,9 @@ class MapReader {
 
   std::string key_path(const std::string& key) const;
   int line_of(const std::string& key) const;
+  /// Line of a key path below this mapping, e.g. "axles[1].x_from_rear_m"; where the path leaves
+  /// the document, the line of its last key that is there.
+  int line_of_path(const std::string& path) const;
   int line() const;
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
@@ -99,5 +96,35 @@ class MapReader {
 
 /// Describes a YAML node for a "found ..." message, e.g. "'abc' (text)" or "a list".
 std::string describe_node(const YAML::Node& n);
+
+/// Reads the keys of `table` from `m` into `def`: a number in the table's range (file units,
+/// stored as SI), a whole number, or a flag. An absent key leaves the field as it is (the
+/// struct's default, or a preset's), or is a "missing key" problem when the table requires it.
+/// Lists are left to the caller (who takes their ranges from the table).
+template <class Def>
+void read_fields(MapReader& m, const core::ParamTable<Def>& table, Def& def) {
+  for (const core::Param<Def>& p : table) {
+    if (p.when && !p.when(def)) continue;
+    if (std::holds_alternative<std::vector<double> Def::*>(p.member)) continue;
+    if (!p.required && !m.has(p.key)) {
+      m.accept(p.key);
+      continue;
+    }
+    if (auto* num = std::get_if<double Def::*>(&p.member)) {
+      const double x = m.number(p.key, p.range);
+      if (!std::isnan(x) || p.required) def.*(*num) = p.scale.to_si(x);
+    } else if (auto* whole = std::get_if<int Def::*>(&p.member)) {
+      const int lo = static_cast<int>(p.range.min), hi = static_cast<int>(p.range.max);
+      def.*(*whole) =
+          p.required ? m.integer(p.key, lo, hi) : m.integer(p.key, lo, hi, def.*(*whole));
+    } else if (auto* wide = std::get_if<long Def::*>(&p.member)) {
+      const int lo = static_cast<int>(p.range.min), hi = static_cast<int>(p.range.max);
+      def.*(*wide) = p.required ? m.integer(p.key, lo, hi)
+                                : m.integer(p.key, lo, hi, static_cast<int>(def.*(*wide)));
+    } else if (auto* flag = std::get_if<bool Def::*>(&p.member)) {
+      def.*(*flag) = p.required ? m.boolean(p.key) : m.boolean(p.key, def.*(*flag));
+    }
+  }
+}
 
 }  // namespace iwdsim::io
