@@ -34,6 +34,17 @@ bool parse_double(const std::string& s, double& out) {
   return true;
 }
 
+// The item of sequence `n` that the path segment `part` names ("0", "1", ...), if any: indexing
+// a yaml-cpp sequence with a string key would turn it into a mapping.
+std::optional<std::size_t> sequence_index(const YAML::Node& n, const std::string& part) {
+  if (!n.IsSequence() || part.empty()) return std::nullopt;
+  std::size_t i = 0;
+  const auto r = std::from_chars(part.data(), part.data() + part.size(), i);
+  if (r.ec != std::errc() || r.ptr != part.data() + part.size() || i >= n.size())
+    return std::nullopt;
+  return i;
+}
+
 int mark_line(const YAML::Node& n) {
   if (!n.IsDefined()) return 0;
   const auto m = n.Mark();
@@ -106,7 +117,10 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
         ok = false;
         break;
       }
-      chain.push_back(cur[parts[i]]);
+      if (const auto idx = sequence_index(cur, parts[i]))
+        chain.push_back(cur[*idx]);
+      else
+        chain.push_back(cur[parts[i]]);
     }
     if (!ok) continue;
     YAML::Node parent = chain.back();
@@ -115,7 +129,10 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
           {"--set", key, 0, "a value where a mapping was expected", "a path through mappings"});
       continue;
     }
-    parent[parts.back()] = value_node;
+    if (const auto idx = sequence_index(parent, parts.back()))
+      parent[*idx] = value_node;
+    else
+      parent[parts.back()] = value_node;
   }
 }
 

@@ -1,5 +1,5 @@
-// YAML reading (io/yaml_reader.hpp): key lines of nested paths, and the generic reading of a
-// parameter table.
+// YAML reading (io/yaml_reader.hpp): overrides through lists, key lines of nested paths, and the
+// generic reading of a parameter table.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -8,6 +8,16 @@
 
 namespace iwdsim::io {
 namespace {
+
+TEST(YamlReader, OverrideWithAnIndexSetsAnItemOfAList) {
+  Diagnostics diag;
+  YamlFile y = load_yaml_string("axles:\n  - { x: 1 }\n  - { x: 2 }\n", "a.yaml", diag);
+  apply_overrides(y.root, "", {{"axles.1.x", "5"}, {"axles.0", "{ x: 7 }"}}, diag);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  ASSERT_TRUE(y.root["axles"].IsSequence());
+  EXPECT_EQ(y.root["axles"][0]["x"].as<double>(), 7.0);
+  EXPECT_EQ(y.root["axles"][1]["x"].as<double>(), 5.0);
+}
 
 TEST(YamlReader, LineOfANestedKeyPath) {
   Diagnostics diag;
