@@ -1,4 +1,5 @@
-// Vehicle definitions: the paper's 8x8 (Table 1, SPEC §9) and cross-field validation.
+// Vehicle definitions: the paper's 8x8 (Table 1, docs/model.md §9), the parameter table of every
+// definition struct, and the validation a vehicle passes before a model is built.
 #include "core/vehicle_params.hpp"
 
 #include <cmath>
@@ -19,32 +20,343 @@ VehicleDef paper_8x8() {
   return v;
 }
 
-std::vector<std::string> validate(const VehicleDef& v) {
-  std::vector<std::string> p;
-  if (v.axles.size() < 2 || v.axles.size() > 6) p.push_back("a vehicle needs 2 to 6 axles");
+// Fields: key (file unit in the name), unit, member, allowed range in file units, doc; then
+// whether a file must give the key, and the scale from file units to SI. Defaults: the struct's.
+
+const ParamTable<VehicleDef>& vehicle_params() {
+  using D = VehicleDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "mass_kg", .unit = "kg", .member = &D::mass_kg, .range = Range::positive(),
+       .doc = "m, total mass", .required = true},
+      {.key = "yaw_inertia_kgm2", .unit = "kg·m²", .member = &D::yaw_inertia_kgm2,
+       .range = Range::positive(), .doc = "J_z, moment of inertia about the vertical axis",
+       .required = true},
+      {.key = "cg_x_from_rear_m", .unit = "m", .member = &D::cg_x_from_rear_m,
+       .range = Range::any(), .doc = "centre of mass ahead of the rear axle", .required = true},
+      {.key = "cg_height_m", .unit = "m", .member = &D::cg_height_m, .range = Range::non_negative(),
+       .doc = "h, centre of mass above the road", .required = true},
+      {.key = "wheel_inertia_kgm2", .unit = "kg·m²", .member = &D::wheel_inertia_kgm2,
+       .range = Range::positive(), .doc = "J_wheel, wheel and hub, about the wheel axis"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<AxleDef>& axle_params() {
+  using D = AxleDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "x_from_rear_m", .unit = "m", .member = &D::x_from_rear_m,
+       .range = Range::non_negative(), .doc = "axle position ahead of the rearmost axle",
+       .required = true},
+      {.key = "track_m", .unit = "m", .member = &D::track_m, .range = Range::positive(),
+       .doc = "distance between the left and right contact points", .required = true},
+      {.key = "steered", .unit = "-", .member = &D::steered,
+       .doc = "turned by the steering law (docs/model.md §1.2)"},
+      {.key = "max_steer_deg", .unit = "deg", .member = &D::max_steer_rad,
+       .range = Range::open_closed(0.0, 70.0), .doc = "limit of the mean road-wheel angle",
+       .scale = kFromDeg},
+      {.key = "driven", .unit = "-", .member = &D::driven, .doc = "one motor per wheel"},
+      {.key = "brake_max_torque_nm", .unit = "N·m", .member = &D::brake_max_torque_nm,
+       .range = Range::non_negative(), .doc = "friction brake torque per wheel at brake = 1"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<TyreDef>& tyre_params() {
+  using D = TyreDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "rolling_radius_m", .unit = "m", .member = &D::rolling_radius_m,
+       .range = Range::positive(), .doc = "r_d, rolling radius", .required = true},
+      {.key = "width_m", .unit = "m", .member = &D::width_m, .range = Range::positive(),
+       .doc = "tyre width (informative)"},
+      {.key = "patch_length_m", .unit = "m", .member = &D::patch_length_m,
+       .range = Range::positive(), .doc = "L, contact patch length"},
+      {.key = "sigma0", .unit = "-", .member = &D::sigma0, .range = Range::open_closed(0.0, 1.0),
+       .doc = "exponential slip curve φ = 1 − exp(−σ/σ0)"},
+      {.key = "mf_b", .unit = "-", .member = &D::mf_b, .range = Range::positive(),
+       .doc = "magic formula φ = sin(C atan(Bσ)): stiffness B"},
+      {.key = "mf_c", .unit = "-", .member = &D::mf_c, .range = Range::open(0.0, 2.0),
+       .doc = "magic formula: shape C"},
+      {.key = "v_min_mps", .unit = "m/s", .member = &D::v_min_mps, .range = Range::positive(),
+       .doc = "slip regularisation at standstill"},
+      {.key = "ellipse_ax", .unit = "-", .member = &D::ellipse_ax,
+       .range = Range::open_closed(0.0, 1.5),
+       .doc = "relative longitudinal semi-axis of the friction ellipse"},
+      {.key = "ellipse_ay", .unit = "-", .member = &D::ellipse_ay,
+       .range = Range::open_closed(0.0, 1.5),
+       .doc = "relative lateral semi-axis of the friction ellipse"},
+      {.key = "turning_moment", .unit = "-", .member = &D::turning_moment,
+       .doc = "include the patch turning-resistance moment M_c (docs/model.md §3.4)"},
+      {.key = "turning_m0_factor", .unit = "-", .member = &D::turning_m0_factor,
+       .range = Range::non_negative(), .doc = "M0 = factor · μ_max · N · L"},
+      {.key = "turning_c", .unit = "-", .member = &D::turning_c, .range = Range::positive(),
+       .doc = "c in M_c"},
+      {.key = "rolling_omega_eps_radps", .unit = "rad/s", .member = &D::rolling_omega_eps_radps,
+       .range = Range::positive(), .doc = "sign smoothing of the rolling resistance near ω = 0"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<MotorDef>& motor_params() {
+  using D = MotorDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "max_torque_nm", .unit = "N·m", .member = &D::max_torque_nm,
+       .range = Range::positive(), .doc = "M_max, torque below the corner speed", .required = true},
+      {.key = "max_power_kw", .unit = "kW", .member = &D::max_power_w, .range = Range::positive(),
+       .doc = "N_max, power above the corner speed", .required = true, .scale = kFromKilo},
+      {.key = "max_speed_rpm", .unit = "rpm", .member = &D::max_speed_radps,
+       .range = Range::positive(), .doc = "ω_max, above the corner speed max_power / max_torque",
+       .required = true, .scale = kFromRpm},
+      {.key = "cutoff_ramp_fraction", .unit = "-", .member = &D::cutoff_ramp_fraction,
+       .range = Range::open_closed(0.0, 0.5),
+       .doc = "torque ramps to 0 over this last fraction of ω_max"},
+      {.key = "rotor_inertia_kgm2", .unit = "kg·m²", .member = &D::rotor_inertia_kgm2,
+       .range = Range::non_negative(), .doc = "J_rotor"},
+      {.key = "regen_omega_eps_radps", .unit = "rad/s", .member = &D::regen_omega_eps_radps,
+       .range = Range::positive(),
+       .doc = "smoothing of the regenerative torque's sign near standstill (wheel speed)"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<MotorLossDef>& motor_loss_params() {
+  using D = MotorLossDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "k_c", .unit = "W/(N·m)²", .member = &D::k_c, .range = Range::non_negative(),
+       .doc = "copper loss coefficient"},
+      {.key = "k_i", .unit = "W/(rad/s)^1.5", .member = &D::k_i, .range = Range::non_negative(),
+       .doc = "iron loss coefficient"},
+      {.key = "k_w", .unit = "W/(rad/s)³", .member = &D::k_w, .range = Range::non_negative(),
+       .doc = "windage coefficient"},
+      {.key = "p0_w", .unit = "W", .member = &D::p0_w, .range = Range::non_negative(),
+       .doc = "fixed loss while the drive is active"},
+      {.key = "k_p", .unit = "-", .member = &D::k_p, .range = Range::non_negative(),
+       .doc = "inverter loss per unit of mechanical power"},
+      {.key = "map.torque_nm", .unit = "N·m", .member = &D::map_torque_nm,
+       .range = Range::non_negative(), .doc = "loss map: torques, strictly increasing",
+       .absent = "none (the formula)"},
+      {.key = "map.speed_rpm", .unit = "rpm", .member = &D::map_speed_radps,
+       .range = Range::non_negative(), .doc = "loss map: speeds, strictly increasing",
+       .scale = kFromRpm, .absent = "none (the formula)"},
+      {.key = "map.loss_w", .unit = "W", .member = &D::map_loss_w, .range = Range::non_negative(),
+       .doc = "loss map: rows [loss at each speed], one per torque",
+       .absent = "none (the formula)"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<GearDef>& gear_params() {
+  using D = GearDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::positive(),
+       .doc = "i_g = ω_motor / ω_wheel", .required = true},
+      {.key = "efficiency", .unit = "-", .member = &D::efficiency,
+       .range = Range::open_closed(0.0, 1.0), .doc = "η_g, applied in the direction of power flow"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<SlipLimiterDef>& slip_limiter_params() {
+  using D = SlipLimiterDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "enabled", .unit = "-", .member = &D::enabled,
+       .doc = "traction control and anti-lock per wheel (docs/model.md §2.2)"},
+      {.key = "slip_threshold", .unit = "-", .member = &D::slip_threshold,
+       .range = Range::open(0.0, 1.0), .doc = "longitudinal slip where the cut begins"},
+      {.key = "slip_band", .unit = "-", .member = &D::slip_band,
+       .range = Range::open_closed(0.0, 1.0), .doc = "slip over which h_i falls smoothly to 0"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<SteeringDef>& steering_params() {
+  using D = SteeringDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::positive(),
+       .doc = "steering-wheel angle / mean angle of the first steered axle", .required = true},
+      {.key = "pole_x_from_rear_m", .unit = "m", .member = &D::pole_x_from_rear_m,
+       .range = Range::any(), .doc = "steering pole ahead of the rearmost axle",
+       .absent = "mid-point of the non-steered axles"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<AeroDef>& aero_params() {
+  using D = AeroDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "cda_m2", .unit = "m²", .member = &D::cda_m2, .range = Range::non_negative(),
+       .doc = "C_d·A, drag area"},
+      {.key = "air_density_kgpm3", .unit = "kg/m³", .member = &D::air_density_kgpm3,
+       .range = Range::positive(), .doc = "ρ_air"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<CoolingDef>& cooling_params() {
+  using D = CoolingDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "enabled", .unit = "-", .member = &D::enabled,
+       .doc = "simulate the cooling loop (paper eq. (3), docs/model.md §4)"},
+      {.key = "flow_lpm", .unit = "l/min", .member = &D::flow_lpm, .range = Range::positive(),
+       .doc = "V̇, coolant flow"},
+      {.key = "volume_motor_l", .unit = "l", .member = &D::volume_motor_l,
+       .range = Range::positive(), .doc = "V_DM, coolant volume per motor"},
+      {.key = "volume_pipe_41_l", .unit = "l", .member = &D::volume_pipe_41_l,
+       .range = Range::positive(), .doc = "V_41, pipe from the radiator to the motors"},
+      {.key = "volume_pipe_23_l", .unit = "l", .member = &D::volume_pipe_23_l,
+       .range = Range::positive(), .doc = "V_23, pipe from the motors to the radiator"},
+      {.key = "volume_radiator_l", .unit = "l", .member = &D::volume_radiator_l,
+       .range = Range::positive(), .doc = "V_rad"},
+      {.key = "coolant_density_kgpm3", .unit = "kg/m³", .member = &D::coolant_density_kgpm3,
+       .range = Range::positive(), .doc = "ρ, coolant density (50/50 glycol–water)"},
+      {.key = "coolant_cp_jpkgk", .unit = "J/(kg·K)", .member = &D::coolant_cp_jpkgk,
+       .range = Range::positive(), .doc = "c, coolant heat capacity"},
+      {.key = "ua_ref_wpk", .unit = "W/K", .member = &D::ua_ref_wpk, .range = Range::positive(),
+       .doc = "radiator UA at the reference air flow"},
+      {.key = "air_flow_ref_kgps", .unit = "kg/s", .member = &D::air_flow_ref_kgps,
+       .range = Range::positive(), .doc = "reference air mass flow of ua_ref_wpk"},
+      {.key = "fan_air_flow_kgps", .unit = "kg/s", .member = &D::fan_air_flow_kgps,
+       .range = Range::non_negative(), .doc = "fan air mass flow"},
+      {.key = "face_area_m2", .unit = "m²", .member = &D::face_area_m2, .range = Range::positive(),
+       .doc = "radiator face area"},
+      {.key = "ram_factor", .unit = "-", .member = &D::ram_factor, .range = Range::non_negative(),
+       .doc = "fraction of the vehicle speed reaching the core"},
+      {.key = "air_cp_jpkgk", .unit = "J/(kg·K)", .member = &D::air_cp_jpkgk,
+       .range = Range::positive(), .doc = "c_air"},
+      {.key = "initial_c", .unit = "°C", .member = &D::initial_c,
+       .range = Range::closed(-60.0, 150.0), .doc = "initial coolant temperature",
+       .absent = "ambient"},
+      {.key = "winding_model", .unit = "-", .member = &D::winding_model,
+       .doc = "two-node winding model (docs/model.md §4.2)"},
+      {.key = "winding_capacity_jpk", .unit = "J/K", .member = &D::winding_capacity_jpk,
+       .range = Range::positive(), .doc = "C_w, winding heat capacity"},
+      {.key = "stator_capacity_jpk", .unit = "J/K", .member = &D::stator_capacity_jpk,
+       .range = Range::positive(), .doc = "C_s, stator heat capacity"},
+      {.key = "r_winding_stator_kpw", .unit = "K/W", .member = &D::r_winding_stator_kpw,
+       .range = Range::positive(), .doc = "R_ws, winding to stator"},
+      {.key = "r_stator_coolant_kpw", .unit = "K/W", .member = &D::r_stator_coolant_kpw,
+       .range = Range::positive(), .doc = "R_sc, stator to coolant"},
+      {.key = "winding_limit_c", .unit = "°C", .member = &D::winding_limit_c,
+       .range = Range::closed(50.0, 300.0), .doc = "insulation class limit (F: 155)"},
+  };
+  // clang-format on
+  return t;
+}
+
+namespace {
+
+// Calls f(prefix, table, part) for every part of `v`, in the order a vehicle file is read;
+// the axles as `axles[i]`, or all as `axles[]` for a listing.
+template <class F>
+void for_each_part(const VehicleDef& v, F&& f, bool listing = false) {
+  f("", vehicle_params(), v);
+  for (std::size_t i = 0; i < v.axles.size(); ++i)
+    f(listing ? std::string("axles[]") : "axles[" + std::to_string(i) + "]", axle_params(),
+      v.axles[i]);
+  f("tyre", tyre_params(), v.tyre);
+  f("motor", motor_params(), v.motor);
+  f("motor.loss", motor_loss_params(), v.motor.loss);
+  f("gear", gear_params(), v.gear);
+  f("slip_limiter", slip_limiter_params(), v.slip_limiter);
+  f("steering", steering_params(), v.steering);
+  f("aero", aero_params(), v.aero);
+  f("cooling", cooling_params(), v.cooling);
+}
+
+std::string count(std::size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+std::vector<ParamProblem> check(const VehicleDef& v) {
+  std::vector<ParamProblem> p;
+  for_each_part(v, [&p](const std::string& prefix, const auto& table, const auto& part) {
+    for (auto& q : check_fields(table, part, prefix)) p.push_back(std::move(q));
+  });
+  if (v.axles.size() < 2 || v.axles.size() > 6)
+    p.push_back({"axles", count(v.axles.size(), "axle"), "a list of 2 to 6 axles, front to rear"});
   bool any_steered = false, any_unsteered = false, any_driven = false;
   for (std::size_t i = 0; i < v.axles.size(); ++i) {
     any_steered = any_steered || v.axles[i].steered;
     any_unsteered = any_unsteered || !v.axles[i].steered;
     any_driven = any_driven || v.axles[i].driven;
     if (i > 0 && !(v.axles[i].x_from_rear_m < v.axles[i - 1].x_from_rear_m))
-      p.push_back("axles must be listed front to rear with strictly decreasing x_from_rear_m");
+      p.push_back({"axles[" + std::to_string(i) + "].x_from_rear_m",
+                   format_number(v.axles[i].x_from_rear_m) + " (not below axles[" +
+                       std::to_string(i - 1) +
+                       "].x_from_rear_m = " + format_number(v.axles[i - 1].x_from_rear_m) + ")",
+                   "axles listed front to rear, x_from_rear_m strictly decreasing"});
   }
-  if (!any_steered) p.push_back("at least one axle must be steered");
+  if (!any_steered) p.push_back({"axles", "no steered axle", "at least one axle steered: true"});
   if (!any_unsteered && !v.steering.pole_given)
-    p.push_back(
-        "with every axle steered the steering pole must be given (steering.pole_x_from_rear_m)");
-  if (!any_driven) p.push_back("at least one axle must be driven");
+    p.push_back({"steering.pole_x_from_rear_m", "no value while every axle is steered",
+                 "the steering pole's position when every axle is steered"});
+  if (!any_driven) p.push_back({"axles", "no driven axle", "at least one axle driven: true"});
   const MotorDef& m = v.motor;
-  if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm))
-    p.push_back("motor.max_speed must exceed the corner speed max_power / max_torque");
+  if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm)) {
+    const std::string corner = format_number(radps_to_rpm(m.max_power_w / m.max_torque_nm));
+    p.push_back({"motor.max_speed_rpm",
+                 format_number(radps_to_rpm(m.max_speed_radps)) +
+                     " (not above the corner speed max_power_kw / max_torque_nm = " + corner +
+                     " rpm)",
+                 "a number > " + corner});
+  }
   const auto& lm = m.loss;
   if (!lm.map_loss_w.empty() || !lm.map_speed_radps.empty() || !lm.map_torque_nm.empty()) {
     if (lm.map_torque_nm.size() < 2 || lm.map_speed_radps.size() < 2 ||
         lm.map_loss_w.size() != lm.map_torque_nm.size() * lm.map_speed_radps.size())
-      p.push_back("the loss map needs >= 2 torques, >= 2 speeds and one loss per (torque, speed)");
+      p.push_back({"motor.loss.map",
+                   count(lm.map_loss_w.size(), "loss") + " for " +
+                       count(lm.map_torque_nm.size(), "torque") + " and " +
+                       count(lm.map_speed_radps.size(), "speed"),
+                   ">= 2 torques, >= 2 speeds and one loss per (torque, speed)"});
+    auto increasing = [&p](const std::vector<double>& xs, const char* key) {
+      for (std::size_t i = 1; i < xs.size(); ++i)
+        if (!(xs[i] > xs[i - 1])) {
+          p.push_back({key, "values not strictly increasing", "strictly increasing values"});
+          return;
+        }
+    };
+    increasing(lm.map_torque_nm, "motor.loss.map.torque_nm");
+    increasing(lm.map_speed_radps, "motor.loss.map.speed_rpm");
   }
   return p;
+}
+
+std::vector<std::string> validate(const VehicleDef& v) {
+  return to_strings(check(v));
+}
+
+std::vector<ParamInfo> vehicle_param_list() {
+  VehicleDef d;
+  d.axles = {AxleDef{}};
+  std::vector<ParamInfo> out;
+  for_each_part(
+      d,
+      [&out](const std::string& prefix, const auto& table, const auto& part) {
+        list_fields(table, part, prefix, out);
+      },
+      true);
+  return out;
 }
 
 }  // namespace iwdsim::core

@@ -1,4 +1,5 @@
-// Vehicle YAML files (SPEC §8): keys with units in their names, read into core::VehicleDef.
+// Vehicle YAML files (docs/interface.md): keys with units in their names, read into
+// core::VehicleDef through its parameter tables.
 #pragma once
 
 #include "core/vehicle_params.hpp"
