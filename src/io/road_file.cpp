@@ -1,10 +1,8 @@
-// Road description files (SPEC §6.2): validated reading and preset lookup (SPEC §8 errors).
+// Road description files (docs/model.md §6.2): reading through the parameter tables of
+// road/road_def and preset lookup (error lines of docs/interface.md).
 #include "io/road_file.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <system_error>
 
@@ -22,34 +20,24 @@ CorrelationDef read_correlation(MapReader& parent, const std::string& key) {
   const std::string model = m.string("model", std::nullopt, {"exponential", "exponential_cosine"});
   c.model = model == "exponential_cosine" ? CorrelationModel::exponential_cosine
                                           : CorrelationModel::exponential;
-  c.correlation_length_m = m.number("correlation_length_m", Range::positive());
-  if (c.model == CorrelationModel::exponential_cosine)
-    c.wavelength_m = m.number("wavelength_m", Range::positive());
-  else if (!m.yaml()["model"].IsScalar() || m.yaml()["model"].Scalar() != "exponential")
+  read_fields(m, road::correlation_params(), c);  // wavelength_m with exponential_cosine only
+  if (c.model != CorrelationModel::exponential_cosine &&
+      (!m.yaml()["model"].IsScalar() || m.yaml()["model"].Scalar() != "exponential"))
     m.accept("wavelength_m");  // the model is already reported wrong; no second line for this
-  c.cutoff_wavelength_m = m.number("cutoff_wavelength_m", Range::positive());
   m.accept("source");
   m.finish();
   return c;
 }
 
-// A bounded quantity named `q` ("mu" or "f"): keys q_min, q_max, marginal, beta_a, beta_b.
-road::BoundedDef read_bounded(MapReader& parent, const std::string& key, const std::string& q,
-                              Range range) {
+// A bounded quantity (friction μ or resistance f): keys from `table`, marginal, correlation.
+road::BoundedDef read_bounded(MapReader& parent, const std::string& key,
+                              const core::ParamTable<road::BoundedDef>& table) {
   MapReader m = parent.map(key, true);
   road::BoundedDef b;
   if (!parent.has(key)) return b;
-  b.min = m.number(q + "_min", range);
-  b.max = m.number(q + "_max", range);
-  if (b.min >= b.max)
-    m.problem(q + "_max", fmt::format("{:g} (not above {}_min = {:g})", b.max, q, b.min),
-              fmt::format("a number > {}_min", q));
   const std::string marginal = m.string("marginal", "uniform", {"uniform", "beta"});
   b.marginal = marginal == "beta" ? road::Marginal::beta : road::Marginal::uniform;
-  if (b.marginal == road::Marginal::beta) {
-    b.beta_a = m.number("beta_a", Range::closed(1.0, 1e3));
-    b.beta_b = m.number("beta_b", Range::closed(1.0, 1e3));
-  }
+  read_fields(m, table, b);  // beta_a, beta_b with the beta marginal only
   b.correlation = read_correlation(m, "correlation");
   m.accept("source");
   m.finish();
@@ -64,12 +52,11 @@ road::RoadDef read_road(MapReader& m) {
   m.accept("description");
   m.accept("source");
   r.surface = m.string("surface", "asphalt");
-  r.harmonics = m.integer("harmonics", 4, 1024, 64);
+  read_fields(m, road::road_params(), r);
 
   MapReader k = m.map("curvature", true);
   if (m.has("curvature")) {
-    r.curvature.sigma_k_per_m = k.number("sigma_k_per_m", Range::non_negative());
-    r.curvature.min_radius_m = k.number("min_radius_m", Range::positive());
+    read_fields(k, road::curvature_params(), r.curvature);
     r.curvature.correlation = read_correlation(k, "correlation");
     k.accept("source");
     k.finish();
@@ -78,11 +65,7 @@ road::RoadDef read_road(MapReader& m) {
   r.grade = {};
   if (m.has("grade")) {
     MapReader g = m.map("grade");
-    r.grade.sigma_grade = g.number("sigma_grade", Range::non_negative());
-    r.grade.max_abs_grade = g.number("max_abs_grade", Range::closed(0.0, 1.0));
-    if (r.grade.sigma_grade > 0.0 && !(r.grade.max_abs_grade > 0.0))
-      g.problem("max_abs_grade", fmt::format("{:g}", r.grade.max_abs_grade),
-                "a number > 0 when sigma_grade > 0");
+    read_fields(g, road::grade_params(), r.grade);
     if (r.grade.sigma_grade > 0.0 || g.has("correlation"))
       r.grade.correlation = read_correlation(g, "correlation");
     g.accept("source");
@@ -91,10 +74,14 @@ road::RoadDef read_road(MapReader& m) {
     m.accept("grade");
   }
 
-  r.mu = read_bounded(m, "friction", "mu", Range::open_closed(0.0, 2.0));
-  r.f = read_bounded(m, "resistance", "f", Range::closed(0.0, 1.0));
-  r.mu_f_correlation = m.number("mu_f_correlation", Range{-1.0, 1.0, true, true}, 0.0);
+  r.mu = read_bounded(m, "friction", road::friction_params());
+  r.f = read_bounded(m, "resistance", road::resistance_params());
   m.finish();
+  // The checks across fields (the fields themselves were checked as read), with the line of
+  // their key.
+  for (const auto& p : road::check_across(r))
+    m.diagnostics().add(
+        {m.file(), m.key_path(p.key_path), m.line_of_path(p.key_path), p.found, p.allowed});
   return r;
 }
 

@@ -1,5 +1,6 @@
-// Road description files: every statistic of a road type in one YAML file (SPEC §6.2), read and
-// validated with SPEC §8 error lines; presets live in the `roads/` folder of the data directory.
+// Road description files: every statistic of a road type in one YAML file (docs/model.md §6.2),
+// read and validated with the error lines of docs/interface.md; presets live in the `roads/`
+// folder of the data directory.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-// Typical route from road statistics: four harmonic processes and their transforms (SPEC §6.1).
+// Typical route from road statistics: four harmonic processes and their transforms (docs/model.md
+// §6.1).
 #include "road/statistical_route.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@ enum Stream : std::uint64_t { kCurvature = 1, kGrade = 2, kMu = 3, kF = 4 };
 
 StatisticalRoute::StatisticalRoute(const RoadDef& road, std::uint64_t seed, double length_m)
     : road_(road), seed_(seed), length_m_(length_m) {
+  core::require_valid("road", validate(road));
   if (!(length_m > 0.0)) throw std::invalid_argument("StatisticalRoute: length_m must be > 0");
   const int n = road.harmonics;
   g_k_ = HarmonicProcess(road.curvature.correlation, n, seed, kCurvature);

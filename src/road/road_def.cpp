@@ -1,0 +1,172 @@
+// Road type: the parameter table of every definition struct, and the validation a road passes
+// before a route is drawn from it (docs/model.md §6.1, §6.2).
+#include "road/road_def.hpp"
+
+namespace iwdsim::road {
+
+using core::ParamTable;
+using core::Range;
+
+// Fields: key (unit in the name), unit, member, allowed range, doc; then whether a road file
+// must give the key, and when the key exists at all. Defaults: the struct's.
+
+const ParamTable<RoadDef>& road_params() {
+  using D = RoadDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "harmonics", .unit = "-", .member = &D::harmonics, .range = Range::closed(4, 1024),
+       .doc = "N, harmonics per random function (docs/model.md §6.1: 16…64)"},
+      {.key = "mu_f_correlation", .unit = "-", .member = &D::mu_f_correlation,
+       .range = Range::open(-1.0, 1.0),
+       .doc = "Pearson correlation of μ and f at the same s; 0 = independent"},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<CurvatureDef>& curvature_params() {
+  using D = CurvatureDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "sigma_k_per_m", .unit = "1/m", .member = &D::sigma_k_per_m,
+       .range = Range::non_negative(),
+       .doc = "σ_k, standard deviation of the curvature before the radius limit", .required = true},
+      {.key = "min_radius_m", .unit = "m", .member = &D::min_radius_m, .range = Range::positive(),
+       .doc = "R_min: the curvature is clipped to ±1/R_min", .required = true},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<GradeDef>& grade_params() {
+  using D = GradeDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "sigma_grade", .unit = "-", .member = &D::sigma_grade, .range = Range::non_negative(),
+       .doc = "standard deviation of tan α before the limit; without grade: a flat road",
+       .required = true},
+      {.key = "max_abs_grade", .unit = "-", .member = &D::max_abs_grade,
+       .range = Range::closed(0.0, 1.0), .doc = "limit of |tan α| (> 0 when sigma_grade > 0)",
+       .required = true},
+  };
+  // clang-format on
+  return t;
+}
+
+namespace {
+bool beta(const BoundedDef& b) {
+  return b.marginal == Marginal::beta;
+}
+}  // namespace
+
+const ParamTable<BoundedDef>& friction_params() {
+  using D = BoundedDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "mu_min", .unit = "-", .member = &D::min, .range = Range::open_closed(0.0, 2.0),
+       .doc = "lowest maximum friction μ_max", .required = true},
+      {.key = "mu_max", .unit = "-", .member = &D::max, .range = Range::open_closed(0.0, 2.0),
+       .doc = "highest maximum friction μ_max, above mu_min", .required = true},
+      {.key = "beta_a", .unit = "-", .member = &D::beta_a, .range = Range::closed(1.0, 1e3),
+       .doc = "Beta shape a (marginal: beta only)", .required = true, .when = beta},
+      {.key = "beta_b", .unit = "-", .member = &D::beta_b, .range = Range::closed(1.0, 1e3),
+       .doc = "Beta shape b (marginal: beta only)", .required = true, .when = beta},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<BoundedDef>& resistance_params() {
+  using D = BoundedDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "f_min", .unit = "-", .member = &D::min, .range = Range::closed(0.0, 1.0),
+       .doc = "lowest rolling-resistance coefficient f", .required = true},
+      {.key = "f_max", .unit = "-", .member = &D::max, .range = Range::closed(0.0, 1.0),
+       .doc = "highest rolling-resistance coefficient f, above f_min", .required = true},
+      {.key = "beta_a", .unit = "-", .member = &D::beta_a, .range = Range::closed(1.0, 1e3),
+       .doc = "Beta shape a (marginal: beta only)", .required = true, .when = beta},
+      {.key = "beta_b", .unit = "-", .member = &D::beta_b, .range = Range::closed(1.0, 1e3),
+       .doc = "Beta shape b (marginal: beta only)", .required = true, .when = beta},
+  };
+  // clang-format on
+  return t;
+}
+
+const ParamTable<CorrelationDef>& correlation_params() {
+  using D = CorrelationDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "correlation_length_m", .unit = "m", .member = &D::correlation_length_m,
+       .range = Range::positive(), .doc = "1/α: the envelope e^(−α|τ|) falls to 1/e",
+       .required = true},
+      {.key = "wavelength_m", .unit = "m", .member = &D::wavelength_m, .range = Range::positive(),
+       .doc = "2π/β, wavelength of the cosine factor (model: exponential_cosine only)",
+       .required = true,
+       .when = [](const D& c) { return c.model == CorrelationModel::exponential_cosine; }},
+      {.key = "cutoff_wavelength_m", .unit = "m", .member = &D::cutoff_wavelength_m,
+       .range = Range::positive(), .doc = "2π/ω_c, shortest wavelength drawn", .required = true},
+  };
+  // clang-format on
+  return t;
+}
+
+namespace {
+
+// Calls f(prefix, table, part) for every part of `r`, in the order a road file is read.
+template <class F>
+void for_each_part(const RoadDef& r, F&& f) {
+  f("", road_params(), r);
+  f("curvature", curvature_params(), r.curvature);
+  f("curvature.correlation", correlation_params(), r.curvature.correlation);
+  f("grade", grade_params(), r.grade);
+  f("grade.correlation", correlation_params(), r.grade.correlation);
+  f("friction", friction_params(), r.mu);
+  f("friction.correlation", correlation_params(), r.mu.correlation);
+  f("resistance", resistance_params(), r.f);
+  f("resistance.correlation", correlation_params(), r.f.correlation);
+}
+
+void check_bounds(const BoundedDef& b, const char* section, const char* q,
+                  std::vector<core::ParamProblem>& p) {
+  if (b.min >= b.max)
+    p.push_back({std::string(section) + "." + q + "_max",
+                 core::format_number(b.max) + " (not above " + q +
+                     "_min = " + core::format_number(b.min) + ")",
+                 std::string("a number > ") + q + "_min"});
+}
+
+}  // namespace
+
+std::vector<core::ParamProblem> check(const RoadDef& r) {
+  std::vector<core::ParamProblem> p;
+  for_each_part(r, [&p](const std::string& prefix, const auto& table, const auto& part) {
+    for (auto& q : core::check_fields(table, part, prefix)) p.push_back(std::move(q));
+  });
+  for (auto& q : check_across(r)) p.push_back(std::move(q));
+  return p;
+}
+
+std::vector<core::ParamProblem> check_across(const RoadDef& r) {
+  std::vector<core::ParamProblem> p;
+  if (r.grade.sigma_grade > 0.0 && !(r.grade.max_abs_grade > 0.0))
+    p.push_back({"grade.max_abs_grade", core::format_number(r.grade.max_abs_grade),
+                 "a number > 0 when sigma_grade > 0"});
+  check_bounds(r.mu, "friction", "mu", p);
+  check_bounds(r.f, "resistance", "f", p);
+  return p;
+}
+
+std::vector<std::string> validate(const RoadDef& r) {
+  return core::to_strings(check(r));
+}
+
+std::vector<core::ParamInfo> road_param_list() {
+  std::vector<core::ParamInfo> out;
+  for_each_part(RoadDef{}, [&out](const std::string& prefix, const auto& table, const auto& part) {
+    core::list_fields(table, part, prefix, out);
+  });
+  return out;
+}
+
+}  // namespace iwdsim::road
