@@ -1,4 +1,4 @@
-// Automatic driver (SPEC §7).
+// Automatic driver (docs/model.md §7).
 #include "driver/auto_driver.hpp"
 
 #include <algorithm>
@@ -53,14 +53,16 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
 
 AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route,
                        std::shared_ptr<const HandlingMap> handling)
-    : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {}
+    : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {
+  core::require_valid("driver", validate(p_));
+}
 
 double AutoDriver::local_limit(double k_abs, double dk_ds_abs, double mu) const {
-  // v_lim(s) = min(v_max, v_μ, √(a_y,max/|k|)) (SPEC §7). v_μ is the speed at which following
-  // the road makes the wheel that works hardest use k_μ (1 − lateral_reserve) of the friction
-  // laterally: its share in the steady turn (handling map) plus its share of the yaw
-  // acceleration v² |dk/ds| that a changing curvature asks for. SPEC §7 writes v_μ = √(k_μ μ
-  // g/|k|), which is that speed when every wheel does the same share in a steady turn; on a
+  // v_lim(s) = min(v_max, v_μ, √(a_y,max/|k|)) (docs/model.md §7). v_μ is the speed at which
+  // following the road makes the wheel that works hardest use k_μ (1 − lateral_reserve) of the
+  // friction laterally: its share in the steady turn (handling map) plus its share of the yaw
+  // acceleration v² |dk/ds| that a changing curvature asks for. docs/model.md §7 writes v_μ = √(k_μ
+  // μ g/|k|), which is that speed when every wheel does the same share in a steady turn; on a
   // multi-axle vehicle the unsteered axles scrub, and in S-bends the outer axles also turn the
   // body.
   const double v_max = core::kmh_to_mps(p_.v_max_kmh);
@@ -87,7 +89,7 @@ void AutoDriver::learn_vehicle(const core::VehicleModel& m) {
   // Lateral use a yaw acceleration adds to the wheel farthest from the centre of mass: the
   // extra side forces that turn the body are taken proportional to load and lever,
   // ΔF_i = c N_i x_i, so J ψ̈ = c Σ N_i x_i² and the largest extra use is
-  // c x_max/μ = (J x_max / Σ N_i x_i²) ψ̈/μ. Static loads from the load plane (SPEC §1.1).
+  // c x_max/μ = (J x_max / Σ N_i x_i²) ψ̈/μ. Static loads from the load plane (docs/model.md §1.1).
   const auto& wheels = m.wheels();
   const std::size_t n = wheels.size();
   std::vector<double> x(n), y(n), zero(n, 0.0), load(n);
@@ -284,12 +286,12 @@ core::DriverInput AutoDriver::command(const core::Simulator& sim) {
 
 double AutoDriver::steer_command(const core::Simulator& sim, double v, const GridPoint& here) {
   // Two-level steering (anticipatory and compensatory, Donges 1978) from where the steering
-  // pole point (the body point without side slip in the Ackermann geometry, SPEC §1.2) will be
-  // when this decision has reached the wheels (τ) and the vehicle has answered it: the answer
-  // time is the step-steer settling time t95 of the handling map, at least yaw_lag_s.
-  // The driver knows what he has already set in motion: the path is predicted from the
-  // decisions on their way, their path curvature taken from the handling map, with the
-  // curvature relaxing to it over the answer time from what the vehicle does now.
+  // pole point (the body point without side slip in the Ackermann geometry, docs/model.md §1.2)
+  // will be when this decision has reached the wheels (τ) and the vehicle has answered it: the
+  // answer time is the step-steer settling time t95 of the handling map, at least yaw_lag_s. The
+  // driver knows what he has already set in motion: the path is predicted from the decisions on
+  // their way, their path curvature taken from the handling map, with the curvature relaxing to it
+  // over the answer time from what the vehicle does now.
   const auto& y = sim.state();
   const core::VehicleModel& m = sim.model();
   const core::SteeringGeometry& sg = m.steering();
@@ -386,7 +388,7 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
   const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
   // What the controls do to the speed: the motors' envelope force driving and regenerating,
   // from the motor and gear models themselves (η driving, 1/η regenerating, the regeneration
-  // fading near standstill; SPEC §2.1),
+  // fading near standstill; docs/model.md §2.1),
   // and the friction brakes' force at full demand (f_brake_n_), on the equivalent mass of body
   // and wheels (m_eff_kg_).
   const double r_w = vd.tyre.rolling_radius_m;
@@ -432,9 +434,9 @@ core::DriverInput AutoDriver::pedal_command(const core::Simulator& sim, double v
     }
   }
   // Proportional control of the predicted speed error gives the acceleration asked for. The
-  // integral action of SPEC §7's PI is the resistance estimate: it integrates the acceleration
-  // error at resistance_s, so a steady resistance leaves no speed error, and it cannot wind up
-  // because it follows what the vehicle does, not the error.
+  // integral action of docs/model.md §7's PI is the resistance estimate: it integrates the
+  // acceleration error at resistance_s, so a steady resistance leaves no speed error, and it cannot
+  // wind up because it follows what the vehicle does, not the error.
   const double e = v_target - v_pred;
   // The driver uses at most k_μ of the friction for driving and braking: what a curve takes
   // laterally is not available along the path (friction circle; the plan keeps inside its

@@ -1,4 +1,4 @@
-// Automatic driver (SPEC §7): preview steering on the route centre line mapped through the
+// Automatic driver (docs/model.md §7): preview steering on the route centre line mapped through the
 // vehicle's steering; speed choice from curvature, friction and lateral-acceleration limits
 // ahead, smoothed backwards by the braking deceleration; speed control with a reaction delay;
 // friction brakes only where the regenerative envelope is not enough.
@@ -9,47 +9,61 @@
 #include <string>
 
 #include "core/driver.hpp"
+#include "core/param_table.hpp"
 #include "core/route.hpp"
 #include "driver/handling_map.hpp"
 #include "road/route_geometry.hpp"
 
 namespace iwdsim::driver {
 
-/// Driver parameters. Presets by qualification (SPEC §7); every field can be overridden.
+/// Driver parameters. Presets by qualification (docs/model.md §7); every field can be overridden.
+/// Keys, ranges and docs: auto_driver_params() (`iwdsim check --list driver`).
 struct AutoDriverParams {
   std::string qualification = "average";
-  double reaction_s = 0.4;     ///< τ: delay between perception and the controls [s], [0, 3]
-  double preview_s = 1.0;      ///< preview time of the steering target [s], (0, 10]
-  double preview_min_m = 6.0;  ///< shortest preview distance, about a vehicle length [m], > 0
-  double k_mu = 0.55;  ///< largest share of the friction any wheel may use laterally [-], (0, 1]
+  double reaction_s = 0.4;     ///< τ: delay between perception and the controls [s]
+  double preview_s = 1.0;      ///< preview time of the steering target [s]
+  double preview_min_m = 6.0;  ///< shortest preview distance, about a vehicle length [m]
+  double k_mu = 0.55;          ///< largest share of the friction any wheel may use laterally [-]
   /// Share of k_μ the speed plan keeps free for steering corrections and for the vehicle
-  /// turning in when it slows [-], [0, 0.9]: steady turns are planned at k_μ (1 − reserve).
+  /// turning in when it slows [-]: steady turns are planned at k_μ (1 − reserve).
   double lateral_reserve = 0.25;
-  double ay_max_mps2 = 2.5;  ///< lateral acceleration the driver accepts [m/s²], > 0
-  double a_dec_mps2 = 1.5;   ///< braking deceleration used to slow for what is ahead [m/s²], > 0
-  double v_max_kmh = 90.0;   ///< highest speed the driver chooses [km/h], > 0
+  double ay_max_mps2 = 2.5;       ///< lateral acceleration the driver accepts [m/s²]
+  double a_dec_mps2 = 1.5;        ///< braking deceleration used to slow for what is ahead [m/s²]
+  double v_max_kmh = 90.0;        ///< highest speed the driver chooses [km/h]
   double anticipation_s = 0.5;    ///< how far beyond τ the driver already slows for the plan [s]
-  double speed_gain_per_s = 1.0;  ///< acceleration asked per m/s of speed error [1/s], >= 0
-  double resistance_s = 0.25;     ///< time the driver takes to feel a change of resistance [s], > 0
-  double speed_margin = 0.06;     ///< share below the planned speed the driver holds [-], [0, 0.5)
-  double speed_margin_min_mps = 0.25;  ///< ... and at least this much [m/s], >= 0
+  double speed_gain_per_s = 1.0;  ///< acceleration asked per m/s of speed error [1/s]
+  double resistance_s = 0.25;     ///< time the driver takes to feel a change of resistance [s]
+  double speed_margin = 0.06;     ///< share below the planned speed the driver holds [-]
+  double speed_margin_min_mps = 0.25;  ///< ... and at least this much [m/s]
   double brake_gain = 1.0;  ///< friction brake per unit of force demand beyond regeneration [-]
-  double pedal_rate_per_s = 2.0;  ///< fastest change of h and of brake a foot makes [1/s], > 0
-  double steer_rate_radps = 6.0;  ///< fastest steering-wheel speed [rad/s], > 0
-  /// How fast the driver notices that the vehicle turns more or less than he expects [s], > 0.
+  double pedal_rate_per_s = 2.0;  ///< fastest change of h and of brake a foot makes [1/s]
+  double steer_rate_radps = 6.0;  ///< fastest steering-wheel speed [rad/s]
+  /// How fast the driver notices that the vehicle turns more or less than he expects [s].
   /// Quicker for a quicker driver (presets τ/2.4 to τ/2.7); slower, it lags the turn-in under
   /// braking. Its internal model follows the vehicle's measured step-steer response, so a quick
   /// observer does not chase the driver's own delayed corrections.
   double turn_observer_s = 0.15;
-  /// Shortest time the driver allows the vehicle to answer the steering [s], > 0; it uses the
+  /// Shortest time the driver allows the vehicle to answer the steering [s]; it uses the
   /// vehicle's step-steer settling time (handling map, t95) where that is longer. (Below the
   /// default the map's t95 is used at mid speeds too, where it is up to 70 % off the vehicle's:
   /// HandlingMap.TurnResponseTimesMatchAStepSteer.)
   double yaw_lag_s = 0.3;
 };
 
-/// Presets novice / average / expert (SPEC §7). Throws std::invalid_argument for another name.
+/// Presets novice / average / expert (docs/model.md §7). Throws std::invalid_argument for
+/// another name.
 AutoDriverParams auto_driver_preset(const std::string& qualification);
+
+/// The parameter table of the numbers (keys of a scenario's `driver:` mapping); defaults: the
+/// average preset, which is AutoDriverParams{}.
+const core::ParamTable<AutoDriverParams>& auto_driver_params();
+/// Every field against the table; empty when the driver may be built. Key paths `driver.…`.
+std::vector<core::ParamProblem> check(const AutoDriverParams& p);
+/// check() as "KEY: found ...; allowed ..." lines; AutoDriver refuses parameters with any.
+std::vector<std::string> validate(const AutoDriverParams& p);
+/// Every table row with its key path `driver.…` and the novice / average / expert defaults
+/// (`iwdsim check --list driver`).
+std::vector<core::ParamInfo> auto_driver_param_list();
 
 class AutoDriver final : public core::Driver {
  public:

@@ -1,4 +1,4 @@
-// Scenario files (SPEC §8).
+// Scenario files (docs/interface.md).
 #include "io/scenario.hpp"
 
 #include <fmt/format.h>
@@ -117,8 +117,8 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     s.route_description = "route file " + f;
     return route;
   }
-  // A typical route generated from a road type (SPEC §6.1): a preset name, a road file or an
-  // inline road mapping; without length_m the route is endless (generated as the vehicle goes).
+  // A typical route generated from a road type (docs/model.md §6.1): a preset name, a road file or
+  // an inline road mapping; without length_m the route is endless (generated as the vehicle goes).
   road::RoadDef def;
   std::string road_name;
   const YAML::Node rn = r.node("road");
@@ -181,25 +181,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     if (s.driver.type == "auto") {
       const std::string q = d.string("qualification", "average", {"novice", "average", "expert"});
       driver::AutoDriverParams p = driver::auto_driver_preset(q);
-      p.reaction_s = d.number("reaction_s", Range::closed(0, 3), p.reaction_s);
-      p.preview_s = d.number("preview_s", Range::open_closed(0, 10), p.preview_s);
-      p.preview_min_m = d.number("preview_min_m", Range::positive(), p.preview_min_m);
-      p.k_mu = d.number("k_mu", Range::open_closed(0, 1), p.k_mu);
-      p.lateral_reserve = d.number("lateral_reserve", Range::closed(0, 0.9), p.lateral_reserve);
-      p.ay_max_mps2 = d.number("ay_max_mps2", Range::open_closed(0, 15), p.ay_max_mps2);
-      p.a_dec_mps2 = d.number("a_dec_mps2", Range::open_closed(0, 10), p.a_dec_mps2);
-      p.v_max_kmh = d.number("v_max_kmh", Range::open_closed(0, 250), p.v_max_kmh);
-      p.anticipation_s = d.number("anticipation_s", Range::closed(0, 10), p.anticipation_s);
-      p.speed_gain_per_s = d.number("speed_gain_per_s", Range::non_negative(), p.speed_gain_per_s);
-      p.resistance_s = d.number("resistance_s", Range::positive(), p.resistance_s);
-      p.speed_margin = d.number("speed_margin", Range::closed(0, 0.5), p.speed_margin);
-      p.speed_margin_min_mps =
-          d.number("speed_margin_min_mps", Range::non_negative(), p.speed_margin_min_mps);
-      p.brake_gain = d.number("brake_gain", Range::non_negative(), p.brake_gain);
-      p.pedal_rate_per_s = d.number("pedal_rate_per_s", Range::positive(), p.pedal_rate_per_s);
-      p.steer_rate_radps = d.number("steer_rate_radps", Range::positive(), p.steer_rate_radps);
-      p.turn_observer_s = d.number("turn_observer_s", Range::positive(), p.turn_observer_s);
-      p.yaw_lag_s = d.number("yaw_lag_s", Range::positive(), p.yaw_lag_s);
+      read_fields(d, driver::auto_driver_params(), p);  // absent keys keep the preset
       s.driver.auto_params = p;
     } else if (s.driver.type == "open_loop") {
       s.driver.h = time_table(d, "h", Range::closed(-1, 1));
