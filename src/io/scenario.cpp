@@ -50,6 +50,151 @@ SubDoc sub_document(MapReader& parent, const std::string& key, const fs::path& b
   return d;
 }
 
+// Parameter tables of the scenario's own sections (their structs belong to the run); the
+// vehicle's, the road's and the driver's are declared with their definition structs.
+
+struct RouteLength {
+  double length_m = std::numeric_limits<double>::infinity();
+};
+struct RouteSeed {
+  long seed = 1;  // long, not int: GCC 12 -O3 then sees no access beyond it in read_fields
+};
+
+const core::ParamTable<RouteLength>& constant_length_params() {
+  // clang-format off
+  static const core::ParamTable<RouteLength> t = {
+      {.key = "length_m", .unit = "m", .member = &RouteLength::length_m,
+       .range = Range::positive(), .doc = "length of the constant road", .required = true},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<core::RoadPoint>& constant_road_params() {
+  using D = core::RoadPoint;
+  // clang-format off
+  static const core::ParamTable<D> t = {
+      {.key = "mu", .unit = "-", .member = &D::mu, .range = Range::open_closed(0.0, 2.0),
+       .doc = "maximum tyre–road friction μ_max"},
+      {.key = "f", .unit = "-", .member = &D::f, .range = Range::closed(0.0, 0.5),
+       .doc = "rolling-resistance coefficient"},
+      {.key = "grade", .unit = "-", .member = &D::grade, .range = Range::open(-1.0, 1.0),
+       .doc = "tan α, positive uphill"},
+      {.key = "curvature_per_m", .unit = "1/m", .member = &D::curvature_per_m,
+       .range = Range::closed(-1.0, 1.0), .doc = "plan-view curvature, positive turning left"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<RouteLength>& route_length_params() {
+  // clang-format off
+  static const core::ParamTable<RouteLength> t = {
+      {.key = "length_m", .unit = "m", .member = &RouteLength::length_m,
+       .range = Range::positive(), .doc = "length of the generated route", .absent = "endless"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<RouteSeed>& route_seed_params() {
+  // clang-format off
+  static const core::ParamTable<RouteSeed> t = {
+      {.key = "seed", .unit = "-", .member = &RouteSeed::seed,
+       .range = Range::closed(0, 2147483647), .doc = "seed of the generated route"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<core::Environment>& environment_params() {
+  // clang-format off
+  static const core::ParamTable<core::Environment> t = {
+      {.key = "ambient_c", .unit = "°C", .member = &core::Environment::ambient_c,
+       .range = Range::closed(-50.0, 60.0), .doc = "ambient air temperature"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<core::SolverSettings>& solver_params() {
+  using D = core::SolverSettings;
+  // clang-format off
+  static const core::ParamTable<D> t = {
+      {.key = "rtol", .unit = "-", .member = &D::rtol, .range = Range::open_closed(0.0, 0.1),
+       .doc = "relative tolerance"},
+      {.key = "atol", .unit = "-", .member = &D::atol, .range = Range::positive(),
+       .doc = "absolute tolerance of velocities [m/s, rad/s]; others scaled"},
+      {.key = "frame_s", .unit = "s", .member = &D::frame_s, .range = Range::open_closed(0.0, 1.0),
+       .doc = "frame length: inputs held constant over it"},
+      {.key = "max_steps_per_frame", .unit = "-", .member = &D::max_steps_per_frame,
+       .range = Range::closed(1, 100000000), .doc = "more steps in one frame is a failure"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<StopSpec>& stop_params() {
+  // clang-format off
+  static const core::ParamTable<StopSpec> t = {
+      {.key = "distance_m", .unit = "m", .member = &StopSpec::distance_m,
+       .range = Range::positive(), .doc = "stop after this distance", .absent = "none"},
+      {.key = "time_s", .unit = "s", .member = &StopSpec::time_s, .range = Range::positive(),
+       .doc = "stop after this time", .absent = "none"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<ConvergenceSpec>& convergence_params() {
+  using D = ConvergenceSpec;
+  // clang-format off
+  static const core::ParamTable<D> t = {
+      {.key = "window_m", .unit = "m", .member = &D::window_m, .range = Range::positive(),
+       .doc = "distance window over which the running average must hold"},
+      {.key = "tolerance_kmh", .unit = "km/h", .member = &D::tolerance_kmh,
+       .range = Range::positive(), .doc = "allowed max − min of the running average"},
+      {.key = "min_distance_m", .unit = "m", .member = &D::min_distance_m,
+       .range = Range::non_negative(), .doc = "never stop before this distance"},
+      {.key = "max_distance_m", .unit = "m", .member = &D::max_distance_m,
+       .range = Range::positive(), .doc = "give up after this distance"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<OutputSpec>& output_params() {
+  // clang-format off
+  static const core::ParamTable<OutputSpec> t = {
+      {.key = "rate_hz", .unit = "Hz", .member = &OutputSpec::rate_hz,
+       .range = Range::closed(0.0, 1000.0), .doc = "timeseries.csv rows per second; 0: none"},
+  };
+  // clang-format on
+  return t;
+}
+
+const core::ParamTable<Scenario>& initial_params() {
+  // clang-format off
+  static const core::ParamTable<Scenario> t = {
+      {.key = "speed_kmh", .unit = "km/h", .member = &Scenario::initial_speed_mps,
+       .range = Range::closed(0.0, 200.0), .doc = "speed at t = 0", .scale = {1.0, 3.6}},
+  };
+  // clang-format on
+  return t;
+}
+
+// The open-loop driver's tables [[t_s, value], ...]: key, where it goes, range of the value.
+struct OpenLoopColumn {
+  const char* key;
+  std::vector<std::pair<double, double>> DriverSpec::*table;
+  Range range;
+};
+const OpenLoopColumn kOpenLoopColumns[] = {
+    {"h", &DriverSpec::h, Range::closed(-1.0, 1.0)},
+    {"steer_wheel_rad", &DriverSpec::steer_wheel_rad, Range::closed(-20.0, 20.0)},
+    {"brake", &DriverSpec::brake, Range::closed(0.0, 1.0)},
+};
+
 std::vector<std::pair<double, double>> time_table(MapReader& m, const std::string& key,
                                                   Range range) {
   std::vector<std::pair<double, double>> out;
@@ -100,12 +245,11 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
   }
   if (r.has("constant")) {
     MapReader c = r.map("constant");
+    RouteLength l;
+    read_fields(c, constant_length_params(), l);
+    const double length = l.length_m;
     core::RoadPoint p;
-    const double length = c.number("length_m", Range::positive());
-    p.mu = c.number("mu", Range::open_closed(0, 2), 0.8);
-    p.f = c.number("f", Range::closed(0, 0.5), 0.015);
-    p.grade = c.number("grade", {-1, 1, true, true}, 0.0);
-    p.curvature_per_m = c.number("curvature_per_m", Range::closed(-1, 1), 0.0);
+    read_fields(c, constant_road_params(), p);
     c.finish();
     s.route_description = fmt::format("constant road, {:g} m, mu {:g}, f {:g}, grade {:g}", length,
                                       p.mu, p.f, p.grade);
@@ -133,10 +277,12 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     r.problem("road", describe_node(rn), "a road preset name, a road file path or a road mapping");
     return nullptr;
   }
-  double length = std::numeric_limits<double>::infinity();
-  if (r.has("length_m")) length = r.number("length_m", Range::positive());
-  const int file_seed = r.integer("seed", 0, 2147483647, 1);
-  s.seed = seed ? *seed : static_cast<std::uint64_t>(file_seed);
+  RouteLength l;  // endless unless given
+  read_fields(r, route_length_params(), l);
+  const double length = l.length_m;
+  RouteSeed file_seed;
+  read_fields(r, route_seed_params(), file_seed);
+  s.seed = seed ? *seed : static_cast<std::uint64_t>(file_seed.seed);
   if (!r.diagnostics().empty()) return nullptr;
   s.route_description = fmt::format(
       "{} road, {}, seed {}", road_name,
@@ -184,9 +330,8 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
       read_fields(d, driver::auto_driver_params(), p);  // absent keys keep the preset
       s.driver.auto_params = p;
     } else if (s.driver.type == "open_loop") {
-      s.driver.h = time_table(d, "h", Range::closed(-1, 1));
-      s.driver.steer_wheel_rad = time_table(d, "steer_wheel_rad", Range::closed(-20, 20));
-      s.driver.brake = time_table(d, "brake", Range::closed(0, 1));
+      for (const OpenLoopColumn& c : kOpenLoopColumns)
+        s.driver.*c.table = time_table(d, c.key, c.range);
     } else {
       read_replay(d, doc.dir, s.driver);
     }
@@ -194,29 +339,21 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader e = m.map("environment");
-    s.environment.ambient_c = e.number("ambient_c", Range::closed(-50, 60), 40.0);
+    read_fields(e, environment_params(), s.environment);
     e.finish();
   }
   {
     MapReader so = m.map("solver");
-    s.solver.rtol = so.number("rtol", Range::open_closed(0, 0.1), s.solver.rtol);
-    s.solver.atol = so.number("atol", Range::positive(), s.solver.atol);
-    s.solver.frame_s = so.number("frame_s", Range::open_closed(0, 1), s.solver.frame_s);
-    s.solver.max_steps_per_frame = so.integer("max_steps_per_frame", 1, 100000000,
-                                              static_cast<int>(s.solver.max_steps_per_frame));
+    read_fields(so, solver_params(), s.solver);
     so.finish();
   }
   {
     MapReader st = m.map("stop", true);
-    if (st.has("distance_m")) s.stop.distance_m = st.number("distance_m", Range::positive());
-    if (st.has("time_s")) s.stop.time_s = st.number("time_s", Range::positive());
+    read_fields(st, stop_params(), s.stop);
     if (st.has("convergence")) {
       MapReader c = st.map("convergence");
       ConvergenceSpec cv;
-      cv.window_m = c.number("window_m", Range::positive(), cv.window_m);
-      cv.tolerance_kmh = c.number("tolerance_kmh", Range::positive(), cv.tolerance_kmh);
-      cv.min_distance_m = c.number("min_distance_m", Range::non_negative(), cv.min_distance_m);
-      cv.max_distance_m = c.number("max_distance_m", Range::positive(), cv.max_distance_m);
+      read_fields(c, convergence_params(), cv);
       c.finish();
       s.stop.convergence = cv;
     }
@@ -226,7 +363,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader o = m.map("output");
-    s.output.rate_hz = o.number("rate_hz", Range::closed(0, 1000), s.output.rate_hz);
+    read_fields(o, output_params(), s.output);
     if (s.output.rate_hz > 0 && std::isfinite(s.solver.frame_s)) {
       const double frames_per_row = 1.0 / (s.output.rate_hz * s.solver.frame_s);
       if (std::fabs(frames_per_row - std::round(frames_per_row)) > 1e-9 || frames_per_row < 0.5)
@@ -239,7 +376,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader i = m.map("initial");
-    s.initial_speed_mps = i.number("speed_kmh", Range::closed(0, 200), 0.0) / 3.6;
+    read_fields(i, initial_params(), s);
     i.finish();
   }
   if (seed) s.seed = *seed;  // --seed (the route's own seed otherwise)
