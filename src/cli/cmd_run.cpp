@@ -1,4 +1,4 @@
-// `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (SPEC §8).
+// `iwdsim run SCENARIO.yaml [-o DIR] [--seed N] [--set key.path=value ...]` (docs/interface.md).
 #include <fmt/format.h>
 
 #include <unistd.h>
@@ -114,19 +114,6 @@ void register_run(CLI::App& app, int& status) {
   c->add_option("--seed", args->seed, "Seed of the generated route (overrides the scenario)");
   c->add_option("--set", args->sets, "Override a key: key.path=value (repeatable)");
   c->callback([args, &status] { status = guarded([&] { return do_run(*args); }); });
-}
-
-void register_check(CLI::App& app, int& status) {
-  auto file = std::make_shared<std::string>();
-  CLI::App* c = app.add_subcommand("check", "Validate a vehicle, road or scenario file");
-  c->add_option("file", *file, "YAML file")->required();
-  c->callback([file, &status] {
-    status = guarded([&] {
-      const std::string what = io::check_file(*file);
-      fmt::print("{}: ok ({})\n", *file, what);
-      return kExitOk;
-    });
-  });
 }
 
 }  // namespace iwdsim::cli

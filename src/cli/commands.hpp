@@ -1,4 +1,4 @@
-// Sub-commands of the iwdsim executable (SPEC §8). Each lives in its own cmd_*.cpp file.
+// Sub-commands of the iwdsim executable (docs/interface.md). Each lives in its own cmd_*.cpp file.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -7,7 +7,7 @@
 
 namespace iwdsim::cli {
 
-/// Exit statuses of every command (SPEC §8).
+/// Exit statuses of every command (docs/interface.md).
 enum ExitStatus : int {
   kExitOk = 0,
   kExitFailure = 1,    ///< I/O or internal failure
@@ -19,11 +19,13 @@ enum ExitStatus : int {
 void register_route(CLI::App& app, int& status);
 
 void register_run(CLI::App& app, int& status);
+/// `iwdsim check FILE.yaml | --list [vehicle|road|driver]` (cmd_check.cpp).
 void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
 void register_report(CLI::App& app, int& status);
 
-/// Runs `body`, turning InputError into the SPEC §8 error lines on stderr and exit status 2.
+/// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
+/// status 2.
 int guarded(const std::function<int()>& body);
 
 }  // namespace iwdsim::cli
