@@ -113,17 +113,4 @@ void register_run(CLI::App& app, int& status) {
   c->callback([args, &status] { status = guarded([&] { return do_run(*args); }); });
 }
 
-void register_check(CLI::App& app, int& status) {
-  auto file = std::make_shared<std::string>();
-  CLI::App* c = app.add_subcommand("check", "Validate a vehicle, road or scenario file");
-  c->add_option("file", *file, "YAML file")->required();
-  c->callback([file, &status] {
-    status = guarded([&] {
-      const std::string what = io::check_file(*file);
-      fmt::print("{}: ok ({})\n", *file, what);
-      return kExitOk;
-    });
-  });
-}
-
 }  // namespace iwdsim::cli

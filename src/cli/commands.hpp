@@ -22,6 +22,7 @@ enum ExitStatus : int {
 void register_route(CLI::App& app, int& status);
 
 void register_run(CLI::App& app, int& status);
+/// `iwdsim check FILE.yaml | --list [vehicle|road|driver]` (cmd_check.cpp).
 void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
 void register_report(CLI::App& app, int& status);

@@ -54,6 +54,7 @@ AutoDriverParams auto_driver_preset(const std::string& q) {
 AutoDriver::AutoDriver(AutoDriverParams p, const core::Route& route,
                        std::shared_ptr<const HandlingMap> handling)
     : p_(std::move(p)), route_(route), geometry_(route), handling_(std::move(handling)) {
+  core::require_valid("driver", validate(p_));
   if (!handling_) throw std::invalid_argument("AutoDriver: needs the vehicle's handling map");
 }
 

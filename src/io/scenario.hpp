@@ -1,4 +1,5 @@
-// Scenario YAML files (SPEC §8): vehicle, route, driver, environment, solver, stop, output.
+// Scenario YAML files (docs/interface.md): vehicle, route, driver, environment, solver, stop,
+// output.
 // Vehicles and roads may be inline or file paths, resolved relative to the scenario file.
 #pragma once
 

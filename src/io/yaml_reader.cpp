@@ -1,20 +1,18 @@
-// Validated reading of YAML mappings (SPEC §8 error lines).
+// Validated reading of YAML mappings (error lines of docs/interface.md).
 #include "io/yaml_reader.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace iwdsim::io {
 
 namespace {
-
-std::string fmt_num(double x) {
-  return fmt::format("{:g}", x);
-}
 
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -36,6 +34,17 @@ bool parse_double(const std::string& s, double& out) {
   return true;
 }
 
+// The item of sequence `n` that the path segment `part` names ("0", "1", ...), if any: indexing
+// a yaml-cpp sequence with a string key would turn it into a mapping.
+std::optional<std::size_t> sequence_index(const YAML::Node& n, const std::string& part) {
+  if (!n.IsSequence() || part.empty()) return std::nullopt;
+  std::size_t i = 0;
+  const auto r = std::from_chars(part.data(), part.data() + part.size(), i);
+  if (r.ec != std::errc() || r.ptr != part.data() + part.size() || i >= n.size())
+    return std::nullopt;
+  return i;
+}
+
 int mark_line(const YAML::Node& n) {
   if (!n.IsDefined()) return 0;
   const auto m = n.Mark();
@@ -43,23 +52,6 @@ int mark_line(const YAML::Node& n) {
 }
 
 }  // namespace
-
-bool Range::contains(double x) const {
-  if (std::isnan(x)) return false;
-  if (min_open ? !(x > min) : !(x >= min)) return false;
-  if (max_open ? !(x < max) : !(x <= max)) return false;
-  return true;
-}
-
-std::string Range::describe() const {
-  const bool has_min = min > -1e299, has_max = max < 1e299;
-  if (!has_min && !has_max) return "a finite number";
-  if (has_min && !has_max)
-    return fmt::format("a number {} {}", min_open ? ">" : ">=", fmt_num(min));
-  if (!has_min) return fmt::format("a number {} {}", max_open ? "<" : "<=", fmt_num(max));
-  return fmt::format("a number in {}{}, {}{}", min_open ? "(" : "[", fmt_num(min), fmt_num(max),
-                     max_open ? ")" : "]");
-}
 
 std::string describe_node(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
@@ -125,7 +117,10 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
         ok = false;
         break;
       }
-      chain.push_back(cur[parts[i]]);
+      if (const auto idx = sequence_index(cur, parts[i]))
+        chain.push_back(cur[*idx]);
+      else
+        chain.push_back(cur[parts[i]]);
     }
     if (!ok) continue;
     YAML::Node parent = chain.back();
@@ -134,7 +129,10 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
           {"--set", key, 0, "a value where a mapping was expected", "a path through mappings"});
       continue;
     }
-    parent[parts.back()] = value_node;
+    if (const auto idx = sequence_index(parent, parts.back()))
+      parent[*idx] = value_node;
+    else
+      parent[parts.back()] = value_node;
   }
 }
 
@@ -164,6 +162,37 @@ int MapReader::line_of(const std::string& key) const {
   for (auto it = node_.begin(); it != node_.end(); ++it)
     if (it->first.IsScalar() && it->first.Scalar() == key) return mark_line(it->first);
   return line();
+}
+
+int MapReader::line_of_path(const std::string& path) const {
+  // A chain of handles, not one reassigned handle: assigning a yaml-cpp node writes the tree.
+  std::vector<YAML::Node> chain{node_};
+  int ln = line();
+  std::size_t from = 0;
+  while (from <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', from), path.size());
+    std::string seg = path.substr(from, dot - from);
+    from = dot + 1;
+    long index = -1;
+    if (const auto br = seg.find('['); br != std::string::npos) {
+      index = std::strtol(seg.c_str() + br + 1, nullptr, 10);
+      seg.resize(br);
+    }
+    const YAML::Node n = chain.back();
+    if (!n.IsMap()) break;
+    auto it = n.begin();
+    while (it != n.end() && !(it->first.IsScalar() && it->first.Scalar() == seg)) ++it;
+    if (it == n.end()) break;
+    ln = mark_line(it->first);
+    chain.push_back(it->second);
+    if (index >= 0) {
+      const YAML::Node list = chain.back();
+      if (!list.IsSequence() || static_cast<std::size_t>(index) >= list.size()) break;
+      chain.push_back(list[static_cast<std::size_t>(index)]);
+      ln = mark_line(chain.back());
+    }
+  }
+  return ln;
 }
 
 void MapReader::problem(const std::string& key, const std::string& found,
@@ -201,7 +230,7 @@ double MapReader::number(const std::string& key, Range range, std::optional<doub
 
 int MapReader::integer(const std::string& key, int min, int max, std::optional<int> def) {
   read_.insert(key);
-  const std::string allowed = fmt::format("a whole number in [{}, {}]", min, max);
+  const std::string allowed = Range::closed(min, max).describe_whole();
   if (!has(key)) {
     if (def) return *def;
     problem(key, "no value (missing key)", allowed);
