@@ -1,4 +1,4 @@
-# Gravel road: statistics of k(s), grade(s), mu(s), f(s) (SPEC §6.2). ENGINEERING ESTIMATES from
+# Gravel road: statistics of k(s), grade(s), mu(s), f(s) (docs/model.md §6.2). ENGINEERING ESTIMATES from
 # road design norms, not measured statistics: design speed 40–60 km/h, minimum radius ~60 m,
 # maximum grade ~8 % (low-volume road norms); loose/compacted gravel mu 0.4–0.7, f 0.02–0.05.
 name: gravel

@@ -1,5 +1,5 @@
 # Dry motorway / highway: statistics of the random functions k(s), grade(s), mu(s), f(s)
-# (SPEC §6.2). ENGINEERING ESTIMATES from road design norms and handbook friction values, not
+# (docs/model.md §6.2). ENGINEERING ESTIMATES from road design norms and handbook friction values, not
 # measured statistics: design speed 100–120 km/h, minimum radius ~600 m and maximum grade ~4 %
 # (AASHTO Green Book, SP 34.13330 class I–II roads); dry asphalt mu 0.7–0.9, f 0.010–0.015.
 name: highway-dry

@@ -1,5 +1,5 @@
 # Wet motorway / highway: statistics of the random functions k(s), grade(s), mu(s), f(s)
-# (SPEC §6.2). ENGINEERING ESTIMATES from road design norms and handbook friction values, not
+# (docs/model.md §6.2). ENGINEERING ESTIMATES from road design norms and handbook friction values, not
 # measured statistics: design speed 100–120 km/h, minimum radius ~600 m and maximum grade ~4 %
 # (AASHTO Green Book, SP 34.13330 class I–II roads); wet asphalt mu 0.4–0.6, f 0.012–0.018.
 name: highway-wet

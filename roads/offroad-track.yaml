@@ -1,5 +1,5 @@
 # Off-road track (unpaved forest / field track, with grade): statistics of k(s), grade(s), mu(s),
-# f(s) (SPEC §6.2). ENGINEERING ESTIMATES, not measured statistics: speeds 15–30 km/h, minimum
+# f(s) (docs/model.md §6.2). ENGINEERING ESTIMATES, not measured statistics: speeds 15–30 km/h, minimum
 # radius ~15 m, grades up to ~30 % (17°); dirt/mud mu 0.2–0.7, f 0.04–0.25 (handbook values for
 # soft soil; Wong, Theory of Ground Vehicles, gives this order of magnitude).
 name: offroad-track
@@ -31,4 +31,4 @@ resistance:
   beta_a: 2
   beta_b: 4
   correlation: { model: exponential, correlation_length_m: 40, cutoff_wavelength_m: 8 }  # estimate
-mu_f_correlation: -0.5     # estimate (SPEC §6.1): wet soil is both slippery and soft
+mu_f_correlation: -0.5     # estimate (docs/model.md §6.1): wet soil is both slippery and soft

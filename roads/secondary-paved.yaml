@@ -1,4 +1,4 @@
-# Secondary paved road: statistics of k(s), grade(s), mu(s), f(s) (SPEC §6.2). ENGINEERING
+# Secondary paved road: statistics of k(s), grade(s), mu(s), f(s) (docs/model.md §6.2). ENGINEERING
 # ESTIMATES from road design norms, not measured statistics: design speed 60–80 km/h, minimum
 # radius ~150 m, maximum grade ~6 % (AASHTO Green Book, SP 34.13330 class III–IV roads);
 # worn asphalt mu 0.6–0.85, f 0.012–0.02.

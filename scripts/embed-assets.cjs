@@ -1,5 +1,5 @@
 // Turns the report's front-end files into a C++ source of string_view accessors, so that
-// report.html is self-contained and iwdsim needs no data files at run time (issue 5).
+// report.html is self-contained and iwdsim needs no data files at run time.
 // Usage: node embed-assets.cjs OUT.cpp name=FILE [name=FILE ...]
 'use strict';
 const fs = require('fs');

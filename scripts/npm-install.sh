@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the report's front-end packages (scripts/report-js/package-lock.json) into a build
 # directory, so that the build can inline echarts into report.html and the browser test can use
-# playwright-core (issue 5). Called by the build (cmake/report_js.cmake); never at run time.
+# playwright-core. Called by the build (cmake/report_js.cmake); never at run time.
 # Usage: npm-install.sh DEST_DIR   (DEST_DIR/node_modules is created or refreshed)
 set -euo pipefail
 src="$(cd "$(dirname "$0")/report-js" && pwd)"

@@ -1,6 +1,6 @@
-// Every reference in src/, tests/, bench/ and docs/ can be followed by someone who has only the
-// repository: none points to a specification kept outside it or to an issue tracker's numbers,
-// and every "docs/model.md §N.M" names a section that docs/model.md has.
+// Every reference in src/, tests/, bench/, docs/ and the shipped data and scripts can be followed
+// by someone who has only the repository: none points to a specification kept outside it or to an
+// issue tracker's numbers, and every "docs/model.md §N.M" names a section that docs/model.md has.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +22,8 @@ std::vector<fs::path> text_files() {
   static const std::set<std::string> kExtensions = {".cpp", ".hpp", ".cxx", ".h",   ".md",
                                                     ".js",  ".cjs", ".css", ".txt", ".yaml"};
   std::vector<fs::path> files;
-  for (const char* folder : {"src", "tests", "bench", "docs"})
+  for (const char* folder :
+       {"src", "tests", "bench", "docs", "vehicles", "roads", "scenarios", "scripts"})
     for (const auto& e : fs::recursive_directory_iterator(kRoot / folder))
       if (e.is_regular_file() && kExtensions.count(e.path().extension().string()))
         files.push_back(e.path());
