@@ -1,0 +1,103 @@
+// `iwdsim drive` end to end, headless (SDL's offscreen driver) on a fake clock: a drive through
+// the first 300 m of the paper route writes the batch run's files and inputs.csv, and a batch
+// replay of inputs.csv reproduces its timeseries.csv byte for byte. Bad displays are refused
+// with exit status 2 and a hint.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "../cli/cli_fixture.hpp"
+#include "io/batch.hpp"
+#include "io/scenario.hpp"
+
+using namespace iwdsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kPaper = std::string(IWDSIM_SOURCE_DIR) + "/scenarios/paper-8x8-soil.yaml";
+
+std::string drive(const fs::path& out, const std::string& extra) {
+  return fmt::format("drive '{}' -o '{}' --fake-clock --width 640 --height 360 {}", kPaper,
+                     out.string(), extra);
+}
+
+// Sets (or, with nullptr, removes) environment variables for the commands a test runs, and puts
+// them back afterwards.
+class Env {
+ public:
+  Env(std::initializer_list<std::pair<const char*, const char*>> vars) {
+    for (const auto& [k, v] : vars) {
+      const char* old = std::getenv(k);
+      saved_.push_back({k, old ? std::optional<std::string>(old) : std::nullopt});
+      if (v)
+        setenv(k, v, 1);
+      else
+        unsetenv(k);
+    }
+  }
+  ~Env() {
+    for (const auto& [k, v] : saved_)
+      if (v)
+        setenv(k.c_str(), v->c_str(), 1);
+      else
+        unsetenv(k.c_str());
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+}  // namespace
+
+TEST(Drive, ReplayOfInputsReproducesTheDrive) {
+  const fs::path d = test::scratch("drive-replay");
+  // The autopilot drives (through the human driver's hand-over path) until 300 m.
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
+  const auto r = test::iwdsim(drive(d / "drive", "--autopilot --set stop.distance_m=300"), d);
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  for (const char* f : {"summary.json", "timeseries.csv", "inputs.csv", "route.csv",
+                        "requirements.csv", "report.html"})
+    EXPECT_TRUE(fs::exists(d / "drive" / f)) << f;
+  const auto summary = nlohmann::json::parse(test::read_text(d / "drive" / "summary.json"));
+  EXPECT_EQ(summary["driver"], "human (keyboard)");
+  EXPECT_NEAR(summary["distance_m"].get<double>(), 300.0, 1.0);
+  // Replayed in batch: the same time series, byte for byte.
+  test::write_text(d / "replay.yaml", fmt::format(R"(
+vehicle: {0}/vehicles/paper-8x8.yaml
+route: {{ road: soil-compacted, length_m: 2000, seed: 1 }}
+driver: {{ type: replay, file: drive/inputs.csv }}
+stop: {{ distance_m: 300 }}
+output: {{ rate_hz: 50 }}
+)",
+                                                  IWDSIM_SOURCE_DIR));
+  const io::Scenario s = io::load_scenario(d / "replay.yaml", {});
+  io::run_batch(s, d / "replay");
+  const std::string a = test::read_text(d / "drive" / "timeseries.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == test::read_text(d / "replay" / "timeseries.csv"))
+      << "the replay of inputs.csv differs from the drive";
+}
+
+TEST(Drive, NoDisplayIsRefusedWithAHint) {
+  const fs::path d = test::scratch("drive-no-display");
+  const Env env({{"SDL_VIDEODRIVER", "x11"}, {"DISPLAY", nullptr}, {"WAYLAND_DISPLAY", nullptr}});
+  const auto r = test::iwdsim(drive(d / "out", "--quit-at-s 1"), d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("iwdsim run"), std::string::npos) << r.err;  // the hint
+  EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+}
+
+TEST(Drive, OpenGlBelow33IsRefusedWithAHint) {
+  const fs::path d = test::scratch("drive-gl30");
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}, {"MESA_GL_VERSION_OVERRIDE", "3.0"}});
+  const auto r = test::iwdsim(drive(d / "out", "--quit-at-s 1"), d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("OpenGL"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("iwdsim run"), std::string::npos) << r.err;
+}
