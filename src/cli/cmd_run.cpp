@@ -41,6 +41,13 @@ void print_numerical_failure(const core::NumericalError& e) {
 
 int do_run(const RunArgs& a) {
   const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+  if (s.driver.type == "human") {
+    io::Diagnostics d;
+    d.add({a.scenario, "driver.type", s.driver.line, "'human'",
+           "auto, open_loop or replay in a batch run; a person drives with `iwdsim drive " +
+               a.scenario + "`"});
+    throw io::InputError(d);
+  }
   io::BatchOptions opt;
   const bool tty = isatty(fileno(stderr));
   opt.progress = [tty](const io::Progress& p) {

@@ -324,12 +324,18 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader d = m.map("driver", true);
-    s.driver.type = d.string("type", "open_loop", {"auto", "open_loop", "replay"});
-    if (s.driver.type == "auto") {
+    s.driver.type = d.string("type", "open_loop", {"auto", "open_loop", "replay", "human"});
+    if (s.driver.type == "auto" || s.driver.type == "human") {
+      // A person's autopilot is an automatic driver of the same keys.
       const std::string q = d.string("qualification", "average", {"novice", "average", "expert"});
       driver::AutoDriverParams p = driver::auto_driver_preset(q);
       read_fields(d, driver::auto_driver_params(), p);  // absent keys keep the preset
       s.driver.auto_params = p;
+      if (s.driver.type == "human") {
+        s.driver.human_device = d.string("device", "keyboard", {"keyboard", "gamepad", "wheel"});
+        if (d.has("input_map")) s.driver.human_input_map = resolve(doc.dir, d.string("input_map"));
+        s.driver.line = d.line();
+      }
     } else if (s.driver.type == "open_loop") {
       for (const OpenLoopColumn& c : kOpenLoopColumns)
         s.driver.*c.table = time_table(d, c.key, c.range);

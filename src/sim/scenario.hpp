@@ -42,8 +42,11 @@ struct OutputSpec {
 
 /// Driver description; the driver object is made by make_driver().
 struct DriverSpec {
-  std::string type = "open_loop";                                    ///< auto | open_loop | replay
-  driver::AutoDriverParams auto_params;                              ///< auto
+  std::string type = "open_loop";         ///< auto | open_loop | replay | human
+  driver::AutoDriverParams auto_params;   ///< auto; for human: the autopilot's
+  std::string human_device = "keyboard";  ///< human: keyboard | gamepad | wheel
+  std::string human_input_map;            ///< human: axis map of a wheel (a path)
+  int line = 0;                           ///< line of the driver mapping in its file
   std::vector<std::pair<double, double>> h, steer_wheel_rad, brake;  ///< open_loop tables
   std::vector<double> replay_t_s;
   std::vector<core::DriverInput> replay_inputs;

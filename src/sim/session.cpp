@@ -15,6 +15,9 @@ std::unique_ptr<core::Driver> make_driver(const Scenario& s, const core::Vehicle
                                           HandlingMaps& maps) {
   if (s.driver.type == "auto")
     return std::make_unique<driver::AutoDriver>(s.driver.auto_params, *route, maps.get(model));
+  if (s.driver.type == "human")
+    throw std::invalid_argument(
+        "a human driver needs the real-time simulator: `iwdsim drive`, not a batch run");
   if (s.driver.type == "replay")
     return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
   return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),

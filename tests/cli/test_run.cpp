@@ -106,3 +106,21 @@ TEST(Check, AcceptsShippedFiles) {
     EXPECT_EQ(r.status, 0) << f << ": " << r.err;
   }
 }
+
+TEST(Run, HumanDriverIsRefusedInBatchWithAHint) {
+  const fs::path d = test::scratch("run-human");
+  test::write_text(d / "h.yaml", fmt::format(R"(
+vehicle: {}/vehicles/paper-8x8.yaml
+route: {{ road: soil-compacted, length_m: 2000, seed: 1 }}
+driver: {{ type: human, device: wheel, qualification: expert }}
+stop: {{ distance_m: 2000 }}
+)",
+                                             IWDSIM_SOURCE_DIR));
+  EXPECT_EQ(test::iwdsim("check '" + (d / "h.yaml").string() + "'", d).status, 0);
+  const auto r =
+      test::iwdsim("run '" + (d / "h.yaml").string() + "' -o '" + (d / "out").string() + "'", d);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("h.yaml:4: driver.type: found 'human'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("iwdsim drive"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+}

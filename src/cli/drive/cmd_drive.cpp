@@ -16,7 +16,7 @@ namespace {
 struct DriveArgs {
   std::string scenario;
   std::string out = "out/drive";
-  std::string input = "keyboard";
+  std::string input;  // empty: the scenario's human device, or the keyboard
   std::string input_map, ghost, camera = "driver";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;
@@ -41,8 +41,10 @@ int do_drive(const DriveArgs& a) {
   const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
   window::DriveOptions o;
   o.out = a.out;
-  o.input = a.input;
-  o.input_map = a.input_map;
+  o.input = !a.input.empty()           ? a.input
+            : s.driver.type == "human" ? s.driver.human_device
+                                       : "keyboard";
+  o.input_map = !a.input_map.empty() ? a.input_map : s.driver.human_input_map;
   o.ghost = a.ghost;
   o.camera = camera_mode(a.camera, "--camera");
   o.autopilot = a.autopilot;
