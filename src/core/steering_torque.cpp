@@ -10,17 +10,6 @@
 
 namespace iwdsim::core {
 
-std::vector<std::string> validate(const SteeringFeelDef& def) {
-  std::vector<std::string> p;
-  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
-  if (!in(def.mechanical_trail_m, 0.0, 0.3)) p.push_back("mechanical_trail_m must be in [0, 0.3]");
-  if (!in(def.pneumatic_trail_m, 0.0, 0.3)) p.push_back("pneumatic_trail_m must be in [0, 0.3]");
-  if (!(def.saturation_slip == 0.0 || (def.saturation_slip > 0.0 && def.saturation_slip <= 2.0)))
-    p.push_back("saturation_slip must be 0 (from the slip curve) or in (0, 2]");
-  if (!(def.assist >= 0.0 && def.assist < 1.0)) p.push_back("assist must be in [0, 1)");
-  return p;
-}
-
 double saturation_slip(const SteeringFeelDef& def, const TyreDef& tyre) {
   if (def.saturation_slip > 0.0) return def.saturation_slip;
   // φ'(0) is the slip curve's φ(σ)/σ at σ = 0: 1/sigma0 (exponential), B·C (magic formula).

@@ -11,24 +11,6 @@
 
 namespace iwdsim::core {
 
-/// Steering feel (docs/model.md §1.3). Defaults: engineering estimates for a heavy truck with
-/// power steering (no measured source; reasons in §1.3). Output only: nothing here changes the
-/// vehicle's motion.
-struct SteeringFeelDef {
-  double mechanical_trail_m = 0.05;  ///< t_m, caster trail at the ground [m], [0, 0.3]
-  double pneumatic_trail_m = 0.04;   ///< t_p0, pneumatic trail at zero slip [m], [0, 0.3]
-  /// σ_sat, combined slip at which the pneumatic trail is gone [-], 0 or (0, 2]; 0 (default):
-  /// from the vehicle's slip curve, σ_sat = 3/φ'(0) (a brush tyre of the same cornering
-  /// stiffness slides completely there): 3·sigma0 for the exponential curve, 3/(B·C) for the
-  /// magic formula.
-  double saturation_slip = 0.0;
-  double assist = 0.8;  ///< share of the steering load carried by the power assist [-], [0, 1)
-  bool operator==(const SteeringFeelDef&) const = default;
-};
-
-/// Range problems of a definition (empty when valid).
-std::vector<std::string> validate(const SteeringFeelDef& def);
-
 /// σ_sat for this tyre: def.saturation_slip if > 0, else 3/φ'(0) of the tyre's slip curve [-].
 double saturation_slip(const SteeringFeelDef& def, const TyreDef& tyre);
 

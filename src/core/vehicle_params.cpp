@@ -209,6 +209,47 @@ const ParamTable<AeroDef>& aero_params() {
   return t;
 }
 
+const ParamTable<SteeringFeelDef>& steering_feel_params() {
+  using D = SteeringFeelDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "mechanical_trail_m", .unit = "m", .member = &D::mechanical_trail_m,
+       .range = Range::closed(0, 0.3), .doc = "t_m, caster trail at the ground"},
+      {.key = "pneumatic_trail_m", .unit = "m", .member = &D::pneumatic_trail_m,
+       .range = Range::closed(0, 0.3), .doc = "t_p0, pneumatic trail at zero slip"},
+      {.key = "saturation_slip", .unit = "-", .member = &D::saturation_slip,
+       .range = Range::open_closed(0, 2), .doc = "σ_sat, slip where the pneumatic trail is gone",
+       .absent = "3/φ'(0) of the slip curve"},
+      {.key = "assist", .unit = "-", .member = &D::assist, .range = {0.0, 1.0, false, true},
+       .doc = "share of the steering load the power assist carries"},
+  };
+  // clang-format on
+  return t;
+}
+
+std::vector<std::string> validate(const SteeringFeelDef& def) {
+  std::vector<std::string> out;
+  for (const auto& p : check_fields(steering_feel_params(), def, "steering_feel"))
+    out.push_back(p.to_string());
+  return out;
+}
+
+const ParamTable<CabDef>& cab_params() {
+  using D = CabDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "eye_x_from_rear_m", .unit = "m", .member = &D::eye_x_from_rear_m,
+       .range = Range::non_negative(), .doc = "driver's eyes ahead of the rear axle",
+       .absent = "0.8 m ahead of the front axle"},
+      {.key = "eye_y_m", .unit = "m", .member = &D::eye_y_m, .range = Range::closed(-5, 5),
+       .doc = "driver's eyes left of the centre line"},
+      {.key = "eye_height_m", .unit = "m", .member = &D::eye_height_m,
+       .range = Range::open_closed(0, 10), .doc = "driver's eyes above the ground"},
+  };
+  // clang-format on
+  return t;
+}
+
 const ParamTable<CoolingDef>& cooling_params() {
   using D = CoolingDef;
   // clang-format off
@@ -279,6 +320,8 @@ void for_each_part(const VehicleDef& v, F&& f, bool listing = false) {
   f("steering", steering_params(), v.steering);
   f("aero", aero_params(), v.aero);
   f("cooling", cooling_params(), v.cooling);
+  f("steering_feel", steering_feel_params(), v.steering_feel);
+  f("cab", cab_params(), v.cab);
 }
 
 std::string count(std::size_t n, const char* what) {

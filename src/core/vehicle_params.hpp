@@ -129,6 +129,30 @@ struct CoolingDef {
   bool operator==(const CoolingDef&) const = default;
 };
 
+/// Steering feel (docs/model.md §1.3). Defaults: engineering estimates for a heavy truck with
+/// power steering (no measured source; reasons in §1.3). Output only: nothing here changes the
+/// vehicle's motion.
+struct SteeringFeelDef {
+  double mechanical_trail_m = 0.05;  ///< t_m, caster trail at the ground [m], [0, 0.3]
+  double pneumatic_trail_m = 0.04;   ///< t_p0, pneumatic trail at zero slip [m], [0, 0.3]
+  /// σ_sat, combined slip at which the pneumatic trail is gone [-], 0 or (0, 2]; 0 (default):
+  /// from the vehicle's slip curve, σ_sat = 3/φ'(0) (a brush tyre of the same cornering
+  /// stiffness slides completely there): 3·sigma0 for the exponential curve, 3/(B·C) for the
+  /// magic formula.
+  double saturation_slip = 0.0;
+  double assist = 0.8;  ///< share of the steering load carried by the power assist [-], [0, 1)
+  bool operator==(const SteeringFeelDef&) const = default;
+};
+
+/// Where the driver's eyes are in the cab (the window's driver's-eye camera), body axes.
+struct CabDef {
+  /// Ahead of the rear axle [m]; below 0 (default): 0.8 m ahead of the front axle.
+  double eye_x_from_rear_m = -1.0;
+  double eye_y_m = 0.55;      ///< left of the centre line [m]
+  double eye_height_m = 2.6;  ///< above the ground [m]
+  bool operator==(const CabDef&) const = default;
+};
+
 /// A whole vehicle. Any number of axles from 2 to 6 (docs/model.md §1).
 struct VehicleDef {
   std::string name = "vehicle";
@@ -145,6 +169,8 @@ struct VehicleDef {
   SteeringDef steering;
   AeroDef aero;
   CoolingDef cooling;
+  SteeringFeelDef steering_feel;  ///< steering torque for force feedback (an output only)
+  CabDef cab;
   bool operator==(const VehicleDef&) const = default;
 };
 
@@ -162,6 +188,10 @@ const ParamTable<GearDef>& gear_params();
 const ParamTable<SlipLimiterDef>& slip_limiter_params();
 const ParamTable<SteeringDef>& steering_params();
 const ParamTable<AeroDef>& aero_params();
+const ParamTable<SteeringFeelDef>& steering_feel_params();
+/// Range problems of a steering feel on its own (empty when valid).
+std::vector<std::string> validate(const SteeringFeelDef& def);
+const ParamTable<CabDef>& cab_params();
 const ParamTable<CoolingDef>& cooling_params();
 
 /// Every field against its table, then the cross-field checks (axles, steering pole, motor

@@ -91,6 +91,16 @@ core::VehicleDef read_vehicle(MapReader& m) {
     read_fields(c, core::cooling_params(), v.cooling);
     c.finish();
   }
+  {
+    MapReader f = m.map("steering_feel");
+    read_fields(f, core::steering_feel_params(), v.steering_feel);
+    f.finish();
+  }
+  {
+    MapReader c = m.map("cab");
+    read_fields(c, core::cab_params(), v.cab);
+    c.finish();
+  }
   m.finish();
   // The checks across fields (the fields themselves passed above), with the line of their key.
   if (m.diagnostics().empty())

@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "core/motor.hpp"
+#include "core/steering_torque.hpp"
 #include "core/units.hpp"
 #include "driver/human_driver.hpp"
 #include "io/batch.hpp"
@@ -375,7 +376,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
             shots.erase(it);
             break;
           }
-        const Camera cam = make_camera(cam_mode, pose, model, opt.eye, w, h);
+        const Camera cam = make_camera(cam_mode, pose, model, w, h);
         renderer.draw(cam, road, changed, pose, has_ghost ? &ghost_pose : nullptr,
                       cam_mode != CameraMode::kDriver, w, h);
         // Dashboard.
@@ -433,6 +434,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         dash.brake = session.last_input().brake;
         dash.steer_wheel_rad = session.last_input().steer_wheel_rad;
         dash.steer_max_rad = steer_max;
+        // What the person feels: the tyres' torque on the steering wheel (an output only).
+        dash.steering_torque_nm = core::steering_torque_nm(
+            model.def().steering_feel, model, session.last_input().steer_wheel_rad, out);
         dash.physics_us_per_frame =
             physics_frames ? 1e6 * physics_s / static_cast<double>(physics_frames) : 0.0;
         const double now = clock.now_s();

@@ -22,7 +22,6 @@ struct DriveOptions {
   int width = 1280, height = 720;
   CameraMode camera = CameraMode::kDriver;
   bool autopilot = false;  ///< start with the automatic driver at the controls
-  EyeDef eye;
   // For tests and demonstrations.
   bool fake_clock = false;  ///< one physics frame per loop iteration, as fast as it goes
   double quit_at_s = -1.0;  ///< end the drive at this simulated time [s] (< 0: never)

@@ -127,7 +127,8 @@ bool Camera::project(const glm::dvec3& p, int width, int height, glm::vec2& px) 
 }
 
 Camera make_camera(CameraMode mode, const VehiclePose& v, const core::VehicleModel& model,
-                   const EyeDef& eye, int width, int height) {
+                   int width, int height) {
+  const core::CabDef& eye = model.def().cab;
   Camera c;
   const glm::dmat4 b = body_to_world(v);
   const double aspect = static_cast<double>(width) / std::max(height, 1);
@@ -136,10 +137,11 @@ Camera make_camera(CameraMode mode, const VehiclePose& v, const core::VehicleMod
   if (mode == CameraMode::kDriver) {
     double front = -1e9;
     for (const auto& w : model.wheels()) front = std::max(front, w.x_m);
-    const double x = eye.x_from_rear_m >= 0 ? eye.x_from_rear_m - model.def().cg_x_from_rear_m
-                                            : front + 0.8;  // in the cab, ahead of the axle
-    c.eye = glm::dvec3(b * glm::dvec4(x, eye.y_m, eye.height_m, 1.0));
-    target = glm::dvec3(b * glm::dvec4(x + 30.0, eye.y_m, eye.height_m - 1.6, 1.0));
+    const double x = eye.eye_x_from_rear_m >= 0
+                         ? eye.eye_x_from_rear_m - model.def().cg_x_from_rear_m
+                         : front + 0.8;  // in the cab, ahead of the axle
+    c.eye = glm::dvec3(b * glm::dvec4(x, eye.eye_y_m, eye.eye_height_m, 1.0));
+    target = glm::dvec3(b * glm::dvec4(x + 30.0, eye.eye_y_m, eye.eye_height_m - 1.6, 1.0));
   } else if (mode == CameraMode::kChase) {
     c.eye = glm::dvec3(b * glm::dvec4(-22.0, 0.0, 8.0, 1.0));
     target = glm::dvec3(b * glm::dvec4(8.0, 0.0, 1.5, 1.0));

@@ -16,13 +16,6 @@ namespace iwdsim::window {
 enum class CameraMode { kDriver, kChase, kTop };
 const char* camera_name(CameraMode m);
 
-/// Eye position of the driver in the vehicle (vehicle file `cab:`), body axes.
-struct EyeDef {
-  double x_from_rear_m = -1.0;  ///< ahead of the rear axle [m]; < 0: 0.8 m behind the front axle
-  double y_m = 0.55;            ///< left of the centre line [m]
-  double height_m = 2.6;        ///< above the ground [m]
-};
-
 /// Where the vehicle is and what its wheels do, for drawing.
 struct VehiclePose {
   glm::dvec3 position{0.0};  ///< centre of mass on the ground, world frame [m]
@@ -39,8 +32,9 @@ struct Camera {
   bool project(const glm::dvec3& p, int width, int height, glm::vec2& px) const;
 };
 
+/// The camera `mode` for the vehicle at `v`; the driver's eye from the vehicle's `cab`.
 Camera make_camera(CameraMode mode, const VehiclePose& v, const core::VehicleModel& model,
-                   const EyeDef& eye, int width, int height);
+                   int width, int height);
 
 class Renderer {
  public:

@@ -79,8 +79,7 @@ TEST(View, RoadWhereTheCentreLineProjectsSkyAboveTheHorizon) {
   pose.yaw_rad = c.heading_rad;
   pose.pitch_rad = std::atan(route->at(s0).grade);
   window::Renderer renderer(model);
-  const window::Camera cam =
-      window::make_camera(window::CameraMode::kDriver, pose, model, {}, kW, kH);
+  const window::Camera cam = window::make_camera(window::CameraMode::kDriver, pose, model, kW, kH);
   renderer.draw(cam, road, changed, pose, nullptr, false, kW, kH);
   const auto img = window::Renderer::read_pixels(kW, kH);
   window::write_png(std::string(IWDSIM_BINARY_DIR) + "/test-out/window/view-driver.png", kW, kH,
