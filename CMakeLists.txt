@@ -11,6 +11,8 @@ option(IWDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(IWDSIM_BENCH "Build benchmarks" ON)
 option(IWDSIM_BROWSER_TEST
   "Build and register the report's browser test (tests/report/*_browser.cpp; needs Chromium)" ON)
+option(IWDSIM_WINDOW
+  "Build the real-time front end's parts that need SDL2: src/input, iwdsim devices, tests/input" ON)
 
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -28,6 +30,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
+if(IWDSIM_WINDOW)
+  find_package(SDL2 REQUIRED CONFIG)  # libsdl2-dev; gives SDL2::SDL2
+endif()
 
 include(cmake/iwdsim.cmake)
 add_subdirectory(src)

@@ -9,7 +9,19 @@ iwdsim_library(iwdsim_io io iwdsim_sim iwdsim_core iwdsim_road iwdsim_driver iwd
   nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
 include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in
+if(IWDSIM_WINDOW)
+  # Input devices of the real-time front end (keyboard, gamepad, wheel, force feedback).
+  iwdsim_library(iwdsim_input input iwdsim_core iwdsim_io SDL2::SDL2)
+endif()
 iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
+if(IWDSIM_WINDOW)
+  # Commands that need SDL live in cli/window/, which the folder's (non-recursive) glob leaves out;
+  # IWDSIM_WINDOW tells main.cxx to register them.
+  file(GLOB _window_cmds CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/window/*.cpp")
+  target_sources(iwdsim_cli PRIVATE ${_window_cmds})
+  target_link_libraries(iwdsim_cli PUBLIC iwdsim_input)
+  target_compile_definitions(iwdsim_cli PUBLIC IWDSIM_WINDOW=1)
+endif()
 
 add_executable(iwdsim cli/main.cxx)
 target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)

@@ -3,3 +3,6 @@ set(_all iwdsim_cli iwdsim_report iwdsim_io iwdsim_sim iwdsim_analysis iwdsim_dr
 foreach(folder core road driver analysis sim io report cli repo)
   iwdsim_test_folder(${folder} ${_all})
 endforeach()
+if(IWDSIM_WINDOW)
+  iwdsim_test_folder(input iwdsim_input ${_all})
+endif()
