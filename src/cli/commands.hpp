@@ -23,6 +23,12 @@ void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
 void register_report(CLI::App& app, int& status);
 
+#ifdef IWDSIM_WINDOW
+/// `iwdsim devices [--watch [S]] [--virtual wheel|gamepad]`: the joysticks SDL sees and their live
+/// values (window/cmd_devices.cpp; built with IWDSIM_WINDOW).
+void register_devices(CLI::App& app, int& status);
+#endif
+
 /// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
 /// status 2.
 int guarded(const std::function<int()>& body);

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   iwdsim::cli::register_check(app, status);
   iwdsim::cli::register_report(app, status);
   iwdsim::cli::register_route(app, status);
+#ifdef IWDSIM_WINDOW
+  iwdsim::cli::register_devices(app, status);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
