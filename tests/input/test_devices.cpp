@@ -178,6 +178,17 @@ TEST_F(Devices, GamepadHotPlugToo) {
   EXPECT_EQ(m.active(), DeviceKind::kKeyboard);
 }
 
+TEST_F(Devices, TheWheelMapsDeviceNamePicksOnlyWheels) {
+  VirtualDevice pad = VirtualDevice::gamepad("iwdsim named gamepad");
+  DeviceOptions o = options(DeviceKind::kGamepad, "");
+  o.wheel_map.device = "some wheel";  // a wheel map given with --input gamepad: not a filter
+  DeviceManager m(o);
+  EXPECT_EQ(m.active(), DeviceKind::kGamepad);
+  o.kind = DeviceKind::kWheel;
+  DeviceManager w(o);
+  EXPECT_EQ(w.active(), DeviceKind::kKeyboard);  // nothing called "some wheel"
+}
+
 TEST_F(Devices, AGamepadIsNotTakenForAWheelNorAWheelForAGamepad) {
   VirtualDevice pad = VirtualDevice::gamepad("iwdsim other device");
   VirtualDevice wheel = VirtualDevice::wheel(3, 8, 1, "iwdsim other device");
