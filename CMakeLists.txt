@@ -12,6 +12,8 @@ option(IWDSIM_BENCH "Build benchmarks" ON)
 option(IWDSIM_WINDOW "Build the real-time simulator's window (iwdsim drive; SDL2, OpenGL)" ON)
 option(IWDSIM_BROWSER_TEST
   "Build and register the report's browser test (tests/report/*_browser.cpp; needs Chromium)" ON)
+option(IWDSIM_WINDOW
+  "Build the real-time front end's parts that need SDL2: src/input, iwdsim devices, tests/input" ON)
 
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

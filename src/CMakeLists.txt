@@ -9,23 +9,31 @@ iwdsim_library(iwdsim_io io iwdsim_sim iwdsim_core iwdsim_road iwdsim_driver iwd
   nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
 include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in
+if(IWDSIM_WINDOW)
+  # Input devices of the real-time front end (keyboard, gamepad, wheel, force feedback).
+  iwdsim_library(iwdsim_input input iwdsim_core iwdsim_io SDL2::SDL2)
+endif()
 iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
+if(IWDSIM_WINDOW)
+  # Commands that need SDL live in cli/window/, which the folder's (non-recursive) glob leaves out;
+  # IWDSIM_WINDOW tells main.cxx to register them.
+  file(GLOB _window_cmds CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/window/*.cpp")
+  target_sources(iwdsim_cli PRIVATE ${_window_cmds})
+  target_link_libraries(iwdsim_cli PUBLIC iwdsim_input iwdsim_window)
+  target_compile_definitions(iwdsim_cli PUBLIC IWDSIM_WINDOW=1)
+endif()
 
 if(IWDSIM_WINDOW)
   # The window: SDL2, OpenGL 3.3 core through libepoxy, Dear ImGui as Debian ships it (static,
   # backends compiled in; their headers are in imgui/backends). SDL2 after ImGui.
-  iwdsim_library(iwdsim_window window iwdsim_io iwdsim_report iwdsim_sim PkgConfig::IMGUI
+  iwdsim_library(iwdsim_window window iwdsim_input iwdsim_io iwdsim_report iwdsim_sim PkgConfig::IMGUI
     SDL2::SDL2 PkgConfig::EPOXY ${CMAKE_DL_LIBS})
   target_include_directories(iwdsim_window PUBLIC "${IMGUI_INCLUDEDIR}/backends")
   target_compile_definitions(iwdsim_window PUBLIC GLM_FORCE_RADIANS)
-  iwdsim_library(iwdsim_cli_drive cli/drive iwdsim_window iwdsim_cli CLI11::CLI11 fmt::fmt)
 endif()
 
 add_executable(iwdsim cli/main.cxx)
 target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)
-if(IWDSIM_WINDOW)
-  target_link_libraries(iwdsim PRIVATE iwdsim_cli_drive)
-  target_compile_definitions(iwdsim PRIVATE IWDSIM_HAS_WINDOW=1)
-endif()
+
 # Road presets and other data are found in the source tree unless IWDSIM_DATA_DIR is set.
 target_compile_definitions(iwdsim_io PRIVATE IWDSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")

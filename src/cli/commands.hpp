@@ -27,12 +27,16 @@ void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.
 void register_report(CLI::App& app, int& status);
 
-/// `iwdsim drive SCENARIO.yaml`: the real-time simulator (drive/cmd_drive.cpp; built with the
-/// window, CMake option IWDSIM_WINDOW).
-void register_drive(CLI::App& app, int& status);
-
 /// `--set key.path=value` options as overrides; a malformed one is an InputError naming it.
 std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets);
+
+#ifdef IWDSIM_WINDOW
+/// `iwdsim drive SCENARIO.yaml`: the real-time simulator (window/cmd_drive.cpp).
+void register_drive(CLI::App& app, int& status);
+/// `iwdsim devices [--watch [S]] [--virtual wheel|gamepad]`: the joysticks SDL sees and their live
+/// values (window/cmd_devices.cpp; built with IWDSIM_WINDOW).
+void register_devices(CLI::App& app, int& status);
+#endif
 
 /// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
 /// status 2.

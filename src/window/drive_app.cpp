@@ -19,6 +19,9 @@
 #include "core/steering_torque.hpp"
 #include "core/units.hpp"
 #include "driver/human_driver.hpp"
+#include "input/controls.hpp"
+#include "input/devices.hpp"
+#include "input/input_map.hpp"
 #include "io/batch.hpp"
 #include "io/csv.hpp"
 #include "io/timeseries_recorder.hpp"
@@ -38,10 +41,12 @@ namespace {
 class Window {
  public:
   Window(int width, int height, const std::string& title) {
-    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
-    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER) != 0)
+    input::set_sdl_input_hints();
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER | SDL_INIT_JOYSTICK |
+                 SDL_INIT_GAMECONTROLLER) != 0)
       throw Unavailable(fmt::format("no display for the window ({})", SDL_GetError()));
     sdl_ = true;
+    SDL_InitSubSystem(SDL_INIT_HAPTIC);  // force feedback where there is any
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
@@ -93,42 +98,6 @@ class Window {
   SDL_GLContext ctx_ = nullptr;
 };
 
-/// Keys held: steering builds up while an arrow is held and returns to centre when released;
-/// throttle and brake ramp up and down.
-class Keyboard {
- public:
-  void set(SDL_Keycode k, bool down) {
-    if (k == SDLK_LEFT) left_ = down;
-    if (k == SDLK_RIGHT) right_ = down;
-    if (k == SDLK_UP) up_ = down;
-    if (k == SDLK_DOWN) down_ = down;
-  }
-  core::DriverInput sample(double dt, double steer_max_rad) {
-    constexpr double kSteerRate = 0.6, kReturnRate = 1.2, kPedalRise = 1.5, kPedalFall = 3.0;
-    const double target = left_ == right_ ? 0.0 : (left_ ? 1.0 : -1.0);
-    const double rate = target == 0.0 || target * steer_ < 0 ? kReturnRate : kSteerRate;
-    steer_ += std::clamp(target - steer_, -rate * dt, rate * dt);
-    throttle_ = std::clamp(throttle_ + (up_ ? kPedalRise : -kPedalFall) * dt, 0.0, 1.0);
-    brake_ = std::clamp(brake_ + (down_ ? kPedalRise : -kPedalFall) * dt, 0.0, 1.0);
-    core::DriverInput in;
-    in.steer_wheel_rad = steer_ * steer_max_rad;
-    // Brake pedal: regeneration over its first 60 %, friction brakes blended in beyond.
-    in.h = brake_ > 0 ? -std::min(1.0, brake_ / 0.6) : throttle_;
-    in.brake = std::max(0.0, (brake_ - 0.6) / 0.4);
-    return in;
-  }
-  /// Starts from `in` (controls handed back from the autopilot).
-  void seed(const core::DriverInput& in, double steer_max_rad) {
-    steer_ = steer_max_rad > 0 ? std::clamp(in.steer_wheel_rad / steer_max_rad, -1.0, 1.0) : 0.0;
-    throttle_ = std::max(in.h, 0.0);
-    brake_ = in.h < 0 ? 0.6 * std::min(1.0, -in.h) + 0.4 * in.brake : 0.0;
-  }
-
- private:
-  bool left_ = false, right_ = false, up_ = false, down_ = false;
-  double steer_ = 0, throttle_ = 0, brake_ = 0;
-};
-
 /// An earlier run's positions against time (the ghost).
 struct Ghost {
   std::vector<double> t, x, y, yaw, s;
@@ -168,11 +137,6 @@ struct Ghost {
   }
 };
 
-double steer_range_rad(const core::VehicleModel& m) {
-  const core::SteeringGeometry& sg = m.steering();
-  return sg.first_steered >= 0 ? sg.ratio * sg.max_steer_rad[sg.first_steered] : 0.0;
-}
-
 }  // namespace
 
 int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
@@ -202,6 +166,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     }
   }
 
+  // Bad device names and input maps are refused before any window opens.
+  input::DeviceOptions dev_opt;
+  dev_opt.kind = input::parse_device_kind(opt.input);
+  if (!opt.input_map.empty()) dev_opt.wheel_map = input::load_input_map(opt.input_map);
   std::unique_ptr<Window> win;
   try {
     win =
@@ -239,8 +207,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   ps.frame_s = scenario.solver.frame_s;
   sim::RealtimePacer pacer(clock, ps);
 
-  Keyboard keys;
-  const double steer_max = steer_range_rad(model);
+  input::DeviceManager devices(dev_opt);
+  const input::PedalMap pedals;
+  const double steer_max = input::steering_wheel_range_rad(model.steering());
   CameraMode camera = opt.camera;
   std::deque<sim::Session::Snapshot> history;  // one a second, the last 20 s
   const sim::Session::Snapshot start = session.snapshot();
@@ -270,47 +239,52 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   };
 
   bool quit = false;
+  // The actions of the keyboard's keys and the devices' buttons (docs/drive.md, Keys).
+  const auto act = [&](const input::Controls& c) {
+    using input::Action;
+    if (c.was_pressed(Action::kQuit)) quit = true;
+    if (c.was_pressed(Action::kPause)) pacer.set_paused(!pacer.paused());
+    if (c.was_pressed(Action::kCamera))
+      camera = static_cast<CameraMode>((static_cast<int>(camera) + 1) % 3);
+    if (c.was_pressed(Action::kAutopilot) && human.has_autopilot()) {
+      controls->autopilot = !controls->autopilot;
+      if (!controls->autopilot) devices.seed(session.last_input(), pedals, steer_max);
+      say(controls->autopilot ? "autopilot on" : "you have the controls");
+    }
+    if (c.was_pressed(Action::kRewind)) {
+      const double target = session.time_s() - 10.0;
+      while (!history.empty() && history.back().simulator.t_s > target + 1e-9) history.pop_back();
+      session.restore(history.empty() ? start : history.back());
+      next_snapshot_s = std::floor(session.time_s() + 1e-9) + 1.0;
+      pacer.resync();
+      say(fmt::format("rewound to {:.0f} s", session.time_s()));
+    }
+    if (c.was_pressed(Action::kRestart)) {
+      history.clear();
+      session.restore(start);
+      next_snapshot_s = 1.0;
+      pacer.resync();
+      say("restarted");
+    }
+  };
   while (!quit) {
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
       ImGui_ImplSDL2_ProcessEvent(&ev);
+      devices.handle_event(ev);
       if (ev.type == SDL_QUIT) quit = true;
-      if (ev.type == SDL_KEYDOWN || ev.type == SDL_KEYUP) {
-        const bool down = ev.type == SDL_KEYDOWN;
+      if (ev.type == SDL_KEYDOWN && !ev.key.repeat) {
         const SDL_Keycode k = ev.key.keysym.sym;
-        keys.set(k, down);
-        if (!down || ev.key.repeat) continue;
-        if (k == SDLK_ESCAPE || k == SDLK_q) quit = true;
-        if (k == SDLK_p || k == SDLK_SPACE) pacer.set_paused(!pacer.paused());
-        if (k == SDLK_c) camera = static_cast<CameraMode>((static_cast<int>(camera) + 1) % 3);
-        if (k == SDLK_a && human.has_autopilot()) {
-          controls->autopilot = !controls->autopilot;
-          if (!controls->autopilot) keys.seed(session.last_input(), steer_max);
-          say(controls->autopilot ? "autopilot on" : "you have the controls");
-        }
+        if (k == SDLK_q) quit = true;
         if (k >= SDLK_1 && k <= SDLK_5) {
           const double scales[] = {0.25, 0.5, 1.0, 2.0, 4.0};
           pacer.set_time_scale(scales[k - SDLK_1]);
           say(fmt::format("time x{:g}", scales[k - SDLK_1]));
         }
-        if (k == SDLK_BACKSPACE || k == SDLK_r) {  // rewind by 10 s
-          const double target = session.time_s() - 10.0;
-          while (!history.empty() && history.back().simulator.t_s > target + 1e-9)
-            history.pop_back();
-          session.restore(history.empty() ? start : history.back());
-          next_snapshot_s = std::floor(session.time_s()) + 1.0;
-          pacer.resync();
-          say(fmt::format("rewound to {:.0f} s", session.time_s()));
-        }
-        if (k == SDLK_HOME) {
-          history.clear();
-          session.restore(start);
-          next_snapshot_s = 1.0;
-          pacer.resync();
-          say("restarted");
-        }
       }
     }
+    for (const input::Notice& n : devices.take_notices()) say(n.text);
+    if (pacer.paused()) act(devices.sample(0.0));  // the buttons still work while paused
     if (quit) break;
     switch (pacer.next()) {
       case sim::RealtimePacer::Action::kStep: {
@@ -319,9 +293,17 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           break;
         }
         const double dt = scenario.solver.frame_s;
-        controls->input = opt.script ? opt.script(session.time_s()) : keys.sample(dt, steer_max);
+        const input::Controls c = devices.sample(dt);
+        act(c);
+        if (quit) break;
+        controls->input = opt.script ? opt.script(session.time_s())
+                                     : input::to_driver_input(c, pedals, steer_max);
         const auto w0 = std::chrono::steady_clock::now();
         session.step();
+        // Force feedback: what the tyres put on the steering wheel, every frame.
+        devices.force_feedback().set_torque(
+            core::steering_torque_nm(model.def().steering_feel, model,
+                                     session.last_input().steer_wheel_rad, session.outputs()));
         physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         ++physics_frames;
         pacer.frame_done();
@@ -449,7 +431,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         dash.paused = pacer.paused();
         dash.autopilot = human.autopilot_active();
         dash.camera = camera_name(cam_mode);
-        dash.device = device;
+        dash.device = devices.active_name();
         dash.message = now < message_until ? message : "";
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
