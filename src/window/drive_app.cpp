@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <optional>
 
 #include "core/motor.hpp"
 #include "core/steering_torque.hpp"
@@ -22,6 +23,7 @@
 #include "input/controls.hpp"
 #include "input/devices.hpp"
 #include "input/input_map.hpp"
+#include "input/virtual_device.hpp"
 #include "io/batch.hpp"
 #include "io/csv.hpp"
 #include "io/timeseries_recorder.hpp"
@@ -207,6 +209,31 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   ps.frame_s = scenario.solver.frame_s;
   sim::RealtimePacer pacer(clock, ps);
 
+  // A virtual device moved by a fixed script: steering weaving slowly about the centre, the
+  // accelerator at 0.6 then 0.4, a touch of the brake (for tests of the whole input path).
+  std::optional<input::VirtualDevice> vdev;
+  if (opt.virtual_device == "wheel") vdev = input::VirtualDevice::wheel();
+  if (opt.virtual_device == "gamepad") vdev = input::VirtualDevice::gamepad();
+  const auto move_virtual = [&](double t) {
+    const auto raw = [](double share) {  // share of an axis's travel → raw value
+      return static_cast<Sint16>(std::lround(-32768.0 + std::clamp(share, 0.0, 1.0) * 65535.0));
+    };
+    const double steer = 0.08 * std::sin(0.35 * t);  // share of full right lock, ±
+    const double throttle = t < 20.0 ? 0.6 : 0.4, brake = t > 25.0 && t < 27.0 ? 0.3 : 0.0;
+    if (opt.virtual_device == "wheel") {
+      vdev->set_axis(0, raw(0.5 + 0.5 * steer));
+      vdev->set_axis(1, raw(brake > 0 ? 0.0 : throttle));
+      vdev->set_axis(2, raw(brake));
+    } else {
+      vdev->set_axis(SDL_CONTROLLER_AXIS_LEFTX, raw(0.5 + 0.5 * steer));
+      vdev->set_trigger(SDL_CONTROLLER_AXIS_TRIGGERRIGHT,
+                        static_cast<int>(std::lround((brake > 0 ? 0.0 : throttle) * 32767)));
+      vdev->set_trigger(SDL_CONTROLLER_AXIS_TRIGGERLEFT,
+                        static_cast<int>(std::lround(brake * 32767)));
+    }
+    SDL_JoystickUpdate();
+  };
+  if (vdev) move_virtual(0.0);
   input::DeviceManager devices(dev_opt);
   const input::PedalMap pedals;
   const double steer_max = input::steering_wheel_range_rad(model.steering());
@@ -293,6 +320,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           break;
         }
         const double dt = scenario.solver.frame_s;
+        if (vdev) move_virtual(session.time_s());
         const input::Controls c = devices.sample(dt);
         act(c);
         if (quit) break;

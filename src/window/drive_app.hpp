@@ -32,6 +32,9 @@ struct DriveOptions {
     CameraMode camera;
   };
   std::vector<Shot> screenshots;
+  /// A virtual SDL device (wheel or gamepad) attached at the start and moved by a fixed script
+  /// of time, read through the real input path (tests without hardware).
+  std::string virtual_device;
   /// Scripted input of a test: the input of the frame starting at t [s]; used instead of the
   /// devices when set.
   std::function<core::DriverInput(double)> script;

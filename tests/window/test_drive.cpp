@@ -22,7 +22,7 @@ namespace {
 const std::string kPaper = std::string(IWDSIM_SOURCE_DIR) + "/scenarios/paper-8x8-soil.yaml";
 
 std::string drive(const fs::path& out, const std::string& extra) {
-  return fmt::format("drive '{}' -o '{}' --fake-clock --width 640 --height 360 {}", kPaper,
+  return fmt::format("drive '{}' -o '{}' --fake-clock --width 400 --height 225 {}", kPaper,
                      out.string(), extra);
 }
 
@@ -52,21 +52,17 @@ class Env {
   std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
 };
 
-}  // namespace
-
-TEST(Drive, ReplayOfInputsReproducesTheDrive) {
-  const fs::path d = test::scratch("drive-replay");
-  // The autopilot drives (through the human driver's hand-over path) until 300 m.
+// Drives to 300 m with `extra` options, then replays its inputs.csv in batch: the same
+// timeseries.csv byte for byte. Returns the drive's summary.
+nlohmann::json drive_and_replay(const std::string& name, const std::string& extra) {
+  const fs::path d = test::scratch(name);
   const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
-  const auto r = test::iwdsim(drive(d / "drive", "--autopilot --set stop.distance_m=300"), d);
-  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  const auto r = test::iwdsim(drive(d / "drive", extra + " --set stop.distance_m=300"), d);
+  EXPECT_EQ(r.status, 0) << r.err << r.out;
   for (const char* f : {"summary.json", "timeseries.csv", "inputs.csv", "route.csv",
                         "requirements.csv", "report.html"})
     EXPECT_TRUE(fs::exists(d / "drive" / f)) << f;
-  const auto summary = nlohmann::json::parse(test::read_text(d / "drive" / "summary.json"));
-  EXPECT_EQ(summary["driver"], "human (keyboard)");
-  EXPECT_NEAR(summary["distance_m"].get<double>(), 300.0, 1.0);
-  // Replayed in batch: the same time series, byte for byte.
+  if (!fs::exists(d / "drive" / "summary.json")) return {};
   test::write_text(d / "replay.yaml", fmt::format(R"(
 vehicle: {0}/vehicles/paper-8x8.yaml
 route: {{ road: soil-compacted, length_m: 2000, seed: 1 }}
@@ -75,12 +71,35 @@ stop: {{ distance_m: 300 }}
 output: {{ rate_hz: 50 }}
 )",
                                                   IWDSIM_SOURCE_DIR));
-  const io::Scenario s = io::load_scenario(d / "replay.yaml", {});
-  io::run_batch(s, d / "replay");
+  io::run_batch(io::load_scenario(d / "replay.yaml", {}), d / "replay");
   const std::string a = test::read_text(d / "drive" / "timeseries.csv");
   EXPECT_GT(a.size(), 10000u);
   EXPECT_TRUE(a == test::read_text(d / "replay" / "timeseries.csv"))
       << "the replay of inputs.csv differs from the drive";
+  return nlohmann::json::parse(test::read_text(d / "drive" / "summary.json"));
+}
+
+}  // namespace
+
+// The autopilot drives, through the human driver's hand-over path.
+TEST(Drive, AutopilotDriveIsReproducedByItsInputs) {
+  const auto s = drive_and_replay("drive-autopilot", "--autopilot");
+  EXPECT_EQ(s.value("driver", ""), "human (keyboard)");
+  EXPECT_NEAR(s.value("distance_m", 0.0), 300.0, 1.0);
+}
+
+// A virtual SDL wheel (joystick API, generic input map) moved by a script.
+TEST(Drive, VirtualWheelDriveIsReproducedByItsInputs) {
+  const auto s = drive_and_replay("drive-wheel", "--input wheel --virtual wheel");
+  EXPECT_EQ(s.value("driver", ""), "human (wheel)");
+  EXPECT_NEAR(s.value("distance_m", 0.0), 300.0, 1.0);
+}
+
+// A virtual game controller (game-controller API, triggers) moved by a script.
+TEST(Drive, VirtualGamepadDriveIsReproducedByItsInputs) {
+  const auto s = drive_and_replay("drive-gamepad", "--input gamepad --virtual gamepad");
+  EXPECT_EQ(s.value("driver", ""), "human (gamepad)");
+  EXPECT_NEAR(s.value("distance_m", 0.0), 300.0, 1.0);
 }
 
 TEST(Drive, NoDisplayIsRefusedWithAHint) {

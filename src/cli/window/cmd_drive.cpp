@@ -26,6 +26,7 @@ struct DriveArgs {
   double quit_at_s = -1.0;
   std::vector<std::string> screenshots;  // T_S:CAMERA:FILE
   int width = 1280, height = 720;
+  std::string virtual_device;
 };
 
 window::CameraMode camera_mode(const std::string& name, const std::string& option) {
@@ -51,6 +52,7 @@ int do_drive(const DriveArgs& a) {
   o.fake_clock = a.fake_clock;
   o.quit_at_s = a.quit_at_s;
   o.width = a.width;
+  o.virtual_device = a.virtual_device;
   o.height = a.height;
   for (const auto& spec : a.screenshots) {
     const auto c1 = spec.find(':'), c2 = spec.find(':', c1 == std::string::npos ? c1 : c1 + 1);
@@ -85,6 +87,9 @@ void register_drive(CLI::App& app, int& status) {
   c->add_option("--quit-at-s", a->quit_at_s, "End at this simulated time (tests)")->group("");
   c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
   c->add_option("--width", a->width, "Window width")->group("");
+  c->add_option("--virtual", a->virtual_device, "Attach a scripted virtual wheel|gamepad (tests)")
+      ->check(CLI::IsMember({"wheel", "gamepad"}))
+      ->group("");
   c->add_option("--height", a->height, "Window height")->group("");
   c->callback([a, &status] { status = guarded([&] { return do_drive(*a); }); });
 }
