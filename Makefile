@@ -23,6 +23,12 @@ test: deps format-check
 	cmake --preset debug $(CMAKE_ARGS)
 	cmake --build --preset debug -j $(JOBS)
 	ctest --preset debug -j $(JOBS)
+	@echo "GUI-less build (IWDSIM_WINDOW=OFF: servers and campaigns build without SDL or OpenGL)"
+	cmake -S . -B build/nowindow -G Ninja -DCMAKE_BUILD_TYPE=Debug -DIWDSIM_WERROR=ON \
+	  -DIWDSIM_WINDOW=OFF -DBUILD_TESTING=OFF -DIWDSIM_BENCH=OFF
+	cmake --build build/nowindow -j $(JOBS)
+	./build/nowindow/src/iwdsim run scenarios/demo-8x8-open-loop.yaml -o build/nowindow/demo > /dev/null
+	./build/nowindow/src/iwdsim drive scenarios/paper-8x8-soil.yaml 2>&1 | grep -q "built without the window"
 
 test-asan: deps
 	cmake --preset asan -DIWDSIM_BENCH=OFF $(CMAKE_ARGS)

@@ -1,6 +1,8 @@
 // iwdsim command line (docs/interface.md): one executable, one sub-command per file in src/cli.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +17,20 @@ int main(int argc, char** argv) {
 #ifdef IWDSIM_WINDOW
   iwdsim::cli::register_drive(app, status);
   iwdsim::cli::register_devices(app, status);
+#else
+  // A build without the window says so, instead of not knowing the commands.
+  for (const char* name : {"drive", "devices"}) {
+    CLI::App* c = app.add_subcommand(name, "(not in this build: IWDSIM_WINDOW=OFF)");
+    c->allow_extras();
+    c->callback([&status, name] {
+      std::fprintf(stderr,
+                   "error: iwdsim %s: this iwdsim was built without the window (CMake option "
+                   "IWDSIM_WINDOW=OFF); rebuild with it on, or run the scenario in batch with "
+                   "`iwdsim run`\n",
+                   name);
+      status = iwdsim::cli::kExitBadInput;
+    });
+  }
 #endif
   try {
     app.parse(argc, argv);
