@@ -19,7 +19,10 @@ add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${IWDSIM_WERROR}>:-Werror>
   # GCC 12 reports false -Wrestrict on std::string concatenation at -O3 (GCC bug 105329).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  # ... and, under AddressSanitizer at -O2, false -Wmaybe-uninitialized inside libstdc++'s
+  # std::function as std::regex uses it.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${IWDSIM_SANITIZE}>>:-Wno-maybe-uninitialized>)
 if(IWDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
