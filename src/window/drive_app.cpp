@@ -470,6 +470,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         if (!shot_file.empty()) write_png(shot_file, w, h, Renderer::read_pixels(w, h));
         SDL_GL_SwapWindow(win->sdl());
         pacer.render_done();
+        // The first drawing compiles the shaders (about 0.1 s on llvmpipe): the schedule starts
+        // after it, so that the drive does not begin with late frames.
+        if (pacer.stats().renders == 1) pacer.resync();
         break;
       }
       case sim::RealtimePacer::Action::kIdle:

@@ -12,6 +12,7 @@
 
 #include "../cli/cli_fixture.hpp"
 #include "io/batch.hpp"
+#include "io/csv.hpp"
 #include "io/scenario.hpp"
 
 using namespace iwdsim;
@@ -119,4 +120,29 @@ TEST(Drive, OpenGlBelow33IsRefusedWithAHint) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("OpenGL"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iwdsim run"), std::string::npos) << r.err;
+}
+
+// Real key events through X: Xvfb, xdotool, the keyboard model, the pedal law, Escape to quit.
+TEST(Drive, KeyboardThroughXvfbDrivesAndEscapeQuits) {
+  const fs::path d = test::scratch("drive-x11-keys");
+  const Env env({{"SDL_VIDEODRIVER", "x11"}});
+  const std::string cmd = fmt::format(
+      "xvfb-run -a -s '-screen 0 1280x720x24' bash '{0}/tests/window/x11_keys.sh' '{1}' "
+      "'{0}/scenarios/paper-8x8-soil.yaml' '{2}' > '{2}.log' 2>&1",
+      IWDSIM_SOURCE_DIR, IWDSIM_EXE, (d / "out").string());
+  const int rc = std::system(cmd.c_str());
+  const std::string log = test::read_text(d / "out.log");
+  ASSERT_EQ(rc, 0) << log << test::read_text(d / "out.stderr");
+  EXPECT_NE(log.find("drive exit 0"), std::string::npos) << log;
+  io::Diagnostics diag;
+  const io::CsvTable t = io::read_csv(d / "out" / "inputs.csv", diag);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  int pressed = 0;
+  for (const auto& row : t.rows) pressed += row[1] > 0.5;  // h, the accelerator held
+  std::printf("%d of %zu frames with the accelerator above half\n", pressed, t.rows.size());
+  EXPECT_GE(pressed, 50);
+  ASSERT_FALSE(t.rows.empty());
+  EXPECT_EQ(t.rows.back()[1], 0.0);  // released before Escape
+  const auto s = nlohmann::json::parse(test::read_text(d / "out" / "summary.json"));
+  EXPECT_GT(s["distance_m"].get<double>(), 1.0);
 }
