@@ -43,6 +43,9 @@ void RealtimePacer::set_time_scale(double scale) {
 
 RealtimePacer::Action RealtimePacer::next(double idle_s) {
   const double now = clock_.now_s();
+  // Drawing a whole interval overdue goes first: physics slower than real time (a slow build,
+  // a high time scale) must not freeze the picture.
+  if (now >= next_render_ + 1.0 / s_.render_hz) return Action::kRender;
   if (!paused_) {
     const double due = due_s(stats_.frames);
     if (now >= due) {

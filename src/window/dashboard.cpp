@@ -163,7 +163,8 @@ void draw_dashboard(const DashboardData& d, int width, int height) {
     const float cw = static_cast<float>(d.t2_c.size() + 3) * 14 + 30;
     dl->AddRectFilled({cx, H - 170}, {cx + cw, H - 12}, kPanel, 6);
     text(dl, cx + 6, H - 166, kDim, "coolant °C");
-    const double lo = d.ambient_c - 5, hi = d.limit_c + 15;
+    const double lo = std::min(d.ambient_c, d.limit_c) - 5,
+                 hi = std::max(d.ambient_c, d.limit_c) + 15;
     const auto tbar = [&](float x, double t, ImU32 c) {
       bar(dl, x, H - 148, 10, mh, (t - lo) / (hi - lo), false, t > d.limit_c ? kRed : c);
     };

@@ -156,7 +156,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     std::unique_ptr<driver::AutoDriver> autopilot(dynamic_cast<driver::AutoDriver*>(a.release()));
     return std::make_unique<driver::HumanDriver>(device, controls, std::move(autopilot));
   });
-  const auto& human = dynamic_cast<const driver::HumanDriver&>(session.driver());
+  // The session's driver is replaced by a copy on every restore: look it up at each use.
+  const auto human = [&session]() -> const driver::HumanDriver& {
+    return dynamic_cast<const driver::HumanDriver&>(session.driver());
+  };
   const core::VehicleModel& model = session.model();
 
   Ghost ghost;
@@ -273,15 +276,21 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     if (c.was_pressed(Action::kPause)) pacer.set_paused(!pacer.paused());
     if (c.was_pressed(Action::kCamera))
       camera = static_cast<CameraMode>((static_cast<int>(camera) + 1) % 3);
-    if (c.was_pressed(Action::kAutopilot) && human.has_autopilot()) {
+    if (c.was_pressed(Action::kAutopilot) && human().has_autopilot()) {
       controls->autopilot = !controls->autopilot;
       if (!controls->autopilot) devices.seed(session.last_input(), pedals, steer_max);
       say(controls->autopilot ? "autopilot on" : "you have the controls");
     }
     if (c.was_pressed(Action::kRewind)) {
       const double target = session.time_s() - 10.0;
-      while (!history.empty() && history.back().simulator.t_s > target + 1e-9) history.pop_back();
-      session.restore(history.empty() ? start : history.back());
+      // Back to the latest snapshot at least 10 s ago; the oldest one kept is as far as it goes.
+      while (history.size() > 1 && history.back().simulator.t_s > target + 1e-9) history.pop_back();
+      const bool to_start = history.empty() || history.back().simulator.t_s > target + 1e-9;
+      if (to_start && !history.empty() && history.front().simulator.t_s > 1.0 + 1e-9)
+        session.restore(history.front());  // the start is no longer within reach
+      else
+        session.restore(to_start ? start : history.back());
+      route_s = 0.0;  // project afresh from the restored distance
       next_snapshot_s = std::floor(session.time_s() + 1e-9) + 1.0;
       pacer.resync();
       say(fmt::format("rewound to {:.0f} s", session.time_s()));
@@ -289,6 +298,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     if (c.was_pressed(Action::kRestart)) {
       history.clear();
       session.restore(start);
+      route_s = 0.0;
       next_snapshot_s = 1.0;
       pacer.resync();
       say("restarted");
@@ -327,7 +337,17 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         controls->input = opt.script ? opt.script(session.time_s())
                                      : input::to_driver_input(c, pedals, steer_max);
         const auto w0 = std::chrono::steady_clock::now();
-        session.step();
+        try {
+          session.step();
+        } catch (const core::NumericalError& e) {
+          // Keep what reproduces the failure: the inputs so far (a replay of inputs.csv).
+          inputs.commit();
+          std::fprintf(stderr,
+                       "error: numerical failure at t = %.6f s: %s\n  %s/inputs.csv holds the "
+                       "inputs up to here; replay it with `iwdsim run` to see the failure again\n",
+                       e.t_s, e.what(), opt.out.c_str());
+          return 3;
+        }
         // Force feedback: what the tyres put on the steering wheel, every frame.
         devices.force_feedback().set_torque(
             core::steering_torque_nm(model.def().steering_feel, model,
@@ -426,6 +446,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           dash.t2_c.clear();
           for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.t2_k(k)));
           dash.ambient_c = scenario.environment.ambient_c;
+          dash.limit_c = session.statistics().config().target_outlet_c;
         }
         dash.kwh_per_km = y.distance_m() > 1.0
                               ? (y.energy_j(core::kEMotorElec) / 3.6e6) / (y.distance_m() / 1e3)
@@ -457,7 +478,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         dash.late_frames = static_cast<long>(pacer.stats().late_frames);
         dash.frames = static_cast<long>(pacer.stats().frames);
         dash.paused = pacer.paused();
-        dash.autopilot = human.autopilot_active();
+        dash.autopilot = human().autopilot_active();
         dash.camera = camera_name(cam_mode);
         dash.device = devices.active_name();
         dash.message = now < message_until ? message : "";

@@ -63,11 +63,13 @@ RoadScene::RoadScene(const core::Route& route, RoadLook look)
 
 bool RoadScene::update(double s_m) {
   const double s = std::max(s_m, 0.0);
-  // Rebuilt when less than 300 m of road is left ahead, or the vehicle went back.
-  if (s >= built_from_ + look_.behind_m * 0.5 && s + 300.0 <= built_to_) return false;
-  double to = s + look_.ahead_m;
-  if (std::isfinite(route_.length_m())) to = std::min(to, route_.length_m() + 50.0);
-  geometry_.forget_before(std::max(0.0, s - 2.0 * look_.behind_m));
+  // Rebuilt when less than 300 m of road is left ahead (and the route goes on), or the vehicle
+  // went back. The geometry keeps what lies behind (48 bytes a metre), so that a rewind, a
+  // restart or a ghost behind can be drawn.
+  const double end = std::isfinite(route_.length_m()) ? route_.length_m() + 50.0 : 1e300;
+  if (s >= built_from_ + look_.behind_m * 0.5 && (s + 300.0 <= built_to_ || built_to_ >= end))
+    return false;
+  const double to = std::min(s + look_.ahead_m, end);
   build(std::max(0.0, s - look_.behind_m), std::max(to, s + 1.0));
   return true;
 }
