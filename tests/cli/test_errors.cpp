@@ -81,11 +81,11 @@ TEST(Errors, ScenarioProblemsAreAllReportedAtOnce) {
   const fs::path d = test::scratch("err-scenario");
   test::write_text(d / "s.yaml",
                    "vehicle: nowhere.yaml\nroute: { constant: { length_m: -1 } }\n"
-                   "driver: { type: human }\nsolver: { rtol: 2 }\nstop: { time_s: 1 }\n");
+                   "driver: { type: robot }\nsolver: { rtol: 2 }\nstop: { time_s: 1 }\n");
   const auto r = test::iwdsim("run '" + (d / "s.yaml").string() + "'", d);
   EXPECT_EQ(r.status, 2);
   for (const char* e : {"nowhere.yaml: found no readable file", "route.constant.length_m",
-                        "driver.type: found 'human'", "solver.rtol: found 2"})
+                        "driver.type: found 'robot'", "solver.rtol: found 2"})
     EXPECT_NE(r.err.find(e), std::string::npos) << e << " not in\n" << r.err;
 }
 

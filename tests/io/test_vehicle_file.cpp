@@ -107,6 +107,8 @@ TEST(VehicleFile, EveryListedKeyIsReadAndItsDefaultAccepted) {
     if (row.default_value == "required") continue;  // in the paper's file already
     if (row.key_path == "cooling.initial_c") value = "20";
     if (row.key_path == "steering.pole_x_from_rear_m") value = "0.77";
+    if (row.key_path == "steering_feel.saturation_slip") value = "0.24";
+    if (row.key_path == "cab.eye_x_from_rear_m") value = "5.4";
     if (row.key_path.rfind("motor.loss.map.", 0) == 0) continue;  // lists: below
     std::string path = row.key_path;
     if (path.rfind("axles[].", 0) == 0) path = "axles.0." + path.substr(8);
