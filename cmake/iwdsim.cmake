@@ -38,6 +38,14 @@ function(iwdsim_test_folder folder)
   if(folder STREQUAL "report")
     set(_serial TRUE)
   endif()
+  # Under the sanitizers, the window tests (and the iwdsim processes they start) do not check
+  # for leaks: Mesa's llvmpipe and EGL leave small allocations whose stacks LeakSanitizer's fast
+  # unwinder cannot follow into those libraries (they show only libubsan), so no suppression can
+  # name them, and the slow unwinder takes minutes inside llvmpipe. Every other test checks.
+  set(_env "")
+  if(IWDSIM_SANITIZE AND folder STREQUAL "window")
+    set(_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial})
+    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial} ENVIRONMENT "${_env}")
 endfunction()
