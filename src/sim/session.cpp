@@ -103,20 +103,7 @@ void Session::step(const core::DriverInput& in) {
   last_input_ = in;
   sim_->set_input(in);
   if (!observers_.empty()) {
-    bool evaluated = false;
-    FrameStart fs;
-    fs.index = frames_;
-    fs.t_s = sim_->time_s();
-    fs.frame_s = sim_->settings().frame_s;
-    fs.state = sim_->view();
-    fs.input = &last_input_;
-    fs.driver = driver_.get();
-    fs.outputs = [this, &evaluated]() -> const core::Outputs& {
-      if (!evaluated) sim_->evaluate(start_outputs_);
-      evaluated = true;
-      return start_outputs_;
-    };
-    for (FrameObserver* o : observers_) o->on_frame_start(fs);
+    notify_frame_start(&FrameObserver::on_frame_start);
   }
   sim_->step_frame(in);
   ++frames_;
@@ -132,6 +119,23 @@ void Session::step(const core::DriverInput& in) {
   for (FrameObserver* o : observers_) o->on_frame_end(fe);
   check_stop();
   wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+void Session::notify_frame_start(void (FrameObserver::*event)(const FrameStart&)) {
+  start_evaluated_ = false;
+  FrameStart fs;
+  fs.index = frames_;
+  fs.t_s = sim_->time_s();
+  fs.frame_s = sim_->settings().frame_s;
+  fs.state = sim_->view();
+  fs.input = &last_input_;
+  fs.driver = driver_.get();
+  fs.outputs = [this]() -> const core::Outputs& {  // evaluated once, for whoever asks first
+    if (!start_evaluated_) sim_->evaluate(start_outputs_);
+    start_evaluated_ = true;
+    return start_outputs_;
+  };
+  for (FrameObserver* o : observers_) (o->*event)(fs);
 }
 
 StopContext Session::stop_context() const {
@@ -158,20 +162,7 @@ RunResult Session::finish() {
   if (!observers_.empty()) {
     // The final state under the last input, as the recorder's last row.
     sim_->set_input(last_input_);
-    bool evaluated = false;
-    FrameStart fs;
-    fs.index = frames_;
-    fs.t_s = sim_->time_s();
-    fs.frame_s = sim_->settings().frame_s;
-    fs.state = sim_->view();
-    fs.input = &last_input_;
-    fs.driver = driver_.get();
-    fs.outputs = [this, &evaluated]() -> const core::Outputs& {
-      if (!evaluated) sim_->evaluate(start_outputs_);
-      evaluated = true;
-      return start_outputs_;
-    };
-    for (FrameObserver* o : observers_) o->on_finish(fs);
+    notify_frame_start(&FrameObserver::on_finish);
   }
   RunResult r;
   r.scenario_file = scenario_.file;

@@ -85,6 +85,8 @@ class Session {
 
  private:
   StopContext stop_context() const;
+  /// Shows the observers the frame that starts now (`event`: on_frame_start or on_finish).
+  void notify_frame_start(void (FrameObserver::*event)(const FrameStart&));
   void check_stop();
 
   Scenario scenario_;
@@ -97,7 +99,8 @@ class Session {
   std::vector<FrameObserver*> observers_;
   std::vector<double> y0_;
   core::Outputs outputs_;
-  core::Outputs start_outputs_;  // scratch of FrameStart::outputs
+  core::Outputs start_outputs_;   // scratch of FrameStart::outputs
+  bool start_evaluated_ = false;  // start_outputs_ holds this frame start's outputs
   core::DriverInput last_input_;
   long frames_ = 0;
   std::string stop_reason_;
