@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "core/motor.hpp"
@@ -17,43 +19,47 @@ namespace {
 
 /// Rows of prefix sums (time, then one running integral per quantity), addressed by an absolute
 /// row number; rows older than the longest window are dropped, so memory is window-bounded.
+/// Rows live in fixed-size chunks held by shared ownership and never change once written, so a
+/// copy (a session snapshot) shares every chunk with the original; the one chunk still being
+/// filled is cloned by whichever copy writes into it next while the other holds it.
 class PrefixRing {
  public:
   explicit PrefixRing(std::size_t stride) : stride_(stride) {}
   void push(const std::vector<double>& row) {
-    if (size_ == capacity_) grow();
-    const std::size_t slot = (head_ + size_) % capacity_;
-    std::copy(row.begin(), row.end(), buf_.begin() + static_cast<std::ptrdiff_t>(slot * stride_));
+    const std::uint64_t abs = end();
+    const std::size_t in_chunk = static_cast<std::size_t>(abs % kChunkRows);
+    if (in_chunk == 0) {
+      chunks_.push_back(std::make_shared<std::vector<double>>(kChunkRows * stride_));
+    } else if (chunks_.back().use_count() > 1) {
+      chunks_.back() = std::make_shared<std::vector<double>>(*chunks_.back());
+    }
+    std::copy(row.begin(), row.end(),
+              chunks_.back()->begin() + static_cast<std::ptrdiff_t>(in_chunk * stride_));
     ++size_;
   }
   /// Row with absolute number `abs` (first_ <= abs < first_ + size_).
   const double* row(std::uint64_t abs) const {
-    const std::size_t slot = (head_ + static_cast<std::size_t>(abs - first_)) % capacity_;
-    return buf_.data() + slot * stride_;
+    const std::size_t c = static_cast<std::size_t>(abs / kChunkRows - first_chunk_);
+    return chunks_[c]->data() + static_cast<std::size_t>(abs % kChunkRows) * stride_;
   }
   void pop_front() {
-    head_ = (head_ + 1) % capacity_;
     --size_;
     ++first_;
+    if (first_ / kChunkRows > first_chunk_) {  // the first chunk holds no live row any more
+      chunks_.pop_front();
+      ++first_chunk_;
+    }
   }
   std::uint64_t first() const { return first_; }
   std::uint64_t end() const { return first_ + size_; }
 
  private:
-  void grow() {
-    const std::size_t cap = capacity_ == 0 ? 1024 : capacity_ * 2;
-    std::vector<double> nb(cap * stride_);
-    for (std::size_t i = 0; i < size_; ++i) {
-      const double* r = row(first_ + i);
-      std::copy(r, r + stride_, nb.begin() + static_cast<std::ptrdiff_t>(i * stride_));
-    }
-    buf_.swap(nb);
-    head_ = 0;
-    capacity_ = cap;
-  }
+  static constexpr std::uint64_t kChunkRows = 1024;
   std::size_t stride_;
-  std::vector<double> buf_;
-  std::size_t capacity_ = 0, head_ = 0, size_ = 0;
+  std::deque<std::shared_ptr<std::vector<double>>> chunks_;  ///< chunk i: rows from
+                                                             ///< (first_chunk_ + i) · kChunkRows
+  std::uint64_t first_chunk_ = 0;
+  std::size_t size_ = 0;
   std::uint64_t first_ = 0;
 };
 

@@ -317,3 +317,51 @@ TEST(DutyAnalyzer, RejectsWrongMotorCountAndStandingTime) {
   a.add(f);
   EXPECT_THROW(a.add(f), std::invalid_argument);
 }
+
+// A copy (what a session snapshot holds) shares the stored rows with the original; each must
+// go on as if it had been fed its own sequence from the start, whatever the other one adds.
+TEST(DutyAnalyzer, CopiesTakenMidRunAreIndependent) {
+  const ia::Config c = two_motor_config({2.0, 10.0, 25.0});
+  const Duty a = random_duty(3000, true, 7), b = random_duty(3000, true, 8);
+  const std::size_t split = 1500;  // inside a block of stored rows, not at its start
+  Duty first_a = a, then_b = a;
+  then_b.m.resize(split);
+  then_b.t.resize(split);
+  then_b.dt.resize(split);
+  for (std::size_t i = split; i < b.t.size(); ++i) {  // b's values, continuing a's clock
+    then_b.t.push_back(then_b.t.back() + b.dt[i]);
+    then_b.dt.push_back(b.dt[i]);
+    then_b.m.push_back(b.m[i]);
+  }
+  ia::DutyAnalyzer live(c);
+  ia::FrameSample f;
+  f.t2_c = {40.0, 40.0};
+  auto feed = [&f](ia::DutyAnalyzer& an, const Duty& d, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      f.t_s = d.t[i];
+      f.dt_s = d.dt[i];
+      f.motors = d.m[i];
+      an.add(f);
+    }
+  };
+  feed(live, first_a, 0, split);
+  ia::DutyAnalyzer copy = live;
+  for (std::size_t i = split; i < first_a.t.size(); ++i) {  // interleaved, as a drive goes
+    feed(live, first_a, i, i + 1);
+    feed(copy, then_b, i, i + 1);
+  }
+  const ia::Results ra = analyse(c, first_a), rb = analyse(c, then_b);
+  const ia::Results la = live.finish(), cb = copy.finish();
+  for (std::size_t m = 0; m < 2; ++m) {
+    for (std::size_t w = 0; w < 3; ++w) {
+      EXPECT_EQ(la.motors[m].windows[w].max_rms_torque_nm,
+                ra.motors[m].windows[w].max_rms_torque_nm);
+      EXPECT_EQ(cb.motors[m].windows[w].max_rms_torque_nm,
+                rb.motors[m].windows[w].max_rms_torque_nm);
+      EXPECT_EQ(cb.motors[m].windows[w].max_mean_loss_w, rb.motors[m].windows[w].max_mean_loss_w);
+    }
+    EXPECT_EQ(la.motors[m].rms_torque_nm, ra.motors[m].rms_torque_nm);
+    EXPECT_EQ(cb.motors[m].rms_torque_nm, rb.motors[m].rms_torque_nm);
+  }
+  EXPECT_NE(la.motors[0].rms_torque_nm, cb.motors[0].rms_torque_nm);  // they did diverge
+}
