@@ -241,6 +241,8 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   const input::PedalMap pedals;
   const double steer_max = input::steering_wheel_range_rad(model.steering());
   CameraMode camera = opt.camera;
+  const char* video_driver = SDL_GetCurrentVideoDriver();
+  const bool offscreen = video_driver && std::string_view(video_driver) == "offscreen";
   std::deque<sim::Session::Snapshot> history;  // one a second, the last 20 s
   const sim::Session::Snapshot start = session.snapshot();
   double next_snapshot_s = 1.0;
@@ -490,6 +492,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!shot_file.empty()) write_png(shot_file, w, h, Renderer::read_pixels(w, h));
         SDL_GL_SwapWindow(win->sdl());
+        // A swap of SDL's offscreen (EGL pbuffer) surface does not complete the frame: without
+        // this, Mesa queues every frame's commands and the process grows by tens of MB a second.
+        if (offscreen) glFinish();
         pacer.render_done();
         // The first drawing compiles the shaders (about 0.1 s on llvmpipe): the schedule starts
         // after it, so that the drive does not begin with late frames.
