@@ -7,6 +7,9 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
+#include <sys/resource.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +18,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "core/motor.hpp"
 #include "core/steering_torque.hpp"
@@ -141,7 +145,51 @@ struct Ghost {
 
 }  // namespace
 
+namespace {
+
+/// The q-quantile of `v` (nearest rank) [same unit]; 0 for an empty list.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+  const auto it = v.begin() + static_cast<std::ptrdiff_t>(std::min(k, v.size() - 1));
+  std::nth_element(v.begin(), it, v.end());
+  return *it;
+}
+
+/// The pacing and drawing figures of a drive (the soak benchmark's, docs/drive.md).
+void write_drive_stats(const fs::path& file, const sim::PacerStats& p,
+                       const std::vector<double>& render_ms, const std::vector<double>& physics_ms,
+                       double first_frame_s, double loop_wall_s) {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                       1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  nlohmann::ordered_json j;
+  j["wall_s"] = loop_wall_s;
+  j["physics_frames"] = p.frames;
+  j["late_frames"] = p.late_frames;
+  j["resyncs"] = p.resyncs;
+  j["max_lag_ms"] = 1e3 * p.max_lag_s;
+  j["renders"] = p.renders;
+  j["render_hz"] = loop_wall_s > 0 ? static_cast<double>(p.renders) / loop_wall_s : 0.0;
+  j["render_ms_median"] = quantile(render_ms, 0.5);
+  j["render_ms_p99"] = quantile(render_ms, 0.99);
+  j["render_ms_max"] = quantile(render_ms, 1.0);
+  j["physics_ms_median"] = quantile(physics_ms, 0.5);
+  j["physics_ms_p99"] = quantile(physics_ms, 0.99);
+  j["first_frame_s"] = first_frame_s;
+  j["cpu_s"] = cpu_s;  // the whole process, all threads (llvmpipe draws on its own threads)
+  j["cpu_share_of_one_core"] = loop_wall_s > 0 ? cpu_s / loop_wall_s : 0.0;
+  j["max_rss_mb"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+  io::AtomicFile f(file);
+  f.stream() << j.dump(2) << "\n";
+  f.commit();
+}
+
+}  // namespace
+
 int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
+  const auto started = std::chrono::steady_clock::now();
   sim::Scenario scenario = scenario_in;
   scenario.stop.open_end = true;  // endless routes and no stop rule: the person ends the drive
   // The person's controls, and the automatic driver to hand them to.
@@ -253,6 +301,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   std::string message;
   double message_until = 0.0;
   double fps = 0.0, last_render_wall = clock.now_s();
+  std::vector<double> render_ms, physics_ms;  // wall time of each drawing and physics frame
+  double first_frame_s = -1.0;  // wall time from the call to the first picture shown [s]
+  const auto loop_started = std::chrono::steady_clock::now();
   // Route plan for the map: the first 5 km (or the whole route).
   DashboardData dash;
   {
@@ -354,7 +405,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         devices.force_feedback().set_torque(
             core::steering_torque_nm(model.def().steering_feel, model,
                                      session.last_input().steer_wheel_rad, session.outputs()));
-        physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        const double step_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        physics_s += step_s;
+        if (!opt.stats.empty()) physics_ms.push_back(1e3 * step_s);
         ++physics_frames;
         pacer.frame_done();
         if (session.time_s() >= next_snapshot_s - 1e-9) {
@@ -366,6 +420,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         break;
       }
       case sim::RealtimePacer::Action::kRender: {
+        const auto r0 = std::chrono::steady_clock::now();
         int w = 0, h = 0;
         win->size(w, h);
         const core::StateView y = session.state();
@@ -495,6 +550,12 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         // A swap of SDL's offscreen (EGL pbuffer) surface does not complete the frame: without
         // this, Mesa queues every frame's commands and the process grows by tens of MB a second.
         if (offscreen) glFinish();
+        {
+          const auto r1 = std::chrono::steady_clock::now();
+          render_ms.push_back(std::chrono::duration<double, std::milli>(r1 - r0).count());
+          if (render_ms.size() == 1)
+            first_frame_s = std::chrono::duration<double>(r1 - started).count();
+        }
         pacer.render_done();
         // The first drawing compiles the shaders (about 0.1 s on llvmpipe): the schedule starts
         // after it, so that the drive does not begin with late frames.
@@ -506,6 +567,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     }
   }
 
+  if (!opt.stats.empty())
+    write_drive_stats(
+        opt.stats, pacer.stats(), render_ms, physics_ms, first_frame_s,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_started).count());
   // The run's files, as `iwdsim run` writes them, and inputs.csv.
   sim::RunResult r = session.finish();
   r.solver.wall_s = physics_s;

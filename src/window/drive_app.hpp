@@ -25,6 +25,8 @@ struct DriveOptions {
   // For tests and demonstrations.
   bool fake_clock = false;  ///< one physics frame per loop iteration, as fast as it goes
   double quit_at_s = -1.0;  ///< end the drive at this simulated time [s] (< 0: never)
+  /// Pacing and drawing figures written here at the end (JSON; the soak benchmark's).
+  std::filesystem::path stats;
   /// Screenshots (simulated time [s], PNG file, camera), taken at the first drawing after it.
   struct Shot {
     double t_s;

@@ -24,6 +24,7 @@ struct DriveArgs {
   // For tests and demonstrations (hidden in --help).
   bool fake_clock = false;
   double quit_at_s = -1.0;
+  std::string stats;
   std::vector<std::string> screenshots;  // T_S:CAMERA:FILE
   int width = 1280, height = 720;
   std::string virtual_device;
@@ -51,6 +52,7 @@ int do_drive(const DriveArgs& a) {
   o.autopilot = a.autopilot;
   o.fake_clock = a.fake_clock;
   o.quit_at_s = a.quit_at_s;
+  o.stats = a.stats;
   o.width = a.width;
   o.virtual_device = a.virtual_device;
   o.height = a.height;
@@ -85,6 +87,8 @@ void register_drive(CLI::App& app, int& status) {
   c->add_flag("--fake-clock", a->fake_clock, "One frame per loop, as fast as it goes (tests)")
       ->group("");
   c->add_option("--quit-at-s", a->quit_at_s, "End at this simulated time (tests)")->group("");
+  c->add_option("--stats", a->stats, "Write pacing and drawing figures here (JSON; benchmarks)")
+      ->group("");
   c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
   c->add_option("--width", a->width, "Window width")->group("");
   c->add_option("--virtual", a->virtual_device, "Attach a scripted virtual wheel|gamepad (tests)")
