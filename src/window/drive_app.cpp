@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
-#include <imgui_impl_sdl.h>
 #include <sys/resource.h>
 
 #include <nlohmann/json.hpp>
@@ -14,11 +13,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 #include "core/motor.hpp"
 #include "core/steering_torque.hpp"
@@ -43,7 +46,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The window, its OpenGL 3.3 core context and Dear ImGui; torn down in reverse order.
+/// The window and its OpenGL 3.3 core context (current on no thread until the painter takes
+/// it); torn down in reverse order.
 class Window {
  public:
   Window(int width, int height, const std::string& title) {
@@ -70,21 +74,10 @@ class Window {
       throw Unavailable(fmt::format("OpenGL {}.{} on this display; the window needs 3.3",
                                     epoxy_gl_version() / 10, epoxy_gl_version() % 10));
     SDL_GL_MakeCurrent(win_, ctx_);
-    SDL_GL_SetSwapInterval(0);  // the pacer paces; no vsync headless anyway
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;
-    ImGui::StyleColorsDark();
-    ImGui_ImplSDL2_InitForOpenGL(win_, ctx_);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    imgui_ = true;
+    SDL_GL_SetSwapInterval(0);          // the pacer paces; no vsync headless anyway
+    SDL_GL_MakeCurrent(win_, nullptr);  // the context belongs to the painter's thread
   }
   ~Window() {
-    if (imgui_) {
-      ImGui_ImplOpenGL3_Shutdown();
-      ImGui_ImplSDL2_Shutdown();
-      ImGui::DestroyContext();
-    }
     if (ctx_) SDL_GL_DeleteContext(ctx_);
     if (win_) SDL_DestroyWindow(win_);
     if (sdl_) SDL_Quit();
@@ -92,6 +85,7 @@ class Window {
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
   SDL_Window* sdl() const { return win_; }
+  SDL_GLContext gl() const { return ctx_; }
   void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_, &w, &h); }
 
   struct Unavailable : std::runtime_error {
@@ -99,7 +93,7 @@ class Window {
   };
 
  private:
-  bool sdl_ = false, imgui_ = false;
+  bool sdl_ = false;
   SDL_Window* win_ = nullptr;
   SDL_GLContext ctx_ = nullptr;
 };
@@ -147,6 +141,186 @@ struct Ghost {
 
 namespace {
 
+/// Dear ImGui as a drawing layer over OpenGL (the dashboard takes no mouse or keyboard input).
+class ImGuiLayer {
+ public:
+  ImGuiLayer() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~ImGuiLayer() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+  }
+  ImGuiLayer(const ImGuiLayer&) = delete;
+  ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+};
+
+/// One picture: everything the drawing needs, copied from the session when the picture is
+/// asked for, so that the physics goes on while it is drawn.
+struct Picture {
+  double route_s_m = 0.0;  ///< the vehicle's place along the route [m]
+  VehiclePose pose;
+  std::optional<VehiclePose> ghost;
+  CameraMode camera = CameraMode::kDriver;
+  fs::path shot;  ///< a PNG of this picture is written here (empty: none)
+  DashboardData dash;
+};
+
+/// Draws pictures on a thread of its own, which holds the window's OpenGL context while it
+/// runs: a drawing slower than a physics frame (software rendering takes tens of milliseconds)
+/// delays no frame. A picture posted while another still waits replaces it: the latest state is
+/// the one worth drawing (docs/drive.md, Real time).
+class Painter {
+ public:
+  /// Starts the thread; returns once the shaders are built (rethrows their failure).
+  /// `finish_each`: wait for each picture to be complete (SDL's offscreen surface needs it).
+  Painter(const Window& win, const core::VehicleModel& model, const core::Route& route,
+          RoadLook look, bool finish_each)
+      : win_(win), model_(model), finish_each_(finish_each) {
+    thread_ = std::thread([this, &route, look] { run(route, look); });
+    std::unique_lock lk(m_);
+    cv_.wait(lk, [this] { return ready_ || error_; });
+    if (error_) {
+      lk.unlock();
+      thread_.join();
+      std::rethrow_exception(error_);
+    }
+  }
+  ~Painter() { stop(); }
+  Painter(const Painter&) = delete;
+  Painter& operator=(const Painter&) = delete;
+
+  /// Hands a picture over; with `wait`, returns once it is drawn (and its PNG written).
+  /// Rethrows a failure of the drawing thread.
+  void post(Picture p, bool wait) {
+    std::unique_lock lk(m_);
+    if (error_) std::rethrow_exception(error_);
+    if (pending_) ++figures_.replaced;
+    pending_ = std::move(p);
+    const std::uint64_t ticket = ++posted_;
+    cv_.notify_all();
+    if (!wait) return;
+    cv_.wait(lk, [&] { return drawn_ >= ticket || error_; });
+    if (error_) std::rethrow_exception(error_);
+  }
+  /// Draws what is still waiting, stops the thread and rethrows a failure of the drawing.
+  void finish() {
+    stop();
+    std::lock_guard lk(m_);
+    if (error_) std::rethrow_exception(error_);
+  }
+
+  struct Figures {
+    std::vector<double> render_ms;  ///< wall time of each picture, drawing to swap [ms]
+    std::chrono::steady_clock::time_point first_shown{};  ///< the first picture's swap
+    std::int64_t replaced = 0;  ///< pictures replaced before they were drawn
+  };
+  Figures figures() const {
+    std::lock_guard lk(m_);
+    return figures_;
+  }
+
+ private:
+  void stop() {
+    {
+      std::lock_guard lk(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  void run(const core::Route& route, RoadLook look) {
+    try {
+      if (SDL_GL_MakeCurrent(win_.sdl(), win_.gl()) != 0)
+        throw std::runtime_error(fmt::format("cannot draw: {}", SDL_GetError()));
+      Renderer renderer(model_);
+      RoadScene road(route, look);
+      ImGuiLayer imgui;
+      {
+        std::lock_guard lk(m_);
+        ready_ = true;
+      }
+      cv_.notify_all();
+      for (;;) {
+        Picture p;
+        std::uint64_t ticket = 0;
+        {
+          std::unique_lock lk(m_);
+          cv_.wait(lk, [this] { return stop_ || pending_.has_value(); });
+          if (!pending_) break;
+          p = std::move(*pending_);
+          pending_.reset();
+          ticket = posted_;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        draw(p, renderer, road);
+        const auto t1 = std::chrono::steady_clock::now();
+        {
+          std::lock_guard lk(m_);
+          drawn_ = ticket;
+          if (figures_.render_ms.empty()) figures_.first_shown = t1;
+          figures_.render_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        }
+        cv_.notify_all();
+      }
+    } catch (...) {
+      std::lock_guard lk(m_);
+      error_ = std::current_exception();
+    }
+    cv_.notify_all();
+    SDL_GL_MakeCurrent(win_.sdl(), nullptr);
+  }
+
+  void draw(Picture& p, Renderer& renderer, RoadScene& road) {
+    int w = 0, h = 0;
+    win_.size(w, h);
+    const bool changed = road.update(p.route_s_m);
+    const Camera cam = make_camera(p.camera, p.pose, model_, w, h);
+    renderer.draw(cam, road, changed, p.pose, p.ghost ? &*p.ghost : nullptr,
+                  p.camera != CameraMode::kDriver, w, h);
+    const auto now = std::chrono::steady_clock::now();
+    const double since_s = std::chrono::duration<double>(now - last_drawn_).count();
+    if (drawn_any_ && since_s > 0) fps_ = fps_ > 0 ? 0.9 * fps_ + 0.1 / since_s : 1.0 / since_s;
+    last_drawn_ = now;
+    drawn_any_ = true;
+    p.dash.render_fps = fps_;
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+    io.DeltaTime = fps_ > 0 ? static_cast<float>(1.0 / fps_) : 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    draw_dashboard(p.dash, w, h);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!p.shot.empty()) write_png(p.shot, w, h, Renderer::read_pixels(w, h));
+    SDL_GL_SwapWindow(win_.sdl());
+    // A swap of SDL's offscreen (EGL pbuffer) surface does not complete the frame: without
+    // this, Mesa queues every frame's commands and the process grows by tens of MB a second.
+    if (finish_each_) glFinish();
+  }
+
+  const Window& win_;
+  const core::VehicleModel& model_;
+  const bool finish_each_;
+  std::thread thread_;
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  bool ready_ = false, stop_ = false;
+  std::exception_ptr error_;
+  std::optional<Picture> pending_;
+  std::uint64_t posted_ = 0, drawn_ = 0;
+  Figures figures_;
+  // The drawing thread's own.
+  double fps_ = 0.0;
+  bool drawn_any_ = false;
+  std::chrono::steady_clock::time_point last_drawn_{};
+};
+
 /// The q-quantile of `v` (nearest rank) [same unit]; 0 for an empty list.
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -158,8 +332,9 @@ double quantile(std::vector<double> v, double q) {
 
 /// The pacing and drawing figures of a drive (the soak benchmark's, docs/drive.md).
 void write_drive_stats(const fs::path& file, const sim::PacerStats& p,
-                       const std::vector<double>& render_ms, const std::vector<double>& physics_ms,
+                       const Painter::Figures& pictures, const std::vector<double>& physics_ms,
                        double first_frame_s, double loop_wall_s) {
+  const std::vector<double>& render_ms = pictures.render_ms;
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
@@ -170,8 +345,10 @@ void write_drive_stats(const fs::path& file, const sim::PacerStats& p,
   j["late_frames"] = p.late_frames;
   j["resyncs"] = p.resyncs;
   j["max_lag_ms"] = 1e3 * p.max_lag_s;
-  j["renders"] = p.renders;
-  j["render_hz"] = loop_wall_s > 0 ? static_cast<double>(p.renders) / loop_wall_s : 0.0;
+  j["pictures_asked"] = p.renders;
+  j["pictures_drawn"] = render_ms.size();
+  j["pictures_replaced"] = pictures.replaced;  // asked for while the previous was being drawn
+  j["render_hz"] = loop_wall_s > 0 ? static_cast<double>(render_ms.size()) / loop_wall_s : 0.0;
   j["render_ms_median"] = quantile(render_ms, 0.5);
   j["render_ms_p99"] = quantile(render_ms, 0.99);
   j["render_ms_max"] = quantile(render_ms, 1.0);
@@ -247,11 +424,13 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   io::InputsRecorder inputs(opt.out / "inputs.csv");
   session.add_observer(inputs);
 
-  Renderer renderer(model);
   RoadLook look;
   look.surface = scenario.road_surface;
   look.lane_width_m = scenario.lane_width_m;
-  RoadScene road(*scenario.route, look);
+  const char* video_driver = SDL_GetCurrentVideoDriver();
+  const bool offscreen = video_driver && std::string_view(video_driver) == "offscreen";
+  Painter painter(*win, model, *scenario.route, look, offscreen);
+  road::RouteGeometry plan(*scenario.route);  // the physics thread's own, for projections
 
   sim::SteadyClock steady;
   sim::FakeClock fake;
@@ -289,8 +468,6 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   const input::PedalMap pedals;
   const double steer_max = input::steering_wheel_range_rad(model.steering());
   CameraMode camera = opt.camera;
-  const char* video_driver = SDL_GetCurrentVideoDriver();
-  const bool offscreen = video_driver && std::string_view(video_driver) == "offscreen";
   std::deque<sim::Session::Snapshot> history;  // one a second, the last 20 s
   const sim::Session::Snapshot start = session.snapshot();
   double next_snapshot_s = 1.0;
@@ -300,25 +477,137 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   std::vector<DriveOptions::Shot> shots = opt.screenshots;
   std::string message;
   double message_until = 0.0;
-  double fps = 0.0, last_render_wall = clock.now_s();
-  std::vector<double> render_ms, physics_ms;  // wall time of each drawing and physics frame
-  double first_frame_s = -1.0;  // wall time from the call to the first picture shown [s]
+  std::vector<double> physics_ms;  // wall time of each physics frame [ms]
   const auto loop_started = std::chrono::steady_clock::now();
   // Route plan for the map: the first 5 km (or the whole route).
-  DashboardData dash;
+  std::vector<float> map_x, map_y;
   {
     road::RouteGeometry g(*scenario.route);
     const double len = std::min(
         std::isfinite(scenario.route->length_m()) ? scenario.route->length_m() : 5000.0, 5000.0);
     for (double s = 0; s <= len; s += 10.0) {
       const auto p = g.at(s);
-      dash.map_x.push_back(static_cast<float>(p.x_m));
-      dash.map_y.push_back(static_cast<float>(p.y_m));
+      map_x.push_back(static_cast<float>(p.x_m));
+      map_y.push_back(static_cast<float>(p.y_m));
     }
   }
   const auto say = [&](const std::string& m) {
     message = m;
     message_until = clock.now_s() + 2.0;
+  };
+
+  // What the next picture shows, from the session's present state.
+  const auto make_picture = [&]() -> Picture {
+    const core::StateView y = session.state();
+    const auto pr = plan.project(y.x_m(), y.y_m(), route_s > 0 ? route_s : y.distance_m(), 30.0);
+    route_s = pr.s_m;
+    const road::PlanPoint c = plan.at(route_s);
+    const core::RoadPoint rp = scenario.route->at(route_s);
+    Picture pic;
+    pic.route_s_m = route_s;
+    VehiclePose& pose = pic.pose;
+    pose.position = {y.x_m(), y.y_m(), c.z_m};
+    pose.yaw_rad = y.yaw_rad();
+    pose.pitch_rad = std::atan(rp.grade);
+    const core::Outputs& out = session.outputs();
+    const double dt_sim = session.time_s() - last_render_t;
+    last_render_t = session.time_s();
+    for (std::size_t i = 0; i < spin.size(); ++i) {
+      spin[i] = std::fmod(spin[i] + y.wheel_omega_radps(static_cast<int>(i)) * dt_sim, 2 * M_PI);
+      pose.wheel_steer_rad.push_back(out.wheel[i].steer_rad);
+      pose.wheel_spin_rad.push_back(spin[i]);
+    }
+    {
+      double gx, gy, gyaw, gs;
+      if (ghost.at(session.time_s(), gx, gy, gyaw, gs)) {
+        VehiclePose& g = pic.ghost.emplace();
+        g.position = {gx, gy, plan.at(gs).z_m};
+        g.yaw_rad = gyaw;
+        g.pitch_rad = std::atan(scenario.route->at(gs).grade);
+      }
+    }
+    pic.camera = camera;
+    for (auto it = shots.begin(); it != shots.end(); ++it)
+      if (session.time_s() >= it->t_s - 1e-9) {
+        pic.shot = it->file;
+        pic.camera = it->camera;
+        shots.erase(it);
+        break;
+      }
+    // Dashboard.
+    DashboardData& dash = pic.dash;
+    dash.map_x = map_x;
+    dash.map_y = map_y;
+    dash.time_s = session.time_s();
+    dash.speed_kmh = core::mps_to_kmh(y.speed_mps());
+    dash.max_speed_kmh = 10.0 * std::ceil(core::mps_to_kmh(model.def().motor.max_speed_radps /
+                                                           model.def().gear.ratio *
+                                                           model.def().tyre.rolling_radius_m) /
+                                          10.0);
+    dash.average_kmh = core::mps_to_kmh(session.statistics().running_average_mps());
+    dash.distance_m = y.distance_m();
+    dash.remaining_m = std::isfinite(scenario.route->length_m())
+                           ? std::max(0.0, scenario.route->length_m() - route_s)
+                           : -1.0;
+    dash.motors.clear();
+    for (std::size_t i = 0; i < model.wheels().size(); ++i) {
+      const auto& wi = model.wheels()[i];
+      if (wi.motor < 0) continue;
+      const auto& wo = out.wheel[i];
+      DashboardData::Motor m;
+      m.name = wi.name;
+      m.torque_nm = wo.motor_torque_nm;
+      m.limit_nm = core::motor_torque_limit_nm(model.def().motor, wo.motor_speed_radps);
+      m.power_kw = wo.motor_torque_nm * wo.motor_speed_radps / 1e3;
+      m.rpm = core::radps_to_rpm(wo.motor_speed_radps);
+      m.h = wo.h;
+      m.h_commanded = session.last_input().h;
+      m.mu = wo.mu;
+      m.use = wo.fz_n > 0 ? std::hypot(wo.fx_n, wo.fy_n) / (wo.mu * wo.fz_n) : 0.0;
+      dash.motors.push_back(m);
+    }
+    dash.cooling = y.has_cooling();
+    if (dash.cooling) {
+      dash.t1_c = core::k_to_c(y.t1_k());
+      dash.t3_c = core::k_to_c(y.t3_k());
+      dash.t4_c = core::k_to_c(y.t4_k());
+      dash.t2_c.clear();
+      for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.t2_k(k)));
+      dash.ambient_c = scenario.environment.ambient_c;
+      dash.limit_c = session.statistics().config().target_outlet_c;
+    }
+    dash.kwh_per_km = y.distance_m() > 1.0
+                          ? (y.energy_j(core::kEMotorElec) / 3.6e6) / (y.distance_m() / 1e3)
+                          : 0.0;
+    dash.vehicle_x = static_cast<float>(y.x_m());
+    dash.vehicle_y = static_cast<float>(y.y_m());
+    dash.vehicle_yaw = static_cast<float>(y.yaw_rad());
+    dash.ahead_k.clear();
+    dash.ahead_grade.clear();
+    for (double s = route_s; s < route_s + 300.0; s += 10.0) {
+      const core::RoadPoint a = scenario.route->at(s);
+      dash.ahead_k.push_back(static_cast<float>(a.curvature_per_m));
+      dash.ahead_grade.push_back(static_cast<float>(a.grade));
+    }
+    dash.h = session.last_input().h;
+    dash.brake = session.last_input().brake;
+    dash.steer_wheel_rad = session.last_input().steer_wheel_rad;
+    dash.steer_max_rad = steer_max;
+    // What the person feels: the tyres' torque on the steering wheel (an output only).
+    dash.steering_torque_nm = core::steering_torque_nm(model.def().steering_feel, model,
+                                                       session.last_input().steer_wheel_rad, out);
+    dash.physics_us_per_frame =
+        physics_frames ? 1e6 * physics_s / static_cast<double>(physics_frames) : 0.0;
+    const double now = clock.now_s();
+    dash.time_scale = pacer.time_scale();
+    dash.late_frames = static_cast<long>(pacer.stats().late_frames);
+    dash.frames = static_cast<long>(pacer.stats().frames);
+    dash.paused = pacer.paused();
+    dash.autopilot = human().autopilot_active();
+    dash.camera = camera_name(pic.camera);
+    dash.device = devices.active_name();
+    dash.message = now < message_until ? message : "";
+    return pic;
   };
 
   bool quit = false;
@@ -357,10 +646,13 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
       say("restarted");
     }
   };
+  // The first picture builds the shaders and fonts (about 0.1 s on llvmpipe): the schedule
+  // starts once it is on the screen, so that the drive does not begin with late frames.
+  painter.post(make_picture(), true);
+  pacer.resync();
   while (!quit) {
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
-      ImGui_ImplSDL2_ProcessEvent(&ev);
       devices.handle_event(ev);
       if (ev.type == SDL_QUIT) quit = true;
       if (ev.type == SDL_KEYDOWN && !ev.key.repeat) {
@@ -420,146 +712,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         break;
       }
       case sim::RealtimePacer::Action::kRender: {
-        const auto r0 = std::chrono::steady_clock::now();
-        int w = 0, h = 0;
-        win->size(w, h);
-        const core::StateView y = session.state();
-        const auto pr =
-            road.geometry().project(y.x_m(), y.y_m(), route_s > 0 ? route_s : y.distance_m(), 30.0);
-        route_s = pr.s_m;
-        const bool changed = road.update(route_s);
-        const road::PlanPoint c = road.centre(route_s);
-        const core::RoadPoint rp = scenario.route->at(route_s);
-        VehiclePose pose;
-        pose.position = {y.x_m(), y.y_m(), c.z_m};
-        pose.yaw_rad = y.yaw_rad();
-        pose.pitch_rad = std::atan(rp.grade);
-        const core::Outputs& out = session.outputs();
-        const double dt_sim = session.time_s() - last_render_t;
-        last_render_t = session.time_s();
-        for (std::size_t i = 0; i < spin.size(); ++i) {
-          spin[i] =
-              std::fmod(spin[i] + y.wheel_omega_radps(static_cast<int>(i)) * dt_sim, 2 * M_PI);
-          pose.wheel_steer_rad.push_back(out.wheel[i].steer_rad);
-          pose.wheel_spin_rad.push_back(spin[i]);
-        }
-        VehiclePose ghost_pose;
-        bool has_ghost = false;
-        {
-          double gx, gy, gyaw, gs;
-          if (ghost.at(session.time_s(), gx, gy, gyaw, gs)) {
-            ghost_pose.position = {gx, gy, road.centre(gs).z_m};
-            ghost_pose.yaw_rad = gyaw;
-            ghost_pose.pitch_rad = std::atan(scenario.route->at(gs).grade);
-            has_ghost = true;
-          }
-        }
-        CameraMode cam_mode = camera;
-        fs::path shot_file;
-        for (auto it = shots.begin(); it != shots.end(); ++it)
-          if (session.time_s() >= it->t_s - 1e-9) {
-            shot_file = it->file;
-            cam_mode = it->camera;
-            shots.erase(it);
-            break;
-          }
-        const Camera cam = make_camera(cam_mode, pose, model, w, h);
-        renderer.draw(cam, road, changed, pose, has_ghost ? &ghost_pose : nullptr,
-                      cam_mode != CameraMode::kDriver, w, h);
-        // Dashboard.
-        dash.time_s = session.time_s();
-        dash.speed_kmh = core::mps_to_kmh(y.speed_mps());
-        dash.max_speed_kmh = 10.0 * std::ceil(core::mps_to_kmh(model.def().motor.max_speed_radps /
-                                                               model.def().gear.ratio *
-                                                               model.def().tyre.rolling_radius_m) /
-                                              10.0);
-        dash.average_kmh = core::mps_to_kmh(session.statistics().running_average_mps());
-        dash.distance_m = y.distance_m();
-        dash.remaining_m = std::isfinite(scenario.route->length_m())
-                               ? std::max(0.0, scenario.route->length_m() - route_s)
-                               : -1.0;
-        dash.motors.clear();
-        for (std::size_t i = 0; i < model.wheels().size(); ++i) {
-          const auto& wi = model.wheels()[i];
-          if (wi.motor < 0) continue;
-          const auto& wo = out.wheel[i];
-          DashboardData::Motor m;
-          m.name = wi.name;
-          m.torque_nm = wo.motor_torque_nm;
-          m.limit_nm = core::motor_torque_limit_nm(model.def().motor, wo.motor_speed_radps);
-          m.power_kw = wo.motor_torque_nm * wo.motor_speed_radps / 1e3;
-          m.rpm = core::radps_to_rpm(wo.motor_speed_radps);
-          m.h = wo.h;
-          m.h_commanded = session.last_input().h;
-          m.mu = wo.mu;
-          m.use = wo.fz_n > 0 ? std::hypot(wo.fx_n, wo.fy_n) / (wo.mu * wo.fz_n) : 0.0;
-          dash.motors.push_back(m);
-        }
-        dash.cooling = y.has_cooling();
-        if (dash.cooling) {
-          dash.t1_c = core::k_to_c(y.t1_k());
-          dash.t3_c = core::k_to_c(y.t3_k());
-          dash.t4_c = core::k_to_c(y.t4_k());
-          dash.t2_c.clear();
-          for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.t2_k(k)));
-          dash.ambient_c = scenario.environment.ambient_c;
-          dash.limit_c = session.statistics().config().target_outlet_c;
-        }
-        dash.kwh_per_km = y.distance_m() > 1.0
-                              ? (y.energy_j(core::kEMotorElec) / 3.6e6) / (y.distance_m() / 1e3)
-                              : 0.0;
-        dash.vehicle_x = static_cast<float>(y.x_m());
-        dash.vehicle_y = static_cast<float>(y.y_m());
-        dash.vehicle_yaw = static_cast<float>(y.yaw_rad());
-        dash.ahead_k.clear();
-        dash.ahead_grade.clear();
-        for (double s = route_s; s < route_s + 300.0; s += 10.0) {
-          const core::RoadPoint a = scenario.route->at(s);
-          dash.ahead_k.push_back(static_cast<float>(a.curvature_per_m));
-          dash.ahead_grade.push_back(static_cast<float>(a.grade));
-        }
-        dash.h = session.last_input().h;
-        dash.brake = session.last_input().brake;
-        dash.steer_wheel_rad = session.last_input().steer_wheel_rad;
-        dash.steer_max_rad = steer_max;
-        // What the person feels: the tyres' torque on the steering wheel (an output only).
-        dash.steering_torque_nm = core::steering_torque_nm(
-            model.def().steering_feel, model, session.last_input().steer_wheel_rad, out);
-        dash.physics_us_per_frame =
-            physics_frames ? 1e6 * physics_s / static_cast<double>(physics_frames) : 0.0;
-        const double now = clock.now_s();
-        if (now > last_render_wall) fps = 0.9 * fps + 0.1 / (now - last_render_wall);
-        last_render_wall = now;
-        dash.render_fps = fps;
-        dash.time_scale = pacer.time_scale();
-        dash.late_frames = static_cast<long>(pacer.stats().late_frames);
-        dash.frames = static_cast<long>(pacer.stats().frames);
-        dash.paused = pacer.paused();
-        dash.autopilot = human().autopilot_active();
-        dash.camera = camera_name(cam_mode);
-        dash.device = devices.active_name();
-        dash.message = now < message_until ? message : "";
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplSDL2_NewFrame();
-        ImGui::NewFrame();
-        draw_dashboard(dash, w, h);
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        if (!shot_file.empty()) write_png(shot_file, w, h, Renderer::read_pixels(w, h));
-        SDL_GL_SwapWindow(win->sdl());
-        // A swap of SDL's offscreen (EGL pbuffer) surface does not complete the frame: without
-        // this, Mesa queues every frame's commands and the process grows by tens of MB a second.
-        if (offscreen) glFinish();
-        {
-          const auto r1 = std::chrono::steady_clock::now();
-          render_ms.push_back(std::chrono::duration<double, std::milli>(r1 - r0).count());
-          if (render_ms.size() == 1)
-            first_frame_s = std::chrono::duration<double>(r1 - started).count();
-        }
+        Picture pic = make_picture();
+        const bool wait = opt.fake_clock || !pic.shot.empty();
+        painter.post(std::move(pic), wait);
         pacer.render_done();
-        // The first drawing compiles the shaders (about 0.1 s on llvmpipe): the schedule starts
-        // after it, so that the drive does not begin with late frames.
-        if (pacer.stats().renders == 1) pacer.resync();
         break;
       }
       case sim::RealtimePacer::Action::kIdle:
@@ -567,10 +723,17 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     }
   }
 
-  if (!opt.stats.empty())
+  painter.finish();
+  if (!opt.stats.empty()) {
+    const Painter::Figures pictures = painter.figures();
+    const double first_s =
+        pictures.render_ms.empty()
+            ? -1.0
+            : std::chrono::duration<double>(pictures.first_shown - started).count();
     write_drive_stats(
-        opt.stats, pacer.stats(), render_ms, physics_ms, first_frame_s,
+        opt.stats, pacer.stats(), pictures, physics_ms, first_s,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_started).count());
+  }
   // The run's files, as `iwdsim run` writes them, and inputs.csv.
   sim::RunResult r = session.finish();
   r.solver.wall_s = physics_s;
