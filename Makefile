@@ -8,7 +8,7 @@ DEMO_OUT ?= out/demo
 # Extra configure options, e.g. CMAKE_ARGS=-DIWDSIM_BROWSER_TEST=OFF (README, Development).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-asan bench bench-compare validation demo format format-check clean
+.PHONY: all deps build test test-asan bench bench-compare bench-drive-soak validation demo format format-check clean
 
 all: build
 
@@ -39,6 +39,12 @@ bench: PRESET = release
 bench: build
 	./build/release/bench/bench_vehicle
 	./build/release/bench/bench_route
+
+# Real-time soak of `iwdsim drive` on llvmpipe (docs/drive.md): make bench-drive-soak [SOAK_S=600]
+SOAK_S ?= 600
+bench-drive-soak: PRESET = release
+bench-drive-soak: build
+	bash scripts/drive-soak.sh build/release/src/iwdsim $(SOAK_S)
 
 demo: PRESET = release
 demo: build
