@@ -58,19 +58,63 @@ float DialGeometry::angle_of(double kmh, double max_kmh) const {
   return static_cast<float>((225.0 - 240.0 * f) * kPi / 180.0);
 }
 
+namespace {
+
+// The instruments are laid out for a window at least this large [px]; a smaller one shows the
+// same layout scaled down, so that no panel falls off the edge.
+constexpr float kLayoutWidth = 1180.0f, kLayoutHeight = 600.0f;
+
+float layout_scale(int width, int height) {
+  return std::min(
+      {1.0f, static_cast<float>(width) / kLayoutWidth, static_cast<float>(height) / kLayoutHeight});
+}
+
+// The dial in layout pixels of a layout W × H.
+DialGeometry dial_in_layout(float W, float H) {
+  const float r = std::clamp(0.11f * std::min(W, H * 16.0f / 9.0f), 55.0f, 120.0f);
+  return {W * 0.5f, H - r - 18.0f, r};
+}
+
+void draw_layout(ImDrawList* dl, const DashboardData& d, float W, float H);
+
+}  // namespace
+
 DialGeometry speed_dial_geometry(int width, int height) {
-  const float r =
-      std::clamp(0.11f * static_cast<float>(std::min(width, height * 16 / 9)), 55.0f, 120.0f);
-  return {static_cast<float>(width) * 0.5f, static_cast<float>(height) - r - 18.0f, r};
+  const float s = layout_scale(width, height);
+  const DialGeometry g =
+      dial_in_layout(static_cast<float>(width) / s, static_cast<float>(height) / s);
+  return {g.cx * s, g.cy * s, g.radius * s};
 }
 
 void draw_dashboard(const DashboardData& d, int width, int height) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  const float W = static_cast<float>(width), H = static_cast<float>(height);
+  const float s = layout_scale(width, height);
+  const float W = static_cast<float>(width) / s, H = static_cast<float>(height) / s;
+  // Drawn at layout size, then every vertex (and the clip rectangle) scaled onto the window.
+  const int vtx0 = dl->VtxBuffer.Size, cmd0 = dl->CmdBuffer.Size;
+  dl->PushClipRect({0, 0}, {W, H}, false);
+  draw_layout(dl, d, W, H);
+  dl->PopClipRect();
+  if (s < 1.0f) {
+    for (int i = vtx0; i < dl->VtxBuffer.Size; ++i) {
+      dl->VtxBuffer[i].pos.x *= s;
+      dl->VtxBuffer[i].pos.y *= s;
+    }
+    for (int i = std::max(cmd0 - 1, 0); i < dl->CmdBuffer.Size; ++i) {
+      ImVec4& c = dl->CmdBuffer[i].ClipRect;
+      if (c.z > static_cast<float>(width) + 0.5f || c.w > static_cast<float>(height) + 0.5f)
+        c = ImVec4(c.x * s, c.y * s, c.z * s, c.w * s);
+    }
+  }
+}
+
+namespace {
+
+void draw_layout(ImDrawList* dl, const DashboardData& d, float W, float H) {
   const float fs = ImGui::GetFontSize();
 
   // Speed dial with the running average as a second, hollow marker.
-  const DialGeometry g = speed_dial_geometry(width, height);
+  const DialGeometry g = dial_in_layout(W, H);
   dl->AddCircleFilled({g.cx, g.cy}, g.radius + 8, kPanel, 48);
   for (int v = 0; v <= static_cast<int>(d.max_speed_kmh); v += 10) {
     const float a = g.angle_of(v, d.max_speed_kmh);
@@ -251,4 +295,5 @@ void draw_dashboard(const DashboardData& d, int width, int height) {
   if (!d.message.empty()) text_centred(dl, W / 2, 30, kAmber, d.message, fs * 1.4f);
 }
 
+}  // namespace
 }  // namespace iwdsim::window
