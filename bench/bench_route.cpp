@@ -87,7 +87,8 @@ void BM_WriteXodr10km(benchmark::State& state) {
   for (auto _ : state) {
     const iwdsim::road::StatisticalRoute route(road, 1, 1e4);
     iwdsim::road::RouteGeometry geo(route);
-    benchmark::DoNotOptimize(iwdsim::io::write_route_xodr(file, route, geo, 1e4, road.surface));
+    benchmark::DoNotOptimize(
+        iwdsim::io::write_route_xodr(file, route, geo, 1e4, {road.surface, road.lane_width_m}));
   }
   std::filesystem::remove(file);
 }

@@ -62,7 +62,7 @@ int run_route(const RouteOptions& o) {
   std::optional<io::XodrFit> fit;
   if (!o.xodr.empty()) {
     road::RouteGeometry fresh(route);
-    fit = io::write_route_xodr(o.xodr, route, fresh, o.length_m, def.surface);
+    fit = io::write_route_xodr(o.xodr, route, fresh, o.length_m, {def.surface, def.lane_width_m});
   }
 
   Sample k, g, mu, f;

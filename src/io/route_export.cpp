@@ -84,11 +84,13 @@ XodrRoad parse_road(const pugi::xml_node& rd) {
                            e.attribute("b").as_double(), e.attribute("c").as_double(),
                            e.attribute("d").as_double()});
   for (auto lane : rd.child("lanes").child("laneSection").child("right").children("lane"))
-    if (lane.attribute("id").as_int() == -1)
+    if (lane.attribute("id").as_int() == -1) {
+      r.lane_width_m = lane.child("width").attribute("a").as_double();
       for (auto m : lane.children("material"))
         r.materials.push_back({m.attribute("sOffset").as_double(),
                                m.attribute("friction").as_double(),
                                m.attribute("surface").as_string()});
+    }
   return r;
 }
 
@@ -132,10 +134,12 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
 }
 
 XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
-                         road::RouteGeometry& geometry, double length_m, const std::string& surface,
+                         road::RouteGeometry& geometry, double length_m, const XodrLanes& lanes,
                          double tolerance_m) {
   if (!(length_m > 0.0) || !std::isfinite(length_m))
     throw std::invalid_argument("write_route_xodr: length_m must be finite > 0");
+  if (!(lanes.lane_width_m > 0.0) || !std::isfinite(lanes.lane_width_m))
+    throw std::invalid_argument("write_route_xodr: lane_width_m must be finite > 0");
   // Curvature at 1 m nodes (and at the end).
   std::vector<double> s_nodes, k_nodes;
   for (double s = 0.0; s < length_m - 1e-9; s += 1.0) s_nodes.push_back(s);
@@ -239,8 +243,7 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
   }
   rd.append_child("lateralProfile");
 
-  auto lanes = rd.append_child("lanes");
-  auto lsec = lanes.append_child("laneSection");
+  auto lsec = rd.append_child("lanes").append_child("laneSection");
   lsec.append_attribute("s") = "0";
   auto add_lane = [&](pugi::xml_node side, int id) {
     auto lane = side.append_child("lane");
@@ -251,11 +254,11 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
     if (id == 0) return;
     auto w = lane.append_child("width");
     for (const char* k : {"sOffset", "a", "b", "c", "d"})
-      w.append_attribute(k) = std::string_view(k) == "a" ? "3.5" : "0";
+      w.append_attribute(k) = std::string_view(k) == "a" ? num(lanes.lane_width_m).c_str() : "0";
     for (double s0 = 0.0; s0 < length_m - 1e-9; s0 += 10.0) {
       auto m = lane.append_child("material");
       m.append_attribute("sOffset") = num(s0).c_str();
-      m.append_attribute("surface") = surface.c_str();
+      m.append_attribute("surface") = lanes.surface.c_str();
       m.append_attribute("friction") = num(route.at(s0).mu).c_str();
       m.append_attribute("roughness") = "0";
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/route.hpp"
+#include "road/road_def.hpp"
 #include "road/route_geometry.hpp"
 
 namespace iwdsim::io {
@@ -36,14 +37,21 @@ struct XodrFit {
   double max_position_error_m = 0.0;
 };
 
+/// The driving lanes of an exported road, one each side; from the road definition (its file's
+/// `surface` and `lane_width_m`).
+struct XodrLanes {
+  std::string surface = "asphalt";                 ///< material label of both lanes
+  double lane_width_m = road::kDefaultLaneWidthM;  ///< width of each lane [m], > 0
+};
+
 /// Writes an OpenDRIVE 1.6 file with one road of `length_m` [m]: plan view as line / arc / spiral
 /// records (each starting exactly on the integrated centre line, so errors do not accumulate),
 /// elevation as cubic records every 5 m (Hermite in z and dz/ds), and one driving lane each side
-/// (3.5 m) whose material friction is μ(s) every 10 m, with the road's surface label.
-/// Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure.
+/// (`lanes.lane_width_m` wide) whose material friction is μ(s) every 10 m, with the road's
+/// surface label. Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure.
 XodrFit write_route_xodr(const std::filesystem::path& file, const core::Route& route,
                          road::RouteGeometry& geometry, double length_m,
-                         const std::string& surface = "asphalt", double tolerance_m = 0.02);
+                         const XodrLanes& lanes = {}, double tolerance_m = 0.02);
 
 /// A road read back from an OpenDRIVE file (only what write_route_xodr writes).
 struct XodrRoad {
@@ -61,6 +69,7 @@ struct XodrRoad {
   std::vector<Geometry> plan;
   std::vector<Elevation> elevation;
   std::vector<Material> materials;  ///< of lane −1 (right), s from the road start
+  double lane_width_m = 0.0;        ///< constant width of lane −1 (right) [m]; 0 if none
   /// Centre-line point at `s_m`: heading is exact (quadratic in s on a spiral), position by
   /// 8-point Gauss–Legendre quadrature per 2 m (error < 1e-9 m).
   road::PlanPoint at(double s_m) const;

@@ -288,6 +288,7 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
       "{} road, {}, seed {}", road_name,
       std::isfinite(length) ? fmt::format("{:g} m", length) : std::string("endless"), s.seed);
   s.road_surface = def.surface;
+  s.lane_width_m = def.lane_width_m;
   return road::make_statistical_route(def, s.seed, length);
 }
 

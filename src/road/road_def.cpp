@@ -16,6 +16,14 @@ const ParamTable<RoadDef>& road_params() {
   static const ParamTable<D> t = {
       {.key = "harmonics", .unit = "-", .member = &D::harmonics, .range = Range::closed(4, 1024),
        .doc = "N, harmonics per random function (docs/model.md §6.1: 16…64)"},
+      // 2 m: below the narrowest lane of road-design guides (about 2.5 m on low-volume rural
+      // roads), still a one-vehicle soil or forest track; 10 m: above any marked lane (3.75 m on
+      // motorways), room for an unmarked hardstand track. Beyond either it is a slip of unit or of
+      // meaning (the whole road's width, not a lane's).
+      {.key = "lane_width_m", .unit = "m", .member = &D::lane_width_m,
+       .range = Range::closed(2.0, 10.0),
+       .doc = "width of each of the two driving lanes (drive view, OpenDRIVE export); 2 m: a "
+              "one-vehicle track, 10 m: an unmarked hardstand"},
       {.key = "mu_f_correlation", .unit = "-", .member = &D::mu_f_correlation,
        .range = Range::open(-1.0, 1.0),
        .doc = "Pearson correlation of μ and f at the same s; 0 = independent"},

@@ -64,11 +64,18 @@ struct GradeDef {
                              std::numeric_limits<double>::infinity(), 30.0};
 };
 
+/// Width of a driving lane where nothing else is given [m]: the road files' default, and the lane
+/// of a constant road or a route file, which have no road definition.
+inline constexpr double kDefaultLaneWidthM = 3.5;
+
 /// All statistics of one road type (one road description file, docs/model.md §6.2).
 struct RoadDef {
   std::string name = "unnamed";     ///< preset name, e.g. "soil-compacted"
   std::string surface = "asphalt";  ///< surface label, exported as OpenDRIVE lane material
   int harmonics = 64;  ///< N, harmonics per random function (docs/model.md §6.1: 16…64)
+  /// Width of each of the road's two driving lanes, one each way [m]: the drive's road ribbon
+  /// and the OpenDRIVE export. The statistics of the route do not depend on it.
+  double lane_width_m = kDefaultLaneWidthM;
   CurvatureDef curvature;
   GradeDef grade;
   BoundedDef mu{0.31, 0.85};  ///< maximum tyre–road friction μ_max [-]

@@ -15,6 +15,7 @@
 #include "core/simulator.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#include "road/road_def.hpp"
 
 namespace iwdsim::sim {
 
@@ -58,8 +59,12 @@ struct Scenario {
   core::VehicleDef vehicle;
   std::shared_ptr<const core::Route> route;
   std::string route_description;
+  /// How the road looks, not what it does: copied from the road definition of a generated
+  /// route (its road file's `surface` and `lane_width_m`, the one place they are given); a
+  /// constant road or a route file has no road definition and keeps these defaults. Not keys of
+  /// the scenario file.
   std::string road_surface = "asphalt";  ///< surface label of the road (how the window draws it)
-  double lane_width_m = 3.5;             ///< width of each of the road's two lanes [m]
+  double lane_width_m = road::kDefaultLaneWidthM;  ///< each of the road's two lanes [m]
   std::uint64_t seed = 1;
   DriverSpec driver;
   core::Environment environment;

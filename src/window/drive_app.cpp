@@ -200,10 +200,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   session.add_observer(inputs);
 
   Renderer renderer(model);
-  RoadLook look;
-  look.surface = scenario.road_surface;
-  look.lane_width_m = scenario.lane_width_m;
-  RoadScene road(*scenario.route, look);
+  RoadScene road(*scenario.route, road_look(scenario));
 
   sim::SteadyClock steady;
   sim::FakeClock fake;

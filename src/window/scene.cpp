@@ -39,6 +39,13 @@ void box(std::vector<Vertex>& v, glm::vec3 lo, glm::vec3 hi, glm::vec3 col) {
 
 }  // namespace
 
+RoadLook road_look(const sim::Scenario& scenario) {
+  RoadLook look;
+  look.surface = scenario.road_surface;
+  look.lane_width_m = scenario.lane_width_m;
+  return look;
+}
+
 glm::vec3 surface_colour(const std::string& surface, double mu, float& wet) {
   const float m = static_cast<float>(std::clamp(mu, 0.0, 1.2));
   if (surface == "soil") {

@@ -10,7 +10,9 @@
 
 #include "core/route.hpp"
 #include "core/vehicle_model.hpp"
+#include "road/road_def.hpp"
 #include "road/route_geometry.hpp"
+#include "sim/scenario.hpp"
 #include "window/gl_util.hpp"
 
 namespace iwdsim::window {
@@ -18,12 +20,16 @@ namespace iwdsim::window {
 /// How the road looks.
 struct RoadLook {
   std::string surface = "asphalt";  ///< asphalt | gravel | soil (others drawn as asphalt)
-  double lane_width_m = 3.5;        ///< two lanes, one each way [m]
-  double post_spacing_m = 50.0;     ///< roadside posts on both sides [m]
-  double behind_m = 150.0;          ///< road built behind the vehicle [m]
-  double ahead_m = 900.0;           ///< ... and ahead of it [m]
-  double step_m = 2.0;              ///< ribbon resolution along the road [m]
+  double lane_width_m = road::kDefaultLaneWidthM;  ///< two lanes, one each way [m]
+  double post_spacing_m = 50.0;                    ///< roadside posts on both sides [m]
+  double behind_m = 150.0;                         ///< road built behind the vehicle [m]
+  double ahead_m = 900.0;                          ///< ... and ahead of it [m]
+  double step_m = 2.0;                             ///< ribbon resolution along the road [m]
 };
+
+/// The look of the scenario's road: its surface and lane width (from the road file of a
+/// generated route), the rest at RoadLook's defaults.
+RoadLook road_look(const sim::Scenario& scenario);
 
 /// Base colour of a surface at friction μ, and its wetness share for the sheen.
 glm::vec3 surface_colour(const std::string& surface, double mu, float& wet);
@@ -41,6 +47,7 @@ class RoadScene {
   road::PlanPoint centre(double s_m) { return geometry_.at(s_m); }
   road::RouteGeometry& geometry() { return geometry_; }
   const RoadLook& look() const { return look_; }
+  /// Half the width of the ribbon's driving surface: one lane [m].
   double half_width_m() const { return look_.lane_width_m; }
 
  private:

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "io/route_export.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -55,6 +57,21 @@ TEST(CmdRoute, WritesCsvAndXodrAndPrintsStatisticsBesideTargets) {
   EXPECT_NE(r.out.find("target"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("curvature_per_m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("max position error"), std::string::npos) << r.out;
+}
+
+// The OpenDRIVE lanes take the road file's lane_width_m.
+TEST(CmdRoute, XodrLanesHaveTheRoadFilesLaneWidth) {
+  const std::string road = dir() + "/narrow-lanes.yaml";
+  {
+    std::ifstream in(std::string(IWDSIM_SOURCE_DIR) + "/roads/soil-compacted.yaml");
+    std::ofstream out(road);
+    out << in.rdbuf() << "\nlane_width_m: 2.75\n";
+  }
+  const std::string xodr = dir() + "/narrow-lanes.xodr";
+  const CliRun r =
+      run("route --road-file " + road + " --length-m 300 -o " + test_csv() + " --xodr " + xodr);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(iwdsim::io::read_route_xodr(xodr).lane_width_m, 2.75);
 }
 
 TEST(CmdRoute, BadRoadFileExitsTwoWithSpecErrorLines) {

@@ -79,6 +79,20 @@ TEST(RoadFile, GoodInlineTextReadsAndAFileByPathToo) {
   EXPECT_TRUE(d2.empty()) << d2.to_string();
 }
 
+// The lane width is a road key (docs/routes.md §5): 3.5 m unless the file gives it.
+TEST(RoadFile, LaneWidthIsReadAndDefaultsToThreeAndAHalfMetres) {
+  Diagnostics diag;
+  EXPECT_EQ(read_text(kGood, diag).lane_width_m, 3.5);
+  EXPECT_EQ(road::kDefaultLaneWidthM, 3.5);
+  const road::RoadDef r =
+      read_text(replace(kGood, "surface: soil", "surface: soil\nlane_width_m: 4.25"), diag);
+  EXPECT_TRUE(diag.empty()) << diag.to_string();
+  EXPECT_EQ(r.lane_width_m, 4.25);
+  Diagnostics d2;
+  for (const auto& n : road_presets())
+    EXPECT_EQ(load_road(n, ".", d2).lane_width_m, 3.5) << n;  // no preset sets it
+}
+
 struct BadCase {
   const char* name;
   const char* from;
@@ -117,6 +131,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "error: bad.yaml:2: surfase: found unknown key 'surfase'"},
         BadCase{"correlation_out_of_range", "surface: soil", "mu_f_correlation: 1.5",
                 "mu_f_correlation: found 1.5; allowed a number in (-1, 1)"},
+        BadCase{"lane_too_narrow", "surface: soil", "lane_width_m: 1.5",
+                "error: bad.yaml:2: lane_width_m: found 1.5; allowed a number in [2, 10]"},
+        BadCase{"lane_too_wide", "surface: soil", "lane_width_m: 350",  // centimetres
+                "error: bad.yaml:2: lane_width_m: found 350; allowed a number in [2, 10]"},
         BadCase{"missing_friction",
                 "friction:", "frictionless:", "friction: found no value (missing key)"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });

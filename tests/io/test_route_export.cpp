@@ -102,7 +102,8 @@ TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
     const road::StatisticalRoute route(road, 23, 3000.0);
     road::RouteGeometry geo(route);
     const fs::path f = temp_dir() / "r.xodr";
-    const XodrFit fit = write_route_xodr(f, route, geo, 3000.0, road.surface, 0.02);
+    const XodrFit fit =
+        write_route_xodr(f, route, geo, 3000.0, {road.surface, road.lane_width_m}, 0.02);
     EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
     const XodrRoad back = read_route_xodr(f);
     ASSERT_EQ(static_cast<int>(back.plan.size()), fit.records);
@@ -126,6 +127,7 @@ TEST(RouteXodr, RoundTripRebuildsTheCentreLineWithinTheStatedBound) {
     EXPECT_LT(max_z, 1e-3);  // cubic Hermite over 10 m
     EXPECT_EQ(max_mu, 0.0);  // written with round-trip precision
     EXPECT_EQ(back.materials.size(), 300u);
+    EXPECT_EQ(back.lane_width_m, road.lane_width_m);
   }
 }
 
@@ -142,7 +144,7 @@ TEST(RouteXodr, RecordsAreShortenedWhenCurvatureVariesBetweenNodes) {
   const BetweenNodesRoute route;
   road::RouteGeometry geo(route);
   const fs::path f = temp_dir() / "between.xodr";
-  const XodrFit fit = write_route_xodr(f, route, geo, 1000.0, "asphalt", 0.02);
+  const XodrFit fit = write_route_xodr(f, route, geo, 1000.0, {}, 0.02);
   const XodrRoad back = read_route_xodr(f);
   double max_pos = 0;
   for (double s = 0.05; s <= 1000.0; s += 0.5) {
@@ -153,6 +155,31 @@ TEST(RouteXodr, RecordsAreShortenedWhenCurvatureVariesBetweenNodes) {
               fit.records, max_pos, fit.tolerance_m);
   EXPECT_GT(fit.records, 2);
   EXPECT_LE(max_pos, fit.tolerance_m);
+}
+
+// Both driving lanes are as wide as the road file says (and 3.5 m without the key).
+TEST(RouteXodr, LanesHaveTheRoadFilesLaneWidth) {
+  const fs::path road_file = temp_dir() / "wide-lanes.yaml";
+  std::ofstream(road_file) << slurp(fs::path(IWDSIM_SOURCE_DIR) / "roads" / "gravel.yaml")
+                           << "\nlane_width_m: 4.75\n";
+  Diagnostics diag;
+  const road::RoadDef road = load_road(road_file.string(), ".", diag);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  ASSERT_EQ(road.lane_width_m, 4.75);
+  const road::StatisticalRoute route(road, 3, 200.0);
+  road::RouteGeometry geo(route);
+  const fs::path f = temp_dir() / "wide-lanes.xodr";
+  write_route_xodr(f, route, geo, 200.0, {road.surface, road.lane_width_m});
+  EXPECT_EQ(read_route_xodr(f).lane_width_m, 4.75);
+  // Every lane with a width (left +1 and right −1) has it.
+  const std::string xml = slurp(f);
+  std::size_t widths = 0;
+  for (auto i = xml.find("<width "); i != std::string::npos; i = xml.find("<width ", i + 1)) {
+    ++widths;
+    EXPECT_NE(xml.substr(i, 60).find("a=\"4.75\""), std::string::npos) << xml.substr(i, 60);
+  }
+  EXPECT_EQ(widths, 2u);
+  EXPECT_THROW(write_route_xodr(f, route, geo, 200.0, {road.surface, 0.0}), std::invalid_argument);
 }
 
 TEST(RouteXodr, ReadingANonOpenDriveFileIsAnError) {
