@@ -17,6 +17,9 @@ namespace iwdsim::driver {
 struct HumanControls {
   core::DriverInput input;  ///< from the person's device
   bool autopilot = false;   ///< the automatic driver has the controls
+  /// The device in use as the front end names it (e.g. "wheel: Thrustmaster T300RS"); when
+  /// set, the driver's description names it instead of the device it was made with.
+  std::string device;
 };
 
 class HumanDriver final : public core::Driver {
@@ -28,7 +31,10 @@ class HumanDriver final : public core::Driver {
   HumanDriver(const HumanDriver& other);
 
   core::DriverInput command(const core::Observation& obs) override;
-  std::string describe() const override { return "human (" + device_ + ")"; }
+  /// "human (DEVICE)": the controls' device when the front end set it, else the constructor's.
+  std::string describe() const override {
+    return "human (" + (controls_->device.empty() ? device_ : controls_->device) + ")";
+  }
   std::unique_ptr<core::Driver> clone() const override {
     return std::make_unique<HumanDriver>(*this);
   }

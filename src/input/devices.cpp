@@ -217,6 +217,11 @@ std::string DeviceManager::active_name() const {
   return joystick_ ? name_ : std::string("keyboard");
 }
 
+std::string DeviceManager::active_label() const {
+  if (!joystick_) return "keyboard";
+  return fmt::format("{}: {}", device_kind_name(options_.kind), name_);
+}
+
 void DeviceManager::set_action_pressed(int action) {
   if (action >= 0 && action < kActionCount)
     pending_pressed_[static_cast<std::size_t>(action)] = true;

@@ -113,6 +113,9 @@ class DeviceManager {
   DeviceKind active() const;
   /// "keyboard" or the device's name.
   std::string active_name() const;
+  /// What drives now as a run's summary names it: "keyboard", or the kind and SDL's name of the
+  /// device, e.g. "wheel: Thrustmaster T300RS".
+  std::string active_label() const;
   /// The wheel's force feedback, a NullForceFeedback for every other device or without haptics.
   ForceFeedback& force_feedback() { return *force_feedback_; }
   /// Notices since the last call, oldest first.

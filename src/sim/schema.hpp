@@ -66,7 +66,7 @@ namespace summary {
 inline constexpr const char* kScenario = "scenario";
 inline constexpr const char* kRoute = "route";
 inline constexpr const char* kSeed = "seed";
-inline constexpr const char* kDriver = "driver";  ///< e.g. "auto average", "human (keyboard)"
+inline constexpr const char* kDriver = "driver";  ///< e.g. "auto average", "human (wheel: NAME)"
 inline constexpr const char* kStopReason = "stop_reason";
 inline constexpr const char* kConvergence = "convergence";
 inline constexpr const char* kDistance = "distance_m";

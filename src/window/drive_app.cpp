@@ -503,7 +503,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     }
   }
 
-  // The run's files, as `iwdsim run` writes them, and inputs.csv.
+  // The run's files, as `iwdsim run` writes them, and inputs.csv; the summary names the device
+  // that drove at the end (the keyboard if the requested one was missing or unplugged).
+  if (!opt.script) controls->device = devices.active_label();
   sim::RunResult r = session.finish();
   r.solver.wall_s = physics_s;
   if (recorder) recorder->commit();

@@ -92,14 +92,14 @@ TEST(Drive, AutopilotDriveIsReproducedByItsInputs) {
 // A virtual SDL wheel (joystick API, generic input map) moved by a script.
 TEST(Drive, VirtualWheelDriveIsReproducedByItsInputs) {
   const auto s = drive_and_replay("drive-wheel", "--input wheel --virtual wheel");
-  EXPECT_EQ(s.value("driver", ""), "human (wheel)");
+  EXPECT_EQ(s.value("driver", ""), "human (wheel: iwdsim virtual wheel)");
   EXPECT_NEAR(s.value("distance_m", 0.0), 300.0, 1.0);
 }
 
 // A virtual game controller (game-controller API, triggers) moved by a script.
 TEST(Drive, VirtualGamepadDriveIsReproducedByItsInputs) {
   const auto s = drive_and_replay("drive-gamepad", "--input gamepad --virtual gamepad");
-  EXPECT_EQ(s.value("driver", ""), "human (gamepad)");
+  EXPECT_EQ(s.value("driver", ""), "human (gamepad: iwdsim virtual gamepad)");
   EXPECT_NEAR(s.value("distance_m", 0.0), 300.0, 1.0);
 }
 
