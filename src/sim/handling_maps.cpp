@@ -1,7 +1,17 @@
 // Shared handling maps (docs/model.md §7).
 #include "sim/handling_maps.hpp"
 
+#include <stdexcept>
+
 namespace iwdsim::sim {
+
+HandlingMaps::HandlingMaps(Measure measure) : measure_(std::move(measure)) {
+  if (!measure_) throw std::invalid_argument("HandlingMaps: needs a way to measure a map");
+}
+
+driver::HandlingMap HandlingMaps::default_measure(const core::VehicleModel& model) {
+  return driver::HandlingMap::measure(model);
+}
 
 std::shared_ptr<const driver::HandlingMap> HandlingMaps::get(const core::VehicleModel& model) {
   std::promise<std::shared_ptr<const driver::HandlingMap>> promise;
@@ -22,13 +32,21 @@ std::shared_ptr<const driver::HandlingMap> HandlingMaps::get(const core::Vehicle
   }
   if (measure) {  // outside the lock: other vehicles' maps can be measured meanwhile
     try {
-      promise.set_value(
-          std::make_shared<const driver::HandlingMap>(driver::HandlingMap::measure(model)));
+      promise.set_value(std::make_shared<const driver::HandlingMap>(measure_(model)));
     } catch (...) {
+      // Not cached: the entry goes before the waiters hear of the failure, so a request after
+      // this one measures again instead of rethrowing it.
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        // The only entry of this vehicle: none is added beside it while it is there.
+        std::erase_if(entries_, [&](const Entry& e) {
+          return e.vehicle == model.def() && e.environment == model.environment();
+        });
+      }
       promise.set_exception(std::current_exception());
     }
   }
-  return map.get();  // rethrows the measurement's failure to every caller
+  return map.get();  // rethrows a failure to the caller and to those who waited for it
 }
 
 int HandlingMaps::measured() const {
