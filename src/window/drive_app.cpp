@@ -39,25 +39,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The window, its OpenGL 3.3 core context and Dear ImGui; torn down in reverse order.
+/// The window, its OpenGL 3.3 core context and Dear ImGui; torn down in reverse order. Each
+/// part is released by its own member, so a constructor that fails half-way (no display, no
+/// OpenGL 3.3) releases what it had made (context, window, SDL) before the error leaves it.
 class Window {
  public:
   Window(int width, int height, const std::string& title) {
     input::set_sdl_input_hints();
+    // SDL_Quit from here on, even after a failed SDL_Init: it quits what SDL_Init did start.
+    sdl_.on = true;
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER | SDL_INIT_JOYSTICK |
                  SDL_INIT_GAMECONTROLLER) != 0)
       throw Unavailable(fmt::format("no display for the window ({})", SDL_GetError()));
-    sdl_ = true;
     SDL_InitSubSystem(SDL_INIT_HAPTIC);  // force feedback where there is any
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    win_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                            height, SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN);
+    win_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                width, height, SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN));
     if (!win_) throw Unavailable(fmt::format("cannot open a window ({})", SDL_GetError()));
-    ctx_ = SDL_GL_CreateContext(win_);
+    ctx_.reset(SDL_GL_CreateContext(win_.get()));
     if (!ctx_)
       throw Unavailable(fmt::format(
           "no OpenGL 3.3 core context on this display ({}); the window needs OpenGL 3.3",
@@ -65,39 +68,58 @@ class Window {
     if (epoxy_gl_version() < 33)
       throw Unavailable(fmt::format("OpenGL {}.{} on this display; the window needs 3.3",
                                     epoxy_gl_version() / 10, epoxy_gl_version() % 10));
-    SDL_GL_MakeCurrent(win_, ctx_);
+    SDL_GL_MakeCurrent(win_.get(), ctx_.get());
     SDL_GL_SetSwapInterval(0);  // the pacer paces; no vsync headless anyway
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
+    imgui_.context = true;
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
-    ImGui_ImplSDL2_InitForOpenGL(win_, ctx_);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-    imgui_ = true;
-  }
-  ~Window() {
-    if (imgui_) {
-      ImGui_ImplOpenGL3_Shutdown();
-      ImGui_ImplSDL2_Shutdown();
-      ImGui::DestroyContext();
-    }
-    if (ctx_) SDL_GL_DeleteContext(ctx_);
-    if (win_) SDL_DestroyWindow(win_);
-    if (sdl_) SDL_Quit();
+    imgui_.sdl = ImGui_ImplSDL2_InitForOpenGL(win_.get(), ctx_.get());
+    imgui_.gl = ImGui_ImplOpenGL3_Init("#version 330 core");
+    if (!imgui_.sdl || !imgui_.gl) throw Unavailable("cannot start Dear ImGui on this display");
   }
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
-  SDL_Window* sdl() const { return win_; }
-  void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_, &w, &h); }
+  SDL_Window* sdl() const { return win_.get(); }
+  void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_.get(), &w, &h); }
 
   struct Unavailable : std::runtime_error {
     using std::runtime_error::runtime_error;
   };
 
  private:
-  bool sdl_ = false, imgui_ = false;
-  SDL_Window* win_ = nullptr;
-  SDL_GLContext ctx_ = nullptr;
+  struct Sdl {  // SDL_Quit when on
+    bool on = false;
+    Sdl() = default;
+    Sdl(const Sdl&) = delete;
+    Sdl& operator=(const Sdl&) = delete;
+    ~Sdl() {
+      if (on) SDL_Quit();
+    }
+  };
+  struct DestroyWindow {
+    void operator()(SDL_Window* w) const { SDL_DestroyWindow(w); }
+  };
+  struct DeleteContext {
+    void operator()(void* c) const { SDL_GL_DeleteContext(c); }  // SDL_GLContext is void*
+  };
+  struct ImGuiParts {  // the parts of Dear ImGui that were started
+    bool context = false, sdl = false, gl = false;
+    ImGuiParts() = default;
+    ImGuiParts(const ImGuiParts&) = delete;
+    ImGuiParts& operator=(const ImGuiParts&) = delete;
+    ~ImGuiParts() {
+      if (gl) ImGui_ImplOpenGL3_Shutdown();
+      if (sdl) ImGui_ImplSDL2_Shutdown();
+      if (context) ImGui::DestroyContext();
+    }
+  };
+  // Declared in the order they are made, so destroyed in reverse: ImGui, context, window, SDL.
+  Sdl sdl_;
+  std::unique_ptr<SDL_Window, DestroyWindow> win_;
+  std::unique_ptr<void, DeleteContext> ctx_;
+  ImGuiParts imgui_;
 };
 
 /// An earlier run's positions against time (the ghost).
