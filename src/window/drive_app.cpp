@@ -47,25 +47,28 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The window and its OpenGL 3.3 core context (current on no thread until the painter takes
-/// it); torn down in reverse order.
+/// it); torn down in reverse order. Each part is released by its own member, so a constructor
+/// that fails half-way (no display, no OpenGL 3.3) releases what it had made (context, window,
+/// SDL) before the error leaves it.
 class Window {
  public:
   Window(int width, int height, const std::string& title) {
     input::set_sdl_input_hints();
+    // SDL_Quit from here on, even after a failed SDL_Init: it quits what SDL_Init did start.
+    sdl_.on = true;
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER | SDL_INIT_JOYSTICK |
                  SDL_INIT_GAMECONTROLLER) != 0)
       throw Unavailable(fmt::format("no display for the window ({})", SDL_GetError()));
-    sdl_ = true;
     SDL_InitSubSystem(SDL_INIT_HAPTIC);  // force feedback where there is any
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
     SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
-    win_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                            height, SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN);
+    win_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                width, height, SDL_WINDOW_OPENGL | SDL_WINDOW_SHOWN));
     if (!win_) throw Unavailable(fmt::format("cannot open a window ({})", SDL_GetError()));
-    ctx_ = SDL_GL_CreateContext(win_);
+    ctx_.reset(SDL_GL_CreateContext(win_.get()));
     if (!ctx_)
       throw Unavailable(fmt::format(
           "no OpenGL 3.3 core context on this display ({}); the window needs OpenGL 3.3",
@@ -73,29 +76,40 @@ class Window {
     if (epoxy_gl_version() < 33)
       throw Unavailable(fmt::format("OpenGL {}.{} on this display; the window needs 3.3",
                                     epoxy_gl_version() / 10, epoxy_gl_version() % 10));
-    SDL_GL_MakeCurrent(win_, ctx_);
-    SDL_GL_SetSwapInterval(0);          // the pacer paces; no vsync headless anyway
-    SDL_GL_MakeCurrent(win_, nullptr);  // the context belongs to the painter's thread
-  }
-  ~Window() {
-    if (ctx_) SDL_GL_DeleteContext(ctx_);
-    if (win_) SDL_DestroyWindow(win_);
-    if (sdl_) SDL_Quit();
+    SDL_GL_MakeCurrent(win_.get(), ctx_.get());
+    SDL_GL_SetSwapInterval(0);                // the pacer paces; no vsync headless anyway
+    SDL_GL_MakeCurrent(win_.get(), nullptr);  // the context belongs to the painter's thread
   }
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
-  SDL_Window* sdl() const { return win_; }
-  SDL_GLContext gl() const { return ctx_; }
-  void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_, &w, &h); }
+  SDL_Window* sdl() const { return win_.get(); }
+  SDL_GLContext gl() const { return ctx_.get(); }
+  void size(int& w, int& h) const { SDL_GL_GetDrawableSize(win_.get(), &w, &h); }
 
   struct Unavailable : std::runtime_error {
     using std::runtime_error::runtime_error;
   };
 
  private:
-  bool sdl_ = false;
-  SDL_Window* win_ = nullptr;
-  SDL_GLContext ctx_ = nullptr;
+  struct Sdl {  // SDL_Quit when on
+    bool on = false;
+    Sdl() = default;
+    Sdl(const Sdl&) = delete;
+    Sdl& operator=(const Sdl&) = delete;
+    ~Sdl() {
+      if (on) SDL_Quit();
+    }
+  };
+  struct DestroyWindow {
+    void operator()(SDL_Window* w) const { SDL_DestroyWindow(w); }
+  };
+  struct DeleteContext {
+    void operator()(void* c) const { SDL_GL_DeleteContext(c); }  // SDL_GLContext is void*
+  };
+  // Declared in the order they are made, so destroyed in reverse: context, window, SDL.
+  Sdl sdl_;
+  std::unique_ptr<SDL_Window, DestroyWindow> win_;
+  std::unique_ptr<void, DeleteContext> ctx_;
 };
 
 /// An earlier run's positions against time (the ghost).
@@ -149,7 +163,10 @@ class ImGuiLayer {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
-    ImGui_ImplOpenGL3_Init("#version 330 core");
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+      ImGui::DestroyContext();
+      throw std::runtime_error("cannot start Dear ImGui's OpenGL 3 backend");
+    }
   }
   ~ImGuiLayer() {
     ImGui_ImplOpenGL3_Shutdown();
@@ -424,12 +441,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   io::InputsRecorder inputs(opt.out / "inputs.csv");
   session.add_observer(inputs);
 
-  RoadLook look;
-  look.surface = scenario.road_surface;
-  look.lane_width_m = scenario.lane_width_m;
   const char* video_driver = SDL_GetCurrentVideoDriver();
   const bool offscreen = video_driver && std::string_view(video_driver) == "offscreen";
-  Painter painter(*win, model, *scenario.route, look, offscreen);
+  Painter painter(*win, model, *scenario.route, road_look(scenario), offscreen);
   road::RouteGeometry plan(*scenario.route);  // the physics thread's own, for projections
 
   sim::SteadyClock steady;
@@ -734,7 +748,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         opt.stats, pacer.stats(), pictures, physics_ms, first_s,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_started).count());
   }
-  // The run's files, as `iwdsim run` writes them, and inputs.csv.
+  // The run's files, as `iwdsim run` writes them, and inputs.csv; the summary names the device
+  // that drove at the end (the keyboard if the requested one was missing or unplugged).
+  if (!opt.script) controls->device = devices.active_label();
   sim::RunResult r = session.finish();
   r.solver.wall_s = physics_s;
   if (recorder) recorder->commit();

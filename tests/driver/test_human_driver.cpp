@@ -1,5 +1,6 @@
 // A person at the controls with an autopilot to hand over to (docs/model.md §7): the handover
-// goes through the automatic driver's own rate limits, so the inputs do not jump.
+// goes through the automatic driver's own rate limits, so the inputs do not jump; the driver's
+// description in a run's summary (docs/drive.md) names the device the front end says is in use.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,4 +89,15 @@ TEST(HumanDriver, AutopilotTakesOverFromThePersonsInputsWithoutAJump) {
   s.step();
   EXPECT_DOUBLE_EQ(s.last_input().h, 0.2);
   EXPECT_FALSE(dynamic_cast<const driver::HumanDriver&>(s.driver()).autopilot_active());
+}
+
+TEST(HumanDriver, DescriptionNamesTheDeviceTheFrontEndReports) {
+  auto controls = std::make_shared<driver::HumanControls>();
+  const driver::HumanDriver d("wheel", controls, nullptr);
+  EXPECT_EQ(d.describe(), "human (wheel)");
+  controls->device = "wheel: Thrustmaster T300RS";
+  EXPECT_EQ(d.describe(), "human (wheel: Thrustmaster T300RS)");
+  EXPECT_EQ(d.clone()->describe(), "human (wheel: Thrustmaster T300RS)");  // a restored copy
+  controls->device = "keyboard";  // the wheel was unplugged: the keyboard drove at the end
+  EXPECT_EQ(d.describe(), "human (keyboard)");
 }
