@@ -351,9 +351,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           return 3;
         }
         // Force feedback: what the tyres put on the steering wheel, every frame.
-        devices.force_feedback().set_torque(
-            core::steering_torque_nm(model.def().steering_feel, model,
-                                     session.last_input().steer_wheel_rad, session.outputs()));
+        (opt.force_feedback ? *opt.force_feedback : devices.force_feedback())
+            .set_torque(core::steering_torque_nm(model.def().steering_feel, model,
+                                                 session.last_input().steer_wheel_rad,
+                                                 session.outputs()));
         physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         ++physics_frames;
         pacer.frame_done();

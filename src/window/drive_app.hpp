@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/vehicle_model.hpp"
+#include "input/force_feedback.hpp"
 #include "sim/scenario.hpp"
 #include "window/renderer.hpp"
 
@@ -38,6 +40,9 @@ struct DriveOptions {
   /// Scripted input of a test: the input of the frame starting at t [s]; used instead of the
   /// devices when set.
   std::function<core::DriverInput(double)> script;
+  /// Force feedback to send the steering torque to, every physics frame, instead of the active
+  /// device's own (tests: an input::FakeForceFeedback that records what it was sent).
+  std::shared_ptr<input::ForceFeedback> force_feedback;
 };
 
 /// Runs the drive; returns the exit status (0, or 2 for a missing display or OpenGL below 3.3,

@@ -1,7 +1,8 @@
 // `iwdsim drive` end to end, headless (SDL's offscreen driver) on a fake clock: a drive through
 // the first 300 m of the paper route writes the batch run's files and inputs.csv, and a batch
 // replay of inputs.csv reproduces its timeseries.csv byte for byte. Bad displays are refused
-// with exit status 2 and a hint.
+// with exit status 2 and a hint. The drive loop sends the core's steering torque to the force
+// feedback once per physics frame.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -11,9 +12,13 @@
 #include <optional>
 
 #include "../cli/cli_fixture.hpp"
+#include "core/steering_torque.hpp"
+#include "input/force_feedback.hpp"
 #include "io/batch.hpp"
 #include "io/csv.hpp"
 #include "io/scenario.hpp"
+#include "sim/session.hpp"
+#include "window/drive_app.hpp"
 
 using namespace iwdsim;
 namespace fs = std::filesystem;
@@ -145,4 +150,97 @@ TEST(Drive, KeyboardThroughXvfbDrivesAndEscapeQuits) {
   EXPECT_EQ(t.rows.back()[1], 0.0);  // released before Escape
   const auto s = nlohmann::json::parse(test::read_text(d / "out" / "summary.json"));
   EXPECT_GT(s["distance_m"].get<double>(), 1.0);
+}
+
+// The drive loop sends the force feedback the core's steering torque (docs/model.md §1.3) once
+// per physics frame: a scripted drive of the paper route's first 6 s (standing braked and
+// straight, then accelerating, steering left, then right), with a FakeForceFeedback in place of
+// the device's, against a plain session stepped with the same inputs.
+TEST(Drive, ForceFeedbackGetsTheSteeringTorqueOfEveryPhysicsFrame) {
+  const fs::path d = test::scratch("drive-force-feedback");
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
+  const sim::Scenario scenario = io::load_scenario(kPaper, {});
+  const auto script = [](double t) {
+    core::DriverInput in;
+    if (t < 0.5) {
+      in.brake = 0.3;  // standing, straight ahead
+      return in;
+    }
+    in.h = 0.6;
+    // Steering-wheel angle [rad], positive left: straight to 2 s, left by 2.5 s, held, through
+    // the centre to the right by 4.5 s, held.
+    const double a = 0.6;
+    if (t < 2.0)
+      in.steer_wheel_rad = 0.0;
+    else if (t < 2.5)
+      in.steer_wheel_rad = a * (t - 2.0) / 0.5;
+    else if (t < 3.5)
+      in.steer_wheel_rad = a;
+    else if (t < 4.5)
+      in.steer_wheel_rad = a - 2.0 * a * (t - 3.5);
+    else
+      in.steer_wheel_rad = -a;
+    return in;
+  };
+  window::DriveOptions opt;
+  opt.out = d / "drive";
+  opt.width = 320;
+  opt.height = 180;
+  opt.fake_clock = true;
+  opt.quit_at_s = 6.0;
+  opt.script = script;
+  auto fake = std::make_shared<input::FakeForceFeedback>();
+  opt.force_feedback = fake;
+  ASSERT_EQ(window::run_drive(scenario, opt), 0);
+
+  // The same frames again, without the window: the session the drive steps, with the script's
+  // input held over each frame; the torque from the outputs at the end of the frame.
+  sim::Scenario replay_spec = scenario;
+  replay_spec.stop.open_end = true;
+  sim::Session replay(replay_spec);
+  std::vector<double> expected, steer, speed;
+  while (replay.time_s() < opt.quit_at_s - 1e-9) {
+    const core::DriverInput in = script(replay.time_s());
+    replay.step(in);
+    expected.push_back(core::steering_torque_nm(replay.model().def().steering_feel, replay.model(),
+                                                in.steer_wheel_rad, replay.outputs()));
+    steer.push_back(in.steer_wheel_rad);
+    speed.push_back(replay.state().speed_mps());
+  }
+  ASSERT_EQ(expected.size(), 600u);
+  io::Diagnostics diag;
+  const io::CsvTable inputs = io::read_csv(opt.out / "inputs.csv", diag);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  EXPECT_EQ(inputs.rows.size(), expected.size()) << "physics frames of the drive";
+  ASSERT_EQ(fake->torques_nm.size(), expected.size()) << "one torque per physics frame";
+  ASSERT_EQ(fake->levels.size(), expected.size());
+  double largest = 0.0, standing = 0.0;
+  int left = 0, right = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    // The same physics, frame by frame, bit for bit (the drive is reproduced by its inputs).
+    EXPECT_EQ(fake->torques_nm[i], expected[i])
+        << "frame " << i << " (t " << 0.01 * static_cast<double>(i + 1) << " s)";
+    largest = std::max(largest, std::fabs(fake->torques_nm[i]));
+    // Standing still and straight ahead: no torque on the wheel.
+    if (i < 50) {
+      EXPECT_NEAR(fake->torques_nm[i], 0.0, 1e-6) << "frame " << i;
+      EXPECT_EQ(fake->levels[i], 0) << "frame " << i;
+      standing = std::max(standing, std::fabs(fake->torques_nm[i]));
+    }
+    // Moving and steered: the tyres turn the wheel back towards the centre (self-aligning,
+    // positive torque turns the wheel left), opposite to the steering.
+    if (speed[i] > 1.0 && std::fabs(steer[i]) > 0.3) {
+      EXPECT_LT(fake->torques_nm[i] * steer[i], 0.0)
+          << "frame " << i << ": torque " << fake->torques_nm[i] << " N·m, steering " << steer[i]
+          << " rad";
+      (steer[i] > 0 ? left : right) += 1;
+    }
+  }
+  std::printf(
+      "steering torque: largest %.3f N·m, standing straight at most %.3g N·m; %d frames "
+      "steered left, %d right at speed\n",
+      largest, standing, left, right);
+  EXPECT_GT(largest, 0.5);
+  EXPECT_GE(left, 50);
+  EXPECT_GE(right, 50);
 }
