@@ -243,10 +243,12 @@ void draw_dashboard(const DashboardData& d, int width, int height) {
     line(fmt::format("{} {}", d.autopilot ? "AUTOPILOT" : "driver:", d.autopilot ? "" : d.device),
          d.autopilot ? kAmber : kText);
     line("camera: " + d.camera, kDim);
-    line(fmt::format("physics {:.0f} us/frame", d.physics_us_per_frame), kDim);
-    line(fmt::format("render {:.0f} fps", d.render_fps), kDim);
-    line(fmt::format("late frames {} of {}", d.late_frames, d.frames),
-         d.late_frames ? kAmber : kDim);
+    if (!d.hide_wall_time) {
+      line(fmt::format("physics {:.0f} us/frame", d.physics_us_per_frame), kDim);
+      line(fmt::format("render {:.0f} fps", d.render_fps), kDim);
+      line(fmt::format("late frames {} of {}", d.late_frames, d.frames),
+           d.late_frames ? kAmber : kDim);
+    }
   }
   if (!d.message.empty()) text_centred(dl, W / 2, 30, kAmber, d.message, fs * 1.4f);
 }

@@ -34,6 +34,10 @@ struct DashboardData {
   long late_frames = 0, frames = 0;
   bool paused = false, autopilot = false;
   std::string camera, device, message;
+  /// Leave out what depends on the wall clock (physics time per frame, drawing rate, late
+  /// frames), so that a picture of a fixed state is the same on every run (the golden images of
+  /// tests/window/test_golden.cpp).
+  bool hide_wall_time = false;
 };
 
 /// Draws the dashboard into the current ImGui frame of a width × height window.

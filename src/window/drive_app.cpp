@@ -485,6 +485,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         dash.camera = camera_name(cam_mode);
         dash.device = devices.active_name();
         dash.message = now < message_until ? message : "";
+        dash.hide_wall_time = opt.hide_wall_time;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ImGui::NewFrame();

@@ -43,6 +43,9 @@ struct DriveOptions {
   /// Force feedback to send the steering torque to, every physics frame, instead of the active
   /// device's own (tests: an input::FakeForceFeedback that records what it was sent).
   std::shared_ptr<input::ForceFeedback> force_feedback;
+  /// Leave the wall-clock figures (physics time per frame, drawing rate, late frames) off the
+  /// dashboard, so that screenshots of a fixed state are reproducible (golden images).
+  bool hide_wall_time = false;
 };
 
 /// Runs the drive; returns the exit status (0, or 2 for a missing display or OpenGL below 3.3,
