@@ -223,6 +223,7 @@ TEST(Drive, ForceFeedbackGetsTheSteeringTorqueOfEveryPhysicsFrame) {
     largest = std::max(largest, std::fabs(fake->torques_nm[i]));
     // Standing still and straight ahead: no torque on the wheel.
     if (i < 50) {
+      EXPECT_LT(speed[i], 0.01) << "frame " << i << ": not standing";
       EXPECT_NEAR(fake->torques_nm[i], 0.0, 1e-6) << "frame " << i;
       EXPECT_EQ(fake->levels[i], 0) << "frame " << i;
       standing = std::max(standing, std::fabs(fake->torques_nm[i]));
