@@ -608,6 +608,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     dash.steer_wheel_rad = session.last_input().steer_wheel_rad;
     dash.steer_max_rad = steer_max;
     // What the person feels: the tyres' torque on the steering wheel (an output only).
+    dash.hide_wall_time = opt.hide_wall_time;
     dash.steering_torque_nm = core::steering_torque_nm(model.def().steering_feel, model,
                                                        session.last_input().steer_wheel_rad, out);
     dash.physics_us_per_frame =
@@ -708,9 +709,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           return 3;
         }
         // Force feedback: what the tyres put on the steering wheel, every frame.
-        devices.force_feedback().set_torque(
-            core::steering_torque_nm(model.def().steering_feel, model,
-                                     session.last_input().steer_wheel_rad, session.outputs()));
+        (opt.force_feedback ? *opt.force_feedback : devices.force_feedback())
+            .set_torque(core::steering_torque_nm(model.def().steering_feel, model,
+                                                 session.last_input().steer_wheel_rad,
+                                                 session.outputs()));
         const double step_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         physics_s += step_s;
