@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/result_dir.hpp"
+
 namespace iwdsim::io {
 
 int CsvTable::column(const std::string& name) const {
@@ -80,8 +82,7 @@ CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag) {
 }
 
 AtomicFile::AtomicFile(std::filesystem::path file) : file_(std::move(file)) {
-  tmp_ = file_;
-  tmp_ += ".tmp";
+  tmp_ = temp_beside(file_);
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
 }

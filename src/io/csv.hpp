@@ -24,7 +24,8 @@ struct CsvTable {
 /// (file, line, column, what was found).
 CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag);
 
-/// Writes a file atomically: the content goes to `file.tmp`, which is renamed when complete.
+/// Writes a file atomically: the content goes to `.file.iwdsim-tmp-PID` beside it, which is
+/// renamed when complete (and removed when not: destructor).
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path file);

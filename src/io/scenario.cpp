@@ -313,6 +313,8 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   if (!m.has("vehicle"))
     m.problem("vehicle", "no value (missing key)", "a vehicle file path or mapping");
   SubDoc vdoc = sub_document(m, "vehicle", doc.dir, overrides, diag);
+  if (vdoc.file.root.IsDefined())
+    s.resolved = YAML::Dump(doc.root) + "\n--- # vehicle\n" + YAML::Dump(vdoc.file.root) + "\n";
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
     s.vehicle = read_vehicle(v);

@@ -67,6 +67,9 @@ struct Scenario {
   StopSpec stop;
   OutputSpec output;
   double initial_speed_mps = 0.0;
+  /// The scenario as resolved (its YAML and its vehicle's, after --set), from which the run id
+  /// of a result folder is hashed (io::run_id).
+  std::string resolved;
 };
 
 }  // namespace iwdsim::sim
