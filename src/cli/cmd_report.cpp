@@ -7,6 +7,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "io/diagnostics.hpp"
+#include "io/result_dir.hpp"
 #include "report/report.hpp"
 
 namespace iwdsim::cli {
@@ -19,7 +21,17 @@ void register_report(CLI::App& app, int& status) {
   cmd->add_option("DIR", *dir, "run directory written by `iwdsim run`")->required();
   cmd->callback([dir, &status] {
     status = guarded([&] {
-      report::write_report(*dir);
+      const std::filesystem::path d = *dir;
+      if (!std::filesystem::is_directory(d)) {
+        io::Diagnostics diag;
+        diag.add({d.string(), "", 0, "no such folder", "a folder written by `iwdsim run`"});
+        throw io::InputError(diag);
+      }
+      // The run's files as its manifest lists them, and no others; report.html is rebuilt.
+      const io::ResultLock lock(d, d.string());
+      const nlohmann::json manifest = io::verify_manifest(d, "report.html");
+      report::write_report(d);
+      io::update_manifest(d, manifest, "report.html");
       fmt::print("{}\n", (std::filesystem::path(*dir) / "report.html").string());
       return static_cast<int>(kExitOk);
     });

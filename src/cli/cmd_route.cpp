@@ -11,6 +11,8 @@
 
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
+#include "io/interrupt.hpp"
+#include "io/result_dir.hpp"
 #include "io/road_file.hpp"
 #include "io/route_export.hpp"
 #include "road/route_geometry.hpp"
@@ -57,7 +59,12 @@ int run_route(const RouteOptions& o) {
 
   const road::StatisticalRoute route(def, o.seed, o.length_m);
   road::RouteGeometry geometry(route);  // forgets what it has written (constant memory)
+  // Each file is written under a private temporary name beside it and renamed when complete;
+  // those of killed runs are removed here, those of an interrupted one as it unwinds.
+  io::remove_stale_temps(o.out);
+  if (!o.xodr.empty()) io::remove_stale_temps(o.xodr);
   io::write_route_csv(o.out, route, geometry, o.length_m, o.spacing_m);
+  io::checkpoint("between-files");
   const road::PlanPoint end = geometry.at(o.length_m);  // the end is still held
   std::optional<io::XodrFit> fit;
   if (!o.xodr.empty()) {

@@ -54,6 +54,7 @@ int do_run(const RunArgs& a) {
     fmt::print(stderr, "{}  t = {:8.1f} s   s = {:9.1f} m   {:5.1f} %{}", tty ? "\r" : "", p.t_s,
                p.distance_m, 100.0 * p.fraction, tty ? "" : "\n");
   };
+  opt.before_commit = [](const std::filesystem::path& dir) { report::write_report(dir); };
   io::BatchResult r;
   try {
     r = io::run_batch(s, a.out, opt);
@@ -61,7 +62,6 @@ int do_run(const RunArgs& a) {
     print_numerical_failure(e);
     return kExitNumerical;
   }
-  report::write_report(a.out);
   if (tty) fmt::print(stderr, "\r{:60}\r", "");
   const auto& j = r.summary;
   fmt::print("iwdsim run {}\n", a.scenario);
@@ -88,8 +88,10 @@ int do_run(const RunArgs& a) {
       "{:.0f}x real time\n",
       so["steps"].get<long>(), so["rejected_steps"].get<long>(), so["rhs_evals"].get<long>(),
       so["wall_s"].get<double>(), so["realtime_factor"].get<double>());
-  fmt::print("  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html)\n",
-             a.out);
+  fmt::print(
+      "  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html, "
+      "manifest.json)\n",
+      a.out);
   return kExitOk;
 }
 

@@ -16,6 +16,7 @@ enum ExitStatus : int {
   kExitFailure = 1,    ///< I/O or internal failure
   kExitBadInput = 2,   ///< wrong, missing or out-of-range input
   kExitNumerical = 3,  ///< integration failed (step-size collapse, NaN)
+  // 128 + signal (130 SIGINT, 143 SIGTERM): interrupted, earlier results untouched
 };
 
 /// `iwdsim route`: typical route from road statistics to CSV / OpenDRIVE (cmd_route.cpp).
@@ -39,7 +40,7 @@ void register_devices(CLI::App& app, int& status);
 #endif
 
 /// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
-/// status 2.
+/// status 2, io::Interrupted into 128 + the signal.
 int guarded(const std::function<int()>& body);
 
 }  // namespace iwdsim::cli

@@ -6,12 +6,19 @@
 
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
+#include "io/interrupt.hpp"
 
 namespace iwdsim::cli {
 
 int guarded(const std::function<int()>& body) {
   try {
-    return body();
+    const int status = body();
+    // A signal that came after the result was swapped in: the result is whole, the status
+    // still says the command was interrupted.
+    return io::interrupt_signal() != 0 ? 128 + io::interrupt_signal() : status;
+  } catch (const io::Interrupted& e) {
+    fmt::print(stderr, "iwdsim: {}: stopped; earlier results were left as they were\n", e.what());
+    return e.exit_status();
   } catch (const io::InputError& e) {
     std::fputs(e.diagnostics().to_string().c_str(), stderr);
     return kExitBadInput;

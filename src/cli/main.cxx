@@ -4,8 +4,12 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "io/interrupt.hpp"
 
 int main(int argc, char** argv) {
+  // SIGINT and SIGTERM end a run at its next checkpoint, removing its temporary files (before
+  // SDL_Init, which keeps a handler it finds).
+  iwdsim::io::install_interrupt_handlers();
   CLI::App app{"iwdsim — simulator of wheeled vehicles with individual electric wheel drive"};
   app.require_subcommand(1);
   int status = iwdsim::cli::kExitOk;

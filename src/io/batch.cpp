@@ -7,6 +7,8 @@
 
 #include "io/analysis_output.hpp"
 #include "io/csv.hpp"
+#include "io/interrupt.hpp"
+#include "io/result_dir.hpp"
 #include "io/route_export.hpp"
 #include "io/summary.hpp"
 #include "io/timeseries_recorder.hpp"
@@ -24,6 +26,7 @@ nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResu
   road::RouteGeometry geometry(route);
   const double length = std::min(route.length_m(), std::max(r.distance_m, 1.0) + 20.0);
   write_route_csv(out_dir / "route.csv", route, geometry, length, 1.0);
+  checkpoint("between-files");
   write_requirements_csv(out_dir / "requirements.csv", r.duty, r.duty_config);
   write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");
   return j;
@@ -31,18 +34,19 @@ nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResu
 
 BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  fs::create_directories(out_dir);
+  ResultDir dir(out_dir);  // refused before anything runs
   sim::Session session(s, opt.handling_maps ? *opt.handling_maps : sim::HandlingMaps::process());
   std::unique_ptr<TimeseriesRecorder> recorder;
   if (s.output.rate_hz > 0) {
     recorder = std::make_unique<TimeseriesRecorder>(
-        out_dir / "timeseries.csv", session.model(), session.driver(),
+        dir.path() / "timeseries.csv", session.model(), session.driver(),
         std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s)));
     session.add_observer(*recorder);
   }
   auto last_progress = wall0;
   while (!session.done()) {
     session.step();
+    checkpoint("simulation");
     if (opt.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - wall0 > std::chrono::seconds(1) &&
@@ -55,7 +59,9 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   sim::RunResult r = session.finish();
   r.solver.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (recorder) recorder->commit();
-  nlohmann::json j = write_run_outputs(session, r, out_dir);
+  nlohmann::json j = write_run_outputs(session, r, dir.path());
+  if (opt.before_commit) opt.before_commit(dir.path());
+  dir.commit(run_id("run", s), "run");
   return {std::move(r), std::move(j), out_dir};
 }
 

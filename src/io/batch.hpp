@@ -20,6 +20,9 @@ struct Progress {
 struct BatchOptions {
   std::function<void(const Progress&)> progress;
   sim::HandlingMaps* handling_maps = nullptr;  ///< shared maps; the process's when null
+  /// Called with the temporary folder once the run's files are in it, before the folder is
+  /// swapped in (the command line writes report.html there).
+  std::function<void(const std::filesystem::path&)> before_commit;
 };
 
 /// Result of a run: the typed result and the summary as written.
@@ -30,12 +33,15 @@ struct BatchResult {
 };
 
 /// The files of a finished session: route.csv (the route as driven, every metre),
-/// requirements.csv and summary.json, atomically. Returns the summary.
+/// requirements.csv and summary.json, each atomically, into `out_dir` (a ResultDir's temporary
+/// folder). Returns the summary.
 nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResult& result,
                                  const std::filesystem::path& out_dir);
 
-/// Runs the scenario, writing into out_dir (created if needed). Throws core::NumericalError
-/// (nothing is left half-written) or std::runtime_error on I/O failure.
+/// Runs the scenario into the result folder out_dir (io::ResultDir: built aside, swapped in
+/// whole with its manifest.json). Throws InputError when out_dir may not be replaced or is in
+/// use, core::NumericalError or Interrupted (out_dir is then as it was, and nothing is left
+/// beside it), std::runtime_error on I/O failure.
 BatchResult run_batch(const Scenario& s, const std::filesystem::path& out_dir,
                       const BatchOptions& opt = {});
 

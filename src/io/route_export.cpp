@@ -12,6 +12,9 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "io/interrupt.hpp"
+#include "io/result_dir.hpp"
+
 namespace iwdsim::io {
 
 namespace fs = std::filesystem;
@@ -28,7 +31,7 @@ void commit_tmp(const fs::path& tmp, const fs::path& file) {
 }
 
 fs::path tmp_name(const fs::path& file) {
-  return fs::path(file.string() + ".tmp");
+  return temp_beside(file);
 }
 
 std::string num(double v) {
@@ -111,7 +114,9 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
       out.clear();
     };
     const auto n = static_cast<std::size_t>(std::floor(length_m / spacing_m + 1e-9));
+    std::size_t rows = 0;
     auto row = [&](double s) {
+      if (++rows % 1000 == 0) checkpoint("simulation");  // a long route ends on SIGINT/SIGTERM
       const core::RoadPoint p = route.at(s);
       const road::PlanPoint g = geometry.at(s);
       fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}\n", s, p.curvature_per_m,
@@ -161,6 +166,7 @@ XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
   };
   std::vector<XodrRoad::Geometry> records;
   for (std::size_t a = 0; a + 1 < s_nodes.size();) {
+    throw_if_interrupted();
     std::size_t b = a + 1;
     while (b + 1 < s_nodes.size() && s_nodes[b + 1] - s_nodes[a] <= 500.0) {
       const std::size_t c = b + 1;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -36,16 +37,44 @@ inline std::filesystem::path scratch(const std::string& name) {
   return d;
 }
 
-inline CliResult iwdsim(const std::string& args, const std::filesystem::path& dir) {
+/// The shell command that runs iwdsim from the source tree, `env` (VAR=value ...) set, with its
+/// output in `dir`/stdout.txt and stderr.txt.
+inline std::string iwdsim_command(const std::string& args, const std::filesystem::path& dir,
+                                  const std::string& env = "") {
   const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("cd '") + IWDSIM_SOURCE_DIR + "' && '" + IWDSIM_EXE + "' " +
-                          args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  return std::string("cd '") + IWDSIM_SOURCE_DIR + "' && " + env + " exec '" + IWDSIM_EXE + "' " +
+         args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+}
+
+inline CliResult iwdsim(const std::string& args, const std::filesystem::path& dir,
+                        const std::string& env = "") {
+  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = iwdsim_command(args, dir, env);
   const int rc = std::system(cmd.c_str());
   CliResult r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   r.out = read_text(out);
   r.err = read_text(err);
   return r;
+}
+
+/// Starts iwdsim in the background (its pid is iwdsim's own: the shell execs it).
+inline pid_t spawn_iwdsim(const std::string& args, const std::filesystem::path& dir,
+                          const std::string& env = "") {
+  const std::string cmd = iwdsim_command(args, dir, env);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Waits for a spawned iwdsim; its exit status, or -1 when a signal ended it.
+inline int wait_iwdsim(pid_t pid) {
+  int rc = 0;
+  if (waitpid(pid, &rc, 0) != pid) return -2;
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 }  // namespace iwdsim::test
