@@ -33,6 +33,8 @@
 #include "input/virtual_device.hpp"
 #include "io/batch.hpp"
 #include "io/csv.hpp"
+#include "io/interrupt.hpp"
+#include "io/result_dir.hpp"
 #include "io/timeseries_recorder.hpp"
 #include "report/report.hpp"
 #include "sim/realtime.hpp"
@@ -413,15 +415,15 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     return 2;
   }
 
-  fs::create_directories(opt.out);
+  io::ResultDir result(opt.out);  // built aside, swapped in at the end (as `iwdsim run` does)
   std::unique_ptr<io::TimeseriesRecorder> recorder;
   if (scenario.output.rate_hz > 0) {
     recorder = std::make_unique<io::TimeseriesRecorder>(
-        opt.out / "timeseries.csv", model, session.driver(),
+        result.path() / "timeseries.csv", model, session.driver(),
         std::max(1L, std::lround(1.0 / (scenario.output.rate_hz * scenario.solver.frame_s))));
     session.add_observer(*recorder);
   }
-  io::InputsRecorder inputs(opt.out / "inputs.csv");
+  io::InputsRecorder inputs(result.path() / "inputs.csv");
   session.add_observer(inputs);
 
   RoadLook look;
@@ -650,7 +652,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   // starts once it is on the screen, so that the drive does not begin with late frames.
   painter.post(make_picture(), true);
   pacer.resync();
-  while (!quit) {
+  while (!quit && io::interrupt_signal() == 0) {
     SDL_Event ev;
     while (SDL_PollEvent(&ev)) {
       devices.handle_event(ev);
@@ -686,7 +688,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
           session.step();
         } catch (const core::NumericalError& e) {
           // Keep what reproduces the failure: the inputs so far (a replay of inputs.csv).
+          recorder.reset();  // no half timeseries.csv
           inputs.commit();
+          result.commit(io::run_id("drive", scenario), "drive");
           std::fprintf(stderr,
                        "error: numerical failure at t = %.6f s: %s\n  %s/inputs.csv holds the "
                        "inputs up to here; replay it with `iwdsim run` to see the failure again\n",
@@ -724,6 +728,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   }
 
   painter.finish();
+  io::throw_if_interrupted();  // SIGINT, SIGTERM: the previous result stays
   if (!opt.stats.empty()) {
     const Painter::Figures pictures = painter.figures();
     const double first_s =
@@ -739,8 +744,9 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   r.solver.wall_s = physics_s;
   if (recorder) recorder->commit();
   inputs.commit();
-  io::write_run_outputs(session, r, opt.out);
-  report::write_report(opt.out);
+  io::write_run_outputs(session, r, result.path());
+  report::write_report(result.path());
+  result.commit(io::run_id("drive", scenario), "drive");
   std::printf("iwdsim drive: %.1f s, %.1f m, average %.2f km/h; %lld late frames of %lld\n",
               r.duration_s, r.distance_m, core::mps_to_kmh(r.average_speed_mps()),
               static_cast<long long>(pacer.stats().late_frames),
