@@ -22,7 +22,7 @@ class StateView {
   double x_m() const { return y_[kX]; }                   ///< position, route frame [m]
   double y_m() const { return y_[kY]; }                   ///< position, route frame [m]
   double yaw_rad() const { return y_[kYaw]; }             ///< heading θ, route frame [rad]
-  double distance_m() const { return y_[kDistance]; }     ///< arc length travelled s [m]
+  double distance_m() const { return y_[kDistance]; }  ///< signed arc length s along the route [m]
   double speed_mps() const { return std::hypot(y_[kVx], y_[kVy]); }  ///< |v| [m/s]
 
   // Wheels (docs/model.md §2).

@@ -135,6 +135,7 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
   if (layout_.thermal >= 0)
     fi.radiator_eps_cmin_wpk = radiator_eps_cmin_wpk(def_.cooling, def_.aero.air_density_kgpm3,
                                                      y[kVx], cooling_.mdot_c_wpk);
+  fi.distance_sign = y[kVx] < 0.0 ? -1.0 : 1.0;
   // The road under every wheel for as far as the vehicle can go in this frame.
   const double v = std::hypot(y[kVx], y[kVy]);
   double x_lo = 0.0, x_hi = 0.0;
@@ -142,7 +143,10 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
     x_lo = std::min(x_lo, w.x_m);
     x_hi = std::max(x_hi, w.x_m);
   }
-  road.cover(y[kDistance] + x_lo - 1.0, y[kDistance] + x_hi + 2.0 * v * frame_s + 1.0);
+  // Rolling back (vx < 0, s decreasing) the reach is behind the rear wheels; forwards the
+  // span is what it always was.
+  const double back = y[kVx] < 0.0 ? 2.0 * v * frame_s : 0.0;
+  road.cover(y[kDistance] + x_lo - 1.0 - back, y[kDistance] + x_hi + 2.0 * v * frame_s + 1.0);
 }
 
 void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* ydot,
@@ -270,7 +274,10 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   ydot[kX] = vx * cy - vy * sy;
   ydot[kY] = vx * sy + vy * cy;
   ydot[kYaw] = r;
-  ydot[kDistance] = std::sqrt(vx * vx + vy * vy);
+  // Signed arc length (docs/model.md §1): backwards motion takes the vehicle back along the
+  // route. The sign is the frame start's (held like the inputs), so a trial stage with vx < 0
+  // inside a step changes nothing, and runs whose vx >= 0 at every frame start keep their bytes.
+  ydot[kDistance] = fi.distance_sign * std::sqrt(vx * vx + vy * vy);
 
   // 5. Cooling loop, eq. (3).
   double q_rad = 0.0;

@@ -83,6 +83,9 @@ struct FrameInputs {
   std::array<double, kMaxWheels> sin_steer{};
   const RoadGrid* road = nullptr;      ///< road under the wheels, covering the frame's reach
   double radiator_eps_cmin_wpk = 0.0;  ///< ε·C_min of the radiator at the frame-start speed [W/K]
+  /// Direction along the route, held over the frame: −1 when vx < 0 at the frame start, else +1
+  /// (ṡ = distance_sign · |v|, docs/model.md §1).
+  double distance_sign = 1.0;
 };
 
 /// Per-wheel quantities of one evaluation, for recording (not needed to step).

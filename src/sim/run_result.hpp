@@ -48,7 +48,8 @@ struct RunResult {
   std::uint64_t seed = 0;
   std::string stop_reason;
   std::optional<ConvergenceOutcome> convergence;
-  double distance_m = 0.0;  ///< arc length travelled [m]
+  double distance_m =
+      0.0;  ///< signed arc length along the route at the end [m] (< 0 behind the start)
   double duration_s = 0.0;  ///< simulated time [s]
   double max_speed_mps = 0.0;
   MotorEnergy motors;
