@@ -7,3 +7,6 @@ if(IWDSIM_WINDOW)
   iwdsim_test_folder(window iwdsim_window ${_all})
   iwdsim_test_folder(input iwdsim_input ${_all})
 endif()
+# After the discovered tests: short timeouts of the run-bound tests.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_SOURCE_DIR}/bounds_timeouts.cmake")

@@ -19,7 +19,31 @@ double DistanceStop::fraction(const StopContext& c) const {
 }
 
 std::optional<std::string> TimeStop::check(const StopContext& c) {
-  if (c.t_s >= limit_s_ - 1e-9) return std::string("time reached");
+  if (c.t_s >= limit_s_ - 1e-9) return reason_;
+  return std::nullopt;
+}
+
+std::optional<std::string> NoProgressStop::check(const StopContext& c) {
+  const double s = c.state.distance_m();
+  if (!started_) {
+    started_ = true;
+    mark_t_s_ = c.t_s;
+    mark_s_m_ = furthest_m_ = s;
+  }
+  furthest_m_ = std::max(furthest_m_, s);
+  if (furthest_m_ >= mark_s_m_ + min_gain_m_) {
+    mark_t_s_ = c.t_s;
+    mark_s_m_ = furthest_m_;
+  } else if (c.t_s - mark_t_s_ >= window_s_ - 1e-9) {
+    return std::string(kReason);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> RollBackStop::check(const StopContext& c) {
+  const double s = c.state.distance_m();
+  furthest_m_ = std::max(furthest_m_, s);
+  if (s < furthest_m_ - behind_m_ || s < -behind_start_m_) return std::string(kReason);
   return std::nullopt;
 }
 
@@ -47,10 +71,23 @@ std::optional<std::string> ConvergenceStop::check(const StopContext& c) {
   return std::nullopt;
 }
 
+namespace {
+
+// Where the run stops by distance [m] (+∞ when nothing stops it by distance).
+double stop_distance_m(const Scenario& s) {
+  double d = std::min(s.stop.distance_m, s.route->length_m());
+  if (s.stop.convergence) d = std::min(d, s.stop.convergence->max_distance_m);
+  return d;
+}
+
+}  // namespace
+
+double default_time_limit_s(const Scenario& s) {
+  return std::max(600.0, 10.0 * stop_distance_m(s));
+}
+
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
-  double stop_distance = std::min(s.stop.distance_m, s.route->length_m());
-  if (s.stop.convergence)
-    stop_distance = std::min(stop_distance, s.stop.convergence->max_distance_m);
+  const double stop_distance = stop_distance_m(s);
   if (!std::isfinite(stop_distance) && !std::isfinite(s.stop.time_s) && !s.stop.open_end)
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
   std::vector<std::unique_ptr<StopRule>> rules;
@@ -63,7 +100,17 @@ std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
       reason = s.route->length_m() <= s.stop.distance_m ? "end of route" : "distance reached";
     rules.push_back(std::make_unique<DistanceStop>(stop_distance, std::move(reason)));
   }
-  if (std::isfinite(s.stop.time_s)) rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+  if (s.stop.open_end) {  // a person ends it (iwdsim drive): no bound of ours
+    if (std::isfinite(s.stop.time_s)) rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+    return rules;
+  }
+  rules.push_back(std::make_unique<RollBackStop>());
+  if (std::isfinite(s.stop.time_s)) {
+    rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+  } else {
+    rules.push_back(std::make_unique<NoProgressStop>());
+    rules.push_back(std::make_unique<TimeStop>(default_time_limit_s(s), TimeStop::kDefaultLimit));
+  }
   return rules;
 }
 

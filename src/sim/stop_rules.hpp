@@ -47,16 +47,65 @@ class DistanceStop final : public StopRule {
   std::string reason_;
 };
 
-/// Stops once the simulated time reaches `limit_s`.
+/// Stops once the simulated time reaches `limit_s`, giving `reason`.
 class TimeStop final : public StopRule {
  public:
-  explicit TimeStop(double limit_s) : limit_s_(limit_s) {}
+  explicit TimeStop(double limit_s, std::string reason = kTimeReached)
+      : limit_s_(limit_s), reason_(std::move(reason)) {}
   std::optional<std::string> check(const StopContext& c) override;
   double fraction(const StopContext& c) const override;
   std::unique_ptr<StopRule> clone() const override { return std::make_unique<TimeStop>(*this); }
 
+  static constexpr const char* kTimeReached = "time reached";
+  /// The bound of a run without stop.time_s (default_time_limit_s).
+  static constexpr const char* kDefaultLimit = "default time limit reached";
+
  private:
   double limit_s_;
+  std::string reason_;
+};
+
+/// Stops with "no progress" when the furthest point reached along the route has moved less than
+/// `min_gain_m` in the last `window_s` of simulated time (a vehicle that cannot move, a driver
+/// that does not drive): the mark (t, furthest s) moves on each time the furthest point has
+/// gained `min_gain_m` since it, and the rule fires `window_s` after the last move.
+class NoProgressStop final : public StopRule {
+ public:
+  static constexpr double kWindow_s = 120.0;
+  static constexpr double kMinGain_m = 1.0;
+  static constexpr const char* kReason = "no progress";
+  explicit NoProgressStop(double window_s = kWindow_s, double min_gain_m = kMinGain_m)
+      : window_s_(window_s), min_gain_m_(min_gain_m) {}
+  std::optional<std::string> check(const StopContext& c) override;
+  double fraction(const StopContext&) const override { return 0.0; }
+  std::unique_ptr<StopRule> clone() const override {
+    return std::make_unique<NoProgressStop>(*this);
+  }
+
+ private:
+  double window_s_, min_gain_m_;
+  bool started_ = false;
+  double mark_t_s_ = 0.0, mark_s_m_ = 0.0, furthest_m_ = 0.0;
+};
+
+/// Stops with "rolled back" when the vehicle has gone backwards along the route (signed s,
+/// docs/model.md §1) more than `behind_m` below the furthest point it reached, or below
+/// `-behind_start_m` (behind the start): a vehicle that cannot climb the grade says so instead
+/// of counting the way back as distance.
+class RollBackStop final : public StopRule {
+ public:
+  static constexpr double kBehind_m = 5.0;
+  static constexpr double kBehindStart_m = 1.0;
+  static constexpr const char* kReason = "rolled back";
+  explicit RollBackStop(double behind_m = kBehind_m, double behind_start_m = kBehindStart_m)
+      : behind_m_(behind_m), behind_start_m_(behind_start_m) {}
+  std::optional<std::string> check(const StopContext& c) override;
+  double fraction(const StopContext&) const override { return 0.0; }
+  std::unique_ptr<StopRule> clone() const override { return std::make_unique<RollBackStop>(*this); }
+
+ private:
+  double behind_m_, behind_start_m_;
+  double furthest_m_ = -1e300;
 };
 
 /// Stops when the running average speed v̄ = s/t has settled: sampled every metre, its range
@@ -81,8 +130,16 @@ class ConvergenceStop final : public StopRule {
   double settled_at_m_ = -1.0;
 };
 
-/// The rules of a scenario, in the order they are asked: convergence, distance, time. Throws
-/// std::runtime_error when the run would have no end.
+/// Simulated-time bound of a run without stop.time_s [s]: max(600 s, 10 s per metre of the
+/// distance where the run stops: stop.distance_m, the route's end or convergence.max_distance_m,
+/// whichever is nearest); +∞ when that distance is not finite.
+double default_time_limit_s(const Scenario& s);
+
+/// The rules of a scenario, in the order they are asked: convergence, distance, rolled back, no
+/// progress, time. Every run that is not open-ended (a person at the controls, iwdsim drive) is
+/// bounded: it gets the rolled-back rule, and without stop.time_s the no-progress rule and the
+/// default time limit (docs/interface.md "stop"). Throws std::runtime_error when the run would
+/// have no end.
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s);
 
 }  // namespace iwdsim::sim
