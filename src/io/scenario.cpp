@@ -125,7 +125,8 @@ const core::ParamTable<core::SolverSettings>& solver_params() {
        .doc = "relative tolerance"},
       {.key = "atol", .unit = "-", .member = &D::atol, .range = Range::positive(),
        .doc = "absolute tolerance of velocities [m/s, rad/s]; others scaled"},
-      {.key = "frame_s", .unit = "s", .member = &D::frame_s, .range = Range::open_closed(0.0, 1.0),
+      // At least 0.1 ms: shorter frames make a run of minutes take days (docs/model.md §5).
+      {.key = "frame_s", .unit = "s", .member = &D::frame_s, .range = Range::closed(1e-4, 1.0),
        .doc = "frame length: inputs held constant over it"},
       {.key = "max_steps_per_frame", .unit = "-", .member = &D::max_steps_per_frame,
        .range = Range::closed(1, 100000000), .doc = "more steps in one frame is a failure"},

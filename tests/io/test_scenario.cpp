@@ -39,5 +39,36 @@ TEST(Scenario, DriverKeysComeFromTheDriverTable) {
   EXPECT_EQ(s.driver.auto_params.k_mu, driver::auto_driver_preset("expert").k_mu);
 }
 
+// A frame of 1e-7 s made a run of minutes take days: solver.frame_s is at least 0.1 ms, and the
+// error line names the file, the line, the key and what is allowed.
+TEST(Scenario, FrameShorterThanATenthOfAMillisecondIsRefused) {
+  const auto dir = std::filesystem::path(IWDSIM_BINARY_DIR) / "test-scratch" / "frame-s";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "s.yaml";
+  std::ofstream(file) << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/paper-8x8.yaml\n"
+                      << "route: { constant: { length_m: 100 } }\n"
+                      << "driver: { type: open_loop, h: [[0, 1]] }\n"
+                      << "solver: { frame_s: 1.0e-7 }\n"
+                      << "stop: { distance_m: 100 }\n";
+  try {
+    load_scenario(file, {});
+    FAIL() << "frame_s = 1e-7 was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().items().size(), 1u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string() +
+                                         ":4: solver.frame_s: found 1.0e-7; allowed a number in "
+                                         "[0.0001, 1]"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(file) << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/paper-8x8.yaml\n"
+                      << "route: { constant: { length_m: 100 } }\n"
+                      << "driver: { type: open_loop, h: [[0, 1]] }\n"
+                      << "solver: { frame_s: 1.0e-4 }\n"
+                      << "output: { rate_hz: 0 }\n"
+                      << "stop: { distance_m: 100 }\n";
+  EXPECT_EQ(load_scenario(file, {}).solver.frame_s, 1e-4);  // the bound itself is allowed
+}
+
 }  // namespace
 }  // namespace iwdsim::io
