@@ -46,10 +46,20 @@ int run_route(const RouteOptions& o) {
     diag.add({"command line", "--road", 0,
               o.road.empty() ? "neither --road nor --road-file" : "both --road and --road-file",
               "exactly one of --road PRESET or --road-file ROAD.yaml"});
+  // Bounded so that the command ends: the geometry is integrated every metre whatever the
+  // spacing, and every row is written (io::kMaxRouteLength_m, io::kMaxRouteRows).
   if (!(o.length_m > 0.0) || !std::isfinite(o.length_m))
     diag.add({"command line", "--length-m", 0, fmt::format("{}", o.length_m), "a number > 0"});
+  else if (!(o.length_m <= io::kMaxRouteLength_m))
+    diag.add({"command line", "--length-m", 0, fmt::format("{:g}", o.length_m),
+              fmt::format("a number in (0, {:g}] (10 000 km)", io::kMaxRouteLength_m)});
   if (!(o.spacing_m > 0.0) || !std::isfinite(o.spacing_m))
     diag.add({"command line", "--spacing-m", 0, fmt::format("{}", o.spacing_m), "a number > 0"});
+  else if (o.length_m > 0.0 && !(o.length_m / o.spacing_m + 2.0 <= io::kMaxRouteRows))
+    diag.add({"command line", "--spacing-m", 0,
+              fmt::format("{:g} ({:.3g} rows over {:g} m)", o.spacing_m,
+                          o.length_m / o.spacing_m + 1.0, o.length_m),
+              fmt::format("a spacing giving at most {:g} rows", io::kMaxRouteRows)});
   diag.throw_if_any();
   const std::string which = o.road.empty() ? o.road_file : o.road;
   const road::RoadDef def = io::load_road(which, std::filesystem::current_path(), diag);

@@ -96,8 +96,12 @@ XodrRoad parse_road(const pugi::xml_node& rd) {
 
 void write_route_csv(const fs::path& file, const core::Route& route, road::RouteGeometry& geometry,
                      double length_m, double spacing_m) {
-  if (!(length_m > 0.0) || !std::isfinite(length_m) || !(spacing_m > 0.0))
-    throw std::invalid_argument("write_route_csv: length_m must be finite > 0, spacing_m > 0");
+  if (!(length_m > 0.0) || !(length_m <= kMaxRouteLength_m) || !(spacing_m > 0.0) ||
+      !(length_m / spacing_m + 2.0 <= kMaxRouteRows))
+    throw std::invalid_argument(
+        fmt::format("write_route_csv: length_m must be in (0, {:g}], spacing_m > 0, at most {:g} "
+                    "rows",
+                    kMaxRouteLength_m, kMaxRouteRows));
   // Streamed row by row (constant memory for any length; the geometry forgets what is written).
   const fs::path tmp = tmp_name(file);
   try {
@@ -134,8 +138,9 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
 XodrFit write_route_xodr(const fs::path& file, const core::Route& route,
                          road::RouteGeometry& geometry, double length_m, const std::string& surface,
                          double tolerance_m) {
-  if (!(length_m > 0.0) || !std::isfinite(length_m))
-    throw std::invalid_argument("write_route_xodr: length_m must be finite > 0");
+  if (!(length_m > 0.0) || !(length_m <= kMaxRouteLength_m))
+    throw std::invalid_argument(
+        fmt::format("write_route_xodr: length_m must be in (0, {:g}]", kMaxRouteLength_m));
   // Curvature at 1 m nodes (and at the end).
   std::vector<double> s_nodes, k_nodes;
   for (double s = 0.0; s < length_m - 1e-9; s += 1.0) s_nodes.push_back(s);

@@ -12,10 +12,16 @@
 
 namespace iwdsim::io {
 
+/// Longest route the writers accept [m] (10 000 km): the geometry is integrated on 1 m nodes
+/// whatever the row spacing (docs/model.md §6), about a second of CPU per 1000 km.
+inline constexpr double kMaxRouteLength_m = 1e7;
+/// Most rows write_route_csv writes (length_m / spacing_m + 2).
+inline constexpr double kMaxRouteRows = 1e7;
+
 /// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
 /// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (docs/model.md §6.3). Written to
-/// FILE.tmp and renamed, so no half-written file is left. `length_m` finite > 0, `spacing_m` > 0
-/// [m].
+/// FILE.tmp and renamed, so no half-written file is left. `length_m` in (0, kMaxRouteLength_m],
+/// `spacing_m` > 0 [m] with at most kMaxRouteRows rows (std::invalid_argument otherwise).
 /// Streams in constant memory: `geometry` forgets the nodes it has written (forget_before), so
 /// pass a fresh one or one not needed again before length_m.
 /// Throws std::runtime_error on an I/O failure.
@@ -40,7 +46,8 @@ struct XodrFit {
 /// records (each starting exactly on the integrated centre line, so errors do not accumulate),
 /// elevation as cubic records every 5 m (Hermite in z and dz/ds), and one driving lane each side
 /// (3.5 m) whose material friction is μ(s) every 10 m, with the road's surface label.
-/// Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure.
+/// Written to FILE.tmp and renamed. Throws std::runtime_error on an I/O failure,
+/// std::invalid_argument for a length outside (0, kMaxRouteLength_m].
 XodrFit write_route_xodr(const std::filesystem::path& file, const core::Route& route,
                          road::RouteGeometry& geometry, double length_m,
                          const std::string& surface = "asphalt", double tolerance_m = 0.02);

@@ -89,4 +89,27 @@ TEST(CmdRoute, UnknownPresetAndBadLengthExitTwo) {
   EXPECT_NE(r.err.find("neither --road nor --road-file"), std::string::npos) << r.err;
 }
 
+// `--length-m 1e12 --spacing-m 1e11` (11 rows) integrated the geometry on 1 m nodes for 1e12 m
+// and never finished: lengths beyond 1e7 m, and more than 1e7 rows, are refused at once.
+TEST(CmdRoute, LengthBeyondTenThousandKilometresIsRefusedAtOnce) {
+  fs::remove(test_csv());
+  CliRun r = run("route --road soil-compacted --length-m 1e12 --spacing-m 1e11 -o " + test_csv());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--length-m: found 1e+12; allowed a number in (0, 1e+07] (10 000 km)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(test_csv()));
+  r = run("route --road soil-compacted --length-m 1000 --spacing-m 1e-5 -o " + test_csv());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--spacing-m: found 1e-05 (1e+08 rows over 1000 m); allowed a spacing "
+                       "giving at most 1e+07 rows"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(test_csv()));
+  // Coarse rows of a long route: one row per 10 km, the end included.
+  r = run("route --road soil-compacted --length-m 200000 --spacing-m 1e4 -o " + test_csv());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("21 rows"), std::string::npos) << r.out;
+}
+
 }  // namespace
