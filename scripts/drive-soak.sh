@@ -15,7 +15,7 @@ echo "soak: ${soak_s} s of driving at 1x, ${width}x${height}, $(nproc) cores, $(
   "GL: llvmpipe under Xvfb"
 LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 $((width + 100))x$((height + 100))x24" \
   "$iwdsim" drive "$here/scenarios/paper-8x8-soil.yaml" -o "$out/run" --autopilot \
-  --set route.length_m=20000 --width "$width" --height "$height" \
+  --set route.length_m=20000 --set stop.distance_m=20000 --width "$width" --height "$height" \
   --quit-at-s "$soak_s" --stats "$out/stats.json" > "$out/log.txt"
 cat "$out/log.txt"
 python3 - "$out/stats.json" <<'PY'

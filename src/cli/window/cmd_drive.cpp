@@ -15,7 +15,7 @@ namespace {
 
 struct DriveArgs {
   std::string scenario;
-  std::string out = "out/drive";
+  std::string out = "out-drive";  // beside run's "out", not inside it: each is a result folder
   std::string input;  // empty: the scenario's human device, or the keyboard
   std::string input_map, ghost, camera = "driver";
   std::optional<std::uint64_t> seed;
@@ -75,7 +75,7 @@ void register_drive(CLI::App& app, int& status) {
   auto a = std::make_shared<DriveArgs>();
   CLI::App* c = app.add_subcommand("drive", "Drive a scenario in real time in a window");
   c->add_option("scenario", a->scenario, "Scenario YAML file")->required();
-  c->add_option("-o,--out", a->out, "Output directory (default: out/drive)");
+  c->add_option("-o,--out", a->out, "Output directory (default: out-drive)");
   c->add_option("--input", a->input, "keyboard, gamepad or wheel")
       ->check(CLI::IsMember({"keyboard", "gamepad", "wheel"}));
   c->add_option("--input-map", a->input_map, "Axis map of a steering wheel and pedals (YAML)");
