@@ -14,6 +14,8 @@ option(IWDSIM_BROWSER_TEST
   "Build and register the report's browser test (tests/report/*_browser.cpp; needs Chromium)" ON)
 option(IWDSIM_WINDOW
   "Build the real-time front end's parts that need SDL2: src/input, iwdsim devices, tests/input" ON)
+option(IWDSIM_FUZZ
+  "Build the loaders' libFuzzer targets in fuzz/ instead of the tests (clang; docs/fuzzing.md)" OFF)
 
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -25,6 +27,15 @@ target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${IWDSIM_SANITIZE}>>:-Wno-maybe-uninitialized>)
 if(IWDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(IWDSIM_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets add libFuzzer's main (fuzz/).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "IWDSIM_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -46,7 +57,9 @@ include(cmake/iwdsim.cmake)
 add_subdirectory(src)
 
 include(CTest)
-if(BUILD_TESTING)
+if(IWDSIM_FUZZ)
+  add_subdirectory(fuzz)  # its ctest runs are the only tests of a fuzz build
+elseif(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
