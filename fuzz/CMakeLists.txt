@@ -1,0 +1,34 @@
+# Fuzz targets of the YAML and CSV loaders (docs/fuzzing.md), built with IWDSIM_FUZZ (the `fuzz`
+# preset: clang, libFuzzer). Every library is compiled with -fsanitize=fuzzer-no-link,address,
+# undefined (CMakeLists.txt); the targets link libFuzzer's main (-fsanitize=fuzzer).
+
+# The input maps' reader without the rest of src/input (input_map.cpp and controls.cpp need no
+# SDL, so the fuzz build needs no window libraries).
+add_library(iwdsim_fuzz_input_map STATIC "${PROJECT_SOURCE_DIR}/src/input/input_map.cpp"
+  "${PROJECT_SOURCE_DIR}/src/input/controls.cpp")
+target_include_directories(iwdsim_fuzz_input_map PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(iwdsim_fuzz_input_map PUBLIC iwdsim_io iwdsim_core fmt::fmt
+  PRIVATE iwdsim_warnings)
+
+set(IWDSIM_FUZZ_SECONDS 30 CACHE STRING "Seconds of each fuzz target's ctest run")
+
+foreach(kind yaml csv)
+  add_executable(fuzz_${kind} fuzz_${kind}.cpp)
+  target_link_libraries(fuzz_${kind} PRIVATE iwdsim_io iwdsim_fuzz_input_map iwdsim_warnings)
+  target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${kind} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+
+# One short run of each target (make test): new inputs into the build tree, seeds read from the
+# repository; one at a time, so that each has the core it is timed on.
+set(_yaml_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/yaml" "${PROJECT_SOURCE_DIR}/vehicles"
+  "${PROJECT_SOURCE_DIR}/roads" "${PROJECT_SOURCE_DIR}/scenarios" "${PROJECT_SOURCE_DIR}/inputs")
+set(_csv_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csv")
+foreach(kind yaml csv)
+  add_test(NAME fuzz.${kind}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh" "$<TARGET_FILE:fuzz_${kind}>"
+      "${IWDSIM_FUZZ_SECONDS}" "${CMAKE_CURRENT_BINARY_DIR}/run-${kind}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/${kind}.dict" ${_${kind}_seeds})
+  math(EXPR _timeout "${IWDSIM_FUZZ_SECONDS} + 120")
+  set_tests_properties(fuzz.${kind} PROPERTIES TIMEOUT ${_timeout} RUN_SERIAL TRUE)
+endforeach()
