@@ -1,7 +1,8 @@
 // libFuzzer target of the CSV loaders (docs/fuzzing.md): every input is written to the
 // per-process scratch folder (the CSV readers read only files) and read by the generic numeric
-// reader (io::read_csv), as a route file (io::read_route_csv, then sampled) and as the replay file
-// of a scenario (driver: { type: replay, file: ... }; then its ReplayDriver is built and asked).
+// reader (io::read_csv), as a route file (io::read_route_csv, then sampled) and, when it has a t_s
+// column, as the replay file of a scenario (driver: { type: replay, file: ... }; then its
+// ReplayDriver is built and asked).
 // Only crashes, sanitizer reports, leaks, timeouts and out-of-memory are findings; the loaders'
 // documented exceptions for bad input are normal (fuzz_common.hpp).
 #include <cstddef>
@@ -27,11 +28,12 @@ stop: { time_s: 1 }
 output: { rate_hz: 0 }
 )";
 
-void as_csv(const std::filesystem::path& file) {
+bool as_csv(const std::filesystem::path& file) {
   io::Diagnostics diag;
   const io::CsvTable t = io::read_csv(file, diag);
   (void)diag.to_string();
-  for (const char* c : {"t_s", "s_m", "h", ""}) (void)t.column(c);
+  for (const char* c : {"s_m", "h", ""}) (void)t.column(c);
+  return t.column("t_s") >= 0;
 }
 
 void as_route(const std::filesystem::path& file) {
@@ -59,8 +61,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const auto scenario = fuzz::write_scratch("scenarios/fuzz-replay.yaml", kReplayScenario);
   const auto file = fuzz::write_scratch("scenarios/fuzz.csv",
                                         std::string(reinterpret_cast<const char*>(data), size));
-  fuzz::guarded([&] { as_csv(file); });
+  bool has_time = false;
+  fuzz::guarded([&] { has_time = as_csv(file); });
   fuzz::guarded([&] { as_route(file); });
-  fuzz::guarded([&] { as_replay(scenario); });
+  // Reading the scenario and its vehicle costs ten times the CSV: only where a replay file is
+  // possible at all (without t_s the replay reader only adds one diagnostic).
+  if (has_time) fuzz::guarded([&] { as_replay(scenario); });
   return 0;
 }
