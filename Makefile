@@ -7,6 +7,8 @@ DEMO_SCENARIO ?= scenarios/paper-8x8-soil.yaml
 DEMO_OUT ?= out/demo
 # Extra configure options, e.g. CMAKE_ARGS=-DIWDSIM_BROWSER_TEST=OFF (README, Development).
 CMAKE_ARGS ?=
+# Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
+FUZZ_SECONDS ?= 30
 
 .PHONY: all deps build test test-asan bench bench-compare bench-drive-soak validation demo format format-check clean
 
@@ -29,6 +31,10 @@ test: deps format-check
 	cmake --build build/nowindow -j $(JOBS)
 	./build/nowindow/src/iwdsim run scenarios/demo-8x8-open-loop.yaml -o build/nowindow/demo > /dev/null
 	./build/nowindow/src/iwdsim drive scenarios/paper-8x8-soil.yaml 2>&1 | grep -q "built without the window"
+	@echo "Fuzz targets of the loaders (docs/fuzzing.md): clang, libFuzzer, $(FUZZ_SECONDS) s each"
+	cmake --preset fuzz -DIWDSIM_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build --preset fuzz -j $(JOBS)
+	ctest --preset fuzz
 
 test-asan: deps
 	cmake --preset asan -DIWDSIM_BENCH=OFF $(CMAKE_ARGS)
