@@ -22,7 +22,8 @@ CorrelationDef read_correlation(MapReader& parent, const std::string& key) {
                                           : CorrelationModel::exponential;
   read_fields(m, road::correlation_params(), c);  // wavelength_m with exponential_cosine only
   if (c.model != CorrelationModel::exponential_cosine &&
-      (!m.yaml()["model"].IsScalar() || m.yaml()["model"].Scalar() != "exponential"))
+      (!m.has("model") || !m.yaml()["model"].IsScalar() ||
+       m.yaml()["model"].Scalar() != "exponential"))
     m.accept("wavelength_m");  // the model is already reported wrong; no second line for this
   m.accept("source");
   m.finish();
