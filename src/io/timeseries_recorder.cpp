@@ -20,7 +20,7 @@ void add(std::string& line, double x) {
 TimeseriesRecorder::TimeseriesRecorder(const std::filesystem::path& file,
                                        const core::VehicleModel& model, const core::Driver& driver,
                                        long frames_per_row)
-    : file_(file), model_(model), frames_per_row_(frames_per_row) {
+    : file_(file), frames_per_row_(frames_per_row) {
   const auto names = driver.channel_names();
   channels_.resize(names.size());
   std::string h;

@@ -29,7 +29,6 @@ class TimeseriesRecorder final : public sim::FrameObserver {
  private:
   void write_row(const sim::FrameStart& f);
   mutable AtomicFile file_;  // save() reads its position
-  const core::VehicleModel& model_;
   long frames_per_row_;
   std::string line_;
   std::vector<double> channels_;
