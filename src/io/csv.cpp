@@ -1,10 +1,13 @@
 // Numeric CSV reading and atomic file writing (docs/model.md §6.3, docs/interface.md).
 #include "io/csv.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
+#include "io/input_file.hpp"
 #include "io/result_dir.hpp"
 
 namespace iwdsim::io {
@@ -34,50 +37,111 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag) {
-  CsvTable t;
-  std::ifstream in(file);
-  if (!in) {
-    diag.add({file.string(), "", 0, "no readable file", "a path to an existing CSV file"});
-    return t;
+bool read_csv_rows(const std::filesystem::path& file, Diagnostics& diag,
+                   const std::function<bool(const std::vector<std::string>&)>& on_header,
+                   const std::function<bool(const std::vector<double>&, int)>& on_row) {
+  const std::string name = file.string();
+  if (auto p = input_file_problem(file, "CSV file", std::nullopt)) {
+    diag.add(std::move(*p));
+    return false;
   }
-  std::string line;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    diag.add({name, "", 0, "no readable file", "a path to an existing CSV file"});
+    return false;
+  }
+  // Lines are read into a bounded buffer: a file without line breaks must not fill the memory.
+  std::vector<char> buf(kMaxCsvLineBytes + 2);
   int ln = 0;
-  while (std::getline(in, line)) {
+  bool too_long = false;
+  auto next_line = [&](std::string& line) {
+    in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
+    if (in.fail() && !in.eof() && in.gcount() == static_cast<std::streamsize>(buf.size()) - 1) {
+      too_long = true;
+      return false;
+    }
+    if (in.gcount() == 0 && !in) return false;
     ++ln;
+    line.assign(buf.data());
+    if (line.size() > kMaxCsvLineBytes) {
+      --ln;
+      too_long = true;
+      return false;
+    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  auto limit_line = [&] {
+    diag.add({name, "", ln + 1, fmt::format("a line of more than {} bytes", kMaxCsvLineBytes),
+              fmt::format("lines of at most {} bytes (1 MiB)", kMaxCsvLineBytes)});
+    return false;
+  };
+  std::string line;
+  std::vector<std::string> header;
+  while (next_line(line)) {
     if (line.empty() || line[0] == '#') continue;
-    t.header = split(line);
+    header = split(line);
     break;
   }
-  if (t.header.empty()) {
-    diag.add({file.string(), "", ln, "no header line", "a header of column names"});
-    return t;
+  if (too_long) return limit_line();
+  if (header.empty()) {
+    diag.add({name, "", ln, "no header line", "a header of column names"});
+    return false;
   }
-  while (std::getline(in, line)) {
-    ++ln;
-    if (line.empty() || line == "\r" || line[0] == '#') continue;
+  if (!on_header(header)) return true;
+  std::size_t rows = 0;
+  int problems = 0;
+  constexpr int kMaxProblems = 20;
+  std::vector<double> row;
+  while (next_line(line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (++rows > kMaxCsvRows) {
+      diag.add({name, "", ln, fmt::format("more than {} data rows", kMaxCsvRows),
+                fmt::format("at most {} rows (10^7)", kMaxCsvRows)});
+      return false;
+    }
+    if (problems >= kMaxProblems) {
+      diag.add({name, "", ln, "more problems (the first 20 are shown)", "a file without them"});
+      return true;
+    }
     const auto cells = split(line);
-    if (cells.size() != t.header.size()) {
-      diag.add({file.string(), "", ln, std::to_string(cells.size()) + " values",
-                std::to_string(t.header.size()) + " values, one per header column"});
+    if (cells.size() != header.size()) {
+      diag.add({name, "", ln, std::to_string(cells.size()) + " values",
+                std::to_string(header.size()) + " values, one per header column"});
+      ++problems;
       continue;
     }
-    std::vector<double> row(cells.size());
+    row.assign(cells.size(), 0.0);
     bool ok = true;
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string& c = cells[i];
       const auto r = std::from_chars(c.data(), c.data() + c.size(), row[i]);
       if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() ||
           !std::isfinite(row[i])) {
-        diag.add({file.string(), t.header[i], ln, "'" + c + "'", "a finite number"});
+        diag.add({name, header[i], ln, "'" + c + "'", "a finite number"});
+        ++problems;
         ok = false;
       }
     }
-    if (ok) {
-      t.rows.push_back(std::move(row));
-      t.row_lines.push_back(ln);
-    }
+    if (ok && !on_row(row, ln)) return true;
   }
+  if (too_long) return limit_line();
+  return true;
+}
+
+CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag) {
+  CsvTable t;
+  read_csv_rows(
+      file, diag,
+      [&](const std::vector<std::string>& header) {
+        t.header = header;
+        return true;
+      },
+      [&](const std::vector<double>& row, int line) {
+        t.rows.push_back(row);
+        t.row_lines.push_back(line);
+        return true;
+      });
   return t;
 }
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,16 @@ struct CsvTable {
 /// Reads a numeric CSV; unreadable files, ragged rows and non-numbers become diagnostics
 /// (file, line, column, what was found).
 CsvTable read_csv(const std::filesystem::path& file, Diagnostics& diag);
+
+/// Streams a numeric CSV without holding it: a regular file only (io/input_file.hpp), lines of at
+/// most kMaxCsvLineBytes, at most kMaxCsvRows data rows. `on_header` gets the column names (false:
+/// stop), `on_row` each well-formed row of finite numbers with its 1-based line (false: stop).
+/// Ragged rows and non-numbers become diagnostics; after 20 problems in the file the rest is not
+/// read (one more line says so). Returns false when the file could not be read at all or a
+/// limit was exceeded.
+bool read_csv_rows(const std::filesystem::path& file, Diagnostics& diag,
+                   const std::function<bool(const std::vector<std::string>&)>& on_header,
+                   const std::function<bool(const std::vector<double>&, int)>& on_row);
 
 /// Writes a file atomically: the content goes to `.file.iwdsim-tmp-PID` beside it, which is
 /// renamed when complete (and removed when not: destructor).

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace iwdsim::io {
@@ -22,7 +23,10 @@ struct Diagnostic {
 /// Collects problems so that a user sees all of them at once, not one per run.
 class Diagnostics {
  public:
-  void add(Diagnostic d) { items_.push_back(std::move(d)); }
+  /// Records a problem. One whose key path a `--set` override gave (the path or below it; or a
+  /// key the override created, which has no line) is told as that option's: file
+  /// "--set KEY=VALUE", no line.
+  void add(Diagnostic d);
   bool empty() const { return items_.empty(); }
   const std::vector<Diagnostic>& items() const { return items_; }
   /// All problems, one per line.
@@ -30,8 +34,12 @@ class Diagnostics {
   /// Throws InputError if any problem was recorded.
   void throw_if_any() const;
 
+  /// Remembers the override `--set path=value` (path dotted, list items by number: axles.1.x).
+  void note_override(const std::string& path, const std::string& value);
+
  private:
   std::vector<Diagnostic> items_;
+  std::vector<std::pair<std::string, std::string>> overrides_;
 };
 
 /// Thrown when an input file is wrong; the command line turns it into exit status 2.

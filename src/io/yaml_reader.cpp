@@ -8,7 +8,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include "io/input_file.hpp"
 
 namespace iwdsim::io {
 
@@ -45,6 +51,16 @@ std::optional<std::size_t> sequence_index(const YAML::Node& n, const std::string
   return i;
 }
 
+// What a range allows, said so that a refused infinity or huge number sees why: the ranges'
+// open ends stop at 1e300 ("a number > 0" would not explain refusing .inf or 1e306).
+std::string allowed_for(const Range& r, double x) {
+  std::string d = r.describe();
+  if (std::isfinite(x) && std::fabs(x) <= 1e300) return d;
+  if (d.rfind("a number", 0) == 0) d = "a finite number" + d.substr(8);
+  if (std::isfinite(x)) d += " (at most 1e300 in magnitude)";
+  return d;
+}
+
 int mark_line(const YAML::Node& n) {
   if (!n.IsDefined()) return 0;
   const auto m = n.Mark();
@@ -61,11 +77,179 @@ std::string describe_node(const YAML::Node& n) {
   return "an unknown node";
 }
 
+namespace {
+
+/// A limit of docs/interface.md exceeded while scanning: stops the scan at once.
+struct LimitExceeded {
+  int line;
+  std::string found, allowed;
+};
+
+/// A first pass over the YAML events, before yaml-cpp builds its tree (which for a million-item
+/// list takes a gigabyte): counts nodes (an alias as the nodes it stands for), bounds the
+/// nesting, and finds keys given twice in one mapping and documents after the first.
+class YamlScan final : public YAML::EventHandler {
+ public:
+  YamlScan(const std::string& name, Diagnostics& diag) : name_(name), diag_(diag) {}
+  /// The line where document `i` (0-based) starts.
+  int document_line(std::size_t i) const { return i < documents_.size() ? documents_[i] : 0; }
+
+  void OnDocumentStart(const YAML::Mark& m) override { documents_.push_back(m.line + 1); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { leaf(m, a, nullptr); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                const std::string& value) override {
+    leaf(m, a, &value);
+  }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
+    const auto it = anchors_.find(a);
+    const Size size = it == anchors_.end() ? Size{1, 0} : it->second;
+    begin_node(m, nullptr, size.nodes, size.depth);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                       YAML::EmitterStyle::value) override {
+    open(m, a, false);
+  }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                  YAML::EmitterStyle::value) override {
+    open(m, a, true);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Size {
+    std::size_t nodes;
+    int depth;
+  };
+  struct Frame {
+    bool is_map = false;
+    bool expect_key = true;
+    std::string label;  ///< the current child: its key, or [index]
+    std::size_t index = 0;
+    std::map<std::string, int> keys;  ///< key -> line
+    YAML::anchor_t anchor = 0;
+    std::size_t nodes_before = 0;
+    int depth = 0, max_depth = 0;
+  };
+
+  std::string path_of(const std::string& key) const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (&f == &frames_.back()) break;
+      if (f.is_map)
+        p += (p.empty() ? "" : ".") + f.label;
+      else
+        p += f.label;
+    }
+    return p.empty() ? key : p + "." + key;
+  }
+
+  // A node starts at the current position: a key or value of the enclosing mapping, or an item.
+  // `nodes` is what it counts for (an alias: its anchor's), `depth` how many lists and mappings
+  // it nests (a scalar none).
+  void begin_node(const YAML::Mark& m, const std::string* scalar, std::size_t nodes, int depth) {
+    const int line = m.line + 1;
+    nodes_ += nodes;
+    if (nodes_ > kMaxYamlNodes)
+      throw LimitExceeded{line, fmt::format("more than {} YAML nodes", kMaxYamlNodes),
+                          fmt::format("at most {} nodes (items, keys and values; an alias counts "
+                                      "as what it stands for)",
+                                      kMaxYamlNodes)};
+    const int d = static_cast<int>(frames_.size()) + depth;
+    if (d > kMaxYamlDepth)
+      throw LimitExceeded{line, fmt::format("lists or mappings nested {} deep", d),
+                          fmt::format("nesting at most {} deep", kMaxYamlDepth)};
+    if (frames_.empty()) return;
+    Frame& f = frames_.back();
+    f.max_depth = std::max(f.max_depth, d);
+    if (!f.is_map) {
+      f.label = "[" + std::to_string(f.index++) + "]";
+      return;
+    }
+    if (!f.expect_key) {
+      f.expect_key = true;
+      return;
+    }
+    f.expect_key = false;
+    f.label = scalar ? *scalar : std::string("?");
+    if (!scalar) return;
+    const auto [it, fresh] = f.keys.emplace(*scalar, line);
+    if (!fresh && duplicates_ < 20) {
+      ++duplicates_;
+      diag_.add({name_, path_of(*scalar), line,
+                 fmt::format("'{}' a second time (first at line {})", *scalar, it->second),
+                 "each key once in a mapping"});
+    }
+  }
+
+  void leaf(const YAML::Mark& m, YAML::anchor_t a, const std::string* scalar) {
+    begin_node(m, scalar, 1, 0);
+    if (a) anchors_[a] = {1, 0};
+  }
+
+  void open(const YAML::Mark& m, YAML::anchor_t a, bool is_map) {
+    const std::size_t before = nodes_;
+    begin_node(m, nullptr, 1, 1);
+    Frame f;
+    f.is_map = is_map;
+    f.anchor = a;
+    f.nodes_before = before;
+    f.depth = f.max_depth = static_cast<int>(frames_.size()) + 1;
+    frames_.push_back(std::move(f));
+  }
+
+  void close() {
+    if (frames_.empty()) return;
+    const Frame f = std::move(frames_.back());
+    frames_.pop_back();
+    if (!frames_.empty())
+      frames_.back().max_depth = std::max(frames_.back().max_depth, f.max_depth);
+    if (f.anchor) anchors_[f.anchor] = {nodes_ - f.nodes_before, f.max_depth - f.depth + 1};
+  }
+
+  const std::string& name_;
+  Diagnostics& diag_;
+  std::vector<Frame> frames_;
+  std::map<YAML::anchor_t, Size> anchors_;
+  std::vector<int> documents_;
+  std::size_t nodes_ = 0;
+  int duplicates_ = 0;
+};
+
+}  // namespace
+
 YamlFile load_yaml_string(const std::string& text, const std::string& name, Diagnostics& diag,
                           std::filesystem::path dir) {
   YamlFile f;
   f.name = name;
   f.dir = std::move(dir);
+  if (text.size() > kMaxYamlBytes) {
+    diag.add({name, "", 0, fmt::format("{} bytes of YAML", text.size()),
+              fmt::format("a YAML file of at most 4 MiB ({} bytes)", kMaxYamlBytes)});
+    return f;
+  }
+  const std::size_t before = diag.items().size();
+  try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    YamlScan scan(name, diag);
+    for (int doc = 0; parser.HandleNextDocument(scan); ++doc) {
+      if (doc == 0) continue;
+      // A second document: yaml-cpp's Load would keep the first and drop it without a word.
+      diag.add({name, "", scan.document_line(1),
+                fmt::format("a second YAML document (the first starts at line {})",
+                            scan.document_line(0)),
+                "one document per file (no second '---')"});
+      break;
+    }
+  } catch (const LimitExceeded& e) {
+    diag.add({name, "", e.line, e.found, e.allowed});
+  } catch (const YAML::Exception& e) {
+    diag.add({name, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML (" + e.msg + ")",
+              "YAML 1.2 text"});
+  }
+  if (diag.items().size() != before) return f;
   try {
     f.root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -77,16 +261,13 @@ YamlFile load_yaml_string(const std::string& text, const std::string& name, Diag
 }
 
 YamlFile load_yaml_file(const std::filesystem::path& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.add({path.string(), "", 0, "no readable file", "a path to an existing YAML file"});
+  std::string text;
+  if (!read_input_file(path, "YAML file", kMaxYamlBytes, text, diag)) {
     YamlFile f;
     f.name = path.string();
     return f;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_yaml_string(ss.str(), path.string(), diag, path.parent_path());
+  return load_yaml_string(text, path.string(), diag, path.parent_path());
 }
 
 void apply_overrides(YAML::Node& root, const std::string& prefix,
@@ -96,43 +277,65 @@ void apply_overrides(YAML::Node& root, const std::string& prefix,
     if (key.rfind(prefix, 0) != 0) continue;
     const std::string rest = key.substr(prefix.size());
     if (rest.empty()) continue;
+    const std::string option = "--set " + key + "=" + value;
+    auto refuse = [&](const std::string& found, const std::string& allowed) {
+      diag.add({option, "", 0, found, allowed});
+    };
     std::vector<std::string> parts;
     std::string part;
     std::istringstream is(rest);
     while (std::getline(is, part, '.')) parts.push_back(part);
+    if (rest.back() == '.' ||
+        std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
+      refuse("an empty key in '" + key + "'", "a key path of keys and list indices, a.b.0.c");
+      continue;
+    }
+    if (value.find_first_not_of(" \t") == std::string::npos) {
+      refuse("an empty value", "KEY.PATH=VALUE, the value a YAML scalar or flow list [1, 2]");
+      continue;
+    }
     YAML::Node value_node;
     try {
       value_node = YAML::Load(value);
     } catch (const YAML::Exception& e) {
-      diag.add({"--set", key, 0, "'" + value + "'", "a YAML scalar or [list]"});
+      refuse("'" + value + "' (malformed YAML: " + e.msg + ")",
+             "a YAML scalar or flow list [1, 2]");
       continue;
     }
-    // Walk by reassignment of node handles (yaml-cpp nodes are references into the tree).
+    // Walk by a chain of node handles (yaml-cpp nodes are references into the tree; assigning
+    // a handle writes the tree). A list is indexed by number only: a text key on a list would
+    // turn it into a mapping.
     std::vector<YAML::Node> chain{root};
+    std::string walked = prefix.empty() ? std::string() : prefix.substr(0, prefix.size() - 1);
     bool ok = true;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    for (std::size_t i = 0; ok && i < parts.size(); ++i) {
       YAML::Node cur = chain.back();
+      const std::string& p = parts[i];
+      const std::string here = walked.empty() ? std::string("the top") : "'" + walked + "'";
       if (cur.IsScalar()) {
-        diag.add({"--set", key, 0, "a value at '" + parts[i] + "'", "a path through mappings"});
+        refuse("a value (" + describe_node(cur) + ") at " + here + ", not a mapping or list",
+               "a key path through mappings and lists");
         ok = false;
-        break;
+      } else if (cur.IsSequence()) {
+        if (const auto idx = sequence_index(cur, p)) {
+          if (i + 1 == parts.size())
+            cur[*idx] = value_node;
+          else
+            chain.push_back(cur[*idx]);
+        } else {
+          refuse(fmt::format("'{}' as an index of {} ({})", p, here, describe_node(cur)),
+                 cur.size() ? fmt::format("an index in [0, {}]", cur.size() - 1)
+                            : std::string("no index (the list is empty)"));
+          ok = false;
+        }
+      } else if (i + 1 == parts.size()) {
+        cur[p] = value_node;
+      } else {
+        chain.push_back(cur[p]);
       }
-      if (const auto idx = sequence_index(cur, parts[i]))
-        chain.push_back(cur[*idx]);
-      else
-        chain.push_back(cur[parts[i]]);
+      walked += (walked.empty() ? "" : ".") + p;
     }
-    if (!ok) continue;
-    YAML::Node parent = chain.back();
-    if (parent.IsScalar()) {
-      diag.add(
-          {"--set", key, 0, "a value where a mapping was expected", "a path through mappings"});
-      continue;
-    }
-    if (const auto idx = sequence_index(parent, parts.back()))
-      parent[*idx] = value_node;
-    else
-      parent[parts.back()] = value_node;
+    if (ok) diag.note_override(key, value);
   }
 }
 
@@ -197,9 +400,7 @@ int MapReader::line_of_path(const std::string& path) const {
 
 void MapReader::problem(const std::string& key, const std::string& found,
                         const std::string& allowed) {
-  const int ln = line_of(key);
-  diag_->add(
-      {ln == 0 && has(key) ? std::string("--set") : file_, key_path(key), ln, found, allowed});
+  diag_->add({file_, key_path(key), line_of(key), found, allowed});
 }
 
 YAML::Node MapReader::node(const std::string& key) {
@@ -222,7 +423,7 @@ double MapReader::number(const std::string& key, Range range, std::optional<doub
     return def ? *def : std::nan("");
   }
   if (!range.contains(x) || !std::isfinite(x)) {
-    problem(key, n.Scalar(), range.describe());
+    problem(key, n.Scalar(), allowed_for(range, x));
     return def ? *def : std::nan("");
   }
   return x;
@@ -315,7 +516,7 @@ std::vector<double> MapReader::numbers(const std::string& key, Range range, std:
     double x = 0;
     if (!n[i].IsScalar() || !parse_double(n[i].Scalar(), x) || !range.contains(x)) {
       diag_->add({file_, key_path(key) + "[" + std::to_string(i) + "]", mark_line(n[i]),
-                  describe_node(n[i]), range.describe()});
+                  describe_node(n[i]), allowed_for(range, x)});
       x = std::nan("");
     }
     out.push_back(x);
@@ -374,8 +575,7 @@ void MapReader::finish() {
       std::string known;
       for (const auto& r : read_) known += (known.empty() ? "" : ", ") + r;
       const int ln = mark_line(it->first);
-      diag_->add({ln == 0 ? std::string("--set") : file_, key_path(k), ln,
-                  "unknown key '" + k + "'",
+      diag_->add({file_, key_path(k), ln, "unknown key '" + k + "'",
                   known.empty() ? std::string("no keys here") : "one of: " + known});
     }
   }
