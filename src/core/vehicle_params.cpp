@@ -2,6 +2,7 @@
 // definition struct, and the validation a vehicle passes before a model is built.
 #include "core/vehicle_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -354,6 +355,31 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
     p.push_back({"steering.pole_x_from_rear_m", "no value while every axle is steered",
                  "the steering pole's position when every axle is steered"});
   if (!any_driven) p.push_back({"axles", "no driven axle", "at least one axle driven: true"});
+  // The first steered axle may not stand on the steering pole (docs/model.md §1.2): its steer
+  // angles would be undefined. The pole is given, or the mid-point of the non-steered axles, as
+  // VehicleModel places it.
+  if (any_steered && (any_unsteered || v.steering.pole_given)) {
+    std::size_t first = 0;
+    while (!v.axles[first].steered) ++first;
+    double pole = v.steering.pole_x_from_rear_m;
+    if (!v.steering.pole_given) {
+      double lo = 1e300, hi = -1e300;
+      for (const AxleDef& a : v.axles)
+        if (!a.steered) lo = std::min(lo, a.x_from_rear_m), hi = std::max(hi, a.x_from_rear_m);
+      pole = 0.5 * (lo + hi);
+    }
+    if (v.axles[first].x_from_rear_m == pole) {
+      const std::string axle = "axles[" + std::to_string(first) + "]";
+      p.push_back(
+          {v.steering.pole_given ? std::string("steering.pole_x_from_rear_m") : axle + ".steered",
+           "the first steered axle, " + axle +
+               ", on the steering pole at x_from_rear_m = " + format_number(pole),
+           v.steering.pole_given
+               ? "a pole away from the first steered axle"
+               : "a steered axle away from the mid-point of the non-steered axles (or a "
+                 "steering.pole_x_from_rear_m elsewhere)"});
+    }
+  }
   const MotorDef& m = v.motor;
   if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm)) {
     const std::string corner = format_number(radps_to_rpm(m.max_power_w / m.max_torque_nm));

@@ -3,8 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
+#include "core/vehicle_model.hpp"
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
@@ -36,8 +40,16 @@ SubDoc sub_document(MapReader& parent, const std::string& key, const fs::path& b
   SubDoc d;
   YAML::Node n = parent.node(key);
   if (n.IsScalar()) {
-    d.file = load_yaml_file(resolve(base, n.Scalar()), diag);
     d.from_file = true;
+    if (n.Scalar().empty()) {
+      parent.problem(key, "'' (an empty path)", "a " + key + " file path or mapping");
+      return d;
+    }
+    const std::size_t before = diag.items().size();
+    d.file = load_yaml_file(resolve(base, n.Scalar()), diag);
+    if (diag.items().size() == before && (!d.file.root.IsDefined() || d.file.root.IsNull()))
+      diag.add({d.file.name, "", 0, "an empty file (no YAML document, or only comments)",
+                "a " + key + " mapping"});
   } else {
     d.file.root = n;
     d.file.name = parent.file();
@@ -101,7 +113,7 @@ const core::ParamTable<RouteSeed>& route_seed_params() {
   // clang-format off
   static const core::ParamTable<RouteSeed> t = {
       {.key = "seed", .unit = "-", .member = &RouteSeed::seed,
-       .range = Range::closed(0, 2147483647), .doc = "seed of the generated route"},
+       .range = Range::closed(0, kMaxSeed), .doc = "seed of the generated route"},
   };
   // clang-format on
   return t;
@@ -184,56 +196,125 @@ const core::ParamTable<Scenario>& initial_params() {
   return t;
 }
 
-// The open-loop driver's tables [[t_s, value], ...]: key, where it goes, range of the value.
-struct OpenLoopColumn {
+// The driver's input channels: key (an open-loop table, a replay column), where an open-loop
+// table goes, the allowed values.
+struct InputChannel {
   const char* key;
   std::vector<std::pair<double, double>> DriverSpec::*table;
   Range range;
 };
-const OpenLoopColumn kOpenLoopColumns[] = {
+const InputChannel kInputChannels[] = {
     {"h", &DriverSpec::h, Range::closed(-1.0, 1.0)},
     {"steer_wheel_rad", &DriverSpec::steer_wheel_rad, Range::closed(-20.0, 20.0)},
     {"brake", &DriverSpec::brake, Range::closed(0.0, 1.0)},
 };
 
-std::vector<std::pair<double, double>> time_table(MapReader& m, const std::string& key,
-                                                  Range range) {
+/// A problem of one sample of driver input: which column, what was found, what is allowed.
+struct SampleProblem {
+  std::string column, found, allowed;
+};
+
+/// The checks of one sample of driver inputs, the same for a row of an open-loop table and a
+/// row of a replay file: t_s finite and not before the previous sample's, each value in its
+/// channel's range.
+std::vector<SampleProblem> check_input_sample(
+    double t_s, std::optional<double> previous_t_s,
+    const std::vector<std::pair<const InputChannel*, double>>& values) {
+  std::vector<SampleProblem> out;
+  if (!std::isfinite(t_s))
+    out.push_back({"t_s", core::format_number(t_s), "a finite time [s]"});
+  else if (previous_t_s && t_s < *previous_t_s)
+    out.push_back({"t_s",
+                   fmt::format("{} after {} (out of time order)", core::format_number(t_s),
+                               core::format_number(*previous_t_s)),
+                   "rows in time order: t_s not decreasing"});
+  for (const auto& [c, v] : values)
+    if (!c->range.contains(v))
+      out.push_back(
+          {c->key, fmt::format("{} (at t_s {})", core::format_number(v), core::format_number(t_s)),
+           c->range.describe()});
+  return out;
+}
+
+constexpr int kMaxSampleProblems = 20;  // per table or file: the rest would only repeat
+
+std::vector<std::pair<double, double>> time_table(MapReader& m, const InputChannel& c) {
   std::vector<std::pair<double, double>> out;
-  const auto rows = m.table(key, 2, 1, false);
-  for (const auto& r : rows) {
-    if (!out.empty() && r[0] < out.back().first) {
-      m.problem(key, fmt::format("t_s {:g} after {:g}", r[0], out.back().first),
-                "rows [t_s, value] with non-decreasing t_s");
-      break;
-    }
-    if (!range.contains(r[1])) {
-      m.problem(key, fmt::format("value {:g} at t_s {:g}", r[1], r[0]), range.describe());
-      break;
-    }
-    out.emplace_back(r[0], r[1]);
+  const auto rows = m.table(c.key, 2, 1, false);
+  const YAML::Node n = m.yaml().IsMap() ? m.yaml()[c.key] : YAML::Node();
+  if (rows.empty() || !n.IsSequence() || rows.size() != n.size()) return out;  // shape: reported
+  int problems = 0;
+  std::optional<double> previous;
+  for (std::size_t i = 0; i < rows.size() && problems < kMaxSampleProblems; ++i) {
+    const double t = rows[i][0], v = rows[i][1];
+    const auto found = check_input_sample(t, previous, {{&c, v}});
+    for (const auto& p : found)
+      m.diagnostics().add(
+          {m.file(),
+           m.key_path(c.key) + "[" + std::to_string(i) + "]" + (p.column == "t_s" ? ".t_s" : ""),
+           n[i].Mark().line + 1, p.found, p.allowed});
+    problems += static_cast<int>(found.size());
+    if (found.empty()) out.emplace_back(t, v);
+    if (std::isfinite(t)) previous = previous ? std::max(*previous, t) : t;
   }
   return out;
 }
 
+// A file key of a scenario (route.file, driver.file): a non-empty path, resolved against the
+// scenario's folder. Empty when absent or refused (reported).
+std::optional<fs::path> file_key(MapReader& m, const std::string& key, const fs::path& base,
+                                 const std::string& what) {
+  const std::string f = m.string(key);
+  if (!m.has(key)) return std::nullopt;
+  if (f.empty()) {
+    m.problem(key, "'' (an empty path)", "a path to " + what);
+    return std::nullopt;
+  }
+  return resolve(base, f);
+}
+
 void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
-  const std::string f = d.string("file");
-  if (f.empty()) return;
+  const auto path = file_key(d, "file", base, "the timeseries.csv of an earlier run");
+  if (!path) return;
   Diagnostics& diag = d.diagnostics();
-  const fs::path path = resolve(base, f);
-  const CsvTable t = read_csv(path, diag);
-  const int ct = t.column("t_s"), ch = t.column("h"), cs = t.column("steer_wheel_rad"),
-            cb = t.column("brake");
-  if (!t.header.empty() && (ct < 0 || ch < 0 || cs < 0)) {
-    diag.add({path.string(), "", 1, "no t_s, h or steer_wheel_rad column",
-              "a timeseries.csv written by iwdsim run"});
-    return;
-  }
-  for (const auto& row : t.rows) {
-    spec.replay_t_s.push_back(row[ct]);
-    spec.replay_inputs.push_back({row[ch], row[cs], cb >= 0 ? row[cb] : 0.0});
-  }
-  if (spec.replay_t_s.empty() && diag.empty())
-    diag.add({path.string(), "", 0, "no rows", "a recorded time series with at least one row"});
+  const std::string name = path->string();
+  const std::size_t before = diag.items().size();
+  int ct = -1, ch = -1, cs = -1, cb = -1, problems = 0;
+  std::optional<double> previous;
+  const bool read = read_csv_rows(
+      *path, diag,
+      [&](const std::vector<std::string>& header) {
+        auto col = [&](const char* k) {
+          for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == k) return static_cast<int>(i);
+          return -1;
+        };
+        ct = col("t_s"), ch = col("h"), cs = col("steer_wheel_rad"), cb = col("brake");
+        if (ct >= 0 && ch >= 0 && cs >= 0) return true;
+        diag.add({name, "", 1, "no t_s, h or steer_wheel_rad column",
+                  "a timeseries.csv written by iwdsim run"});
+        return false;
+      },
+      [&](const std::vector<double>& row, int line) {
+        const double t = row[ct];
+        const core::DriverInput in{row[ch], row[cs], cb >= 0 ? row[cb] : 0.0};
+        const auto found = check_input_sample(t, previous,
+                                              {{&kInputChannels[0], in.h},
+                                               {&kInputChannels[1], in.steer_wheel_rad},
+                                               {&kInputChannels[2], in.brake}});
+        for (const auto& p : found) diag.add({name, p.column, line, p.found, p.allowed});
+        problems += static_cast<int>(found.size());
+        if (std::isfinite(t)) previous = previous ? std::max(*previous, t) : t;
+        if (found.empty()) {
+          spec.replay_t_s.push_back(t);
+          spec.replay_inputs.push_back(in);
+        }
+        if (problems < kMaxSampleProblems) return true;
+        diag.add({name, "", line, "more problems (the first 20 are shown)", "a file without them"});
+        return false;
+      });
+  if (read && diag.items().size() == before && spec.replay_t_s.empty())
+    diag.add({name, "", 0, "no rows", "a recorded time series with at least one row"});
 }
 
 std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base, Scenario& s,
@@ -257,9 +338,10 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     return std::make_shared<core::ConstantRoute>(p, length);
   }
   if (r.has("file")) {
-    const std::string f = r.string("file");
-    auto route = read_route_csv(resolve(base, f), r.diagnostics());
-    s.route_description = "route file " + f;
+    const auto f = file_key(r, "file", base, "a route CSV file");
+    if (!f) return nullptr;
+    auto route = read_route_csv(*f, r.diagnostics());
+    s.route_description = "route file " + r.string("file");
     return route;
   }
   // A typical route generated from a road type (docs/model.md §6.1): a preset name, a road file or
@@ -293,6 +375,25 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
   return road::make_statistical_route(def, s.seed, length);
 }
 
+int mark_line_of(const YAML::Node& n) {
+  return n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+}
+
+// Builds the vehicle model as a run does and turns what it refuses into located lines: the
+// model's problems are "KEY: found ...; allowed ..." (core::require_valid) or a sentence.
+void check_buildable(MapReader& v, const core::VehicleDef& def, const core::Environment& env) {
+  try {
+    const core::VehicleModel model(def, env);
+  } catch (const std::invalid_argument& e) {
+    std::string msg = e.what();
+    const std::string head = "invalid vehicle:";
+    if (msg.rfind(head, 0) == 0) msg = msg.substr(head.size());
+    while (!msg.empty() && msg.front() == ' ') msg.erase(0, 1);
+    while (!msg.empty() && (msg.back() == ';' || msg.back() == ' ')) msg.pop_back();
+    v.diagnostics().add({v.file(), v.path(), v.line(), msg, "a vehicle the model can be built of"});
+  }
+}
+
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const Overrides& overrides,
@@ -307,11 +408,15 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   for (const auto& o : overrides)
     if (o.first.rfind("vehicle.", 0) != 0) top.push_back(o);
   apply_overrides(doc.root, "", top, diag);
-  MapReader m(doc.root, doc.name, "", diag);
   if (!doc.root.IsMap()) {
-    diag.add({doc.name, "", 1, describe_node(doc.root), "a scenario mapping"});
+    const bool empty = !doc.root.IsDefined() || doc.root.IsNull();
+    diag.add(
+        {doc.name, "", empty ? 0 : mark_line_of(doc.root),
+         empty ? "an empty file (no YAML document, or only comments)" : describe_node(doc.root),
+         "a scenario mapping"});
     throw InputError(diag);
   }
+  MapReader m(doc.root, doc.name, "", diag);
   if (!m.has("vehicle"))
     m.problem("vehicle", "no value (missing key)", "a vehicle file path or mapping");
   SubDoc vdoc = sub_document(m, "vehicle", doc.dir, overrides, diag);
@@ -319,7 +424,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     s.resolved = YAML::Dump(doc.root) + "\n--- # vehicle\n" + YAML::Dump(vdoc.file.root) + "\n";
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
-    s.vehicle = read_vehicle(v);
+    if (v.valid()) s.vehicle = read_vehicle(v);
   }
   {
     MapReader r = m.map("route", true);
@@ -341,8 +446,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
         s.driver.line = d.line();
       }
     } else if (s.driver.type == "open_loop") {
-      for (const OpenLoopColumn& c : kOpenLoopColumns)
-        s.driver.*c.table = time_table(d, c.key, c.range);
+      for (const InputChannel& c : kInputChannels) s.driver.*c.table = time_table(d, c);
     } else {
       read_replay(d, doc.dir, s.driver);
     }
@@ -393,6 +497,14 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   if (seed) s.seed = *seed;  // --seed (the route's own seed otherwise)
   m.finish();
   diag.throw_if_any();
+  // What a run builds before it simulates, built here too, so that `check` accepts exactly what
+  // `run` does: the vehicle model (its own checks beyond the fields') and the driver's tables.
+  {
+    MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
+    check_buildable(v, s.vehicle, s.environment);
+  }
+  if (!s.route) diag.add({doc.name, "route", m.line_of("route"), "no route", "a route"});
+  diag.throw_if_any();
   return s;
 }
 
@@ -400,6 +512,11 @@ std::string check_file(const fs::path& file) {
   Diagnostics diag;
   YamlFile doc = load_yaml_file(file, diag);
   diag.throw_if_any();
+  if (!doc.root.IsDefined() || doc.root.IsNull()) {
+    diag.add({doc.name, "", 0, "an empty file (no YAML document, or only comments)",
+              "a scenario, vehicle or road file"});
+    throw InputError(diag);
+  }
   if (doc.root.IsMap() && doc.root["driver"].IsDefined()) {
     const Scenario s = load_scenario(file, {});
     return fmt::format("scenario: vehicle {}, {}, driver {}", s.vehicle.name, s.route_description,
@@ -408,6 +525,8 @@ std::string check_file(const fs::path& file) {
   if (doc.root.IsMap() && doc.root["axles"].IsDefined()) {
     MapReader m(doc.root, doc.name, "", diag);
     const core::VehicleDef v = read_vehicle(m);
+    diag.throw_if_any();
+    check_buildable(m, v, core::Environment{});
     diag.throw_if_any();
     return fmt::format("vehicle {}: {} axles, {:g} kg", v.name, v.axles.size(), v.mass_kg);
   }

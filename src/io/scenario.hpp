@@ -21,6 +21,9 @@
 
 namespace iwdsim::io {
 
+/// The largest seed of a generated route (`route.seed`, `--seed`).
+inline constexpr long kMaxSeed = 2147483647;
+
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
 // The scenario types live in the session layer (plain data); io reads them from YAML.
