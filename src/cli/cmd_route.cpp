@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_path.hpp"
 #include "io/result_dir.hpp"
 #include "io/road_file.hpp"
 #include "io/route_export.hpp"
@@ -25,7 +26,7 @@ namespace {
 struct RouteOptions {
   std::string road, road_file, out, xodr;
   double length_m = 0.0, spacing_m = 1.0;
-  std::uint64_t seed = 1;
+  std::optional<std::string> seed;  // default 1; checked by parse_seed
 };
 
 // Sample statistics of one route function.
@@ -63,11 +64,14 @@ int run_route(const RouteOptions& o) {
                           o.length_m / o.spacing_m + 1.0, o.length_m),
               fmt::format("a spacing giving at most {:g} rows", io::kMaxRouteRows)});
   diag.throw_if_any();
+  const std::uint64_t seed = parse_seed(o.seed).value_or(1);
+  io::check_output_file(o.out, "-o");
+  if (!o.xodr.empty()) io::check_output_file(o.xodr, "--xodr");
   const std::string which = o.road.empty() ? o.road_file : o.road;
   const road::RoadDef def = io::load_road(which, std::filesystem::current_path(), diag);
   diag.throw_if_any();
 
-  const road::StatisticalRoute route(def, o.seed, o.length_m);
+  const road::StatisticalRoute route(def, seed, o.length_m);
   road::RouteGeometry geometry(route);  // forgets what it has written (constant memory)
   // Each file is written under a private temporary name beside it and renamed when complete;
   // those of killed runs are removed here, those of an interrupted one as it unwinds.
@@ -92,7 +96,7 @@ int run_route(const RouteOptions& o) {
   const double r_muf = (c_muf / static_cast<double>(mu.n) - mu.mean() * f.mean()) /
                        std::max(mu.std() * f.std(), 1e-300);
   const road::ExpectedStats t = road::expected_stats(def);
-  fmt::print("route: road {}, seed {}, {:g} m, {} rows -> {}\n", def.name, o.seed, o.length_m, k.n,
+  fmt::print("route: road {}, seed {}, {:g} m, {} rows -> {}\n", def.name, seed, o.length_m, k.n,
              o.out);
   fmt::print("{:<18} {:>12} {:>12} {:>12} {:>12}   {:>12} {:>12}\n", "function", "mean", "target",
              "std", "target", "min", "max");

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <unistd.h>
+
+#include <charconv>
 #include <cstdio>
 #include <optional>
 
@@ -9,6 +11,7 @@
 #include "core/units.hpp"
 #include "io/batch.hpp"
 #include "io/diagnostics.hpp"
+#include "io/output_path.hpp"
 #include "io/scenario.hpp"
 #include "report/report.hpp"
 
@@ -19,7 +22,7 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::string out = "out";
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // checked by parse_seed: CLI11 would wrap -1
   std::vector<std::string> sets;
 };
 
@@ -40,7 +43,10 @@ void print_numerical_failure(const core::NumericalError& e) {
 }
 
 int do_run(const RunArgs& a) {
-  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+  const std::optional<std::uint64_t> seed = parse_seed(a.seed);
+  const io::Overrides sets = parse_sets(a.sets);
+  io::check_output_folder(a.out);  // before the simulation: a run found unwritable at its end
+  const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
   if (s.driver.type == "human") {
     io::Diagnostics d;
     d.add({a.scenario, "driver.type", s.driver.line, "'human'",
@@ -97,13 +103,28 @@ int do_run(const RunArgs& a) {
 
 }  // namespace
 
+std::optional<std::uint64_t> parse_seed(const std::optional<std::string>& text) {
+  if (!text) return std::nullopt;
+  const std::string& t = *text;
+  long long v = -1;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || v < 0 ||
+      v > io::kMaxSeed) {
+    io::Diagnostics d;
+    d.add({"command line", "--seed", 0, "'" + t + "'",
+           fmt::format("a whole number in [0, {}] (as a scenario's route.seed)", io::kMaxSeed)});
+    throw io::InputError(d);
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
 io::Overrides parse_sets(const std::vector<std::string>& sets) {
   io::Overrides o;
   io::Diagnostics diag;
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) {
-      diag.add({"--set", s, 0, "'" + s + "'", "key.path=value"});
+      diag.add({"--set " + s, "", 0, "no key before '='", "KEY.PATH=VALUE"});
       continue;
     }
     o.emplace_back(s.substr(0, eq), s.substr(eq + 1));

@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +32,11 @@ void register_report(CLI::App& app, int& status);
 
 /// `--set key.path=value` options as overrides; a malformed one is an InputError naming it.
 std::vector<std::pair<std::string, std::string>> parse_sets(const std::vector<std::string>& sets);
+
+/// The text of `--seed` as a seed: a whole number in the range of a scenario file's `seed:`
+/// ([0, 2147483647]); anything else (-1, 1e3, 99999999999999999999) is an InputError naming the
+/// option and its text. nullopt when the option was not given.
+std::optional<std::uint64_t> parse_seed(const std::optional<std::string>& text);
 
 #ifdef IWDSIM_WINDOW
 /// `iwdsim drive SCENARIO.yaml`: the real-time simulator (window/cmd_drive.cpp).

@@ -19,6 +19,7 @@
 
 #include "io/analysis_output.hpp"
 #include "io/diagnostics.hpp"
+#include "io/input_file.hpp"
 #include "report/assets.hpp"
 #include "sim/schema.hpp"
 
@@ -41,6 +42,41 @@ double sig(double x, int digits) {
   io::Diagnostics d;
   d.add({file.string(), "", 0, found, allowed});
   d.throw_if_any();
+  throw std::logic_error("unreachable");
+}
+
+/// summary.json parsed; a file that is not there, not a regular file, too large or not JSON is
+/// bad input on one located line (no JSON library text: its position as line and column).
+json read_summary(const std::filesystem::path& file) {
+  io::Diagnostics d;
+  std::string text;
+  if (!io::read_input_file(file, "summary.json written by `iwdsim run`", 64u << 20, text, d))
+    d.throw_if_any();
+  try {
+    json j = json::parse(text);
+    if (!j.is_object())
+      bad_input(file, "JSON that is not an object", "a summary.json written by iwdsim run");
+    return j;
+  } catch (const json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    int line = 1;
+    std::size_t col = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string found = at >= text.size()
+                            ? std::string("malformed JSON (it ends too early)")
+                            : fmt::format("malformed JSON at column {} ('{}')", col, text[at]);
+    d.add({file.string(), "", line, found,
+           "a summary.json written by iwdsim run (docs/interface.md); hint: run the scenario "
+           "again"});
+    d.throw_if_any();
+  }
   throw std::logic_error("unreachable");
 }
 
@@ -425,15 +461,7 @@ std::string script_safe(std::string s) {
 
 std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
   const auto summary_path = run_dir / "summary.json";
-  std::ifstream in(summary_path);
-  if (!in) bad_input(summary_path, "no such file", "a run directory written by `iwdsim run`");
-  json summary;
-  try {
-    in >> summary;
-  } catch (const json::exception& e) {
-    bad_input(summary_path, std::string("invalid JSON: ") + e.what(),
-              "a summary.json written by iwdsim run (docs/interface.md)");
-  }
+  json summary = read_summary(summary_path);
   const double duration = summary.value(sk::kDuration, 0.0);
   json data;
   data["summary"] = summary;

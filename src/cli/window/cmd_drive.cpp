@@ -18,7 +18,7 @@ struct DriveArgs {
   std::string out = "out/drive";
   std::string input;  // empty: the scenario's human device, or the keyboard
   std::string input_map, ghost, camera = "driver";
-  std::optional<std::uint64_t> seed;
+  std::optional<std::string> seed;  // checked by parse_seed
   std::vector<std::string> sets;
   bool autopilot = false;
   // For tests and demonstrations (hidden in --help).
@@ -40,7 +40,7 @@ window::CameraMode camera_mode(const std::string& name, const std::string& optio
 }
 
 int do_drive(const DriveArgs& a) {
-  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), parse_seed(a.seed));
   window::DriveOptions o;
   o.out = a.out;
   o.input = !a.input.empty()           ? a.input
