@@ -56,8 +56,10 @@ TEST(VehicleFile, ScaledKeyGivesTheModelsWordsToo) {
   Diagnostics diag;
   read_text(source_text("vehicles/paper-8x8.yaml"), diag, {{"axles.0.max_steer_deg", "75"}});
   ASSERT_EQ(diag.items().size(), 1u) << diag.to_string();
+  // The override is the culprit: the line names it, then the model's words after the key.
   const std::string line = diag.items()[0].to_string();
-  EXPECT_EQ(line.substr(line.size() - model_words[0].size()), model_words[0]) << line;
+  const std::string words = model_words[0].substr(model_words[0].find("found "));
+  EXPECT_EQ(line, "error: --set axles.0.max_steer_deg=75: " + words) << line;
 }
 
 TEST(VehicleFile, PaperFileIsThePaperVehicleInCode) {
@@ -141,7 +143,9 @@ TEST(VehicleFile, CrossFieldProblemNamesItsKeyAndLine) {
   read_text(source_text("vehicles/paper-8x8.yaml"), diag, {{"motor.max_speed_rpm", "500"}});
   ASSERT_EQ(diag.items().size(), 1u) << diag.to_string();
   const Diagnostic& d = diag.items()[0];
-  EXPECT_EQ(d.key_path, "motor.max_speed_rpm");
+  // The key was given by the override, so the line names the option (docs/interface.md).
+  EXPECT_EQ(d.file, "--set motor.max_speed_rpm=500");
+  EXPECT_EQ(d.key_path, "");
   EXPECT_EQ(d.found, "500 (not above the corner speed max_power_kw / max_torque_nm = 596.831 rpm)");
   EXPECT_EQ(d.allowed, "a number > 596.831");
 }
