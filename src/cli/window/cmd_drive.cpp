@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
+#include "io/output_path.hpp"
 #include "io/scenario.hpp"
 #include "window/drive_app.hpp"
 
@@ -40,7 +41,10 @@ window::CameraMode camera_mode(const std::string& name, const std::string& optio
 }
 
 int do_drive(const DriveArgs& a) {
-  const io::Scenario s = io::load_scenario(a.scenario, parse_sets(a.sets), parse_seed(a.seed));
+  const std::optional<std::uint64_t> seed = parse_seed(a.seed);
+  const io::Overrides sets = parse_sets(a.sets);
+  io::check_output_folder(a.out);  // before the window opens, as `run` does before simulating
+  const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
   window::DriveOptions o;
   o.out = a.out;
   o.input = !a.input.empty()           ? a.input
