@@ -39,9 +39,10 @@ function(iwdsim_test_folder folder)
     set(_serial TRUE)
   endif()
   # Under the sanitizers, the window tests (and the iwdsim processes they start) do not check
-  # for leaks: Mesa's llvmpipe and EGL leave small allocations whose stacks LeakSanitizer's fast
-  # unwinder cannot follow into those libraries (they show only libubsan), so no suppression can
-  # name them, and the slow unwinder takes minutes inside llvmpipe. Every other test checks.
+  # for leaks: with tests/lsan.supp naming the system libraries, what is left is Mesa's (four
+  # 56-byte blocks after a View test) allocated from code that is unloaded before the exit-time
+  # check, so LeakSanitizer shows it as "<unknown module>" and no suppression can name it. Every
+  # other test checks, the project's own code included.
   set(_env "")
   if(IWDSIM_SANITIZE AND folder STREQUAL "window")
     set(_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
