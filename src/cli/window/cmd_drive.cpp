@@ -17,7 +17,7 @@ namespace {
 struct DriveArgs {
   std::string scenario;
   std::string out = "out-drive";  // beside run's "out", not inside it: each is a result folder
-  std::string input;  // empty: the scenario's human device, or the keyboard
+  std::string input;              // empty: the scenario's human device, or the keyboard
   std::string input_map, ghost, camera = "driver";
   std::optional<std::string> seed;  // checked by parse_seed
   std::vector<std::string> sets;
