@@ -38,15 +38,6 @@ function(iwdsim_test_folder folder)
   if(folder STREQUAL "report")
     set(_serial TRUE)
   endif()
-  # Under the sanitizers, the window tests (and the iwdsim processes they start) do not check
-  # for leaks: with tests/lsan.supp naming the system libraries, what is left is Mesa's (four
-  # 56-byte blocks after a View test) allocated from code that is unloaded before the exit-time
-  # check, so LeakSanitizer shows it as "<unknown module>" and no suppression can name it. Every
-  # other test checks, the project's own code included.
-  set(_env "")
-  if(IWDSIM_SANITIZE AND folder STREQUAL "window")
-    set(_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-  endif()
   gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial} ENVIRONMENT "${_env}")
+    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial})
 endfunction()

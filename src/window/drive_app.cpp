@@ -40,6 +40,7 @@
 #include "sim/realtime.hpp"
 #include "sim/session.hpp"
 #include "window/dashboard.hpp"
+#include "window/leak_check.hpp"
 #include "window/png.hpp"
 
 namespace iwdsim::window {
@@ -99,11 +100,16 @@ class Window {
     Sdl(const Sdl&) = delete;
     Sdl& operator=(const Sdl&) = delete;
     ~Sdl() {
-      if (on) SDL_Quit();
+      if (!on) return;
+      pin_loaded_libraries_for_leak_check();  // before SDL unloads the GL driver
+      SDL_Quit();
     }
   };
   struct DestroyWindow {
-    void operator()(SDL_Window* w) const { SDL_DestroyWindow(w); }
+    void operator()(SDL_Window* w) const {
+      pin_loaded_libraries_for_leak_check();  // before SDL unloads the GL driver
+      SDL_DestroyWindow(w);
+    }
   };
   struct DeleteContext {
     void operator()(void* c) const { SDL_GL_DeleteContext(c); }  // SDL_GLContext is void*
@@ -293,6 +299,9 @@ class Painter {
     }
     cv_.notify_all();
     SDL_GL_MakeCurrent(win_.sdl(), nullptr);
+    // SDL keeps the current context in thread-local data, which it frees by itself only on the
+    // threads it created; this one is a std::thread.
+    SDL_TLSCleanup();
   }
 
   void draw(Picture& p, Renderer& renderer, RoadScene& road) {

@@ -17,6 +17,7 @@
 #include "io/road_file.hpp"
 #include "road/statistical_route.hpp"
 #include "window/dashboard.hpp"
+#include "window/leak_check.hpp"
 #include "window/png.hpp"
 #include "window/renderer.hpp"
 
@@ -41,6 +42,7 @@ struct GlContext {
     if (ctx) SDL_GL_MakeCurrent(win, ctx);
   }
   ~GlContext() {
+    window::pin_loaded_libraries_for_leak_check();  // before SDL unloads the GL driver
     if (ctx) SDL_GL_DeleteContext(ctx);
     if (win) SDL_DestroyWindow(win);
     SDL_Quit();

@@ -6,7 +6,7 @@ set -u
 exe=$1 scenario=$2 out=$3
 "$exe" drive "$scenario" -o "$out" --width 640 --height 360 > "$out.stdout" 2> "$out.stderr" &
 pid=$!
-wid=$(timeout 20 xdotool search --sync --name "iwdsim drive" | head -1)
+wid=$(timeout 60 xdotool search --sync --name "iwdsim drive" | head -1)
 [ -n "$wid" ] || { kill $pid; echo "no window"; exit 1; }
 xdotool windowfocus --sync "$wid" 2>/dev/null || xdotool windowfocus "$wid"
 sleep 0.5
