@@ -8,7 +8,7 @@ DEMO_OUT ?= out/demo
 # Extra configure options, e.g. CMAKE_ARGS=-DIWDSIM_BROWSER_TEST=OFF (README, Development).
 CMAKE_ARGS ?=
 # Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
-FUZZ_SECONDS ?= 30
+FUZZ_SECONDS ?= 60
 
 .PHONY: all deps build test test-asan bench bench-compare bench-drive-soak validation demo format format-check clean
 

@@ -10,7 +10,7 @@ target_include_directories(iwdsim_fuzz_input_map PUBLIC "${PROJECT_SOURCE_DIR}/s
 target_link_libraries(iwdsim_fuzz_input_map PUBLIC iwdsim_io iwdsim_core fmt::fmt
   PRIVATE iwdsim_warnings)
 
-set(IWDSIM_FUZZ_SECONDS 30 CACHE STRING "Seconds of each fuzz target's ctest run")
+set(IWDSIM_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz target's ctest run")
 
 foreach(kind yaml csv)
   add_executable(fuzz_${kind} fuzz_${kind}.cpp)
