@@ -731,6 +731,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
         physics_s += step_s;
         if (!opt.stats.empty()) physics_ms.push_back(1e3 * step_s);
         ++physics_frames;
+        io::checkpoint("simulation");  // SIGINT, SIGTERM: the previous result stays
         pacer.frame_done();
         if (session.time_s() >= next_snapshot_s - 1e-9) {
           history.push_back(session.snapshot());

@@ -8,8 +8,10 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "../cli/cli_fixture.hpp"
 #include "core/steering_torque.hpp"
@@ -244,4 +246,37 @@ TEST(Drive, ForceFeedbackGetsTheSteeringTorqueOfEveryPhysicsFrame) {
   EXPECT_GT(largest, 0.5);
   EXPECT_GE(left, 50);
   EXPECT_GE(right, 50);
+}
+
+// SIGINT and SIGTERM at each named point of a drive (io::checkpoint: during the simulation,
+// between the files being written, just before the swap), over the result of an earlier drive:
+// exit status 130 or 143, the earlier result byte for byte as it was, no temporary folder or
+// lock left beside it.
+TEST(Drive, SignalsLeaveThePreviousResultAndNoDebris) {
+  const fs::path d = test::scratch("drive-signals");
+  const fs::path parent = d / "results", out = parent / "out";
+  fs::create_directories(parent);
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
+  ASSERT_EQ(test::iwdsim(drive(out, "--autopilot --set stop.distance_m=3"), d).status, 0);
+  const auto files_of = [](const fs::path& dir) {
+    std::map<std::string, std::string> f;
+    for (const auto& e : fs::directory_iterator(dir)) f[e.path().filename()] = test::read_text(e);
+    return f;
+  };
+  const auto before = files_of(out);
+  ASSERT_TRUE(before.count("manifest.json") && before.count("inputs.csv"));
+  for (const std::string sig : {"INT", "TERM"})
+    for (const std::string point : {"simulation", "between-files", "swap"}) {
+      const std::string what = sig + " at " + point;
+      const auto r =
+          test::iwdsim(drive(out, "--autopilot --set stop.distance_m=6"), d,
+                       "IWDSIM_TEST_SIGNAL_AT=" + point + " IWDSIM_TEST_SIGNAL=" + sig +
+                           (point == "simulation" ? " IWDSIM_TEST_SIGNAL_COUNT=20" : ""));
+      EXPECT_EQ(r.status, sig == "INT" ? 130 : 143) << what << "\n" << r.err;
+      EXPECT_NE(r.err.find("interrupted by SIG" + sig), std::string::npos) << what << r.err;
+      std::set<std::string> names;
+      for (const auto& e : fs::directory_iterator(parent)) names.insert(e.path().filename());
+      EXPECT_EQ(names, std::set<std::string>{"out"}) << what;
+      EXPECT_TRUE(files_of(out) == before) << what;
+    }
 }
