@@ -136,13 +136,20 @@ struct Ghost {
       why = file.string() + ": no t_s, x_m, y_m, yaw_rad, s_m columns (a timeseries.csv)";
       return false;
     }
-    for (const auto& r : tab.rows) {
+    for (std::size_t i = 0; i < tab.rows.size(); ++i) {  // numbers are finite (read_csv)
+      const auto& r = tab.rows[i];
+      if (!t.empty() && !(r[ct] > t.back())) {
+        why = fmt::format("{}: data row {}: t_s = {} after {}; allowed times that increase",
+                          file.string(), i + 1, r[ct], t.back());
+        return false;
+      }
       t.push_back(r[ct]);
       x.push_back(r[cx]);
       y.push_back(r[cy]);
       yaw.push_back(r[cp]);
       s.push_back(r[cs]);
     }
+    if (t.empty()) why = file.string() + ": no data rows";
     return !t.empty();
   }
   bool at(double time, double& gx, double& gy, double& gyaw, double& gs) const {
@@ -419,7 +426,12 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   if (!opt.ghost.empty()) {
     std::string why;
     if (!ghost.load(opt.ghost / "timeseries.csv", why)) {
-      std::fprintf(stderr, "error: --ghost %s: %s\n", opt.ghost.c_str(), why.c_str());
+      // The CSV reader's diagnostics are whole "error: ..." lines already.
+      if (why.rfind("error: ", 0) != 0) why = "error: " + why + "\n";
+      std::fprintf(stderr,
+                   "%s  hint: --ghost names the folder of an earlier run or drive (its "
+                   "timeseries.csv); got %s\n",
+                   why.c_str(), opt.ghost.c_str());
       return 2;
     }
   }

@@ -280,3 +280,37 @@ TEST(Drive, SignalsLeaveThePreviousResultAndNoDebris) {
       EXPECT_TRUE(files_of(out) == before) << what;
     }
 }
+
+// A --ghost folder that holds no usable timeseries.csv is refused before the window opens:
+// exit status 2, the file and what is wrong, a hint, and no output folder.
+TEST(Drive, BadGhostIsRefusedBeforeTheWindowOpens) {
+  const fs::path d = test::scratch("drive-bad-ghost");
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
+  struct Case {
+    const char* name;
+    const char* csv;  // nullptr: no timeseries.csv at all
+    const char* says;
+  };
+  const Case cases[] = {
+      {"missing", nullptr, "timeseries.csv: found no readable file"},
+      {"columns", "t_s,x_m\n0,0\n", "no t_s, x_m, y_m, yaw_rad, s_m columns"},
+      {"time", "t_s,s_m,x_m,y_m,yaw_rad\n0,0,0,0,0\n1,1,1,0,0\n1,2,2,0,0\n",
+       "data row 3: t_s = 1 after 1; allowed times that increase"},
+      {"nan", "t_s,s_m,x_m,y_m,yaw_rad\n0,0,0,0,0\n1,1,nan,0,0\n",
+       "timeseries.csv:3: x_m: found 'nan'"},
+      {"empty", "t_s,s_m,x_m,y_m,yaw_rad\n", "no data rows"},
+  };
+  for (const Case& c : cases) {
+    const fs::path g = d / c.name;
+    fs::create_directories(g);
+    if (c.csv) test::write_text(g / "timeseries.csv", c.csv);
+    const fs::path out = d / (std::string("out-") + c.name);
+    const auto r = test::iwdsim(
+        drive(out, fmt::format("--autopilot --ghost '{}' --set stop.distance_m=3", g.string())), d);
+    EXPECT_EQ(r.status, 2) << c.name << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.name << r.err;
+    EXPECT_NE(r.err.find("hint: --ghost names the folder of an earlier run"), std::string::npos)
+        << c.name << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.name;
+  }
+}
