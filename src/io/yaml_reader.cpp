@@ -352,7 +352,8 @@ bool MapReader::has(const std::string& key) const {
 }
 
 std::string MapReader::key_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
+  // "" is the mapping itself (a problem of the whole section, e.g. stop: {}): its own path.
+  return path_.empty() || key.empty() ? path_ + key : path_ + "." + key;
 }
 
 int MapReader::line() const {
