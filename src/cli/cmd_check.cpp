@@ -11,6 +11,9 @@
 #include "core/param_table.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#ifdef IWDSIM_WINDOW
+#include "input/input_map.hpp"
+#endif
 #include "io/diagnostics.hpp"
 #include "io/scenario.hpp"
 #include "road/road_def.hpp"
@@ -83,6 +86,15 @@ int do_check(const CheckArgs& a) {
     diag.throw_if_any();
   }
   const std::string what = io::check_file(a.file);
+#ifdef IWDSIM_WINDOW
+  // A person's scenario may name an input map, which `iwdsim drive` reads before its window
+  // opens; io knows nothing of input maps, so check reads it here, to accept what drive accepts.
+  if (what.rfind("scenario:", 0) == 0) {
+    const io::Scenario s = io::load_scenario(a.file, {});
+    if (s.driver.type == "human" && !s.driver.human_input_map.empty())
+      input::load_input_map(s.driver.human_input_map);
+  }
+#endif
   fmt::print("{}: ok ({})\n", a.file, what);
   return kExitOk;
 }
