@@ -15,10 +15,12 @@ function(iwdsim_library name folder)
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE iwdsim_warnings)
 endfunction()
 
-# iwdsim_test_folder(FOLDER DEPS...): one GoogleTest executable per test folder. Files named
-# *_browser.cpp drive a browser (Chromium through Node.js) and are left out unless
-# IWDSIM_BROWSER_TEST is on.
+# iwdsim_test_folder(FOLDER DEPS... [TIMEOUT_OF FILTER SECONDS]): one GoogleTest executable per
+# test folder. Files named *_browser.cpp drive a browser (Chromium through Node.js) and are left
+# out unless IWDSIM_BROWSER_TEST is on. Each test gets a ctest timeout of 600 s; with TIMEOUT_OF,
+# those the GoogleTest FILTER selects get SECONDS instead.
 function(iwdsim_test_folder folder)
+  cmake_parse_arguments(PARSE_ARGV 1 _opt "" "" "TIMEOUT_OF")
   file(GLOB _src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
   if(NOT IWDSIM_BROWSER_TEST)
     list(FILTER _src EXCLUDE REGEX "_browser\\.cpp$")
@@ -28,7 +30,8 @@ function(iwdsim_test_folder folder)
   endif()
   set(_exe test_${folder})
   add_executable(${_exe} ${_src})
-  target_link_libraries(${_exe} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock iwdsim_warnings)
+  target_link_libraries(${_exe} PRIVATE ${_opt_UNPARSED_ARGUMENTS} GTest::gtest_main GTest::gmock
+    iwdsim_warnings)
   target_compile_definitions(${_exe} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IWDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" IWDSIM_EXE="$<TARGET_FILE:iwdsim>")
   add_dependencies(${_exe} iwdsim)
@@ -47,6 +50,15 @@ function(iwdsim_test_folder folder)
   if(IWDSIM_SANITIZE AND folder STREQUAL "window")
     set(_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
+  set(_rest "")
+  if(_opt_TIMEOUT_OF)
+    list(GET _opt_TIMEOUT_OF 0 _filter)
+    list(GET _opt_TIMEOUT_OF 1 _seconds)
+    gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
+      TEST_FILTER "${_filter}"
+      PROPERTIES TIMEOUT ${_seconds} RUN_SERIAL ${_serial} ENVIRONMENT "${_env}")
+    set(_rest "-${_filter}")
+  endif()
   gtest_discover_tests(${_exe} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial} ENVIRONMENT "${_env}")
+    TEST_FILTER "${_rest}" PROPERTIES TIMEOUT 600 RUN_SERIAL ${_serial} ENVIRONMENT "${_env}")
 endfunction()

@@ -1,8 +1,10 @@
 include(GoogleTest)
 set(_all iwdsim_cli iwdsim_report iwdsim_io iwdsim_sim iwdsim_analysis iwdsim_driver iwdsim_road iwdsim_core)
-foreach(folder core road driver analysis sim io report cli repo)
+foreach(folder core road driver analysis sim io report repo)
   iwdsim_test_folder(${folder} ${_all})
 endforeach()
+# The bad-input corpus (tests/cli/bad_input): one test per case, each bounded at 120 s.
+iwdsim_test_folder(cli ${_all} TIMEOUT_OF "Corpus*" 120)
 if(IWDSIM_WINDOW)
   iwdsim_test_folder(window iwdsim_window ${_all})
   iwdsim_test_folder(input iwdsim_input ${_all})
