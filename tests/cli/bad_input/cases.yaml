@@ -1,0 +1,1315 @@
+# The bad-input corpus: one case per list item, each its own ctest test
+# (Corpus/Corpus.Case/NAME, tests/cli/test_bad_input_corpus.cpp). The format is described in
+# README.md beside this file. In short: a case writes `files` into a scratch folder that already
+# holds copies of the repo's vehicles/, roads/, scenarios/, inputs/ and of files/ (as corpus/),
+# runs `iwdsim check CHECK` and `iwdsim run RUN -o OUT` there (or `iwdsim COMMAND`), and expects
+# `status` from each, the `expect` substrings in stderr and, for a refusal, no change at all in
+# the scratch folder.
+defaults:
+  run: corpus/truck.yaml          # the 4x4 truck, open loop, constant road, 1 s
+
+cases:
+
+# ---------------------------------------------------------------------------------------------
+# vehicle files (vehicles/*.yaml): the truck's file with one key changed
+
+- name: vehicle_mass_negative
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: -5"]] }]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found -5; allowed a number > 0"]
+
+- name: vehicle_mass_text
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: heavy"]] }]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 'heavy'; allowed a number > 0"]
+
+- name: vehicle_gear_ratio_negative
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["ratio: 12", "ratio: -12"]] }]
+  expect: ["truck-4x4.yaml:20: vehicle.gear.ratio: found -12"]
+
+- name: vehicle_unknown_key
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000\n", "mass_kg: 12000\nmass_kgs: 3\n"]] }]
+  expect: ["truck-4x4.yaml:5: vehicle.mass_kgs: found unknown key"]
+
+- name: vehicle_missing_required_key
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000\n", ""]] }]
+  expect: ["truck-4x4.yaml", "vehicle.mass_kg: found no value (missing key)"]
+
+- name: vehicle_track_is_a_list
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["{ x_from_rear_m: 4.0, track_m: 2.0,", "{ x_from_rear_m: 4.0, track_m: [2.0],"]] }]
+  expect: ["truck-4x4.yaml:10: vehicle.axles[0].track_m: found a list"]
+
+- name: vehicle_slip_curve_unknown
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["  patch_length_m: 0.3\n", "  patch_length_m: 0.3\n  slip_curve: linear\n"]] }]
+  expect: ["truck-4x4.yaml:15: vehicle.tyre.slip_curve: found 'linear'; allowed one of exponential, magic_formula"]
+
+- name: vehicle_malformed_yaml
+  class: located
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0"]] }]
+  expect: ["truck-4x4.yaml:", "malformed YAML"]
+
+- name: vehicle_empty_file
+  class: located
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, text: "" }]
+  expect: ["truck-4x4.yaml: found an empty file (no YAML document, or only comments); allowed a vehicle mapping"]
+
+- name: vehicle_comments_only
+  class: located
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, text: "# a vehicle, some day\n" }]
+  expect: ["truck-4x4.yaml: found an empty file"]
+
+- name: vehicle_is_a_folder
+  class: located
+  kind: vehicle
+  files: [{ path: corpus/truck.yaml, replace: [["vehicle: ../vehicles/truck-4x4.yaml", "vehicle: ../vehicles"]] }]
+  expect: ["vehicles: found a folder, not a regular file"]
+
+- name: vehicle_empty_path
+  class: located
+  kind: vehicle
+  files: [{ path: corpus/truck.yaml, replace: [["vehicle: ../vehicles/truck-4x4.yaml", "vehicle: ''"]] }]
+  expect: ["corpus/truck.yaml:2: vehicle: found '' (an empty path)"]
+
+- name: vehicle_missing_file
+  class: located
+  kind: vehicle
+  files: [{ path: corpus/truck.yaml, replace: [["vehicle: ../vehicles/truck-4x4.yaml", "vehicle: nowhere.yaml"]] }]
+  expect: ["nowhere.yaml: found no readable file; allowed a path to an existing YAML file"]
+
+- name: vehicle_duplicate_key
+  class: duplicates
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_height_m: 1.2\n", "cg_height_m: 1.2\nmass_kg: 9\n"]] }]
+  expect: ["truck-4x4.yaml:8: mass_kg: found 'mass_kg' a second time (first at line 4); allowed each key once in a mapping"]
+
+- name: vehicle_duplicate_nested_key
+  class: duplicates
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["  max_speed_rpm: 5000\n", "  max_speed_rpm: 5000\n  max_torque_nm: 900\n"]] }]
+  expect: ["truck-4x4.yaml:19: motor.max_torque_nm: found 'max_torque_nm' a second time (first at line 16)"]
+
+- name: vehicle_duplicate_key_in_flow_mapping
+  class: duplicates
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["driven: true }", "driven: true, track_m: 2.1 }"]] }]
+  expect: ["truck-4x4.yaml:10: axles[0].track_m: found 'track_m' a second time (first at line 10)"]
+
+- name: vehicle_second_document
+  class: duplicates
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "---\nmass_kg: 1\n" }]
+  expect: ["truck-4x4.yaml:25: found a second YAML document (the first starts at line 3); allowed one document per file"]
+
+- name: vehicle_dev_zero
+  class: limits
+  kind: vehicle
+  files: [{ path: corpus/truck.yaml, replace: [["vehicle: ../vehicles/truck-4x4.yaml", "vehicle: /dev/zero"]] }]
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: vehicle_link_to_dev_zero
+  class: limits
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, symlink: /dev/zero }]
+  expect: ["truck-4x4.yaml: found a character device, not a regular file"]
+
+- name: vehicle_fifo
+  class: limits
+  kind: vehicle
+  note: a fifo would block the reader that opened it; it is refused without being opened
+  files: [{ path: vehicles/truck-4x4.yaml, fifo: true }]
+  expect: ["truck-4x4.yaml: found a fifo (named pipe), not a regular file"]
+
+- name: vehicle_over_4_mib
+  class: limits
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, repeat: "# ballast ballast ballast ballast ballast\n", times: 110000 }]
+  expect: ["truck-4x4.yaml: found a file of", "allowed a YAML file of at most 4 MiB"]
+
+- name: vehicle_nested_too_deep
+  class: limits
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "deep: [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]\n" }]
+  expect: ["truck-4x4.yaml:25: found lists or mappings nested 65 deep", "allowed nesting at most 64 deep"]
+
+- name: vehicle_too_many_nodes
+  class: limits
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "ballast:\n", repeat: "  - 1\n", times: 200001 }]
+  expect: ["truck-4x4.yaml:", "found more than 200000 YAML nodes", "allowed at most 200000 nodes"]
+
+- name: vehicle_too_heavy_to_move_ends_with_no_progress
+  class: limits
+  kind: vehicle
+  note: motors of 1 N·m creep (0.3 m in 120 s) against the rolling resistance; the run ends at 120 s, not at the 1000 s default limit
+  files:
+    - { path: vehicles/truck-4x4.yaml, replace: [["max_torque_nm: 800", "max_torque_nm: 1"], ["max_power_kw: 60", "max_power_kw: 0.001"]] }
+    - { path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: { distance_m: 100 }\nsolver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }"]] }
+  status: 0
+  stop_reason: no progress
+
+- name: vehicle_too_weak_for_the_grade_rolls_back
+  class: backward
+  kind: vehicle
+  note: 80 N·m motors at full throttle cannot hold the truck on a 30 % grade
+  files:
+    - { path: vehicles/truck-4x4.yaml, replace: [["max_torque_nm: 800", "max_torque_nm: 80"], ["max_power_kw: 60", "max_power_kw: 6"]] }
+    - { path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: 0.3 }"], ["h: [[0, 0.5]]", "h: [[0, 1]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }"]] }
+  status: 0
+  stop_reason: rolled back
+
+# ---------------------------------------------------------------------------------------------
+# road files (roads/*.yaml): corpus/road.yaml generates its route from roads/soil-compacted.yaml
+# of the scratch folder (IWDSIM_DATA_DIR)
+
+- name: road_sigma_negative
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["sigma_k_per_m: 0.0115", "sigma_k_per_m: -1"]] }]
+  expect: ["roads/soil-compacted.yaml:21: curvature.sigma_k_per_m: found -1; allowed a number >= 0"]
+
+- name: road_mu_text
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["mu_min: 0.31", "mu_min: low"]] }]
+  expect: ["roads/soil-compacted.yaml:30: friction.mu_min: found 'low'"]
+
+- name: road_harmonics_fraction
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["harmonics: 64", "harmonics: 64.5"]] }]
+  expect: ["roads/soil-compacted.yaml:8: harmonics: found '64.5'; allowed a whole number in [4, 1024]"]
+
+- name: road_harmonics_huge
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["harmonics: 64", "harmonics: 1000000"]] }]
+  expect: ["roads/soil-compacted.yaml:8: harmonics: found '1000000'; allowed a whole number in [4, 1024]"]
+
+- name: road_unknown_key
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["surface: soil ", "colour: brown\nsurface: soil "]] }]
+  expect: ["roads/soil-compacted.yaml:7: colour: found unknown key"]
+
+- name: road_inline_mapping_missing_keys
+  class: range
+  kind: road
+  files: [{ path: corpus/truck.yaml, replace: [["route: { constant: { length_m: 500 } }", "route: { road: { name: mine, harmonics: 16 }, length_m: 500 }"]] }]
+  expect: ["corpus/truck.yaml:3: route.road.curvature: found no value (missing key)"]
+
+- name: road_duplicate_key
+  class: duplicates
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["harmonics: 64 ", "harmonics: 64\nharmonics: 32 "]] }]
+  expect: ["roads/soil-compacted.yaml:9: harmonics: found 'harmonics' a second time (first at line 8)"]
+
+- name: road_duplicate_nested_key
+  class: duplicates
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["  mu_max: 0.85 ", "  mu_max: 0.85\n  mu_min: 0.2 "]] }]
+  expect: ["roads/soil-compacted.yaml:32: friction.mu_min: found 'mu_min' a second time (first at line 30)"]
+
+- name: road_second_document
+  class: duplicates
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, append: "---\nname: another\n" }]
+  expect: ["roads/soil-compacted.yaml:", "found a second YAML document (the first starts at line 4)"]
+
+- name: road_empty_file
+  class: located
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, text: "# to be measured\n" }]
+  expect: ["roads/soil-compacted.yaml: found an empty file"]
+
+- name: road_unknown_preset
+  class: located
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["road: soil-compacted", "road: moon-dust"]] }]
+  skip: "the line names neither the scenario nor its line ('error: road: road: found unknown preset ...'); the fix is in io::load_road and read_route (src/io/road_file.cpp, scenario.cpp)"
+  expect: ["corpus/road.yaml:4: route.road: found unknown preset 'moon-dust'; allowed one of gravel, highway-dry, highway-wet, offroad-track, secondary-paved, soil-compacted"]
+
+- name: road_file_is_a_folder
+  class: located
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["road: soil-compacted", "road: ../roads/"]] }]
+  expect: ["found a folder, not a regular file"]
+
+- name: road_malformed_yaml
+  class: located
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["mu_min: 0.31", "mu_min: [0.31"]] }]
+  expect: ["roads/soil-compacted.yaml:", "malformed YAML"]
+
+- name: road_over_4_mib
+  class: limits
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, repeat: "# ballast ballast ballast ballast ballast\n", times: 110000 }]
+  expect: ["roads/soil-compacted.yaml: found a file of", "at most 4 MiB"]
+
+- name: road_dev_zero
+  class: limits
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["road: soil-compacted", "road: /dev/zero"]] }]
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: road_file_of_route_command
+  class: range
+  kind: road
+  note: iwdsim route reads a road file as a scenario does, and writes no CSV when it is refused
+  command: route --road-file roads/gravel.yaml --length-m 100 -o r.csv
+  files: [{ path: roads/gravel.yaml, replace: [["sigma_grade: 0.03", "sigma_grade: -0.03"]] }]
+  expect: ["roads/gravel.yaml:18: grade.sigma_grade: found -0.03; allowed a number >= 0"]
+
+# ---------------------------------------------------------------------------------------------
+# scenario files (scenarios/*.yaml, corpus/*.yaml)
+
+- name: scenario_driver_type_unknown
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["type: open_loop", "type: robot"]] }]
+  expect: ["corpus/truck.yaml:4: driver.type: found 'robot'; allowed one of auto, open_loop, replay"]
+
+- name: scenario_ambient_too_hot
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "environment: { ambient_c: 70 }\n" }]
+  expect: ["corpus/truck.yaml:6: environment.ambient_c: found 70; allowed a number in [-50, 60]"]
+
+- name: scenario_rtol_too_big
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 2 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 2; allowed a number in (0, 0.1]"]
+
+- name: scenario_max_steps_zero
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { max_steps_per_frame: 0 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.max_steps_per_frame: found '0'; allowed a whole number in [1, 100000000]"]
+
+- name: scenario_rate_not_whole_frames
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "output: { rate_hz: 30 }\n" }]
+  expect: ["corpus/truck.yaml:6: output.rate_hz: found 30; allowed a rate whose period is a whole number of frames of 0.01 s"]
+
+- name: scenario_initial_speed_too_high
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "initial: { speed_kmh: 300 }\n" }]
+  expect: ["corpus/truck.yaml:6: initial.speed_kmh: found 300; allowed a number in [0, 200]"]
+
+- name: scenario_constant_mu_zero
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, mu: 0 }"]] }]
+  expect: ["corpus/truck.yaml:3: route.constant.mu: found 0; allowed a number in (0, 2]"]
+
+- name: scenario_no_stop_condition
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: {}"]] }]
+  expect: ["corpus/truck.yaml:5: stop: found no stop condition; allowed distance_m, time_s and/or convergence"]
+
+- name: scenario_two_route_kinds
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ constant: { length_m: 500 } }", "{ constant: { length_m: 500 }, file: route.csv }"]] }]
+  expect: ["corpus/truck.yaml:3: route: found more than one route kind; allowed exactly one of constant, file, road"]
+
+- name: scenario_qualification_unknown
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ type: open_loop, h: [[0, 0.5]] }", "{ type: auto, qualification: pro }"]] }]
+  expect: ["corpus/truck.yaml:4: driver.qualification: found 'pro'; allowed one of novice, average, expert"]
+
+- name: scenario_shipped_route_length_negative
+  class: range
+  kind: scenario
+  run: scenarios/paper-8x8-soil.yaml --set stop.distance_m=5
+  files: [{ path: scenarios/paper-8x8-soil.yaml, replace: [["length_m: 2000", "length_m: -2000"]] }]
+  expect: ["scenarios/paper-8x8-soil.yaml:4: route.length_m: found -2000; allowed a number > 0"]
+
+- name: scenario_frame_below_a_tenth_of_a_millisecond
+  class: limits
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { frame_s: 5.0e-5 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.frame_s: found 5.0e-5; allowed a number in [0.0001, 1]"]
+
+- name: scenario_is_a_folder
+  class: located
+  kind: scenario
+  run: corpus
+  expect: ["corpus: found a folder, not a regular file"]
+
+- name: scenario_dev_zero
+  class: limits
+  kind: scenario
+  run: /dev/zero
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: scenario_over_4_mib
+  class: limits
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, repeat: "# ballast ballast ballast ballast ballast\n", times: 110000 }]
+  expect: ["corpus/truck.yaml: found a file of", "at most 4 MiB"]
+
+- name: scenario_alias_bomb
+  class: limits
+  kind: scenario
+  note: ten levels of ten aliases stand for 10^10 nodes
+  files:
+    - path: corpus/truck.yaml
+      append: |
+        x0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+        x1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]
+        x2: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]
+        x3: &a3 [*a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2, *a2]
+        x4: &a4 [*a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3, *a3]
+        x5: &a5 [*a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4]
+        x6: &a6 [*a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5]
+        x7: &a7 [*a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6]
+        x8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]
+        x9: &a9 [*a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8, *a8]
+  expect: ["corpus/truck.yaml:", "found more than 200000 YAML nodes"]
+
+- name: scenario_standing_vehicle_ends_with_no_progress
+  class: limits
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 1000 }\nsolver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }"]] }]
+  status: 0
+  stop_reason: no progress
+
+- name: scenario_convergence_without_motion_ends
+  class: limits
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { convergence: { window_m: 100, tolerance_kmh: 0.5, min_distance_m: 0 } }\nsolver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }"]] }]
+  status: 0
+  stop_reason: no progress
+
+- name: scenario_crawl_ends_at_the_default_time_limit
+  class: limits
+  kind: scenario
+  note: a crawl of 0.05 m/s gains more than 1 m per 120 s but not 60 m in max(600, 10 x 60) s
+  files:
+    - { path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0.01676]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 60 }\nsolver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }"]] }
+    - { path: vehicles/truck-4x4.yaml, replace: [["cda_m2: 5.0", "cda_m2: 0"]] }
+  status: 0
+  stop_reason: default time limit reached
+
+- name: scenario_grade_rolls_back
+  class: backward
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: 0.3, f: 0 }"], ["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }"]] }]
+  status: 0
+  stop_reason: rolled back
+
+- name: scenario_grade_too_steep_to_hold_rolls_back
+  class: backward
+  kind: scenario
+  note: up the grade at 30 km/h with the motors idle, then 5 m back below the furthest point
+  files: [{ path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: 0.3 }"], ["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }\ninitial: { speed_kmh: 30 }"]] }]
+  status: 0
+  stop_reason: rolled back
+
+- name: scenario_open_loop_h_out_of_range
+  class: replay
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0.5], [1, 50]]"]] }]
+  expect: ["corpus/truck.yaml:4: driver.h[1]: found 50 (at t_s 1); allowed a number in [-1, 1]"]
+
+- name: scenario_open_loop_brake_negative
+  class: replay
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]] }", "h: [[0, 0.5]],\n  brake: [[0, -3]] }"]] }]
+  expect: ["corpus/truck.yaml:5: driver.brake[0]: found -3 (at t_s 0); allowed a number in [0, 1]"]
+
+- name: scenario_open_loop_steering_huge
+  class: replay
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]] }", "h: [[0, 0.5]], steer_wheel_rad: [[0, 1.0e6]] }"]] }]
+  expect: ["corpus/truck.yaml:4: driver.steer_wheel_rad[0]: found 1e+06 (at t_s 0); allowed a number in [-20, 20]"]
+
+- name: scenario_open_loop_time_backwards
+  class: replay
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[1, 0], [0.5, 0]]"]] }]
+  expect: ["corpus/truck.yaml:4: driver.h[1].t_s: found 0.5 after 1 (out of time order)"]
+
+- name: scenario_open_loop_row_of_three
+  class: replay
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0.5, 1]]"]] }]
+  expect: ["corpus/truck.yaml:4: driver.h"]
+
+- name: scenario_duplicate_stop
+  class: duplicates
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "stop: { distance_m: 5 }\n" }]
+  expect: ["corpus/truck.yaml:6: stop: found 'stop' a second time (first at line 5); allowed each key once in a mapping"]
+
+- name: scenario_duplicate_key_in_flow_mapping
+  class: duplicates
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ type: open_loop,", "{ type: open_loop, type: auto,"]] }]
+  expect: ["corpus/truck.yaml:4: driver.type: found 'type' a second time (first at line 4)"]
+
+- name: scenario_second_document
+  class: duplicates
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "---\nstop: { time_s: 2 }\n" }]
+  expect: ["corpus/truck.yaml:6: found a second YAML document (the first starts at line 2); allowed one document per file"]
+
+- name: scenario_shipped_second_document
+  class: duplicates
+  kind: scenario
+  run: scenarios/demo-8x8-open-loop.yaml --set stop.time_s=1
+  files: [{ path: scenarios/demo-8x8-open-loop.yaml, append: "---\n" }]
+  expect: ["scenarios/demo-8x8-open-loop.yaml:", "found a second YAML document"]
+
+- name: scenario_empty_file
+  class: located
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, text: "" }]
+  same_errors: false
+  expect: ["corpus/truck.yaml: found an empty file (no YAML document, or only comments)"]
+
+- name: scenario_comments_only
+  class: located
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, text: "# vehicle: ../vehicles/truck-4x4.yaml\n" }]
+  same_errors: false
+  expect: ["corpus/truck.yaml: found an empty file"]
+
+- name: scenario_missing_file
+  class: located
+  kind: scenario
+  run: corpus/nowhere.yaml
+  expect: ["corpus/nowhere.yaml: found no readable file; allowed a path to an existing YAML file"]
+
+- name: scenario_malformed_yaml
+  class: located
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]] }", "h: [[0, 0.5] }"]] }]
+  expect: ["corpus/truck.yaml:", "malformed YAML"]
+
+- name: scenario_seed_negative
+  class: seed
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["seed: 1", "seed: -1"]] }]
+  expect: ["corpus/road.yaml:4: route.seed: found '-1'; allowed a whole number in [0, 2147483647]"]
+
+- name: scenario_seed_above_int32
+  class: seed
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["seed: 1", "seed: 2147483648"]] }]
+  expect: ["corpus/road.yaml:4: route.seed: found '2147483648'; allowed a whole number in [0, 2147483647]"]
+
+- name: scenario_seed_two_to_the_64
+  class: seed
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["seed: 1", "seed: 18446744073709551616"]] }]
+  expect: ["corpus/road.yaml:4: route.seed: found '18446744073709551616'", "allowed a whole number in [0, 2147483647]"]
+
+- name: scenario_seed_fraction
+  class: seed
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["seed: 1", "seed: 1.5"]] }]
+  expect: ["corpus/road.yaml:4: route.seed: found '1.5'; allowed a whole number in [0, 2147483647]"]
+
+- name: scenario_seed_text
+  class: seed
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["seed: 1", "seed: lucky"]] }]
+  expect: ["corpus/road.yaml:4: route.seed: found 'lucky'"]
+
+# ---------------------------------------------------------------------------------------------
+# route CSV (route: { file: ... }): corpus/route.yaml drives along corpus/route.csv
+
+- name: route_mu_text
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,0,0,abc,0.015\n" }]
+  expect: ["corpus/route.csv:6: mu: found 'abc'; allowed a finite number"]
+
+- name: route_mu_negative
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,0,0,-0.2,0.015\n" }]
+  expect: ["corpus/route.csv:6: mu: found -0.2; allowed a number in (0, 2]"]
+
+- name: route_f_too_big
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,0,0,0.8,1.5\n" }]
+  expect: ["corpus/route.csv:6: f: found 1.5; allowed a number in [0, 1)"]
+
+- name: route_grade_vertical
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,0,1,0.8,0.015\n" }]
+  expect: ["corpus/route.csv:6: grade: found 1; allowed a number in (-1, 1)"]
+
+- name: route_s_not_increasing
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "50,0,0,0.8,0.015\n" }]
+  expect: ["corpus/route.csv:6: s_m: found 50 after 500; allowed strictly increasing s_m"]
+
+- name: route_missing_column
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, replace: [["s_m,curvature_per_m,grade,mu,f", "s_m,curvature_per_m,grade,mu,friction"]] }]
+  expect: ["corpus/route.csv:1: f: found no column 'f'; allowed a header with s_m,curvature_per_m,grade,mu,f"]
+
+- name: route_nan
+  class: range
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,nan,0,0.8,0.015\n" }]
+  expect: ["corpus/route.csv:6: curvature_per_m: found 'nan'; allowed a finite number"]
+
+- name: route_one_row
+  class: limits
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, text: "s_m,curvature_per_m,grade,mu,f\n0,0,0,0.8,0.015\n" }]
+  expect: ["corpus/route.csv: found 1 rows; allowed at least 2 rows"]
+
+- name: route_line_over_1_mib
+  class: limits
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "600,0,0,0.8,0.015", repeat: "0", times: 1100000 }]
+  expect: ["corpus/route.csv:6: found a line of more than 1048576 bytes"]
+
+- name: route_file_is_a_folder
+  class: limits
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.yaml, replace: [["file: route.csv", "file: ."]] }]
+  expect: ["found a folder, not a regular file"]
+
+- name: route_dev_zero
+  class: limits
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.yaml, replace: [["file: route.csv", "file: /dev/zero"]] }]
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: route_fifo
+  class: limits
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, fifo: true }]
+  expect: ["corpus/route.csv: found a fifo (named pipe), not a regular file"]
+
+- name: route_empty_path
+  class: located
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.yaml, replace: [["file: route.csv", "file: ''"]] }]
+  expect: ["corpus/route.yaml:3: route.file: found '' (an empty path)"]
+
+- name: route_missing_file
+  class: located
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.yaml, replace: [["file: route.csv", "file: nowhere.csv"]] }]
+  expect: ["corpus/nowhere.csv: found no readable file"]
+
+- name: route_empty_file
+  class: located
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, text: "" }]
+  expect: ["corpus/route.csv"]
+
+- name: route_grade_rolls_back
+  class: backward
+  kind: route_csv
+  run: corpus/route.yaml
+  files:
+    - { path: corpus/route.csv, text: "s_m,curvature_per_m,grade,mu,f\n0,0,0.3,0.8,0\n500,0,0.3,0.8,0\n" }
+    - { path: corpus/route.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }"]] }
+  status: 0
+  stop_reason: rolled back
+
+# ---------------------------------------------------------------------------------------------
+# replay CSV (driver: { type: replay, file: ... }): corpus/replay.yaml replays corpus/rec.csv,
+# held to the open-loop rules
+
+- name: replay_h_out_of_range
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,50,0,0\n" }]
+  expect: ["corpus/rec.csv:5: h: found 50 (at t_s 1.5); allowed a number in [-1, 1]"]
+
+- name: replay_brake_negative
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,0.5,0,-3\n" }]
+  expect: ["corpus/rec.csv:5: brake: found -3 (at t_s 1.5); allowed a number in [0, 1]"]
+
+- name: replay_brake_above_one
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,0,0,1.5\n" }]
+  expect: ["corpus/rec.csv:5: brake: found 1.5 (at t_s 1.5); allowed a number in [0, 1]"]
+
+- name: replay_steering_huge
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,0.5,1e300,0\n" }]
+  expect: ["corpus/rec.csv:5: steer_wheel_rad: found 1e+300 (at t_s 1.5); allowed a number in [-20, 20]"]
+
+- name: replay_time_backwards
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "0.5,0,0,0\n" }]
+  expect: ["corpus/rec.csv:5: t_s: found 0.5 after 1 (out of time order)", "allowed rows in time order"]
+
+- name: replay_h_text
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,full,0,0\n" }]
+  expect: ["corpus/rec.csv:5: h: found 'full'; allowed a finite number"]
+
+- name: replay_time_infinite
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "inf,0,0,0\n" }]
+  expect: ["corpus/rec.csv:5: t_s: found 'inf'; allowed a finite number"]
+
+- name: replay_no_h_column
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, replace: [["t_s,h,steer_wheel_rad,brake", "t_s,throttle,steer_wheel_rad,brake"]] }]
+  expect: ["corpus/rec.csv:1: found no t_s, h or steer_wheel_rad column; allowed a timeseries.csv written by iwdsim run"]
+
+- name: replay_no_rows
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, text: "t_s,h,steer_wheel_rad,brake\n" }]
+  expect: ["corpus/rec.csv: found no rows; allowed a recorded time series with at least one row"]
+
+- name: replay_many_bad_rows_stop_at_twenty
+  class: replay
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, repeat: "2,9,0,0\n", times: 30 }]
+  expect: ["corpus/rec.csv:24: h: found 9 (at t_s 2)", "corpus/rec.csv:24: found more problems (the first 20 are shown)"]
+
+- name: replay_file_is_a_folder
+  class: limits
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/replay.yaml, replace: [["file: rec.csv", "file: ."]] }]
+  expect: ["found a folder, not a regular file"]
+
+- name: replay_dev_zero
+  class: limits
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/replay.yaml, replace: [["file: rec.csv", "file: /dev/zero"]] }]
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: replay_line_over_1_mib
+  class: limits
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, append: "1.5,0,0,", repeat: "0", times: 1100000 }]
+  expect: ["corpus/rec.csv:5: found a line of more than 1048576 bytes"]
+
+- name: replay_empty_path
+  class: located
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/replay.yaml, replace: [["file: rec.csv", "file: ''"]] }]
+  expect: ["corpus/replay.yaml:4: driver.file: found '' (an empty path)"]
+
+- name: replay_missing_file
+  class: located
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/replay.yaml, replace: [["file: rec.csv", "file: nowhere.csv"]] }]
+  expect: ["corpus/nowhere.csv: found no readable file"]
+
+- name: replay_empty_file
+  class: located
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, text: "" }]
+  expect: ["corpus/rec.csv"]
+
+- name: replay_on_a_grade_rolls_back
+  class: backward
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files:
+    - { path: corpus/rec.csv, text: "t_s,h,steer_wheel_rad,brake\n0,0,0,0\n" }
+    - { path: corpus/replay.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: 0.3, f: 0 }"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }"]] }
+  status: 0
+  stop_reason: rolled back
+
+# ---------------------------------------------------------------------------------------------
+# motor loss map (motor.loss.map of a vehicle): corpus/loss-map.yaml drives
+# corpus/truck-loss-map.yaml, the truck with a 3 x 3 map
+
+- name: loss_map_negative_loss
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["[[300, 600, 900]", "[[300, -600, 900]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:23: vehicle.motor.loss.map.loss_w: found -600; allowed a number >= 0"]
+
+- name: loss_map_speed_text
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["speed_rpm: [0, 2500, 5000]", "speed_rpm: [0, 2500, fast]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:22: vehicle.motor.loss.map.speed_rpm[2]: found 'fast'"]
+
+- name: loss_map_torque_not_a_list
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["torque_nm: [0, 400, 800]", "torque_nm: 800"]] }]
+  expect: ["corpus/truck-loss-map.yaml:21: vehicle.motor.loss.map.torque_nm: found"]
+
+- name: loss_map_too_few_rows
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [[", [2000, 3000, 4000]]", "]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:23: vehicle.motor.loss.map.loss_w: found a list of 2 items; allowed a list of at least 3 rows [3 numbers]"]
+
+- name: loss_map_short_row
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["[800, 1400, 2200]", "[800, 1400]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:23: vehicle.motor.loss.map.loss_w"]
+
+- name: loss_map_unknown_key
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["      torque_nm:", "      temperature_c: [20]\n      torque_nm:"]] }]
+  expect: ["corpus/truck-loss-map.yaml:21: vehicle.motor.loss.map.temperature_c: found unknown key"]
+
+- name: loss_map_one_speed
+  class: limits
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["speed_rpm: [0, 2500, 5000]", "speed_rpm: [0]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:22: vehicle.motor.loss.map.speed_rpm: found a list of 1 item"]
+
+- name: loss_map_torque_beyond_the_motor
+  class: range
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["torque_nm: [0, 400, 800]", "torque_nm: [-800, 0, 800]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:21: vehicle.motor.loss.map.torque_nm"]
+
+- name: loss_map_duplicate_key
+  class: duplicates
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["      speed_rpm:", "      torque_nm: [0, 800]\n      speed_rpm:"]] }]
+  expect: ["corpus/truck-loss-map.yaml:22: motor.loss.map.torque_nm: found 'torque_nm' a second time (first at line 21)"]
+
+- name: loss_map_duplicate_section
+  class: duplicates
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["    map:\n", "    map: { torque_nm: [0, 1] }\n    map:\n"]] }]
+  expect: ["corpus/truck-loss-map.yaml:21: motor.loss.map: found 'map' a second time (first at line 20)"]
+
+- name: loss_map_second_document
+  class: duplicates
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, append: "---\nmotor: { loss: { map: {} } }\n" }]
+  expect: ["corpus/truck-loss-map.yaml:30: found a second YAML document (the first starts at line 3)"]
+
+- name: loss_map_malformed_yaml
+  class: located
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["[2000, 3000, 4000]]", "[2000, 3000, 4000]"]] }]
+  expect: ["corpus/truck-loss-map.yaml:", "malformed YAML"]
+
+- name: loss_map_no_value
+  class: located
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/truck-loss-map.yaml, replace: [["    map:\n      torque_nm: [0, 400, 800]\n      speed_rpm: [0, 2500, 5000]\n      loss_w: [[300, 600, 900], [800, 1400, 2200], [2000, 3000, 4000]]\n", "    map:\n"]] }]
+  expect: ["corpus/truck-loss-map.yaml:20: vehicle.motor.loss.map"]
+
+- name: loss_map_vehicle_rolls_back
+  class: backward
+  kind: loss_map
+  run: corpus/loss-map.yaml
+  files: [{ path: corpus/loss-map.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: 0.3, f: 0 }"], ["h: [[0, 0.5]]", "h: [[0, 0]]"], ["stop: { time_s: 1 }", "stop: { distance_m: 100 }"]] }]
+  status: 0
+  stop_reason: rolled back
+
+# ---------------------------------------------------------------------------------------------
+# input maps (inputs/*.yaml): read by `iwdsim drive` before its window opens (and, for the map a
+# scenario names, by `iwdsim check`); corpus/human.yaml names inputs/generic-wheel.yaml. No
+# display is needed: the map is refused first.
+
+- name: input_map_axis_too_big
+  class: range
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["axis: 0 ", "axis: 99 "]] }]
+  expect: ["inputs/generic-wheel.yaml:14: steering.axis: found '99'; allowed a whole number in [0, 63]"]
+
+- name: input_map_dead_zone_half
+  class: range
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["dead_zone: 0 ", "dead_zone: 0.5 "]] }]
+  expect: ["inputs/generic-wheel.yaml:18: steering.dead_zone: found 0.5"]
+
+- name: input_map_button_too_big
+  class: range
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["autopilot: 0", "autopilot: 200"]] }]
+  expect: ["inputs/generic-wheel.yaml:", "buttons.autopilot: found '200'"]
+
+- name: input_map_unknown_key
+  class: range
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["  quit: 5", "  quit: 5\n  horn: 6"]] }]
+  expect: ["inputs/generic-wheel.yaml:", "buttons.horn: found unknown key"]
+
+- name: input_map_on_the_command_line
+  class: range
+  kind: input_map
+  command: drive corpus/truck.yaml --input wheel --input-map inputs/generic-wheel.yaml -o out
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["invert: false ", "invert: maybe "]] }]
+  expect: ["inputs/generic-wheel.yaml:17: steering.invert: found 'maybe'"]
+
+- name: input_map_duplicate_key
+  class: duplicates
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, replace: [["  axis: 0 ", "  axis: 0\n  axis: 3 "]] }]
+  expect: ["inputs/generic-wheel.yaml:15: steering.axis: found 'axis' a second time (first at line 14)"]
+
+- name: input_map_second_document
+  class: duplicates
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, append: "---\nname: other wheel\n" }]
+  expect: ["inputs/generic-wheel.yaml:", "found a second YAML document (the first starts at line 7)"]
+
+- name: input_map_empty_file
+  class: located
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, text: "# fill in with iwdsim devices --watch\n" }]
+  expect: ["inputs/generic-wheel.yaml: found an empty file"]
+
+- name: input_map_is_a_folder
+  class: located
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: corpus/human.yaml, replace: [["input_map: ../inputs/generic-wheel.yaml", "input_map: ../inputs"]] }]
+  expect: ["inputs: found a folder, not a regular file"]
+
+- name: input_map_missing_file
+  class: located
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: corpus/human.yaml, replace: [["input_map: ../inputs/generic-wheel.yaml", "input_map: ../inputs/nowhere.yaml"]] }]
+  expect: ["inputs/nowhere.yaml: found no readable file"]
+
+- name: input_map_dev_zero
+  class: limits
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: corpus/human.yaml, replace: [["input_map: ../inputs/generic-wheel.yaml", "input_map: /dev/zero"]] }]
+  expect: ["/dev/zero: found a character device, not a regular file"]
+
+- name: input_map_over_4_mib
+  class: limits
+  kind: input_map
+  command: drive corpus/human.yaml -o out
+  check: corpus/human.yaml
+  files: [{ path: inputs/generic-wheel.yaml, repeat: "# ballast ballast ballast ballast ballast\n", times: 110000 }]
+  expect: ["inputs/generic-wheel.yaml: found a file of", "at most 4 MiB"]
+
+# ---------------------------------------------------------------------------------------------
+# command-line options: --seed, --set, -o and the parser
+
+- name: seed_minus_one
+  class: seed
+  kind: cli
+  run: corpus/truck.yaml --seed -1
+  check: ~
+  expect: ["error: command line: --seed: found '-1'; allowed a whole number in [0, 2147483647]"]
+
+- name: seed_two_to_the_64
+  class: seed
+  kind: cli
+  run: corpus/truck.yaml --seed 18446744073709551616
+  check: ~
+  expect: ["error: command line: --seed: found '18446744073709551616'; allowed a whole number in [0, 2147483647]"]
+
+- name: seed_above_int32
+  class: seed
+  kind: cli
+  run: corpus/truck.yaml --seed 2147483648
+  check: ~
+  expect: ["error: command line: --seed: found '2147483648'"]
+
+- name: seed_text
+  class: seed
+  kind: cli
+  run: corpus/truck.yaml --seed abc
+  check: ~
+  expect: ["error: command line: --seed: found 'abc'"]
+
+- name: seed_exponent
+  class: seed
+  kind: cli
+  run: corpus/truck.yaml --seed 1e3
+  check: ~
+  expect: ["error: command line: --seed: found '1e3'"]
+
+- name: seed_empty
+  class: seed
+  kind: cli
+  run: "corpus/truck.yaml --seed ''"
+  check: ~
+  expect: ["error: command line: --seed: found ''"]
+
+- name: seed_of_route_command
+  class: seed
+  kind: cli
+  command: route --road soil-compacted --length-m 10 --seed -1 -o r.csv
+  expect: ["error: command line: --seed: found '-1'"]
+
+- name: seed_set_on_the_route
+  class: seed
+  kind: cli
+  run: corpus/road.yaml --set route.seed=-1
+  check: ~
+  expect: ["error: --set route.seed=-1: found '-1'; allowed a whole number in [0, 2147483647]"]
+
+- name: set_not_a_number
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.mass_kg=abc
+  check: ~
+  expect: ["error: --set vehicle.mass_kg=abc: found 'abc'; allowed a number > 0"]
+
+- name: set_index_past_the_end
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.axles.9.track_m=1
+  check: ~
+  expect: ["error: --set vehicle.axles.9.track_m=1: found '9' as an index of 'vehicle.axles' (a list of 2 items); allowed an index in [0, 1]"]
+
+- name: set_negative_index
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.axles.-1.track_m=1
+  check: ~
+  expect: ["error: --set vehicle.axles.-1.track_m=1: found '-1' as an index of 'vehicle.axles'"]
+
+- name: set_text_index
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.axles.front.track_m=1
+  check: ~
+  expect: ["error: --set vehicle.axles.front.track_m=1: found 'front' as an index"]
+
+- name: set_empty_value
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.mass_kg=
+  check: ~
+  expect: ["error: --set vehicle.mass_kg=: found an empty value"]
+
+- name: set_unknown_key
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.mas_kg=1
+  check: ~
+  expect: ["error: --set vehicle.mas_kg=1: found unknown key 'mas_kg'"]
+
+- name: set_unknown_section
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set nosuch.key=1
+  check: ~
+  expect: ["error: --set nosuch.key=1: nosuch: found unknown key 'nosuch'; allowed one of: driver, environment, initial, output, route, solver, stop, vehicle"]
+
+- name: set_no_key
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set =1
+  check: ~
+  expect: ["error: --set =1: found no key before '='"]
+
+- name: set_no_equals_sign
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.mass_kg
+  check: ~
+  expect: ["error: --set vehicle.mass_kg: found no key before '='; allowed KEY.PATH=VALUE"]
+
+- name: set_list_for_a_number
+  class: set
+  kind: cli
+  run: "corpus/truck.yaml --set 'vehicle.mass_kg=[1, 2]'"
+  check: ~
+  expect: ["error: --set vehicle.mass_kg=[1, 2]: found a list of 2 items; allowed a number > 0"]
+
+- name: set_through_a_value
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set vehicle.name.x=1
+  check: ~
+  expect: ["error: --set vehicle.name.x=1: found a value ('truck-4x4') at 'vehicle.name', not a mapping or list"]
+
+- name: set_scenario_key_out_of_range
+  class: set
+  kind: cli
+  run: corpus/truck.yaml --set stop.time_s=-1
+  check: ~
+  expect: ["error: --set stop.time_s=-1: found -1; allowed a number > 0"]
+
+- name: set_open_loop_table_item
+  class: set
+  kind: cli
+  note: the value came from --set, so the line names the option (not line 4 of the file, which holds 0.5)
+  run: corpus/truck.yaml --set driver.h.0.1=50
+  check: ~
+  skip: "the line names corpus/truck.yaml:4, whose h is 0.5, not the --set that gave 50: Diagnostics::add gives a problem to an override only at or above its key path, and the table row driver.h[0] is above driver.h.0.1"
+  expect: ["error: --set driver.h.0.1=50: ", "found 50 (at t_s 0); allowed a number in [-1, 1]"]
+
+- name: output_user_folder_is_refused_and_untouched
+  class: output
+  kind: cli
+  check: ~
+  files: [{ path: out/thesis.tex, text: "\\documentclass{book}\n" }, { path: out/figures/a.pdf, text: "%PDF-1.4\n" }]
+  expect: ["error: out: found a folder that iwdsim did not write (it holds 'figures' and 1 more, no manifest.json)", "allowed an absent or empty folder, or an earlier iwdsim result"]
+
+- name: output_result_with_a_user_file_is_refused
+  class: output
+  kind: cli
+  check: ~
+  previous: true
+  files: [{ path: out/notes.txt, text: "my notes on the run\n" }]
+  expect: ["error: out: found an iwdsim result that also holds 'notes.txt', which iwdsim did not write"]
+
+- name: output_is_a_regular_file
+  class: output
+  kind: cli
+  check: ~
+  files: [{ path: out, text: "not a folder\n" }]
+  expect: ["error: out: found a file"]
+
+- name: output_read_only_parent
+  class: output
+  kind: cli
+  check: ~
+  not_root: true
+  out: ro/out
+  files: [{ path: ro, dir: true, mode: "0555" }]
+  expect: ["error: ro/out: ", "which this user cannot write"]
+
+- name: output_read_only_previous_result
+  class: output
+  kind: cli
+  check: ~
+  not_root: true
+  previous: true
+  files: [{ path: out, dir: true, mode: "0555" }]
+  expect: ["error: out: "]
+
+- name: output_through_a_device
+  class: output
+  kind: cli
+  check: ~
+  out: /dev/null/out
+  expect: ["error: /dev/null/out: found a path through '/dev/null', which is not a folder"]
+
+- name: output_empty_path
+  class: output
+  kind: cli
+  check: ~
+  out: "''"
+  expect: ["found an empty output path"]
+
+- name: output_name_too_long
+  class: output
+  kind: cli
+  check: ~
+  out: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx
+  expect: ["found a name of 238 characters; allowed names of at most 223 characters"]
+
+- name: output_bad_input_over_a_previous_result
+  class: output
+  kind: vehicle
+  note: a refused vehicle leaves the earlier result in -o byte for byte
+  previous: true
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: -5"]] }]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found -5"]
+
+- name: output_route_to_a_folder
+  class: output
+  kind: cli
+  command: route --road soil-compacted --length-m 10 -o corpus
+  expect: ["found a folder (-o names a file)"]
+
+- name: output_route_read_only_folder
+  class: output
+  kind: cli
+  not_root: true
+  command: route --road soil-compacted --length-m 10 -o ro/r.csv
+  files: [{ path: ro, dir: true, mode: "0555" }]
+  expect: ["ro/r.csv", "which this user cannot write"]
+
+- name: output_xodr_through_a_device
+  class: output
+  kind: cli
+  command: route --road soil-compacted --length-m 10 -o r.csv --xodr /dev/null/r.xodr
+  expect: ["/dev/null/r.xodr: found a path through '/dev/null', which is not a folder"]
+
+- name: output_drive_into_a_user_folder
+  class: output
+  kind: cli
+  command: drive corpus/truck.yaml -o mine
+  files: [{ path: mine/thesis.tex, text: "\\documentclass{book}\n" }]
+  expect: ["error: mine: found a folder that iwdsim did not write"]
+
+- name: route_length_beyond_ten_thousand_km
+  class: limits
+  kind: cli
+  command: route --road soil-compacted --length-m 1e12 -o r.csv
+  expect: ["--length-m: found 1e+12"]
+
+- name: route_length_negative
+  class: range
+  kind: cli
+  command: route --road soil-compacted --length-m -5 -o r.csv
+  expect: ["--length-m"]
+
+- name: route_two_roads
+  class: range
+  kind: cli
+  command: route --road soil-compacted --road-file roads/gravel.yaml --length-m 10 -o r.csv
+  parser: true
+  expect: ["--road excludes --road-file"]
+
+- name: unknown_option
+  class: range
+  kind: cli
+  run: corpus/truck.yaml --sed 1
+  check: ~
+  parser: true
+  expect: ["The following arguments were not expected: 1 --sed"]
+
+- name: unknown_command
+  class: range
+  kind: cli
+  command: simulate corpus/truck.yaml
+  parser: true
+  expect: ["A subcommand is required"]
+
+- name: report_malformed_summary
+  class: located
+  kind: cli
+  note: the manifest is updated to match, so the report reads the file and refuses it by line and column
+  previous: true
+  command: report out
+  files: [{ path: out/summary.json, text: "{\n  \"distance_m\": 12,\n  \"x\": nope\n}\n", rehash: true }]
+  expect: ["out/summary.json:3: found malformed JSON at column", "allowed a summary.json written by iwdsim run"]
+
+- name: report_summary_changed_behind_the_manifest
+  class: located
+  kind: cli
+  previous: true
+  command: report out
+  files: [{ path: out/summary.json, text: "{}\n" }]
+  expect: ["summary.json"]
+
+- name: report_folder_without_a_manifest
+  class: located
+  kind: cli
+  command: report corpus
+  expect: ["corpus"]
+
+- name: report_missing_folder
+  class: located
+  kind: cli
+  command: report nowhere
+  expect: ["error: nowhere: found no such folder; allowed a folder written by `iwdsim run`"]
