@@ -34,8 +34,10 @@ const ParamTable<VehicleDef>& vehicle_params() {
        .range = Range::positive(), .doc = "J_z, moment of inertia about the vertical axis",
        .required = true},
       {.key = "cg_x_from_rear_m", .unit = "m", .member = &D::cg_x_from_rear_m,
-       .range = Range::any(), .doc = "centre of mass ahead of the rear axle", .required = true},
-      {.key = "cg_height_m", .unit = "m", .member = &D::cg_height_m, .range = Range::non_negative(),
+       .range = Range::any(),
+       .doc = "centre of mass ahead of the rear axle, strictly between the last and the first axle",
+       .required = true},
+      {.key = "cg_height_m", .unit = "m", .member = &D::cg_height_m, .range = Range::positive(),
        .doc = "h, centre of mass above the road", .required = true},
       {.key = "wheel_inertia_kgm2", .unit = "kg·m²", .member = &D::wheel_inertia_kgm2,
        .range = Range::positive(), .doc = "J_wheel, wheel and hub, about the wheel axis"},
@@ -349,6 +351,29 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                        std::to_string(i - 1) +
                        "].x_from_rear_m = " + format_number(v.axles[i - 1].x_from_rear_m) + ")",
                    "axles listed front to rear, x_from_rear_m strictly decreasing"});
+  }
+  // Standing, every wheel must carry load (docs/model.md §1.1): the centre of mass lies strictly
+  // between the last and the first axle. Outside, the load plane lifts the axles on the far side
+  // and the vehicle runs on the others (a centre of mass 100 m ahead ran with the rear wheels
+  // unloaded throughout).
+  if (v.axles.size() >= 2) {
+    const std::size_t last = v.axles.size() - 1;
+    const double front = v.axles.front().x_from_rear_m, rear = v.axles[last].x_from_rear_m;
+    const double cg = v.cg_x_from_rear_m;
+    if (std::isfinite(cg) && front > rear && !(cg > rear && cg < front)) {
+      const std::string rear_key = "axles[" + std::to_string(last) + "].x_from_rear_m";
+      p.push_back(
+          {"cg_x_from_rear_m",
+           format_number(cg) +
+               (cg >= front ? " (not behind the first axle, " : " (not ahead of the last axle, ") +
+               (cg >= front ? "axles[0].x_from_rear_m = " + format_number(front)
+                            : rear_key + " = " + format_number(rear)) +
+               ")",
+           "a number in (" + format_number(rear) + ", " + format_number(front) +
+               "): strictly between the last axle (" + rear_key +
+               ") and the first (axles[0].x_from_rear_m), so that every wheel carries "
+               "load standing"});
+    }
   }
   if (!any_steered) p.push_back({"axles", "no steered axle", "at least one axle steered: true"});
   if (!any_unsteered && !v.steering.pole_given)
