@@ -17,7 +17,7 @@ namespace iwdsim::core {
 
 /// Integrator settings (scenario key `solver`).
 struct SolverSettings {
-  double rtol = 1.0e-6;   ///< relative tolerance, (0, 0.1]
+  double rtol = 1.0e-6;   ///< relative tolerance, > 0 (scenario files: (0, 1e-3])
   double atol = 1.0e-8;   ///< absolute tolerance of velocities [m/s, rad/s]; others scaled, > 0
   double frame_s = 0.01;  ///< frame length: inputs held constant over it [s], > 0
   long max_steps_per_frame = 20000;  ///< more steps than this in one frame is a failure

@@ -133,10 +133,21 @@ const core::ParamTable<core::SolverSettings>& solver_params() {
   using D = core::SolverSettings;
   // clang-format off
   static const core::ParamTable<D> t = {
-      {.key = "rtol", .unit = "-", .member = &D::rtol, .range = Range::open_closed(0.0, 0.1),
+      // Tolerances (docs/model.md §5): at their upper bounds together, with 10 ms frames, the
+      // shipped scenarios' energy balance errors stay below 7e-5 (paper run 1.6e-5, demo
+      // 6.3e-5). Beyond, the error control lets go: on the paper run atol 1e-2 gives 3.6e-6,
+      // 3e-2 2.1e-4, and 0.1 or anything larger (1e30 included) 1.05e-2 — every step a whole
+      // frame; rtol 1e-2 gives 6.8e-4 there and 4.3e-3 on the demo. atol scales every state
+      // group: at 1e-3 velocities to 1 mm/s, positions to 0.1 m, temperatures to 0.1 K, energy
+      // integrals to 1 kJ. At least 1e-14, far below any velocity that matters: at 1e-300 the
+      // standing start (every velocity exactly 0) fails the error test at once (exit 3).
+      // Longer frames need tighter tolerances still; the run's own check warns when the balance
+      // does not close (sim/run_checks.hpp).
+      {.key = "rtol", .unit = "-", .member = &D::rtol, .range = Range::open_closed(0.0, 1e-3),
        .doc = "relative tolerance"},
-      {.key = "atol", .unit = "-", .member = &D::atol, .range = Range::positive(),
-       .doc = "absolute tolerance of velocities [m/s, rad/s]; others scaled"},
+      {.key = "atol", .unit = "-", .member = &D::atol, .range = Range::closed(1e-14, 1e-3),
+       .doc = "absolute tolerance of velocities [m/s, rad/s]; positions, temperatures ×100, "
+              "energies ×1e6"},
       // At least 0.1 ms: shorter frames make a run of minutes take days (docs/model.md §5).
       {.key = "frame_s", .unit = "s", .member = &D::frame_s, .range = Range::closed(1e-4, 1.0),
        .doc = "frame length: inputs held constant over it"},
@@ -472,6 +483,15 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
       c.finish();
       s.stop.convergence = cv;
     }
+    // A run is stepped a whole frame at a time: a stop time shorter than one frame would end it
+    // before its first frame, with nothing simulated and figures of an empty run.
+    if (std::isfinite(s.stop.time_s) && std::isfinite(s.solver.frame_s) &&
+        s.stop.time_s < s.solver.frame_s)
+      st.problem(
+          "time_s",
+          fmt::format("{} (shorter than one frame, solver.frame_s = {:g} s)",
+                      core::format_number(s.stop.time_s), s.solver.frame_s),
+          fmt::format("a number >= {:g} (solver.frame_s: at least one frame)", s.solver.frame_s));
     if (!st.has("distance_m") && !st.has("time_s") && !st.has("convergence") && m.has("stop"))
       st.problem("", "no stop condition", "distance_m, time_s and/or convergence");
     st.finish();
