@@ -39,7 +39,11 @@ const ParamTable<CurvatureDef>& curvature_params() {
       {.key = "sigma_k_per_m", .unit = "1/m", .member = &D::sigma_k_per_m,
        .range = Range::non_negative(),
        .doc = "σ_k, standard deviation of the curvature before the radius limit", .required = true},
-      {.key = "min_radius_m", .unit = "m", .member = &D::min_radius_m, .range = Range::positive(),
+      // At least 1 m: the centre line is integrated on 1 m nodes (RouteGeometry::kStep_m),
+      // which turn by at most 1 rad each then, and route files and constant roads allow
+      // |curvature| <= 1 1/m.
+      {.key = "min_radius_m", .unit = "m", .member = &D::min_radius_m,
+       .range = Range::closed(1.0, 1e7),
        .doc = "R_min: the curvature is clipped to ±1/R_min", .required = true},
   };
   // clang-format on
@@ -101,19 +105,28 @@ const ParamTable<BoundedDef>& resistance_params() {
   return t;
 }
 
+// Lengths of the random functions (docs/model.md §6.1), bounded by what the route can show: its
+// centre line is integrated on 1 m nodes and the wheels read it every 0.5 m, so a wavelength
+// shorter than two nodes (2 m) is aliased and a correlation length below one node (1 m) is
+// white noise at the route's resolution; and no route is longer than 1e7 m
+// (io::kMaxRouteLength_m), beyond which a length is a constant over any route. Outside, the
+// numbers fail as well: a correlation length of 1e-200 m makes α² overflow in the inverse
+// spectral CDF and the route NaN (`iwdsim route` wrote `-nan` rows).
 const ParamTable<CorrelationDef>& correlation_params() {
   using D = CorrelationDef;
   // clang-format off
   static const ParamTable<D> t = {
       {.key = "correlation_length_m", .unit = "m", .member = &D::correlation_length_m,
-       .range = Range::positive(), .doc = "1/α: the envelope e^(−α|τ|) falls to 1/e",
+       .range = Range::closed(1.0, 1e7), .doc = "1/α: the envelope e^(−α|τ|) falls to 1/e",
        .required = true},
-      {.key = "wavelength_m", .unit = "m", .member = &D::wavelength_m, .range = Range::positive(),
+      {.key = "wavelength_m", .unit = "m", .member = &D::wavelength_m,
+       .range = Range::closed(2.0, 1e7),
        .doc = "2π/β, wavelength of the cosine factor (model: exponential_cosine only)",
        .required = true,
        .when = [](const D& c) { return c.model == CorrelationModel::exponential_cosine; }},
       {.key = "cutoff_wavelength_m", .unit = "m", .member = &D::cutoff_wavelength_m,
-       .range = Range::positive(), .doc = "2π/ω_c, shortest wavelength drawn", .required = true},
+       .range = Range::closed(2.0, 1e7), .doc = "2π/ω_c, shortest wavelength drawn",
+       .required = true},
   };
   // clang-format on
   return t;

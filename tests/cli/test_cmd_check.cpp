@@ -43,7 +43,7 @@ TEST(CmdCheck, ListRoadAndDriver) {
   auto r = test::iwdsim("check --list road", d);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::string radius = line_of(r.out, "curvature.min_radius_m");
-  EXPECT_TRUE(has(radius, " m ") && has(radius, "a number > 0")) << r.out;
+  EXPECT_TRUE(has(radius, " m ") && has(radius, "a number in [1, 1e+07]")) << r.out;
   EXPECT_TRUE(has(line_of(r.out, "mu_f_correlation"), "a number in (-1, 1)")) << r.out;
   const std::string lane = line_of(r.out, "lane_width_m");
   EXPECT_TRUE(has(lane, " m ") && has(lane, " 3.5 ") && has(lane, "a number in [2, 10]")) << r.out;

@@ -125,8 +125,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "exponential_cosine"},
         BadCase{"missing_wavelength", "wavelength_m: 300, ", "",
                 "curvature.correlation.wavelength_m: found no value (missing key)"},
-        BadCase{"zero_radius", "min_radius_m: 30", "min_radius_m: 0",
-                "error: bad.yaml:5: curvature.min_radius_m: found 0; allowed a number > 0"},
+        BadCase{
+            "zero_radius", "min_radius_m: 30", "min_radius_m: 0",
+            "error: bad.yaml:5: curvature.min_radius_m: found 0; allowed a number in [1, 1e+07]"},
         BadCase{"unknown_key", "surface: soil", "surfase: soil",
                 "error: bad.yaml:2: surfase: found unknown key 'surfase'"},
         BadCase{"correlation_out_of_range", "surface: soil", "mu_f_correlation: 1.5",

@@ -29,7 +29,8 @@ TEST(RoadDef, RouteRefusesARoadInCodeWithTheFileWords) {
     FAIL() << "a road with min_radius_m = 0 was accepted";
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("curvature.min_radius_m: found 0; allowed a number > 0"), std::string::npos)
+    EXPECT_NE(msg.find("curvature.min_radius_m: found 0; allowed a number in [1, 1e+07]"),
+              std::string::npos)
         << msg;
     EXPECT_NE(msg.find("friction.mu_max: found 0.2 (not above mu_min = 0.31); allowed a number "
                        "> mu_min"),
@@ -54,7 +55,7 @@ TEST(RoadDef, ListingNamesKeyPathsUnitsAndRanges) {
       radius = true;
       EXPECT_EQ(row.unit, "m");
       EXPECT_EQ(row.default_value, "required");
-      EXPECT_EQ(row.allowed, "a number > 0");
+      EXPECT_EQ(row.allowed, "a number in [1, 1e+07]");
     }
     if (row.key_path == "harmonics") {
       harmonics = true;
