@@ -141,6 +141,7 @@ struct DutyAnalyzer::Impl {
   std::vector<WindowState> windows;  // windows_s, then (if new) the sustained window
   std::size_t sustained_idx = 0;
   bool started = false;
+  bool sampled = false;  // a frame or the initial state was seen: the maxima are of a sample
   double t0 = 0.0, t_last = 0.0, distance = 0.0, max_speed = 0.0;
   double running_avg = 0.0;  // v̄ = s/t after the last frame [m/s]
   std::size_t frames = 0;
@@ -230,11 +231,26 @@ struct DutyAnalyzer::Impl {
     r.elec_returned_j += std::max(-p_el, 0.0) * dt;
   }
 
+  void add_initial(const FrameSample& f) {
+    if (f.motors.size() != n_motors)
+      throw std::invalid_argument("DutyAnalyzer: initial sample has " +
+                                  std::to_string(f.motors.size()) + " motors, config has " +
+                                  std::to_string(n_motors));
+    sampled = true;
+    max_speed = std::max(max_speed, std::fabs(f.speed_mps));
+    for (std::size_t m = 0; m < n_motors && m < f.t2_c.size(); ++m)
+      cool.max_t2_c[m] = std::max(cool.max_t2_c[m], f.t2_c[m]);
+    cool.max_t1_c = std::max(cool.max_t1_c, f.t1_c);
+    cool.max_t3_c = std::max(cool.max_t3_c, f.t3_c);
+    cool.max_t4_c = std::max(cool.max_t4_c, f.t4_c);
+  }
+
   void add(const FrameSample& f) {
     if (f.motors.size() != n_motors)
       throw std::invalid_argument("DutyAnalyzer: frame has " + std::to_string(f.motors.size()) +
                                   " motors, config has " + std::to_string(n_motors));
     if (!(f.dt_s > 0.0)) throw std::invalid_argument("DutyAnalyzer: dt_s must be > 0");
+    sampled = true;
     if (!started) {
       started = true;
       t0 = f.t_s - f.dt_s;
@@ -411,11 +427,12 @@ struct DutyAnalyzer::Impl {
 
     // Cooling and the radiator requirement (steady state of docs/model.md §4, docs/report.md)
     CoolingResults c = cool;
-    if (!started) {
-      c.max_t1_c = c.max_t3_c = c.max_t4_c = cfg.ambient_c;
-      std::fill(c.max_t2_c.begin(), c.max_t2_c.end(), cfg.ambient_c);
+    if (!sampled) {  // no sample at all: no maximum (not the ambient, not −∞ or 0 K)
+      c.max_t1_c = c.max_t3_c = c.max_t4_c = std::nan("");
+      std::fill(c.max_t2_c.begin(), c.max_t2_c.end(), std::nan(""));
     }
-    c.max_motor_outlet_c = *std::max_element(c.max_t2_c.begin(), c.max_t2_c.end());
+    c.max_motor_outlet_c =
+        sampled ? *std::max_element(c.max_t2_c.begin(), c.max_t2_c.end()) : std::nan("");
     c.mean_heat_rejected_w = T > 0.0 ? c.heat_rejected_j / T : 0.0;
     const WindowState& sw = windows[sustained_idx];
     c.sustained_window_full = sw.ever_full;
@@ -484,6 +501,9 @@ double DutyAnalyzer::max_speed_mps() const {
 }
 void DutyAnalyzer::add(const FrameSample& sample) {
   impl_->add(sample);
+}
+void DutyAnalyzer::add_initial(const FrameSample& sample) {
+  impl_->add_initial(sample);
 }
 Results DutyAnalyzer::finish() const {
   return impl_->finish();

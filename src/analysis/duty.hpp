@@ -170,6 +170,10 @@ class DutyAnalyzer {
   /// Adds one frame. Throws std::invalid_argument on a wrong motor count, dt <= 0 or time going
   /// back.
   void add(const FrameSample& sample);
+  /// The state the run starts from: a sample of the maxima (temperatures, speed) only, at no
+  /// time weight. A run of no frame, or whose coolant only cools, reports what it started from.
+  /// Without it and without frames the temperature maxima are NaN: no figure of an empty set.
+  void add_initial(const FrameSample& sample);
   /// Results over all frames so far (callable any time; does not change the analyser).
   Results finish() const;
   const Config& config() const;

@@ -365,3 +365,49 @@ TEST(DutyAnalyzer, CopiesTakenMidRunAreIndependent) {
   }
   EXPECT_NE(la.motors[0].rms_torque_nm, cb.motors[0].rms_torque_nm);  // they did diverge
 }
+
+namespace {
+
+ia::FrameSample temperatures(double t1, double t2a, double t2b, double t3, double t4) {
+  ia::FrameSample f;
+  f.motors.resize(2);
+  f.t1_c = t1;
+  f.t2_c = {t2a, t2b};
+  f.t3_c = t3;
+  f.t4_c = t4;
+  return f;
+}
+
+}  // namespace
+
+// A run shorter than its first frame reported the ambient (or, before, figures of nothing such as
+// −273.15 °C) as its hottest coolant: the initial state is a sample of the maxima, and with no
+// sample at all there is no temperature.
+TEST(DutyAnalyzer, TheInitialStateIsASampleOfTheMaxima) {
+  ia::Config c = two_motor_config({10.0});
+  c.ambient_c = 40.0;
+  {
+    ia::DutyAnalyzer a(c);
+    a.add_initial(temperatures(21.0, 22.0, 23.5, 24.0, 25.0));  // a loop started at 20-25 °C
+    const ia::Results r = a.finish();
+    EXPECT_EQ(r.cooling.max_motor_outlet_c, 23.5);
+    EXPECT_EQ(r.cooling.max_t1_c, 21.0);
+    EXPECT_EQ(r.cooling.max_t4_c, 25.0);
+    EXPECT_EQ(r.frames, 0u);
+  }
+  {
+    // A loop that only cools keeps its start as the maximum.
+    ia::DutyAnalyzer a(c);
+    a.add_initial(temperatures(60.0, 61.0, 62.0, 63.0, 64.0));
+    ia::FrameSample f = temperatures(50.0, 51.0, 52.0, 53.0, 54.0);
+    f.t_s = f.dt_s = 0.01;
+    a.add(f);
+    EXPECT_EQ(a.finish().cooling.max_motor_outlet_c, 62.0);
+  }
+  {
+    ia::DutyAnalyzer a(c);
+    const ia::Results r = a.finish();
+    EXPECT_TRUE(std::isnan(r.cooling.max_motor_outlet_c)) << r.cooling.max_motor_outlet_c;
+    EXPECT_TRUE(std::isnan(r.cooling.max_t3_c));
+  }
+}
