@@ -14,6 +14,7 @@
 #include "io/output_path.hpp"
 #include "io/scenario.hpp"
 #include "report/report.hpp"
+#include "sim/run_checks.hpp"
 
 namespace iwdsim::cli {
 
@@ -98,6 +99,8 @@ int do_run(const RunArgs& a) {
       "  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html, "
       "manifest.json)\n",
       a.out);
+  // The run's own checks that failed: the result stands (exit 0), told beside it.
+  std::fputs(sim::warning_lines(r.result.warnings).c_str(), stderr);
   return kExitOk;
 }
 

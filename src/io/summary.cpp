@@ -64,6 +64,7 @@ nlohmann::json summary_json(const sim::RunResult& r) {
                    {"realtime_factor", st.wall_s > 0 ? r.duration_s / st.wall_s : 0.0}};
   add_analysis(j, r.duty, r.duty_config);
   j[k::kVehicle]["name"] = r.vehicle_name;
+  j[k::kWarnings] = r.warnings;  // an array, empty when every check of the run passed
   return j;
 }
 

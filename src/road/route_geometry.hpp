@@ -52,6 +52,9 @@ class RouteGeometry {
     return (static_cast<double>(first_ + nodes_.size()) - 1) * kStep_m;
   }
 
+  /// Arc length from which nodes are kept [m] (0 until forget_before drops some).
+  double kept_from_m() const { return static_cast<double>(first_) * kStep_m; }
+
   /// Drops the nodes before `s_m` [m] so that a user moving along the route keeps constant
   /// memory; `at` and `project` then throw std::out_of_range for what lies before them.
   void forget_before(double s_m);

@@ -31,6 +31,10 @@ struct FrameEnd {
   /// The model at this state under the inputs held over the frame that ended.
   const core::Outputs* outputs = nullptr;
   const core::DriverInput* input = nullptr;
+  /// Signed distance of the centre of mass from the route's centre line, left positive [m].
+  double lateral_offset_m = 0.0;
+  /// Arc length of the centre line's point nearest to the centre of mass [m].
+  double route_s_m = 0.0;
 };
 
 /// Sees every frame of a session (recorders, analyses, a window). Observers that hold state

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/duty.hpp"
 #include "core/simulator.hpp"
@@ -58,6 +59,9 @@ struct RunResult {
   core::SolverStats solver;         ///< wall_s: the whole run loop
   analysis::Results duty;           ///< motors, axles, windows, histograms, running average
   analysis::Config duty_config;
+  /// The run's own checks that failed (sim/run_checks.hpp), one sentence each; summary.json
+  /// `warnings`, and `warning: ...` lines on stderr.
+  std::vector<std::string> warnings;
   double average_speed_mps() const { return duration_s > 0 ? distance_m / duration_s : 0.0; }
   /// Net electrical energy of the motors per distance [kWh/km].
   double kwh_per_km() const {

@@ -81,6 +81,8 @@ inline constexpr const char* kVehicle = "vehicle";
 inline constexpr const char* kAnalysis = "analysis";
 inline constexpr const char* kRunningAverage = "running_average";
 inline constexpr const char* kRequirements = "requirements";
+/// The run's own checks that failed, one sentence each (sim/run_checks.hpp); [] when none.
+inline constexpr const char* kWarnings = "warnings";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

@@ -7,6 +7,7 @@
 
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
+#include "road/route_geometry.hpp"
 
 namespace iwdsim::sim {
 
@@ -66,8 +67,11 @@ Session::Session(const Scenario& s, const DriverFactory& make)
   y0_ = sim_->state();
   stops_ = make_stop_rules(s);
   driver_ = make(*model_, route_);
+  // The road is two lanes of lane_width_m, one each way: half its width is one lane's.
   stats_ = std::make_unique<RunStatistics>(
-      *model_, analysis::make_config(s.vehicle, s.environment.ambient_c));
+      *model_, analysis::make_config(s.vehicle, s.environment.ambient_c), sim_->view(),
+      s.lane_width_m);
+  geometry_ = std::make_unique<road::RouteGeometry>(*route_);
   sim_->evaluate(outputs_);
   check_stop();
 }
@@ -115,6 +119,7 @@ void Session::step(const core::DriverInput& in) {
   fe.state = sim_->view();
   fe.outputs = &outputs_;
   fe.input = &last_input_;
+  project_on_route(fe);
   stats_->add(fe);
   for (FrameObserver* o : observers_) o->on_frame_end(fe);
   check_stop();
@@ -136,6 +141,24 @@ void Session::notify_frame_start(void (FrameObserver::*event)(const FrameStart&)
     return start_outputs_;
   };
   for (FrameObserver* o : observers_) (o->*event)(fs);
+}
+
+void Session::project_on_route(FrameEnd& fe) {
+  const core::StateView& y = fe.state;
+  // Guess: the last frame's point of the centre line moved on by the distance travelled since
+  // (the statistics keep it, so a restored session guesses as the original did). The window
+  // (±50 m) holds the nearest point while the vehicle follows the road; one that left it is off
+  // the road either way. Nodes well behind are dropped (constant memory on endless routes); a
+  // restore to an earlier time rebuilds the centre line.
+  constexpr double kWindow_m = 50.0, kKeep_m = 200.0;
+  const RunTally& t = stats_->tally();
+  const double guess = std::max(0.0, t.route_s_m + (y.distance_m() - t.at_distance_m));
+  if (geometry_->kept_from_m() > 0.0 && guess - kWindow_m < geometry_->kept_from_m())
+    geometry_ = std::make_unique<road::RouteGeometry>(*route_);
+  const road::RouteGeometry::Projection p = geometry_->project(y.x_m(), y.y_m(), guess, kWindow_m);
+  fe.lateral_offset_m = p.lateral_m;
+  fe.route_s_m = p.s_m;
+  if (guess - kKeep_m > geometry_->kept_from_m()) geometry_->forget_before(guess - kKeep_m);
 }
 
 StopContext Session::stop_context() const {
@@ -203,6 +226,10 @@ RunResult Session::finish() {
   r.solver.wall_s = wall_s_;
   r.duty = stats_->results();
   r.duty_config = stats_->config();
+  // The run's own checks (sim/run_checks.hpp), the same for every front end.
+  std::vector<std::string> wheels;
+  for (const auto& w : model_->wheels()) wheels.push_back(w.name);
+  r.warnings = run_warnings(r, stats_->tally(), wheels, scenario_.lane_width_m);
   return r;
 }
 

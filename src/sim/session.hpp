@@ -19,6 +19,10 @@
 #include "sim/statistics.hpp"
 #include "sim/stop_rules.hpp"
 
+namespace iwdsim::road {
+class RouteGeometry;
+}
+
 namespace iwdsim::sim {
 
 /// The driver a scenario names (auto, open loop, replay); an automatic driver gets its
@@ -88,6 +92,9 @@ class Session {
   /// Shows the observers the frame that starts now (`event`: on_frame_start or on_finish).
   void notify_frame_start(void (FrameObserver::*event)(const FrameStart&));
   void check_stop();
+  /// Where the centre of mass is from the route's centre line (the run's checks): into `fe`'s
+  /// lateral_offset_m and route_s_m.
+  void project_on_route(FrameEnd& fe);
 
   Scenario scenario_;
   std::shared_ptr<const core::VehicleModel> model_;
@@ -96,6 +103,9 @@ class Session {
   std::unique_ptr<core::Driver> driver_;
   std::vector<std::unique_ptr<StopRule>> stops_;
   std::unique_ptr<RunStatistics> stats_;
+  /// The route's centre line, for the offset of the run's checks: a cache that decides nothing
+  /// of the run (rebuilt when a restore goes back before what it keeps).
+  std::unique_ptr<road::RouteGeometry> geometry_;
   std::vector<FrameObserver*> observers_;
   std::vector<double> y0_;
   core::Outputs outputs_;

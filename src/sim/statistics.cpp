@@ -5,20 +5,52 @@
 
 namespace iwdsim::sim {
 
-RunStatistics::RunStatistics(const core::VehicleModel& model, const analysis::Config& config)
-    : duty_(config) {
+#include <cmath>
+
+namespace {
+
+// The analysis's view of the temperatures and the speed of state `y`.
+void fill_state(const iwdsim::core::StateView& y, iwdsim::analysis::FrameSample& s) {
+  s.speed_mps = y.speed_mps();
+  s.distance_m = y.distance_m();
+  if (!y.has_cooling()) return;
+  s.t1_c = iwdsim::core::k_to_c(y.t1_k());
+  for (int k = 0; k < y.n_motors(); ++k)
+    s.t2_c[static_cast<std::size_t>(k)] = iwdsim::core::k_to_c(y.t2_k(k));
+  s.t3_c = iwdsim::core::k_to_c(y.t3_k());
+  s.t4_c = iwdsim::core::k_to_c(y.t4_k());
+}
+
+}  // namespace
+
+RunStatistics::RunStatistics(const core::VehicleModel& model, const analysis::Config& config,
+                             const core::StateView& initial, double half_road_width_m)
+    : duty_(config), half_road_width_m_(half_road_width_m) {
   const int n_motors = model.layout().n_motors;
   sample_.motors.resize(static_cast<std::size_t>(n_motors));
   sample_.t2_c.resize(static_cast<std::size_t>(n_motors));
   for (const auto& w : model.wheels()) motor_of_wheel_.push_back(w.motor);
+  tally_.lifted_s.assign(model.wheels().size(), 0.0);
+  // The initial state is a sample of the maxima: a run of no frame, or one whose coolant only
+  // cools, reports what it started from.
+  fill_state(initial, sample_);
+  duty_.add_initial(sample_);
 }
 
 void RunStatistics::add(const FrameEnd& f) {
   const core::StateView& y = f.state;
   sample_.t_s = f.t_s;
   sample_.dt_s = f.frame_s;
-  sample_.speed_mps = y.speed_mps();
-  sample_.distance_m = y.distance_m();
+  // The run's checks (sim/run_checks.hpp): loads and the offset at the frame end, held over it.
+  tally_.time_s += f.frame_s;
+  for (std::size_t i = 0; i < tally_.lifted_s.size(); ++i)
+    if (!(f.outputs->wheel[i].fz_n > 0.0)) tally_.lifted_s[i] += f.frame_s;
+  const double off = std::fabs(f.lateral_offset_m);
+  tally_.max_offset_m = std::max(tally_.max_offset_m, off);
+  if (off > half_road_width_m_) tally_.off_road_s += f.frame_s;
+  tally_.route_s_m = f.route_s_m;
+  tally_.at_distance_m = y.distance_m();
+  fill_state(y, sample_);
   for (std::size_t i = 0; i < motor_of_wheel_.size(); ++i) {
     const int k = motor_of_wheel_[i];
     if (k < 0) continue;
@@ -27,14 +59,7 @@ void RunStatistics::add(const FrameEnd& f) {
         w.motor_torque_nm, w.motor_speed_radps, w.motor_loss_w,
         w.motor_torque_nm * w.motor_speed_radps + w.motor_loss_w};
   }
-  if (y.has_cooling()) {
-    sample_.t1_c = core::k_to_c(y.t1_k());
-    for (int k = 0; k < y.n_motors(); ++k)
-      sample_.t2_c[static_cast<std::size_t>(k)] = core::k_to_c(y.t2_k(k));
-    sample_.t3_c = core::k_to_c(y.t3_k());
-    sample_.t4_c = core::k_to_c(y.t4_k());
-    sample_.q_rad_w = f.outputs->q_rad_w;
-  }
+  if (y.has_cooling()) sample_.q_rad_w = f.outputs->q_rad_w;
   duty_.add(sample_);
   ++frames_;
 }

@@ -5,6 +5,7 @@
 #include "analysis/duty.hpp"
 #include "core/vehicle_model.hpp"
 #include "sim/frame.hpp"
+#include "sim/run_checks.hpp"
 
 namespace iwdsim::sim {
 
@@ -12,7 +13,11 @@ namespace iwdsim::sim {
 /// each completed frame, with live figures for a dashboard. Copyable (snapshots).
 class RunStatistics {
  public:
-  RunStatistics(const core::VehicleModel& model, const analysis::Config& config);
+  /// `initial`: the state the run starts from, the analysis's first sample of the temperatures
+  /// and the speed (a run of no frame reports it). `half_road_width_m`: how far the centre of
+  /// mass may be from the centre line before it is off the road (the run's checks, RunTally).
+  RunStatistics(const core::VehicleModel& model, const analysis::Config& config,
+                const core::StateView& initial, double half_road_width_m);
 
   /// Adds one completed frame.
   void add(const FrameEnd& frame);
@@ -25,11 +30,15 @@ class RunStatistics {
   /// The duty analysis over all frames so far.
   analysis::Results results() const { return duty_.finish(); }
   const analysis::Config& config() const { return duty_.config(); }
+  /// What the run's checks counted (wheels lifted, time off the road).
+  const RunTally& tally() const { return tally_; }
 
  private:
   analysis::DutyAnalyzer duty_;
   analysis::FrameSample sample_;
   std::vector<int> motor_of_wheel_;
+  RunTally tally_;
+  double half_road_width_m_ = 0.0;
   long frames_ = 0;
 };
 

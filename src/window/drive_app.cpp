@@ -773,6 +773,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
       "  outputs        %s/ (summary.json, timeseries.csv, inputs.csv, route.csv, "
       "requirements.csv, report.html)\n",
       opt.out.c_str());
+  std::fputs(sim::warning_lines(r.warnings).c_str(), stderr);  // the run's own checks
   return 0;
 }
 
