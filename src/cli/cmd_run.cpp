@@ -27,22 +27,6 @@ struct RunArgs {
   std::vector<std::string> sets;
 };
 
-void print_numerical_failure(const core::NumericalError& e) {
-  fmt::print(stderr, "error: numerical failure at t = {:.6f} s: {}\n", e.t_s, e.what());
-  const core::StateView y = e.view();
-  fmt::print(stderr,
-             "  state: vx = {:.6g} m/s, vy = {:.6g} m/s, yaw rate = {:.6g} rad/s, x = {:.6g} m, "
-             "y = {:.6g} m, yaw = {:.6g} rad, s = {:.6g} m\n",
-             y.vx_mps(), y.vy_mps(), y.yaw_rate_radps(), y.x_m(), y.y_m(), y.yaw_rad(),
-             y.distance_m());
-  std::string w;
-  for (int i = 0; i < y.n_wheels(); ++i) w += fmt::format(" {:.6g}", y.wheel_omega_radps(i));
-  fmt::print(stderr, "  wheel speeds [rad/s]:{}\n", w);
-  fmt::print(stderr, "  last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
-             e.input.h, e.input.steer_wheel_rad, e.input.brake);
-  fmt::print(stderr, "  no output was written\n");
-}
-
 int do_run(const RunArgs& a) {
   const std::optional<std::uint64_t> seed = parse_seed(a.seed);
   const io::Overrides sets = parse_sets(a.sets);

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/simulator.hpp"
+
 namespace iwdsim::cli {
 
 /// Exit statuses of every command (docs/interface.md).
@@ -46,8 +48,14 @@ void register_drive(CLI::App& app, int& status);
 void register_devices(CLI::App& app, int& status);
 #endif
 
+/// The lines of a numerical failure (exit status 3) on stderr: the simulated time, the state and
+/// the last inputs, or — for a failure in a test before the run (the automatic driver's
+/// handling-map tests) — which test, told as that test's and not the run's.
+void print_numerical_failure(const core::NumericalError& e);
+
 /// Runs `body`, turning InputError into the error lines of docs/interface.md on stderr and exit
-/// status 2, io::Interrupted into 128 + the signal.
+/// status 2, core::NumericalError and io::NonFiniteRouteValue into exit status 3,
+/// io::Interrupted into 128 + the signal.
 int guarded(const std::function<int()>& body);
 
 }  // namespace iwdsim::cli

@@ -48,6 +48,10 @@ class NumericalError : public std::runtime_error {
   std::vector<double> state;
   StateLayout layout;
   DriverInput input;
+  /// Where it failed when not in the run itself, e.g. "the automatic driver's handling-map
+  /// test: ramp steer at 1.5 m/s" (the test's time, state and inputs are then the test's, not
+  /// the run's); empty for the run.
+  std::string test;
   /// Named access to the failed state.
   StateView view() const { return StateView(state.data(), layout); }
 };

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <stdexcept>
 
@@ -99,55 +100,70 @@ HandlingMap HandlingMap::measure(const core::VehicleModel& model, const Handling
     std::deque<double> applied;  // steering of the last lag_frames frames
     int no_gain = 0, at_max = 0, ay_n = 0;
     double ay_sum = 0.0;
-    for (int f = 0;; ++f) {
-      const double t_ramp = std::max(0.0, (f - settle_frames) * frame);
-      const double sw = f < settle_frames
-                            ? 0.0
-                            : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
-      const double v = sim.view().speed_mps();
-      const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
-      sim.step_frame({h, sw, 0.0});
-      applied.push_back(sw);
-      if (static_cast<int>(applied.size()) > lag_frames + 1) applied.pop_front();
-      if (f < settle_frames) continue;
-      sim.evaluate(out);
-      ay_sum += out.ay_mps2;
-      ++ay_n;
-      if (f % frames_per_sample != 0) continue;
-      // Path curvature of the steering pole point (the body point the driver steers) for the
-      // steering: the yaw rate over its speed. For the wheel use: the curvature the tyres' side
-      // forces carry, a_y/v² (averaged over the sample), since the yaw leads the side slip while
-      // it builds up. Both are the same in a steady turn, which the slow ramp stays close to.
-      const core::StateView y = sim.view();
-      const double k =
-          y.yaw_rate_radps() /
-          std::max(std::hypot(y.vx_mps(), y.vy_mps() + y.yaw_rate_radps() * pole_ahead), 0.1);
-      const double v_now = y.speed_mps();
-      const double k_force = ay_sum / ay_n / std::max(v_now * v_now, 0.01);
-      ay_sum = 0.0;
-      ay_n = 0;
-      double use = 0.0;
-      for (int i = 0; i < m.layout().n_wheels; ++i) {
-        const core::WheelOutputs& w = out.wheel[i];
-        if (w.fz_n > 0 && w.mu > 0) use = std::max(use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+    // A failure of a test is the test's, not the run's: it says which test and at what speed.
+    const auto in_test = [v_test](core::NumericalError e, const char* test) {
+      char speed[64];
+      std::snprintf(speed, sizeof speed, "%s at %g m/s", test, v_test);
+      e.test = std::string("the automatic driver's handling-map test: ") + speed;
+      return e;
+    };
+    try {
+      for (int f = 0;; ++f) {
+        const double t_ramp = std::max(0.0, (f - settle_frames) * frame);
+        const double sw = f < settle_frames
+                              ? 0.0
+                              : std::min(s.start_steer_rad * std::exp(t_ramp / ramp_s), steer_max);
+        const double v = sim.view().speed_mps();
+        const double h = std::clamp(0.05 + 2.0 * (v_test - v), -1.0, 1.0);
+        sim.step_frame({h, sw, 0.0});
+        applied.push_back(sw);
+        if (static_cast<int>(applied.size()) > lag_frames + 1) applied.pop_front();
+        if (f < settle_frames) continue;
+        sim.evaluate(out);
+        ay_sum += out.ay_mps2;
+        ++ay_n;
+        if (f % frames_per_sample != 0) continue;
+        // Path curvature of the steering pole point (the body point the driver steers) for the
+        // steering: the yaw rate over its speed. For the wheel use: the curvature the tyres' side
+        // forces carry, a_y/v² (averaged over the sample), since the yaw leads the side slip while
+        // it builds up. Both are the same in a steady turn, which the slow ramp stays close to.
+        const core::StateView y = sim.view();
+        const double k =
+            y.yaw_rate_radps() /
+            std::max(std::hypot(y.vx_mps(), y.vy_mps() + y.yaw_rate_radps() * pole_ahead), 0.1);
+        const double v_now = y.speed_mps();
+        const double k_force = ay_sum / ay_n / std::max(v_now * v_now, 0.01);
+        ay_sum = 0.0;
+        ay_n = 0;
+        double use = 0.0;
+        for (int i = 0; i < m.layout().n_wheels; ++i) {
+          const core::WheelOutputs& w = out.wheel[i];
+          if (w.fz_n > 0 && w.mu > 0) use = std::max(use, std::fabs(w.fy_n) / (w.mu * w.fz_n));
+        }
+        const double sw_lagged = applied.front();
+        if (k > run.k_per_m.back() * 1.0005 && sw_lagged > run.steer_rad.back()) {
+          no_gain = 0;
+          run.steer_rad.push_back(sw_lagged);
+          run.k_per_m.push_back(k);
+          run.k_force_per_m.push_back(std::max(k_force, run.k_force_per_m.back()));
+          run.wheel_use.push_back(std::max(use, run.wheel_use.back()));
+        } else {
+          ++no_gain;
+        }
+        if (sw >= steer_max) ++at_max;
+        // Stop once the vehicle turns no tighter for a second (past the first tenth of the
+        // steering range, where the response is still building), or its wheels slide.
+        if (sw < 0.1 * steer_max) no_gain = 0;
+        if (no_gain * sample_s > 1.0 || at_max * sample_s > 1.5 || use > 0.995) break;
       }
-      const double sw_lagged = applied.front();
-      if (k > run.k_per_m.back() * 1.0005 && sw_lagged > run.steer_rad.back()) {
-        no_gain = 0;
-        run.steer_rad.push_back(sw_lagged);
-        run.k_per_m.push_back(k);
-        run.k_force_per_m.push_back(std::max(k_force, run.k_force_per_m.back()));
-        run.wheel_use.push_back(std::max(use, run.wheel_use.back()));
-      } else {
-        ++no_gain;
-      }
-      if (sw >= steer_max) ++at_max;
-      // Stop once the vehicle turns no tighter for a second (past the first tenth of the
-      // steering range, where the response is still building), or its wheels slide.
-      if (sw < 0.1 * steer_max) no_gain = 0;
-      if (no_gain * sample_s > 1.0 || at_max * sample_s > 1.5 || use > 0.995) break;
+    } catch (const core::NumericalError& e) {
+      throw in_test(e, "ramp steer (quasi-steady turn)");
     }
-    step_response(m, road, v_test, s, run);
+    try {
+      step_response(m, road, v_test, s, run);
+    } catch (const core::NumericalError& e) {
+      throw in_test(e, "step steer (ISO 7401)");
+    }
     map.runs_.push_back(std::move(run));
   }
   return map;

@@ -125,6 +125,16 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
       if (++rows % 1000 == 0) checkpoint("simulation");  // a long route ends on SIGINT/SIGTERM
       const core::RoadPoint p = route.at(s);
       const road::PlanPoint g = geometry.at(s);
+      const double v[] = {s,     p.curvature_per_m, p.grade, p.mu, p.f, g.x_m, g.y_m,
+                          g.z_m, g.heading_rad};
+      static constexpr const char* kColumns[] = {
+          "s_m", "curvature_per_m", "grade", "mu", "f", "x_m", "y_m", "z_m", "heading_rad"};
+      for (std::size_t c = 0; c < std::size(v); ++c)
+        if (!std::isfinite(v[c]))  // a row no reader would take back: nothing is written
+          throw NonFiniteRouteValue(fmt::format(
+              "{}: line {} (s_m = {:g}), column {}: found {}; allowed a finite number (the "
+              "road's statistics give no finite route here); no route file was written",
+              file.string(), rows + 1, s, kColumns[c], v[c]));
       fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}\n", s, p.curvature_per_m,
                      p.grade, p.mu, p.f, g.x_m, g.y_m, g.z_m, g.heading_rad);
       if (out.size() > (1u << 16)) flush();

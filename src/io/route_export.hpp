@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,20 @@ inline constexpr double kMaxRouteLength_m = 1e7;
 /// Most rows write_route_csv writes (length_m / spacing_m + 2).
 inline constexpr double kMaxRouteRows = 1e7;
 
+/// A value of the route that is not a finite number (NaN, ±∞): the writer stops, removes what
+/// it wrote, and the command reports a numerical failure (exit status 3, docs/interface.md).
+class NonFiniteRouteValue : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
 /// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (docs/model.md §6.3). Written to
 /// a private temporary name and renamed, so no half-written file is left. `length_m` in (0,
 /// kMaxRouteLength_m], `spacing_m` > 0 [m] with at most kMaxRouteRows rows (std::invalid_argument
 /// otherwise). Streams in constant memory: `geometry` forgets the nodes it has written
 /// (forget_before), so pass a fresh one or one not needed again before length_m. Throws
-/// std::runtime_error on an I/O failure.
+/// std::runtime_error on an I/O failure, NonFiniteRouteValue on a value that is not finite.
 void write_route_csv(const std::filesystem::path& file, const core::Route& route,
                      road::RouteGeometry& geometry, double length_m, double spacing_m);
 

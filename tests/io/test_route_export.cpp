@@ -189,5 +189,40 @@ TEST(RouteXodr, ReadingANonOpenDriveFileIsAnError) {
   EXPECT_THROW(read_route_xodr(temp_dir() / "missing.xodr"), std::runtime_error);
 }
 
+// A route whose numbers fail (a road's statistics beyond what they can follow) wrote `-nan`
+// rows that no reader takes back: the writer refuses a non-finite value, names its line and
+// column, and leaves no file behind (the command exits 3).
+class NanAfter : public core::Route {
+ public:
+  explicit NanAfter(double s_m) : s_m_(s_m) {}
+  core::RoadPoint at(double s) const override {
+    core::RoadPoint p;
+    if (s >= s_m_) p.mu = std::nan("");  // the geometry does not read μ
+    return p;
+  }
+  double length_m() const override { return 100.0; }
+
+ private:
+  double s_m_;
+};
+
+TEST(RouteExport, NonFiniteValuesAreRefusedAndNothingIsLeft) {
+  const fs::path d = fs::path(IWDSIM_BINARY_DIR) / "test-scratch" / "route-nan";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const NanAfter route(5.0);
+  road::RouteGeometry geometry(route);
+  try {
+    write_route_csv(d / "r.csv", route, geometry, 100.0, 1.0);
+    FAIL() << "a NaN route was written";
+  } catch (const NonFiniteRouteValue& e) {
+    EXPECT_NE(std::string(e.what()).find("r.csv: line 7 (s_m = 5), column mu: "
+                                         "found nan; allowed a finite number"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "a file was left behind";
+}
+
 }  // namespace
 }  // namespace iwdsim::io
