@@ -51,14 +51,17 @@ int run_route(const RouteOptions& o) {
               "exactly one of --road PRESET or --road-file ROAD.yaml"});
   // Bounded so that the command ends: the geometry is integrated every metre whatever the
   // spacing, and every row is written (io::kMaxRouteLength_m, io::kMaxRouteRows).
-  if (!(o.length_m > 0.0) || !std::isfinite(o.length_m))
-    diag.add({"command line", "--length-m", 0, fmt::format("{}", o.length_m), "a number > 0"});
-  else if (!(o.length_m <= io::kMaxRouteLength_m))
+  // The allowed range in full, "finite" for a non-finite value: "a number > 0" would not say
+  // why inf is refused.
+  if (!(o.length_m > 0.0 && o.length_m <= io::kMaxRouteLength_m))
     diag.add({"command line", "--length-m", 0, fmt::format("{:g}", o.length_m),
-              fmt::format("a number in (0, {:g}] (10 000 km)", io::kMaxRouteLength_m)});
+              fmt::format("a {}number in (0, {:g}] (10 000 km)",
+                          std::isfinite(o.length_m) ? "" : "finite ", io::kMaxRouteLength_m)});
   if (!(o.spacing_m > 0.0) || !std::isfinite(o.spacing_m))
-    diag.add({"command line", "--spacing-m", 0, fmt::format("{}", o.spacing_m), "a number > 0"});
-  else if (o.length_m > 0.0 && !(o.length_m / o.spacing_m + 2.0 <= io::kMaxRouteRows))
+    diag.add({"command line", "--spacing-m", 0, fmt::format("{:g}", o.spacing_m),
+              std::isfinite(o.spacing_m) ? "a number > 0" : "a finite number > 0"});
+  else if (o.length_m > 0.0 && o.length_m <= io::kMaxRouteLength_m &&
+           !(o.length_m / o.spacing_m + 2.0 <= io::kMaxRouteRows))
     diag.add({"command line", "--spacing-m", 0,
               fmt::format("{:g} ({:.3g} rows over {:g} m)", o.spacing_m,
                           o.length_m / o.spacing_m + 1.0, o.length_m),

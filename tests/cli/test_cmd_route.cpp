@@ -100,7 +100,9 @@ TEST(CmdRoute, UnknownPresetAndBadLengthExitTwo) {
   EXPECT_NE(r.err.find("unknown preset 'moon-dust'"), std::string::npos) << r.err;
   r = run("route --road gravel --length-m -5 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--length-m: found -5; allowed a number > 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--length-m: found -5; allowed a number in (0, 1e+07] (10 000 km)"),
+            std::string::npos)
+      << r.err;
   r = run("route --length-m 100 -o " + test_csv());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("neither --road nor --road-file"), std::string::npos) << r.err;
