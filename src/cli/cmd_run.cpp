@@ -14,6 +14,7 @@
 #include "io/output_path.hpp"
 #include "io/scenario.hpp"
 #include "report/report.hpp"
+#include "sim/run_checks.hpp"
 
 namespace iwdsim::cli {
 
@@ -25,22 +26,6 @@ struct RunArgs {
   std::optional<std::string> seed;  // checked by parse_seed: CLI11 would wrap -1
   std::vector<std::string> sets;
 };
-
-void print_numerical_failure(const core::NumericalError& e) {
-  fmt::print(stderr, "error: numerical failure at t = {:.6f} s: {}\n", e.t_s, e.what());
-  const core::StateView y = e.view();
-  fmt::print(stderr,
-             "  state: vx = {:.6g} m/s, vy = {:.6g} m/s, yaw rate = {:.6g} rad/s, x = {:.6g} m, "
-             "y = {:.6g} m, yaw = {:.6g} rad, s = {:.6g} m\n",
-             y.vx_mps(), y.vy_mps(), y.yaw_rate_radps(), y.x_m(), y.y_m(), y.yaw_rad(),
-             y.distance_m());
-  std::string w;
-  for (int i = 0; i < y.n_wheels(); ++i) w += fmt::format(" {:.6g}", y.wheel_omega_radps(i));
-  fmt::print(stderr, "  wheel speeds [rad/s]:{}\n", w);
-  fmt::print(stderr, "  last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
-             e.input.h, e.input.steer_wheel_rad, e.input.brake);
-  fmt::print(stderr, "  no output was written\n");
-}
 
 int do_run(const RunArgs& a) {
   const std::optional<std::uint64_t> seed = parse_seed(a.seed);
@@ -98,6 +83,8 @@ int do_run(const RunArgs& a) {
       "  outputs        {}/ (summary.json, timeseries.csv, requirements.csv, report.html, "
       "manifest.json)\n",
       a.out);
+  // The run's own checks that failed: the result stands (exit 0), told beside it.
+  std::fputs(sim::warning_lines(r.result.warnings).c_str(), stderr);
   return kExitOk;
 }
 
