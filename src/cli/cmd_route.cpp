@@ -66,6 +66,10 @@ int run_route(const RouteOptions& o) {
               fmt::format("{:g} ({:.3g} rows over {:g} m)", o.spacing_m,
                           o.length_m / o.spacing_m + 1.0, o.length_m),
               fmt::format("a spacing giving at most {:g} rows", io::kMaxRouteRows)});
+  else if (o.length_m > 0.0 && o.length_m <= io::kMaxRouteLength_m && o.spacing_m > o.length_m)
+    diag.add({"command line", "--spacing-m", 0,
+              fmt::format("{:g} (longer than the route, --length-m {:g})", o.spacing_m, o.length_m),
+              fmt::format("a number in (0, {:g}]: at most the route's length", o.length_m)});
   diag.throw_if_any();
   const std::uint64_t seed = parse_seed(o.seed).value_or(1);
   io::check_output_file(o.out, "-o");

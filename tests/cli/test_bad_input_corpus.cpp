@@ -37,8 +37,9 @@ namespace {
 const fs::path kSource = IWDSIM_SOURCE_DIR;
 const fs::path kTable = kSource / "tests" / "cli" / "bad_input" / "cases.yaml";
 
-const std::set<std::string> kClasses = {"limits", "backward", "replay", "located", "duplicates",
-                                        "seed",   "set",      "range",  "output"};
+const std::set<std::string> kClasses = {"limits",     "backward", "replay",  "located",
+                                        "duplicates", "seed",     "set",     "range",
+                                        "output",     "nonsense", "messages"};
 const std::set<std::string> kKinds = {"vehicle",    "road",     "scenario",  "route_csv",
                                       "replay_csv", "loss_map", "input_map", "cli"};
 

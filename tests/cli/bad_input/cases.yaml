@@ -308,7 +308,7 @@ cases:
   class: range
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 2 }\n" }]
-  expect: ["corpus/truck.yaml:6: solver.rtol: found 2; allowed a number in (0, 0.1]"]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 2; allowed a number in (0, 0.001]"]
 
 - name: scenario_max_steps_zero
   class: range
@@ -1313,3 +1313,121 @@ cases:
   kind: cli
   command: report nowhere
   expect: ["error: nowhere: found no such folder; allowed a folder written by `iwdsim run`"]
+
+# Nonsense that used to run with exit 0 (a wrong result, not an error): ranges where physics or
+# numerics require them (docs/interface.md, "Limits").
+
+- name: nonsense_stop_time_below_a_frame
+  class: nonsense
+  kind: scenario
+  note: a stop before the first frame ends reported a coolant of -273.15 degC
+  files: [{ path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: { time_s: 1.0e-9 }"]] }]
+  expect: ["corpus/truck.yaml:5: stop.time_s: found 1e-09 (shorter than one frame, solver.frame_s = 0.01 s); allowed a number >= 0.01"]
+
+- name: nonsense_solver_atol_huge
+  class: nonsense
+  kind: scenario
+  note: atol 1e30 made every step a whole frame and the energy balance -1 % off without a word
+  files: [{ path: corpus/truck.yaml, append: "solver: { atol: 1.0e30 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.atol: found 1.0e30; allowed a number in [1e-14, 0.001]"]
+
+- name: nonsense_solver_rtol_loose
+  class: nonsense
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 0.05 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 0.05; allowed a number in (0, 0.001]"]
+
+- name: nonsense_centre_of_mass_ahead_of_the_front_axle
+  class: nonsense
+  kind: vehicle
+  note: the rear wheels carried no load throughout
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_x_from_rear_m: 1.8", "cg_x_from_rear_m: 104.0"]] }]
+  expect: ["truck-4x4.yaml:6: vehicle.cg_x_from_rear_m: found 104 (not behind the first axle, axles[0].x_from_rear_m = 4); allowed a number in (0, 4)"]
+
+- name: nonsense_centre_of_mass_behind_the_rear_axle
+  class: nonsense
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_x_from_rear_m: 1.8", "cg_x_from_rear_m: -0.5"]] }]
+  expect: ["truck-4x4.yaml:6: vehicle.cg_x_from_rear_m: found -0.5 (not ahead of the last axle, axles[1].x_from_rear_m = 0); allowed a number in (0, 4)"]
+
+- name: nonsense_centre_of_mass_on_the_road
+  class: nonsense
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_height_m: 1.2", "cg_height_m: 0"]] }]
+  expect: ["truck-4x4.yaml:7: vehicle.cg_height_m: found 0; allowed a number > 0"]
+
+- name: nonsense_road_correlation_length_tiny
+  class: nonsense
+  kind: road
+  note: passed check, and the route writer wrote -nan rows
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["correlation_length_m: 80 ", "correlation_length_m: 1e-200 "]] }]
+  expect: ["roads/soil-compacted.yaml:25: curvature.correlation.correlation_length_m: found 1e-200; allowed a number in [1, 1e+07]"]
+
+- name: nonsense_road_wavelength_below_two_nodes
+  class: nonsense
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["wavelength_m: 300 ", "wavelength_m: 0.5 "]] }]
+  expect: ["roads/soil-compacted.yaml:26: curvature.correlation.wavelength_m: found 0.5; allowed a number in [2, 1e+07]"]
+
+- name: nonsense_route_spacing_longer_than_the_route
+  class: nonsense
+  kind: cli
+  note: a spacing beyond the length wrote a one-row route
+  command: route --road soil-compacted --length-m 100 --spacing-m 1e306 -o r.csv
+  expect: ["error: command line: --spacing-m: found 1e+306 (longer than the route, --length-m 100); allowed a number in (0, 100]"]
+
+# Messages that misled: a non-finite or huge number is told as such, with the whole range.
+
+- name: messages_vehicle_mass_inf
+  class: messages
+  kind: vehicle
+  note: used to say "allowed a number > 0", which .inf is
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: .inf"]] }]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found .inf; allowed a finite number > 0"]
+
+- name: messages_vehicle_mass_beyond_1e300
+  class: messages
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: 1e306"]] }]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 1e306; allowed a finite number > 0 (at most 1e300 in magnitude)"]
+
+- name: messages_solver_atol_inf
+  class: messages
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { atol: .inf }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.atol: found .inf; allowed a finite number in [1e-14, 0.001]"]
+
+- name: messages_frame_beyond_1e300
+  class: messages
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { frame_s: 1.0e306 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.frame_s: found 1.0e306; allowed a finite number in [0.0001, 1]"]
+
+- name: messages_road_min_radius_inf
+  class: messages
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["min_radius_m: 30 ", "min_radius_m: .inf "]] }]
+  expect: ["roads/soil-compacted.yaml:22: curvature.min_radius_m: found .inf; allowed a finite number in [1, 1e+07]"]
+
+- name: messages_route_length_inf
+  class: messages
+  kind: cli
+  command: route --road soil-compacted --length-m inf -o r.csv
+  expect: ["error: command line: --length-m: found inf; allowed a finite number in (0, 1e+07] (10 000 km)"]
+
+- name: messages_replay_h_inf
+  class: messages
+  kind: replay_csv
+  run: corpus/replay.yaml
+  files: [{ path: corpus/rec.csv, replace: [["0.5,0.2,0.1,0", "0.5,inf,0.1,0"]] }]
+  expect: ["corpus/rec.csv:3: h: found 'inf'; allowed a finite number"]
+
+- name: messages_route_grade_beyond_1e300
+  class: messages
+  kind: route_csv
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, replace: [["100,0,0.01,0.8,0.015", "100,0,1e306,0.8,0.015"]] }]
+  expect: ["corpus/route.csv:3: grade: found 1e+306; allowed a number in (-1, 1)"]
