@@ -75,6 +75,11 @@ int run_route(const RouteOptions& o) {
   io::check_output_file(o.out, "-o");
   if (!o.xodr.empty()) io::check_output_file(o.xodr, "--xodr");
   const std::string which = o.road.empty() ? o.road_file : o.road;
+  if (const std::string allowed = io::unknown_road_preset(o.road);
+      !o.road.empty() && !allowed.empty()) {
+    diag.add({"command line", "--road", 0, "unknown preset '" + o.road + "'", allowed});
+    diag.throw_if_any();
+  }
   const road::RoadDef def = io::load_road(which, std::filesystem::current_path(), diag);
   diag.throw_if_any();
 

@@ -112,22 +112,32 @@ std::vector<std::string> road_presets() {
   return names;
 }
 
+namespace {
+bool is_preset_name(const std::string& s) {
+  return s.find('/') == std::string::npos && !s.ends_with(".yaml") && !s.empty();
+}
+}  // namespace
+
+std::string unknown_road_preset(const std::string& preset_or_path) {
+  if (!is_preset_name(preset_or_path)) return {};
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(data_dir() / "roads" / (preset_or_path + ".yaml"), ec))
+    return {};
+  std::string known;
+  for (const auto& n : road_presets()) known += (known.empty() ? "" : ", ") + n;
+  return "one of " +
+         (known.empty() ? "(none found in " + (data_dir() / "roads").string() + ")" : known) +
+         ", or a path to a road .yaml file";
+}
+
 road::RoadDef load_road(const std::string& preset_or_path, const std::filesystem::path& base_dir,
                         Diagnostics& diag) {
   namespace fs = std::filesystem;
-  const bool is_preset = preset_or_path.find('/') == std::string::npos &&
-                         !preset_or_path.ends_with(".yaml") && !preset_or_path.empty();
   fs::path file;
-  if (is_preset) {
+  if (is_preset_name(preset_or_path)) {
     file = data_dir() / "roads" / (preset_or_path + ".yaml");
-    if (std::error_code ec; !fs::is_regular_file(file, ec)) {
-      std::string known;
-      for (const auto& n : road_presets()) known += (known.empty() ? "" : ", ") + n;
-      diag.add(
-          {"road", "road", 0, "unknown preset '" + preset_or_path + "'",
-           "one of " +
-               (known.empty() ? "(none found in " + (data_dir() / "roads").string() + ")" : known) +
-               ", or a path to a road .yaml file"});
+    if (const std::string allowed = unknown_road_preset(preset_or_path); !allowed.empty()) {
+      diag.add({"road", "road", 0, "unknown preset '" + preset_or_path + "'", allowed});
       return {};
     }
   } else {

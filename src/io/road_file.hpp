@@ -30,4 +30,9 @@ std::vector<std::string> road_presets();
 road::RoadDef load_road(const std::string& preset_or_path, const std::filesystem::path& base_dir,
                         Diagnostics& diag);
 
+/// When `preset_or_path` is a bare name (a preset, as load_road reads it) that names no preset:
+/// what is allowed instead (the known presets, or a path), for the caller to report at its own
+/// file and line. Empty otherwise.
+std::string unknown_road_preset(const std::string& preset_or_path);
+
 }  // namespace iwdsim::io

@@ -366,7 +366,10 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     road_name = def.name;
   } else if (rn.IsScalar()) {
     road_name = rn.Scalar();
-    def = io::load_road(road_name, base, r.diagnostics());
+    if (const std::string allowed = io::unknown_road_preset(road_name); !allowed.empty())
+      r.problem("road", "unknown preset '" + road_name + "'", allowed);  // at the scenario's line
+    else
+      def = io::load_road(road_name, base, r.diagnostics());
   } else {
     r.problem("road", describe_node(rn), "a road preset name, a road file path or a road mapping");
     return nullptr;

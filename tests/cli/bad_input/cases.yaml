@@ -250,7 +250,6 @@ cases:
   kind: road
   run: corpus/road.yaml
   files: [{ path: corpus/road.yaml, replace: [["road: soil-compacted", "road: moon-dust"]] }]
-  skip: "the line names neither the scenario nor its line ('error: road: road: found unknown preset ...'); the fix is in io::load_road and read_route (src/io/road_file.cpp, scenario.cpp)"
   expect: ["corpus/road.yaml:4: route.road: found unknown preset 'moon-dust'; allowed one of gravel, highway-dry, highway-wet, offroad-track, secondary-paved, soil-compacted"]
 
 - name: road_file_is_a_folder
@@ -1431,3 +1430,10 @@ cases:
   run: corpus/route.yaml
   files: [{ path: corpus/route.csv, replace: [["100,0,0.01,0.8,0.015", "100,0,1e306,0.8,0.015"]] }]
   expect: ["corpus/route.csv:3: grade: found 1e+306; allowed a number in (-1, 1)"]
+
+- name: messages_route_unknown_road_preset
+  class: messages
+  kind: cli
+  note: used to blame a file called "road"
+  command: route --road moon-dust --length-m 10 -o r.csv
+  expect: ["error: command line: --road: found unknown preset 'moon-dust'; allowed one of gravel"]
