@@ -262,7 +262,9 @@ std::vector<std::pair<double, double>> time_table(MapReader& m, const InputChann
     for (const auto& p : found)
       m.diagnostics().add(
           {m.file(),
-           m.key_path(c.key) + "[" + std::to_string(i) + "]" + (p.column == "t_s" ? ".t_s" : ""),
+           // the element's own path ([i][0] the time, [i][1] the value), as --set names it
+           m.key_path(c.key) + "[" + std::to_string(i) + "][" + (p.column == "t_s" ? "0" : "1") +
+               "]",
            n[i].Mark().line + 1, p.found, p.allowed});
     problems += static_cast<int>(found.size());
     if (found.empty()) out.emplace_back(t, v);

@@ -135,17 +135,17 @@ TEST(Hardening, OpenLoopTablesGiveTheSameLines) {
                  {{"s.yaml", scenario(kTruck, "{ type: open_loop, h: [[0, 0], [1, 50]] }")}},
                  run,
                  2,
-                 {"s.yaml:3: driver.h[1]: found 50 (at t_s 1); allowed a number in [-1, 1]"}},
+                 {"s.yaml:3: driver.h[1][1]: found 50 (at t_s 1); allowed a number in [-1, 1]"}},
                 {"brake",
                  {{"s.yaml", scenario(kTruck, "{ type: open_loop,\n  brake: [[0, -3]] }")}},
                  run,
                  2,
-                 {"s.yaml:4: driver.brake[0]: found -3 (at t_s 0); allowed a number in [0, 1]"}},
+                 {"s.yaml:4: driver.brake[0][1]: found -3 (at t_s 0); allowed a number in [0, 1]"}},
                 {"order",
                  {{"s.yaml", scenario(kTruck, "{ type: open_loop, h: [[1, 0], [0.5, 0]] }")}},
                  run,
                  2,
-                 {"driver.h[1].t_s: found 0.5 after 1 (out of time order)"}},
+                 {"driver.h[1][0]: found 0.5 after 1 (out of time order)"}},
             });
 }
 

@@ -444,25 +444,25 @@ cases:
   class: replay
   kind: scenario
   files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[0, 0.5], [1, 50]]"]] }]
-  expect: ["corpus/truck.yaml:4: driver.h[1]: found 50 (at t_s 1); allowed a number in [-1, 1]"]
+  expect: ["corpus/truck.yaml:4: driver.h[1][1]: found 50 (at t_s 1); allowed a number in [-1, 1]"]
 
 - name: scenario_open_loop_brake_negative
   class: replay
   kind: scenario
   files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]] }", "h: [[0, 0.5]],\n  brake: [[0, -3]] }"]] }]
-  expect: ["corpus/truck.yaml:5: driver.brake[0]: found -3 (at t_s 0); allowed a number in [0, 1]"]
+  expect: ["corpus/truck.yaml:5: driver.brake[0][1]: found -3 (at t_s 0); allowed a number in [0, 1]"]
 
 - name: scenario_open_loop_steering_huge
   class: replay
   kind: scenario
   files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]] }", "h: [[0, 0.5]], steer_wheel_rad: [[0, 1.0e6]] }"]] }]
-  expect: ["corpus/truck.yaml:4: driver.steer_wheel_rad[0]: found 1e+06 (at t_s 0); allowed a number in [-20, 20]"]
+  expect: ["corpus/truck.yaml:4: driver.steer_wheel_rad[0][1]: found 1e+06 (at t_s 0); allowed a number in [-20, 20]"]
 
 - name: scenario_open_loop_time_backwards
   class: replay
   kind: scenario
   files: [{ path: corpus/truck.yaml, replace: [["h: [[0, 0.5]]", "h: [[1, 0], [0.5, 0]]"]] }]
-  expect: ["corpus/truck.yaml:4: driver.h[1].t_s: found 0.5 after 1 (out of time order)"]
+  expect: ["corpus/truck.yaml:4: driver.h[1][0]: found 0.5 after 1 (out of time order)"]
 
 - name: scenario_open_loop_row_of_three
   class: replay
@@ -1151,7 +1151,6 @@ cases:
   note: the value came from --set, so the line names the option (not line 4 of the file, which holds 0.5)
   run: corpus/truck.yaml --set driver.h.0.1=50
   check: ~
-  skip: "the line names corpus/truck.yaml:4, whose h is 0.5, not the --set that gave 50: Diagnostics::add gives a problem to an override only at or above its key path, and the table row driver.h[0] is above driver.h.0.1"
   expect: ["error: --set driver.h.0.1=50: ", "found 50 (at t_s 0); allowed a number in [-1, 1]"]
 
 - name: output_user_folder_is_refused_and_untouched
