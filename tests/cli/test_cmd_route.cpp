@@ -39,8 +39,11 @@ CliRun run(const std::string& args) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(out), slurp(err)};
 }
 
+// The test's scratch folder, made on first use: a test may write its inputs before it runs iwdsim.
 std::string dir() {
-  return (fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route").string();
+  const fs::path d = fs::path(IWDSIM_BINARY_DIR) / "test_cmd_route";
+  fs::create_directories(d);
+  return d.string();
 }
 // A CSV name of the running test's own.
 std::string test_csv() {
