@@ -14,6 +14,7 @@ option(IWDSIM_BROWSER_TEST
   "Build and register the report's browser test (tests/report/*_browser.cpp; needs Chromium)" ON)
 option(IWDSIM_WINDOW
   "Build the real-time front end's parts that need SDL2: src/input, iwdsim devices, tests/input" ON)
+option(IWDSIM_MPI "Campaigns across machines with mpirun (OpenMPI; docs/campaigns.md)" ON)
 option(IWDSIM_FUZZ
   "Build the loaders' libFuzzer targets in fuzz/ instead of the tests (clang; docs/fuzzing.md)" OFF)
 
@@ -46,6 +47,11 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the result manifest (EVP)
+find_package(Boost REQUIRED)  # header-only: Student's t quantiles (Boost.Math) of campaigns
+if(IWDSIM_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, from C++
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 if(IWDSIM_WINDOW)
   find_package(SDL2 REQUIRED CONFIG)
   find_package(PkgConfig REQUIRED)

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libpugixml-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-dev openmpi-bin libopenmpi-dev
 )
 # Extra packages for the report's browser test, added by later capabilities.
 if [[ -f "$(dirname "$0")/extra-packages.txt" ]]; then

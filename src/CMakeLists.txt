@@ -1,5 +1,5 @@
 # Layering (docs/architecture.md): core (pure models, integrator) <- road, driver, analysis
-# <- sim (sessions) <- io (files) <- report <- cli.
+# <- sim (sessions) <- io (files) <- report <- campaign <- cli.
 iwdsim_library(iwdsim_core core SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 iwdsim_library(iwdsim_road road iwdsim_core)
 iwdsim_library(iwdsim_driver driver iwdsim_core iwdsim_road)
@@ -13,7 +13,13 @@ if(IWDSIM_WINDOW)
   # Input devices of the real-time front end (keyboard, gamepad, wheel, force feedback).
   iwdsim_library(iwdsim_input input iwdsim_core iwdsim_io SDL2::SDL2)
 endif()
-iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report CLI11::CLI11 fmt::fmt)
+# Campaigns: many sessions on threads, or across machines over MPI (docs/campaigns.md).
+iwdsim_library(iwdsim_campaign campaign iwdsim_io iwdsim_report Boost::headers fmt::fmt)
+if(IWDSIM_MPI)
+  target_link_libraries(iwdsim_campaign PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(iwdsim_campaign PRIVATE IWDSIM_MPI=1)
+endif()
+iwdsim_library(iwdsim_cli cli iwdsim_io iwdsim_report iwdsim_campaign CLI11::CLI11 fmt::fmt)
 if(IWDSIM_WINDOW)
   # Commands that need SDL live in cli/window/, which the folder's (non-recursive) glob leaves out;
   # IWDSIM_WINDOW tells main.cxx to register them.

@@ -1,6 +1,6 @@
 include(GoogleTest)
-set(_all iwdsim_cli iwdsim_report iwdsim_io iwdsim_sim iwdsim_analysis iwdsim_driver iwdsim_road iwdsim_core)
-foreach(folder core road driver analysis sim io report repo)
+set(_all iwdsim_cli iwdsim_campaign iwdsim_report iwdsim_io iwdsim_sim iwdsim_analysis iwdsim_driver iwdsim_road iwdsim_core)
+foreach(folder core road driver analysis sim io report campaign repo)
   iwdsim_test_folder(${folder} ${_all})
 endforeach()
 # The bad-input corpus (tests/cli/bad_input): one test per case, each bounded at 120 s.

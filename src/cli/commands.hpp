@@ -27,6 +27,8 @@ enum ExitStatus : int {
 void register_route(CLI::App& app, int& status);
 
 void register_run(CLI::App& app, int& status);
+/// `iwdsim campaign PLAN.yaml -o DIR` and `iwdsim campaign merge` (cmd_campaign.cpp).
+void register_campaign(CLI::App& app, int& status);
 /// `iwdsim check FILE.yaml | --list [vehicle|road|driver]` (cmd_check.cpp).
 void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "campaign/mpi_campaign.hpp"
 #include "cli/commands.hpp"
 #include "io/interrupt.hpp"
 
@@ -10,6 +11,8 @@ int main(int argc, char** argv) {
   // SIGINT and SIGTERM end a run at its next checkpoint, removing its temporary files (before
   // SDL_Init, which keeps a handler it finds).
   iwdsim::io::install_interrupt_handlers();
+  // Started by mpirun: a campaign over MPI (docs/campaigns.md); before the arguments are read.
+  if (iwdsim::campaign::mpi_launched()) iwdsim::campaign::mpi_init(argc, argv);
   CLI::App app{"iwdsim — simulator of wheeled vehicles with individual electric wheel drive"};
   app.require_subcommand(1);
   int status = iwdsim::cli::kExitOk;
@@ -18,6 +21,7 @@ int main(int argc, char** argv) {
   iwdsim::cli::register_check(app, status);
   iwdsim::cli::register_report(app, status);
   iwdsim::cli::register_route(app, status);
+  iwdsim::cli::register_campaign(app, status);
 #ifdef IWDSIM_WINDOW
   iwdsim::cli::register_drive(app, status);
   iwdsim::cli::register_devices(app, status);

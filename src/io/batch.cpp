@@ -36,6 +36,7 @@ BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOpt
   const auto wall0 = std::chrono::steady_clock::now();
   ResultDir dir(out_dir);  // refused before anything runs
   sim::Session session(s, opt.handling_maps ? *opt.handling_maps : sim::HandlingMaps::process());
+  for (sim::FrameObserver* o : opt.observers) session.add_observer(*o);
   std::unique_ptr<TimeseriesRecorder> recorder;
   if (s.output.rate_hz > 0) {
     recorder = std::make_unique<TimeseriesRecorder>(

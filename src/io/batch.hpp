@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/scenario.hpp"
 #include "sim/run_result.hpp"
@@ -20,6 +21,8 @@ struct Progress {
 struct BatchOptions {
   std::function<void(const Progress&)> progress;
   sim::HandlingMaps* handling_maps = nullptr;  ///< shared maps; the process's when null
+  /// More observers of the session (a campaign's figures); each must outlive the run.
+  std::vector<sim::FrameObserver*> observers;
   /// Called with the temporary folder once the run's files are in it, before the folder is
   /// swapped in (the command line writes report.html there).
   std::function<void(const std::filesystem::path&)> before_commit;

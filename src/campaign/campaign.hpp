@@ -1,0 +1,101 @@
+// A campaign's folder and its runs (docs/campaigns.md): the jobs of a plan run on a pool of
+// threads (or handed out over MPI, campaign/mpi_campaign.hpp), each finished job's record
+// written atomically into DIR/rows/, so that a killed campaign resumes where it stopped; once
+// every job is in, the records are aggregated in job order into campaign.csv, campaign.json,
+// timing.csv and report.html — the same bytes however the jobs were scheduled.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign/job.hpp"
+#include "campaign/plan.hpp"
+#include "io/result_dir.hpp"
+
+namespace iwdsim::campaign {
+
+/// One share of the jobs: job k belongs to shard I of N when k mod N = I − 1.
+struct Shard {
+  int index = 1;  ///< I, 1-based
+  int count = 1;  ///< N
+  bool owns(std::size_t job) const {
+    return job % static_cast<std::size_t>(count) == static_cast<std::size_t>(index - 1);
+  }
+};
+
+/// How far a campaign is.
+struct CampaignProgress {
+  std::size_t done = 0;     ///< jobs finished, this process's and earlier ones'
+  std::size_t total = 0;    ///< jobs of this campaign (or shard)
+  std::size_t resumed = 0;  ///< of `done`, finished before this process started
+  double jobs_per_s = 0.0;  ///< this process's rate
+  double eta_s = 0.0;       ///< time left at that rate [s]
+};
+
+struct CampaignOptions {
+  int threads = 1;         ///< sessions at once (-j)
+  bool keep_runs = false;  ///< also every job's full outputs in DIR/runs/NNNNNN
+  std::optional<Shard> shard;
+  std::function<void(const CampaignProgress&)> progress;  ///< after each job, from one thread
+};
+
+/// The build's identity: SHA-256 of the running executable (/proc/self/exe). A folder started by
+/// another build is refused: another build may give other bits.
+const std::string& build_id();
+
+/// A campaign's folder, opened for this plan (and shard), locked while open. Refuses (io::
+/// InputError, exit status 2) a folder that iwdsim campaign did not start, or one started with
+/// another plan, another build or another shard.
+class CampaignDir {
+ public:
+  CampaignDir(const Plan& plan, const std::filesystem::path& dir, std::optional<Shard> shard);
+  ~CampaignDir();
+  CampaignDir(const CampaignDir&) = delete;
+  CampaignDir& operator=(const CampaignDir&) = delete;
+
+  /// The jobs of this campaign (or shard), in job order, and which of them are not yet done.
+  const std::vector<std::size_t>& jobs() const { return jobs_; }
+  std::vector<std::size_t> pending() const;
+  /// Writes a finished job's record, atomically.
+  void write(const JobResult& r);
+  /// Where a job's full outputs go with --keep-runs.
+  std::filesystem::path run_dir(std::size_t job) const;
+  const std::filesystem::path& path() const { return dir_; }
+
+ private:
+  std::filesystem::path record_file(std::size_t job) const;
+  const Plan& plan_;
+  std::filesystem::path dir_;
+  std::optional<Shard> shard_;
+  std::unique_ptr<io::ResultLock> lock_;
+  std::vector<std::size_t> jobs_;
+};
+
+/// Runs `jobs` of `plan` in memory on `threads` threads, one session each, sharing `maps`; the
+/// results in the order of `jobs` (sizing evaluates its design points so).
+std::vector<JobResult> run_jobs(const Plan& plan, const std::vector<std::size_t>& jobs, int threads,
+                                sim::HandlingMaps& maps);
+
+/// Runs what is left of the plan's jobs (or of its shard's) into `dir` on a pool of threads, then
+/// (unless a shard) writes the aggregated files. Throws io::InputError for a folder it may not
+/// use, io::Interrupted on SIGINT or SIGTERM (finished jobs stay recorded).
+void run_campaign(const Plan& plan, const std::filesystem::path& dir, const CampaignOptions& opt);
+
+/// Writes campaign.csv, campaign.json, timing.csv and report.html into `out` from the job records
+/// in `record_dirs` (one campaign folder, or the shards of one), every job exactly once, read
+/// and summed in job order. Throws io::InputError when a job is missing.
+void write_outputs(const Plan& plan, const std::vector<std::filesystem::path>& record_dirs,
+                   const std::filesystem::path& out);
+
+/// `iwdsim campaign merge`: checks that the shard folders belong to one plan and build and
+/// together hold every job, then writes the files of one run into `out`. The plan is read
+/// again from the path the first shard recorded (it must not have changed).
+void merge_shards(const std::vector<std::filesystem::path>& shards,
+                  const std::filesystem::path& out);
+
+}  // namespace iwdsim::campaign

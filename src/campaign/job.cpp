@@ -1,0 +1,221 @@
+// One job of a campaign (docs/campaigns.md "Jobs").
+#include "campaign/job.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/units.hpp"
+#include "io/batch.hpp"
+#include "io/interrupt.hpp"
+#include "io/scenario.hpp"
+#include "report/report.hpp"
+#include "sim/session.hpp"
+
+namespace iwdsim::campaign {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The hottest winding of any motor over the run (the winding model's states; none without it).
+class WindingPeak final : public sim::FrameObserver {
+ public:
+  void on_frame_end(const sim::FrameEnd& f) override {
+    if (!f.state.has_windings()) return;
+    for (int m = 0; m < f.state.n_motors(); ++m) max_k = std::max(max_k, f.state.winding_k(m));
+  }
+  double max_k = -std::numeric_limits<double>::infinity();
+};
+
+/// Figures of a finished run, in figure_defs() order.
+std::vector<double> figures_of(const sim::RunResult& r, double winding_max_k) {
+  double peak_t = 0, rms_t = 0, peak_p = 0;
+  for (const auto& m : r.duty.motors) {
+    peak_t = std::max(peak_t, m.peak_torque_nm);
+    rms_t = std::max(rms_t, m.rms_torque_nm);
+    peak_p = std::max(peak_p, m.peak_power_w);
+  }
+  std::vector<double> f = {r.distance_m,
+                           r.duration_s,
+                           core::mps_to_kmh(r.average_speed_mps()),
+                           core::mps_to_kmh(r.max_speed_mps),
+                           r.kwh_per_km(),
+                           peak_t,
+                           rms_t,
+                           peak_p / 1e3};
+  const std::size_t windows = analysis::Config{}.windows_s.size();
+  for (std::size_t w = 0; w < windows; ++w) {
+    double best = kNaN;
+    for (const auto& m : r.duty.motors)
+      if (w < m.windows.size() && m.windows[w].full)
+        best = std::isnan(best) ? m.windows[w].max_rms_torque_nm
+                                : std::max(best, m.windows[w].max_rms_torque_nm);
+    f.push_back(best);
+  }
+  const bool cooled = r.heat.has_value();
+  f.push_back(cooled ? r.duty.cooling.max_motor_outlet_c : kNaN);
+  f.push_back(std::isfinite(winding_max_k) ? core::k_to_c(winding_max_k) : kNaN);
+  f.push_back(cooled ? r.duty.cooling.required_eps_cmin_wpk : kNaN);
+  f.push_back(static_cast<double>(r.warnings.size()));
+  return f;
+}
+
+std::string number_text(double x) {
+  return std::isfinite(x) ? fmt::format("{}", x) : "";
+}
+
+/// A CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+const std::vector<FigureDef>& figure_defs() {
+  static const std::vector<FigureDef> defs = [] {
+    std::vector<FigureDef> d = {
+        {"distance_m", "distance driven [m]"},
+        {"duration_s", "duration [s]"},
+        {"average_speed_kmh", "average speed [km/h]"},
+        {"max_speed_kmh", "top speed [km/h]"},
+        {"energy_kwh_per_km", "motor electric energy [kWh/km]"},
+        {"peak_torque_nm", "peak motor torque |T| [N·m]"},
+        {"rms_torque_nm", "RMS motor torque over the run [N·m]"},
+        {"peak_power_kw", "peak motor power [kW]"},
+    };
+    // S2 ratings: one column per analysis window (analysis::Config::windows_s), names fixed.
+    static const std::vector<std::string> names = [] {
+      std::vector<std::string> n;
+      for (double w : analysis::Config{}.windows_s)
+        n.push_back(fmt::format("s2_{}s_rms_torque_nm", w));
+      return n;
+    }();
+    static const std::vector<std::string> labels = [] {
+      std::vector<std::string> n;
+      for (double w : analysis::Config{}.windows_s)
+        n.push_back(fmt::format("S2 {} s rating: RMS torque [N·m]", w));
+      return n;
+    }();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      d.push_back({names[i].c_str(), labels[i].c_str()});
+    d.push_back({"max_motor_outlet_c", "peak motor-outlet coolant temperature [°C]"});
+    d.push_back({"max_winding_c", "peak winding temperature [°C]"});
+    d.push_back({"required_eps_cmin_wpk", "radiator need ε·C_min [W/K]"});
+    d.push_back({"warnings", "run-check warnings"});
+    return d;
+  }();
+  return defs;
+}
+
+JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
+                  const std::filesystem::path& keep_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  JobResult out;
+  out.index = j.index;
+  io::Overrides o = job_overrides(plan, j);
+  if (!keep_dir.empty()) o.pop_back();  // the base scenario's output rate: a full run's files
+  const io::Scenario s = io::load_scenario(plan.scenario_path, o, j.seed);
+  WindingPeak winding;
+  try {
+    sim::RunResult r;
+    if (keep_dir.empty()) {
+      sim::Session session(s, maps);
+      session.add_observer(winding);
+      while (!session.done()) {
+        session.step();
+        io::throw_if_interrupted();
+      }
+      r = session.finish();
+    } else {
+      io::BatchOptions opt;
+      opt.handling_maps = &maps;
+      opt.before_commit = [](const std::filesystem::path& dir) { report::write_report(dir); };
+      opt.observers.push_back(&winding);
+      r = io::run_batch(s, keep_dir, opt).result;
+    }
+    out.figures = figures_of(r, winding.max_k);
+    out.stop_reason = r.stop_reason;
+    out.histogram = r.duty.histogram_all;
+  } catch (const core::NumericalError& e) {
+    out.figures.assign(figure_defs().size(), kNaN);
+    out.stop_reason = "numerical_failure";
+    out.failure = fmt::format("{} at t = {:.3f} s", e.what(), e.t_s);
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::string csv_header(const Plan& plan) {
+  std::string h = "job,point";
+  for (const auto& k : plan.design_keys) h += "," + csv_field(k);
+  h += ",road,seed";
+  for (const auto& f : figure_defs()) h += std::string(",") + f.column;
+  h += ",stop_reason\n";
+  return h;
+}
+
+std::string csv_row(const Plan& plan, const JobResult& r) {
+  const Job j = job_at(plan, r.index);
+  std::string row = fmt::format("{},{}", j.index, j.point);
+  for (const auto& k : plan.design_keys) {
+    std::string v;
+    for (const auto& kv : plan.points[j.point].values)
+      if (kv.first == k) v = kv.second;
+    row += "," + csv_field(v);
+  }
+  row += "," + csv_field(plan.roads.empty() ? std::string() : plan.roads[j.road]);
+  row += fmt::format(",{}", j.seed);
+  for (double x : r.figures) row += "," + number_text(x);
+  row += "," + csv_field(r.stop_reason) + "\n";
+  return row;
+}
+
+nlohmann::json to_record(const JobResult& r) {
+  nlohmann::json fig = nlohmann::json::array();
+  for (double x : r.figures) fig.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
+  const auto& h = r.histogram;
+  return {{"job", r.index},
+          {"figures", fig},
+          {"stop_reason", r.stop_reason},
+          {"failure", r.failure},
+          {"wall_s", r.wall_s},
+          {"histogram",
+           {{"speed_max_radps", h.speed_max_radps},
+            {"torque_max_nm", h.torque_max_nm},
+            {"speed_bins", h.speed_bins},
+            {"torque_bins", h.torque_bins},
+            {"seconds", h.seconds}}}};
+}
+
+JobResult from_record(const nlohmann::json& j) {
+  try {
+    JobResult r;
+    r.index = j.at("job").get<std::size_t>();
+    for (const auto& x : j.at("figures")) r.figures.push_back(x.is_null() ? kNaN : x.get<double>());
+    if (r.figures.size() != figure_defs().size())
+      throw std::runtime_error(
+          fmt::format("{} figures, not {}", r.figures.size(), figure_defs().size()));
+    r.stop_reason = j.at("stop_reason").get<std::string>();
+    r.failure = j.at("failure").get<std::string>();
+    r.wall_s = j.at("wall_s").get<double>();
+    const auto& h = j.at("histogram");
+    r.histogram.speed_max_radps = h.at("speed_max_radps").get<double>();
+    r.histogram.torque_max_nm = h.at("torque_max_nm").get<double>();
+    r.histogram.speed_bins = h.at("speed_bins").get<int>();
+    r.histogram.torque_bins = h.at("torque_bins").get<int>();
+    r.histogram.seconds = h.at("seconds").get<std::vector<double>>();
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+}  // namespace iwdsim::campaign

@@ -1,0 +1,54 @@
+// One job of a campaign (docs/campaigns.md "Jobs"): a session of the base scenario with the
+// job's route and design point, run in-process, summarised into one row of campaign.csv.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/duty.hpp"
+#include "campaign/plan.hpp"
+#include "sim/handling_maps.hpp"
+
+namespace iwdsim::campaign {
+
+/// A figure of a job's row: its campaign.csv column, and how it is told in the report.
+struct FigureDef {
+  const char* column;  ///< campaign.csv column and campaign.json key (units in the name)
+  const char* label;   ///< what the report calls it
+};
+
+/// The figures of every row, in column order (after job, point, the design keys, road, seed;
+/// before stop_reason). S2 window ratings: the largest RMS torque of any motor over any window
+/// of that length; empty when the run was shorter than the window.
+const std::vector<FigureDef>& figure_defs();
+
+/// What a finished job gives: its row and what the campaign report sums over routes.
+struct JobResult {
+  std::size_t index = 0;
+  std::vector<double> figures;  ///< one per figure_defs(); NaN: none (failed job, window)
+  std::string stop_reason;      ///< the session's, or "numerical_failure"
+  std::string failure;          ///< what failed (numerical failure), else empty
+  double wall_s = 0.0;          ///< wall time of the job [s] (timing.csv only)
+  /// Time-weighted operating points of the motors (analysis::Results::histogram_all).
+  analysis::Histogram histogram;
+};
+
+/// Runs job `j` of `plan`: one session on the calling thread, with the vehicle's handling map
+/// from `maps`. With `keep_dir` non-empty, also writes the run's full outputs there (as
+/// `iwdsim run` would, at the base scenario's output rate). A numerical failure is a result
+/// (stop_reason numerical_failure), not an exception; io::Interrupted passes through.
+JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
+                  const std::filesystem::path& keep_dir = {});
+
+/// The header of campaign.csv for `plan`.
+std::string csv_header(const Plan& plan);
+/// The row of campaign.csv of `r` (numbers as the shortest text that reads back the same).
+std::string csv_row(const Plan& plan, const JobResult& r);
+
+/// A job's record in the campaign folder (rows/NNNNNN.json) and back. from_record throws
+/// std::runtime_error on a malformed record.
+nlohmann::json to_record(const JobResult& r);
+JobResult from_record(const nlohmann::json& j);
+
+}  // namespace iwdsim::campaign

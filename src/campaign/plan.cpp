@@ -1,0 +1,400 @@
+// Campaign plans (docs/campaigns.md "Plan files").
+#include "campaign/plan.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "io/diagnostics.hpp"
+#include "io/input_file.hpp"
+#include "io/result_dir.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace iwdsim::campaign {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The most jobs a plan may have: a million (a campaign's rows stay under a gigabyte).
+constexpr std::size_t kMaxJobs = 1000000;
+
+/// A whole number in [0, kMaxSeed] from text; false when it is not one.
+bool parse_seed_text(const std::string& t, std::uint64_t& out) {
+  long long v = -1;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || v < 0 || v > io::kMaxSeed)
+    return false;
+  out = static_cast<std::uint64_t>(v);
+  return true;
+}
+
+const std::string kSeedsAllowed = fmt::format(
+    "a seed, a range FIRST..LAST or a list of seeds, each a whole number in [0, {}], no seed "
+    "twice",
+    io::kMaxSeed);
+
+std::vector<std::uint64_t> read_seeds(io::MapReader& m) {
+  const YAML::Node n = m.node("seeds");
+  std::vector<std::uint64_t> seeds;
+  if (!n.IsDefined() || n.IsNull()) {
+    m.problem("seeds", "no value (missing key)", kSeedsAllowed);
+    return seeds;
+  }
+  if (n.IsScalar()) {
+    const std::string t = n.Scalar();
+    const auto dots = t.find("..");
+    std::uint64_t a = 0, b = 0;
+    if (dots == std::string::npos) {
+      if (parse_seed_text(t, a)) return {a};
+    } else if (parse_seed_text(t.substr(0, dots), a) && parse_seed_text(t.substr(dots + 2), b)) {
+      if (b < a) {
+        m.problem("seeds", "'" + t + "' (its last seed is before its first)", kSeedsAllowed);
+        return seeds;
+      }
+      if (b - a + 1 > kMaxJobs) {
+        m.problem("seeds", fmt::format("'{}' ({} seeds)", t, b - a + 1),
+                  fmt::format("at most {} seeds", kMaxJobs));
+        return seeds;
+      }
+      for (std::uint64_t s = a; s <= b; ++s) seeds.push_back(s);
+      return seeds;
+    }
+    m.problem("seeds", "'" + t + "'", kSeedsAllowed);
+    return seeds;
+  }
+  if (n.IsSequence() && n.size() > 0 && n.size() <= kMaxJobs) {
+    std::set<std::uint64_t> seen;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      std::uint64_t s = 0;
+      const std::string key = fmt::format("seeds[{}]", i);
+      if (!n[i].IsScalar() || !parse_seed_text(n[i].Scalar(), s)) {
+        m.diagnostics().add(
+            {m.file(), key, m.line_of_path(key), io::describe_node(n[i]), kSeedsAllowed});
+      } else if (!seen.insert(s).second) {
+        m.diagnostics().add({m.file(), key, m.line_of_path(key),
+                             fmt::format("seed {} a second time", s), kSeedsAllowed});
+      } else {
+        seeds.push_back(s);
+      }
+    }
+    return seeds;
+  }
+  m.problem("seeds",
+            n.IsSequence() ? fmt::format("a list of {} seeds", n.size()) : io::describe_node(n),
+            kSeedsAllowed);
+  return seeds;
+}
+
+/// A design key: a dotted scenario key path (letters, digits, '_', '.').
+bool valid_key(const std::string& k) {
+  if (k.empty() || k.front() == '.' || k.back() == '.') return false;
+  for (char c : k)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return k.find("..") == std::string::npos;
+}
+
+/// Where a design key of the plan is, for the diagnostics of the scenarios it makes.
+struct KeySource {
+  std::string key, key_path;
+  int line = 0;
+};
+
+std::string shortest(double x) {
+  return fmt::format("{}", x);
+}
+
+}  // namespace
+
+std::size_t Plan::routes_per_point() const {
+  return seeds.size() * std::max<std::size_t>(roads.size(), 1);
+}
+
+std::size_t Plan::jobs() const {
+  return points.size() * routes_per_point();
+}
+
+Job job_at(const Plan& plan, std::size_t index) {
+  Job j;
+  j.index = index;
+  const std::size_t per_point = plan.routes_per_point();
+  j.point = index / per_point;
+  const std::size_t r = index % per_point;
+  j.road = r / plan.seeds.size();
+  j.seed = plan.seeds[r % plan.seeds.size()];
+  return j;
+}
+
+io::Overrides job_overrides(const Plan& plan, const Job& j) {
+  io::Overrides o = plan.set;
+  if (!plan.roads.empty()) o.emplace_back("route.road", plan.roads[j.road]);
+  for (const auto& kv : plan.points[j.point].values) o.push_back(kv);
+  o.emplace_back("output.rate_hz", "0");
+  return o;
+}
+
+std::vector<std::vector<double>> latin_hypercube(const std::vector<LhsVariable>& vars,
+                                                 std::size_t n, std::uint64_t seed) {
+  // The generator's raw output only (std::mt19937_64 is specified bit for bit; the standard
+  // distributions are not), so that the sample is the same with any standard library.
+  std::mt19937_64 gen(seed);
+  auto uniform01 = [&gen] { return static_cast<double>(gen() >> 11) * 0x1.0p-53; };
+  auto below = [&gen](std::uint64_t bound) {  // uniform in [0, bound), by rejection
+    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
+                                std::numeric_limits<std::uint64_t>::max() % bound;
+    std::uint64_t x = gen();
+    while (x >= limit) x = gen();
+    return x % bound;
+  };
+  std::vector<std::vector<double>> pts(n, std::vector<double>(vars.size()));
+  for (std::size_t v = 0; v < vars.size(); ++v) {
+    std::vector<std::size_t> perm(n);
+    for (std::size_t i = 0; i < n; ++i) perm[i] = i;
+    for (std::size_t i = n; i > 1; --i) std::swap(perm[i - 1], perm[below(i)]);  // Fisher–Yates
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = (static_cast<double>(perm[i]) + uniform01()) / static_cast<double>(n);
+      pts[i][v] = vars[v].min + u * (vars[v].max - vars[v].min);
+    }
+  }
+  return pts;
+}
+
+Plan load_plan(const fs::path& file) {
+  io::Diagnostics diag;
+  io::YamlFile doc = io::load_yaml_file(file, diag);
+  diag.throw_if_any();
+  Plan p;
+  p.file = doc.name;
+  if (!doc.root.IsMap()) {
+    diag.add({doc.name, "", 0, io::describe_node(doc.root), "a campaign plan mapping"});
+    throw io::InputError(diag);
+  }
+  io::MapReader m(doc.root, doc.name, "", diag);
+  const std::string scenario = m.string("scenario");
+  if (!scenario.empty()) {
+    p.scenario_path = fs::path(scenario).is_absolute() ? fs::path(scenario) : doc.dir / scenario;
+    if (!fs::is_regular_file(p.scenario_path))
+      m.problem("scenario", "'" + scenario + "' (no such file)",
+                "a scenario file, relative to the plan's folder");
+  }
+  p.seeds = read_seeds(m);
+
+  if (m.has("roads")) {
+    const YAML::Node rn = m.node("roads");
+    if (!rn.IsSequence() || rn.size() == 0) {
+      m.problem("roads", io::describe_node(rn), "a list of road presets (route.road)");
+    } else {
+      for (std::size_t i = 0; i < rn.size(); ++i) {
+        const std::string key = fmt::format("roads[{}]", i);
+        if (!rn[i].IsScalar() || rn[i].Scalar().empty())
+          diag.add({doc.name, key, m.line_of_path(key), io::describe_node(rn[i]),
+                    "a road preset name or road file"});
+        else
+          p.roads.push_back(rn[i].Scalar());
+      }
+    }
+  }
+
+  std::vector<KeySource> sources;  // for every key a job's scenario gets from the plan
+  if (m.has("set")) {
+    io::MapReader set = m.map("set");
+    if (set.valid())
+      for (auto it = set.yaml().begin(); it != set.yaml().end(); ++it) {
+        const std::string k = it->first.Scalar();
+        set.accept(k);
+        if (!valid_key(k) || !it->second.IsScalar()) {
+          set.problem(k, io::describe_node(it->second), "KEY.PATH: a scalar value");
+          continue;
+        }
+        p.set.emplace_back(k, it->second.Scalar());
+        sources.push_back({k, set.key_path(k), set.line_of(k)});
+      }
+  }
+
+  // Design: a grid, a Latin-hypercube sample, or neither (the base scenario alone).
+  if (m.has("design")) {
+    io::MapReader d = m.map("design", true);
+    const bool grid = d.has("grid"), lhs = d.has("latin_hypercube");
+    if (grid == lhs) {
+      d.problem("", grid ? "both grid and latin_hypercube" : "neither grid nor latin_hypercube",
+                "exactly one of grid (values of each key) or latin_hypercube");
+      d.accept("grid");
+      d.accept("latin_hypercube");
+    } else if (grid) {
+      io::MapReader g = d.map("grid", true);
+      std::vector<std::vector<std::string>> values;
+      if (g.valid() && g.yaml().size() == 0)
+        g.problem("", "an empty grid", "one or more keys, each with a list of values");
+      if (g.valid())
+        for (auto it = g.yaml().begin(); it != g.yaml().end(); ++it) {
+          const std::string k = it->first.Scalar();
+          g.accept(k);
+          if (!valid_key(k)) {
+            g.problem(k, "'" + k + "'", "a dotted scenario key path, e.g. vehicle.gear.ratio");
+            continue;
+          }
+          const YAML::Node v = it->second;
+          std::vector<std::string> vs;
+          if (!v.IsSequence() || v.size() == 0) {
+            g.problem(k, v.IsSequence() ? "an empty list" : io::describe_node(v),
+                      "a list of one or more values");
+            continue;
+          }
+          std::set<std::string> seen;
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            const std::string ek = fmt::format("{}[{}]", k, i);
+            if (!v[i].IsScalar()) {
+              diag.add({doc.name, g.key_path(ek), g.line_of(k), io::describe_node(v[i]),
+                        "a scalar value"});
+            } else if (!seen.insert(v[i].Scalar()).second) {
+              diag.add({doc.name, g.key_path(ek), g.line_of(k),
+                        "'" + v[i].Scalar() + "' a second time", "each value once"});
+            } else {
+              vs.push_back(v[i].Scalar());
+            }
+          }
+          p.design_keys.push_back(k);
+          values.push_back(vs);
+          sources.push_back({k, g.key_path(k), g.line_of(k)});
+        }
+      // Full factorial, first key slowest (nested loops in the plan's order).
+      std::size_t count = 1;
+      for (const auto& vs : values) count *= std::max<std::size_t>(vs.size(), 1);
+      if (count > kMaxJobs) {
+        g.problem("", fmt::format("{} design points", count), fmt::format("at most {}", kMaxJobs));
+      } else if (!values.empty()) {
+        for (std::size_t c = 0; c < count; ++c) {
+          DesignPoint dp;
+          std::size_t rest = c;
+          std::vector<std::size_t> idx(values.size());
+          for (std::size_t k = values.size(); k-- > 0;) {
+            const std::size_t nk = std::max<std::size_t>(values[k].size(), 1);
+            idx[k] = rest % nk;
+            rest /= nk;
+          }
+          for (std::size_t k = 0; k < values.size(); ++k)
+            if (!values[k].empty()) dp.values.emplace_back(p.design_keys[k], values[k][idx[k]]);
+          p.points.push_back(std::move(dp));
+        }
+      }
+      g.finish();
+    } else {
+      io::MapReader l = d.map("latin_hypercube", true);
+      const int n = l.integer("points", 1, 100000);
+      const int seed = l.integer("seed", 0, static_cast<int>(io::kMaxSeed), 1);
+      io::MapReader keys = l.map("keys", true);
+      std::vector<LhsVariable> vars;
+      if (keys.valid() && keys.yaml().size() == 0)
+        keys.problem("", "no keys", "one or more keys, each with bounds [MIN, MAX]");
+      if (keys.valid())
+        for (auto it = keys.yaml().begin(); it != keys.yaml().end(); ++it) {
+          const std::string k = it->first.Scalar();
+          if (!valid_key(k)) {
+            keys.accept(k);
+            keys.problem(k, "'" + k + "'", "a dotted scenario key path, e.g. vehicle.gear.ratio");
+            continue;
+          }
+          const std::vector<double> b = keys.numbers(k, io::Range::any(), 2, 2);
+          if (b.size() != 2) continue;
+          if (!(b[0] < b[1])) {
+            keys.problem(k, fmt::format("[{}, {}] (bounds reversed or equal)", b[0], b[1]),
+                         "[MIN, MAX] with MIN < MAX");
+            continue;
+          }
+          vars.push_back({k, b[0], b[1]});
+          p.design_keys.push_back(k);
+          sources.push_back({k, keys.key_path(k), keys.line_of(k)});
+        }
+      keys.finish();
+      l.finish();
+      if (n > 0 && !vars.empty() && diag.empty()) {
+        for (const auto& pt :
+             latin_hypercube(vars, static_cast<std::size_t>(n), static_cast<std::uint64_t>(seed))) {
+          DesignPoint dp;
+          for (std::size_t v = 0; v < vars.size(); ++v)
+            dp.values.emplace_back(vars[v].key, shortest(pt[v]));
+          p.points.push_back(std::move(dp));
+        }
+      }
+    }
+    d.finish();
+  }
+  m.finish();
+  if (p.design_keys.empty() && diag.empty()) p.points.push_back({});
+  if (diag.empty() && p.jobs() > kMaxJobs)
+    diag.add({doc.name, "", 0, fmt::format("{} jobs", p.jobs()),
+              fmt::format("at most {} jobs (design points × roads × seeds)", kMaxJobs)});
+  diag.throw_if_any();
+
+  // Every design point's scenario, and every road, loaded once: a key the scenario does not
+  // have, or a value out of its range, is told here, at the plan's line, before any job runs.
+  auto relocate = [&](const io::InputError& e, io::Diagnostics& out) {
+    for (io::Diagnostic dd : e.diagnostics().items()) {
+      for (const KeySource& ks : sources)
+        if (dd.file.rfind("--set " + ks.key + "=", 0) == 0) {
+          dd.found += " (" + dd.file.substr(6) + ")";
+          dd.file = doc.name;
+          dd.key_path = ks.key_path;
+          dd.line = ks.line;
+          break;
+        }
+      if (dd.file.rfind("--set route.road=", 0) == 0) {
+        dd.file = doc.name;
+        dd.key_path = "roads";
+        dd.line = m.line_of("roads");
+      }
+      // One problem once: every design point that repeats it says the same.
+      bool dup = false;
+      for (const auto& o : out.items())
+        if (o.to_string() == dd.to_string()) dup = true;
+      if (!dup) out.add(dd);
+    }
+  };
+  io::Diagnostics found;
+  std::string base_resolved;
+  std::vector<std::pair<core::VehicleDef, core::Environment>> vehicles;
+  for (std::size_t pt = 0; pt < p.points.size(); ++pt)
+    for (std::size_t r = 0; r < std::max<std::size_t>(p.roads.size(), 1); ++r) {
+      if (pt > 0 && r > 0) break;  // roads checked with the first point, points with the first road
+      Job j;
+      j.point = pt;
+      j.road = r;
+      j.seed = p.seeds.front();
+      try {
+        const io::Scenario s = io::load_scenario(p.scenario_path, job_overrides(p, j), j.seed);
+        if (s.driver.type == "auto") {
+          bool known = false;
+          for (const auto& v : vehicles)
+            known = known || (v.first == s.vehicle && v.second == s.environment);
+          if (!known) vehicles.emplace_back(s.vehicle, s.environment);
+        }
+        if (s.driver.type == "human")
+          found.add({doc.name, "scenario", m.line_of("scenario"), "a scenario driven by a person",
+                     "a scenario with an automatic, open-loop or replay driver"});
+      } catch (const io::InputError& e) {
+        relocate(e, found);
+      }
+      if (found.items().size() > 50) break;
+    }
+  found.throw_if_any();
+  p.handling_maps = vehicles.size();
+  try {
+    base_resolved = io::load_scenario(p.scenario_path, p.set, p.seeds.front()).resolved;
+  } catch (const io::InputError& e) {
+    relocate(e, found);
+    found.throw_if_any();
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  p.hash = io::sha256_hex(bytes.str() + "\n--- base scenario\n" + base_resolved);
+  return p;
+}
+
+}  // namespace iwdsim::campaign
