@@ -176,7 +176,10 @@ Plan load_plan(const fs::path& file) {
     throw io::InputError(diag);
   }
   io::MapReader m(doc.root, doc.name, "", diag);
-  const std::string scenario = m.string("scenario");
+  const std::string scenario = m.has("scenario") ? m.string("scenario") : std::string();
+  if (!m.has("scenario"))
+    m.problem("scenario", "no value (missing key)",
+              "a scenario file path, relative to the plan's folder");
   if (!scenario.empty()) {
     p.scenario_path = fs::path(scenario).is_absolute() ? fs::path(scenario) : doc.dir / scenario;
     if (!fs::is_regular_file(p.scenario_path))
