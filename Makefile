@@ -10,7 +10,7 @@ CMAKE_ARGS ?=
 # Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build test test-asan bench bench-compare bench-drive-soak validation demo format format-check clean
+.PHONY: all deps build test test-asan bench bench-campaign bench-compare bench-drive-soak validation demo format format-check clean
 
 all: build
 
@@ -51,6 +51,12 @@ SOAK_S ?= 600
 bench-drive-soak: PRESET = release
 bench-drive-soak: build
 	bash scripts/drive-soak.sh build/release/src/iwdsim $(SOAK_S)
+
+# Campaign throughput (docs/campaigns.md §7): make bench-campaign [CAMPAIGN_JOBS=1000]
+CAMPAIGN_JOBS ?= 1000
+bench-campaign: PRESET = release
+bench-campaign: build
+	bash scripts/bench-campaign.sh build/release/src/iwdsim $(CAMPAIGN_JOBS)
 
 demo: PRESET = release
 demo: build

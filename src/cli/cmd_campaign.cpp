@@ -2,6 +2,7 @@
 // `iwdsim campaign merge SHARD_DIR... -o DIR` (docs/interface.md, docs/campaigns.md).
 #include <fmt/format.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <charconv>
@@ -87,7 +88,12 @@ int do_campaign(const CampaignArgs& a) {
   opt.keep_runs = a.keep_runs;
   const campaign::Plan plan = campaign::load_plan(a.plan);
   const bool lead = campaign::mpi_rank() == 0;
-  if (lead) opt.progress = progress_printer();
+  auto last = std::make_shared<campaign::CampaignProgress>();
+  if (lead)
+    opt.progress = [print = progress_printer(), last](const campaign::CampaignProgress& p) {
+      *last = p;
+      print(p);
+    };
   const auto t0 = std::chrono::steady_clock::now();
   campaign::run_campaign_mpi(plan, a.out, opt);
   if (!lead) return kExitOk;
@@ -97,7 +103,15 @@ int do_campaign(const CampaignArgs& a) {
   fmt::print("  jobs           {} ({} design points × {} routes){}\n", plan.jobs(),
              plan.points.size(), plan.routes_per_point(),
              opt.shard ? fmt::format(", shard {}/{}", opt.shard->index, opt.shard->count) : "");
-  fmt::print("  wall time      {:.1f} s\n", wall);
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const std::size_t ran = last->done - last->resumed;
+  fmt::print("  ran            {} jobs ({} done before) in {:.1f} s: {:.2f} jobs/s on {} {}\n", ran,
+             last->resumed, wall, wall > 0 ? static_cast<double>(ran) / wall : 0.0,
+             campaign::mpi_size() > 1 ? campaign::mpi_size() - 1 : opt.threads,
+             campaign::mpi_size() > 1 ? "worker ranks" : "threads");
+  fmt::print("  peak memory    {:.1f} MB (this process)\n",
+             static_cast<double>(ru.ru_maxrss) / 1024.0);
   if (opt.shard)
     fmt::print("  outputs        {}/rows/ (combine the shards with `iwdsim campaign merge`)\n",
                a.out);

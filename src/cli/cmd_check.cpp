@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "campaign/plan.hpp"
 #include "cli/commands.hpp"
 #include "core/param_table.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#include "io/yaml_reader.hpp"
 #ifdef IWDSIM_WINDOW
 #include "input/input_map.hpp"
 #endif
@@ -74,6 +76,13 @@ int list_params(const std::string& what) {
   return kExitOk;
 }
 
+/// A campaign plan (docs/campaigns.md §1) has `seeds:` and no sizing `targets:`.
+bool is_campaign_plan(const std::string& file) {
+  io::Diagnostics diag;
+  const io::YamlFile doc = io::load_yaml_file(file, diag);
+  return diag.empty() && doc.root.IsMap() && doc.root["seeds"] && !doc.root["targets"];
+}
+
 int do_check(const CheckArgs& a) {
   if (!a.list.empty()) {
     list_params(a.list);
@@ -84,6 +93,12 @@ int do_check(const CheckArgs& a) {
     io::Diagnostics diag;
     diag.add({"check", "", 0, "no file and no --list", "iwdsim check FILE.yaml, or --list"});
     diag.throw_if_any();
+  }
+  if (is_campaign_plan(a.file)) {
+    const campaign::Plan p = campaign::load_plan(a.file);
+    fmt::print("{}: ok (campaign plan: {} design points × {} routes = {} jobs, {} handling maps)\n",
+               a.file, p.points.size(), p.routes_per_point(), p.jobs(), p.handling_maps);
+    return kExitOk;
   }
   const std::string what = io::check_file(a.file);
 #ifdef IWDSIM_WINDOW

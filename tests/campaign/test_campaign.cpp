@@ -102,7 +102,12 @@ TEST(Campaign, MpirunWithThreeRanksGivesTheSameBytesAsOneThread) {
   write_text(d / "plan.yaml", small_plan());
   const std::string cmd =
       "cd '" + d.string() +
-      "' && OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --allow-run-as-root "
+      // In containers the shared-memory transport cannot use cross-memory attach; under the
+      // sanitizers OpenMPI keeps its components loaded and LeakSanitizer unwinds fully, so
+      // that tests/lsan.supp can name OpenMPI's own leaks.
+      "' && OMPI_MCA_btl_vader_single_copy_mechanism=none "
+      "OMPI_MCA_mca_base_component_disable_dlclose=1 "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS}:fast_unwind_on_malloc=0\" mpirun --allow-run-as-root "
       "--oversubscribe -n 3 '" +
       IWDSIM_EXE + "' campaign plan.yaml -o out > stdout.txt 2> stderr.txt";
   const int rc = std::system(cmd.c_str());
