@@ -4,6 +4,8 @@
 
 #include <signal.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -204,6 +206,47 @@ TEST(Campaign, FolderOfAnotherPlanOrBuildIsRefused) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("did not start"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(d / "other" / "notes.txt"), "mine");
+}
+
+TEST(Campaign, KeptRunsHaveTheFullOutputsAndTheSameFigures) {
+  const fs::path d = scratch("campaign-keep");
+  write_text(d / "plan.yaml", small_plan());
+  const auto r = iwdsim("campaign '" + (d / "plan.yaml").string() + "' -o '" +
+                            (d / "out").string() + "' -j 2 --keep-runs",
+                        d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Recording a time series changes nothing of the physics: the same rows as without.
+  expect_same_results(reference(), d / "out");
+  // campaign.csv's cells by row and column name.
+  std::vector<std::vector<std::string>> cells;
+  {
+    std::istringstream lines(read_text(d / "out" / "campaign.csv"));
+    std::string line;
+    while (std::getline(lines, line)) {
+      cells.emplace_back();
+      std::istringstream fields(line);
+      std::string f;
+      while (std::getline(fields, f, ',')) cells.back().push_back(f);
+    }
+  }
+  auto column = [&](const std::string& name) {
+    for (std::size_t c = 0; c < cells[0].size(); ++c)
+      if (cells[0][c] == name) return c;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  for (int k : {0, 5}) {
+    const fs::path run = d / "out" / "runs" / fmt::format("{:07d}", k);
+    for (const char* f : {"summary.json", "timeseries.csv", "report.html", "manifest.json"})
+      EXPECT_TRUE(fs::exists(run / f)) << run / f;
+    const auto sum = nlohmann::json::parse(read_text(run / "summary.json"));
+    EXPECT_EQ(sum["seed"], k % 3 + 1);
+    // The job's row and its run's summary: the same run, the same bits.
+    const auto& row = cells[static_cast<std::size_t>(k) + 1];
+    EXPECT_EQ(std::stod(row[column("average_speed_kmh")]), sum["average_speed_kmh"].get<double>());
+    EXPECT_EQ(std::stod(row[column("max_motor_outlet_c")]),
+              sum["coolant"]["max_motor_outlet_c"].get<double>());
+  }
 }
 
 struct BadPlan {
