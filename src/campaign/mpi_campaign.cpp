@@ -17,12 +17,18 @@
 
 namespace iwdsim::campaign {
 
-bool mpi_launched() {
-#ifdef IWDSIM_MPI
+bool started_by_mpi_launcher() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
     if (std::getenv(v)) return true;
-#endif
   return false;
+}
+
+bool mpi_launched() {
+#ifdef IWDSIM_MPI
+  return started_by_mpi_launcher();
+#else
+  return false;
+#endif
 }
 
 #ifdef IWDSIM_MPI

@@ -13,6 +13,10 @@ namespace iwdsim::campaign {
 /// campaign runs over MPI. Always false in a build without MPI (IWDSIM_MPI=OFF).
 bool mpi_launched();
 
+/// True when an MPI launcher's variables are set, in any build (a build without MPI refuses
+/// to run a campaign so, instead of running it once per rank).
+bool started_by_mpi_launcher();
+
 /// This process's rank and the number of ranks (after mpi_init).
 int mpi_rank();
 int mpi_size();

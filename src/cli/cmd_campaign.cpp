@@ -81,6 +81,12 @@ int do_campaign(const CampaignArgs& a) {
     d.add({"command line", "-o", 0, "no output folder", "-o DIR: the campaign's folder"});
     throw io::InputError(d);
   }
+  if (campaign::started_by_mpi_launcher() && !campaign::mpi_launched()) {
+    io::Diagnostics d;
+    d.add({"command line", "mpirun", 0, "this iwdsim, built without MPI (IWDSIM_MPI=OFF)",
+           "a build with IWDSIM_MPI=ON under mpirun, or -j N threads, or --shard I/N"});
+    throw io::InputError(d);
+  }
   campaign::CampaignOptions opt;
   if (a.shard) opt.shard = parse_shard(*a.shard);
   opt.threads = a.threads > 0 ? a.threads
