@@ -21,11 +21,14 @@
 #include "io/diagnostics.hpp"
 #include "io/input_file.hpp"
 #include "report/assets.hpp"
+#include "report/html.hpp"
 #include "sim/schema.hpp"
 
 namespace iwdsim::report {
 
 namespace sk = sim::schema::summary;  // summary.json keys
+using html::esc;
+using html::script_safe;
 namespace {
 
 using nlohmann::json;
@@ -283,29 +286,6 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
           {"length_m", s_end}};
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '&':
-        o += "&amp;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
 /// A number from the summary for a table cell ("–" when absent or null).
 std::string num(const json& j, const std::vector<std::string>& path, int decimals) {
   const json* p = &j;
@@ -450,13 +430,6 @@ json schema_json() {
             {"vehicle", schema::summary::kVehicle}}}};
 }
 
-std::string script_safe(std::string s) {
-  // "</" would end the <script> element early.
-  for (std::size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3)
-    s.replace(p, 2, "<\\/");
-  return s;
-}
-
 }  // namespace
 
 std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
@@ -471,12 +444,7 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
 
   std::string html;
   html.reserve(assets::echarts_js().size() + 2'000'000);
-  html +=
-      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-      "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
-      "script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src data:\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>iwdsim report</title>\n<style>";
+  html += html::head("iwdsim report");
   html += assets::report_css();
   html +=
       "</style></head><body>\n<header><h1>iwdsim — operating modes of the wheel motors</h1>"
