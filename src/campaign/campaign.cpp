@@ -19,6 +19,7 @@
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
+#include "report/campaign_report.hpp"
 
 namespace iwdsim::campaign {
 
@@ -348,6 +349,7 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
   csv.commit();
   timing.commit();
   js.commit();
+  report::write_campaign_report(out);
 }
 
 void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
