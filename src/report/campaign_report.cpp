@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -36,8 +37,8 @@ using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kJsonKind = "a campaign.json written by iwdsim campaign";
 constexpr const char* kCsvKind = "a campaign.csv written by iwdsim campaign";
-/// Neither file of a campaign of a million jobs comes near this (docs/report.md, "The campaign
-/// report").
+/// The largest campaign.json or campaign.csv read: the campaign.csv of a plan's most jobs (a
+/// million, src/campaign/plan.cpp) is about 300 MB.
 constexpr std::uintmax_t kMaxFileBytes = 1u << 30;
 
 [[noreturn]] void bad_input(const fs::path& file, int line, const std::string& found,
@@ -99,15 +100,11 @@ json read_campaign_json(const fs::path& file) {
   return j;
 }
 
-/// The records of an RFC 4180 CSV text (quoted fields may hold commas, quotes and line breaks),
-/// each with the 1-based line it starts on.
-struct CsvRecords {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<int> lines;
-};
-
-CsvRecords parse_csv(const fs::path& file, const std::string& text) {
-  CsvRecords out;
+/// Calls `on_record` with each record of an RFC 4180 CSV text (quoted fields may hold commas,
+/// quotes and line breaks) and the 1-based line it starts on, one record at a time.
+void for_each_csv_record(
+    const fs::path& file, const std::string& text,
+    const std::function<void(const std::vector<std::string>&, int)>& on_record) {
   std::vector<std::string> row;
   std::string field;
   bool quoted = false, in_record = false;
@@ -115,8 +112,7 @@ CsvRecords parse_csv(const fs::path& file, const std::string& text) {
   const auto end_record = [&] {
     row.push_back(std::move(field));
     field.clear();
-    out.rows.push_back(std::move(row));
-    out.lines.push_back(start);
+    on_record(row, start);
     row.clear();
     in_record = false;
   };
@@ -151,7 +147,6 @@ CsvRecords parse_csv(const fs::path& file, const std::string& text) {
   }
   if (quoted) bad_input(file, start, "a quoted field that does not end", kCsvKind);
   if (in_record) end_record();
-  return out;
 }
 
 double number_or_nan(const std::string& t) {
@@ -335,38 +330,44 @@ class Builder {
 
   /// campaign.csv: every job's figures, grouped by design point in job order.
   void read_routes() {
-    const CsvRecords csv = parse_csv(csv_file_, read_text(csv_file_, kCsvKind));
-    if (csv.rows.empty()) bad_input(csv_file_, 0, "an empty file", kCsvKind);
-    const auto& header = csv.rows[0];
-    std::map<std::string, std::size_t> col;
-    for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-    for (const char* k : {"point", "seed"})
-      if (!col.count(k)) bad_input(csv_file_, 1, std::string("no ") + k + " column", kCsvKind);
-    for (const auto& f : figures_)
-      if (!col.count(f.column))
-        bad_input(csv_file_, 1, "no " + f.column + " column (campaign.json has that figure)",
-                  std::string(kCsvKind) + " with campaign.json");
     values_.assign(figures_.size(), std::vector<std::vector<double>>(points_.size()));
     route_names_.assign(points_.size(), {});
-    const bool has_road = col.count("road") > 0;
-    for (std::size_t r = 1; r < csv.rows.size(); ++r) {
-      const auto& row = csv.rows[r];
-      if (row.size() == 1 && row[0].empty()) continue;  // a blank line
+    std::vector<std::string> header;
+    std::map<std::string, std::size_t> col;
+    std::vector<std::size_t> fig_col;
+    for_each_csv_record(csv_file_, read_text(csv_file_, kCsvKind), [&](const auto& row, int line) {
+      if (header.empty()) {
+        header = row;
+        for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+        for (const char* k : {"point", "seed"})
+          if (!col.count(k))
+            bad_input(csv_file_, line, std::string("no ") + k + " column", kCsvKind);
+        for (const auto& f : figures_) {
+          if (!col.count(f.column))
+            bad_input(csv_file_, line, "no " + f.column + " column (campaign.json has that figure)",
+                      std::string(kCsvKind) + " with campaign.json");
+          fig_col.push_back(col.at(f.column));
+        }
+        return;
+      }
+      if (row.size() == 1 && row[0].empty()) return;  // a blank line
       if (row.size() != header.size())
-        bad_input(csv_file_, csv.lines[r],
+        bad_input(csv_file_, line,
                   fmt::format("a row of {} fields (the header has {})", row.size(), header.size()),
                   kCsvKind);
-      const double p = number_or_nan(row[col.at("point")]);
+      const std::string& point = row[col.at("point")];
+      const double p = number_or_nan(point);
       if (!(p >= 0) || p >= static_cast<double>(points_.size()) || p != std::floor(p))
-        bad_input(csv_file_, csv.lines[r], "point '" + row[col.at("point")] + "'",
+        bad_input(csv_file_, line, "point '" + point + "'",
                   fmt::format("a design point of campaign.json (0 to {})", points_.size() - 1));
       const auto pi = static_cast<std::size_t>(p);
       for (std::size_t f = 0; f < figures_.size(); ++f)
-        values_[f][pi].push_back(number_or_nan(row[col.at(figures_[f].column)]));
-      const std::string road = has_road ? row[col.at("road")] : "";
+        values_[f][pi].push_back(number_or_nan(row[fig_col[f]]));
+      const std::string road = col.count("road") ? row[col.at("road")] : "";
       route_names_[pi].push_back((road.empty() ? "" : "road " + road + ", ") + "seed " +
                                  row[col.at("seed")]);
-    }
+    });
+    if (header.empty()) bad_input(csv_file_, 0, "an empty file", kCsvKind);
     build_data();
   }
 
