@@ -2,7 +2,10 @@
 // docs/report.md §4): fails on any console error, page error, failed or non-file request; checks
 // that every chart drew (canvas with non-background pixels); saves a screenshot of each figure and
 // of the whole page.
-// Usage: node browser_check.cjs REPORT.html OUT_DIR   (NODE_PATH = build/report-js/node_modules)
+// Usage: node browser_check.cjs REPORT.html OUT_DIR [campaign]
+//        (NODE_PATH = build/report-js/node_modules)
+// The run report must draw its 8 charts; a campaign report ("campaign", docs/report.md "The
+// campaign report") every chart container the page holds, whatever their number.
 // Prints one JSON line {ok, open_ms, charts: [...], problems: [...]}; exit 1 when not ok.
 'use strict';
 const fs = require('fs');
@@ -10,7 +13,8 @@ const os = require('os');
 const path = require('path');
 const { chromium } = require('playwright-core');
 
-const [reportPath, outDir] = process.argv.slice(2);
+const [reportPath, outDir, kind] = process.argv.slice(2);
+const CAMPAIGN = kind === 'campaign';
 const CHROMIUM = process.env.IWDSIM_CHROMIUM || '/usr/bin/chromium';
 const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor', 'coolant', 'heatmap'];
 
@@ -43,7 +47,14 @@ const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor'
     const state = await page.evaluate(() => window.__iwdsimReport);
     result.timing_ms = state.timing_ms;
     for (const e of state.errors) problems.push('report error: ' + e);
-    for (const id of EXPECTED) {
+    // The campaign report's charts are the page's chart containers, counted from the DOM, not
+    // from what the report's script says it drew.
+    const expected = CAMPAIGN
+      ? await page.evaluate(() => Array.from(document.querySelectorAll('div.chart'), (el) => el.id.replace(/^chart-/, '')))
+      : EXPECTED;
+    if (CAMPAIGN && expected.length === 0) problems.push('no chart in the page');
+    result.expected = expected.length;
+    for (const id of expected) {
       const c = state.charts.find((x) => x.id === id);
       if (!c) { problems.push(`chart ${id}: not drawn`); continue; }
       if (c.empty) { problems.push(`chart ${id}: empty (${c.empty})`); continue; }
@@ -62,13 +73,15 @@ const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor'
       result.charts.push({ id, points: c.points, canvas: [px.w, px.h], inked_share: Number(share.toFixed(4)) });
       if (px.w < 200 || px.h < 200) problems.push(`chart ${id}: canvas ${px.w}x${px.h}`);
       if (share < 0.005) problems.push(`chart ${id}: canvas almost blank (${share})`);
-      await page.locator('#fig-' + id).screenshot({ path: path.join(outDir, `fig-${id}.png`) });
+      await page.locator((CAMPAIGN ? '#chart-' : '#fig-') + id).screenshot({ path: path.join(outDir, `fig-${id}.png`) });
     }
-    // Interaction: hide a wheel through the legend, switch the heat map to one motor.
-    const sel = page.locator('#heatmap-unit');
-    const opts = await sel.locator('option').count();
-    if (opts < 2) problems.push('heat map: no per-motor choice');
-    else await sel.selectOption({ index: 1 });
+    if (!CAMPAIGN) {
+      // Interaction: hide a wheel through the legend, switch the heat map to one motor.
+      const sel = page.locator('#heatmap-unit');
+      const opts = await sel.locator('option').count();
+      if (opts < 2) problems.push('heat map: no per-motor choice');
+      else await sel.selectOption({ index: 1 });
+    }
     // Open time: the machine is shared, so the best of three fresh navigations estimates the
     // report's own cost; all three are printed.
     const opens = [result.open_ms];
@@ -81,7 +94,7 @@ const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor'
     }
     result.open_ms_all = opens;
     result.open_ms = Math.min(...opens);
-    await page.locator('#tables').screenshot({ path: path.join(outDir, 'tables.png') });
+    await page.locator(CAMPAIGN ? '#points' : '#tables').screenshot({ path: path.join(outDir, 'tables.png') });
     await page.screenshot({ path: path.join(outDir, 'page.png'), fullPage: true });
   } catch (e) {
     problems.push('exception: ' + (e && e.stack || e));
