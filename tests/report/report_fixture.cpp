@@ -1,4 +1,5 @@
-// Shared by the report tests: output folder, file reading, the paper scenario's run directory.
+// Shared by the report tests: output folder, file reading, the paper scenario's run directory, a
+// small campaign.
 #include "report_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include "campaign/campaign.hpp"
+#include "campaign/plan.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,6 +38,31 @@ fs::path paper_run_dir() {
                             (report_out_root() / "paper-run.log").string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     EXPECT_EQ(rc, 0) << slurp(report_out_root() / "paper-run.log");
+    made = true;
+  }
+  return dir;
+}
+
+fs::path small_campaign_dir() {
+  const fs::path root = report_out_root() / "campaign-small";
+  const fs::path dir = root / "out";
+  static bool made = false;
+  if (!made) {
+    fs::remove_all(root);
+    fs::create_directories(root);
+    const fs::path plan_file = root / "small-plan.yaml";
+    std::ofstream(plan_file) << "# The campaign report's tests (tests/report/report_fixture.cpp)\n"
+                             << "scenario: " << IWDSIM_SOURCE_DIR
+                             << "/scenarios/paper-8x8-soil.yaml\n"
+                             << "seeds: 1..2\n"
+                             << "set: { stop.distance_m: 300, route.length_m: 300 }\n"
+                             << "design:\n"
+                             << "  grid:\n"
+                             << "    vehicle.gear.ratio: [8, 12]\n";
+    const campaign::Plan plan = campaign::load_plan(plan_file);
+    campaign::CampaignOptions opt;
+    opt.threads = 2;
+    campaign::run_campaign(plan, dir, opt);
     made = true;
   }
   return dir;
