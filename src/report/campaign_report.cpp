@@ -393,9 +393,13 @@ class Builder {
     std::string roads;
     for (const auto& r : c_.value("roads", json::array()))
       roads += (roads.empty() ? "" : ", ") + esc(r.get<std::string>());
-    kv("routes per design point", fmt::format("{} — seeds {}; roads {}", routes_per_point(),
-                                              esc(seeds_text(c_.value("seeds", json::array()))),
-                                              roads.empty() ? "the scenario's route" : roads));
+    const json seeds = c_.value("seeds", json::array());
+    const std::size_t n_roads = c_.value("roads", json::array()).size();
+    kv("routes per design point",
+       fmt::format(
+           "{} — {} {} on {}", routes_per_point(), seeds.size() == 1 ? "seed" : "seeds",
+           esc(seeds_text(seeds)),
+           roads.empty() ? "the scenario's road" : (n_roads == 1 ? "road " : "roads ") + roads));
     kv("handling maps measured", fmt::format("{}", c_.value("handling_maps", std::size_t{0})));
     h += "</table></section>\n";
     return h;
