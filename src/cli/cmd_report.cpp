@@ -1,5 +1,5 @@
-// `iwdsim report DIR`: rebuilds report.html from a run directory's outputs (docs/interface.md,
-// docs/report.md).
+// `iwdsim report DIR`: rebuilds report.html from a run directory's outputs, or from a campaign
+// folder's campaign.json and campaign.csv (docs/interface.md, docs/report.md).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
 #include "io/result_dir.hpp"
+#include "report/campaign_report.hpp"
 #include "report/report.hpp"
 
 namespace iwdsim::cli {
@@ -16,7 +17,7 @@ namespace iwdsim::cli {
 void register_report(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("report",
                                  "rebuild report.html from a run directory (summary.json, "
-                                 "timeseries.csv, route.csv)");
+                                 "timeseries.csv, route.csv) or a campaign's folder");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("DIR", *dir, "run directory written by `iwdsim run`")->required();
   cmd->callback([dir, &status] {
@@ -27,8 +28,14 @@ void register_report(CLI::App& app, int& status) {
         diag.add({d.string(), "", 0, "no such folder", "a folder written by `iwdsim run`"});
         throw io::InputError(diag);
       }
-      // The run's files as its manifest lists them, and no others; report.html is rebuilt.
       const io::ResultLock lock(d, d.string());
+      // A campaign's folder (docs/campaigns.md §3): its report from campaign.json and .csv.
+      if (std::filesystem::exists(d / "campaign-state.json")) {
+        report::write_campaign_report(d);
+        fmt::print("{}\n", (std::filesystem::path(*dir) / "report.html").string());
+        return static_cast<int>(kExitOk);
+      }
+      // The run's files as its manifest lists them, and no others; report.html is rebuilt.
       const nlohmann::json manifest = io::verify_manifest(d, "report.html");
       report::write_report(d);
       io::update_manifest(d, manifest, "report.html");
