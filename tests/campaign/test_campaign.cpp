@@ -181,6 +181,13 @@ TEST(Campaign, KilledAndResumedGivesTheSameBytes) {
   const auto again = iwdsim(args, d);
   ASSERT_EQ(again.status, 0) << again.err;
   expect_same_results(reference(), d / "out");
+  // `iwdsim report` rebuilds a campaign's report, the same bytes.
+  const std::string html = read_text(d / "out" / "report.html");
+  ASSERT_FALSE(html.empty());
+  fs::remove(d / "out" / "report.html");
+  const auto rep = iwdsim("report '" + (d / "out").string() + "'", d);
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  EXPECT_EQ(read_text(d / "out" / "report.html"), html);
 }
 
 TEST(Campaign, FolderOfAnotherPlanOrBuildIsRefused) {
