@@ -376,6 +376,11 @@ void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
     if (!seen.insert(i).second)
       refuse(d, fmt::format("shard {}/{} a second time", i, n), "each shard once");
   }
+  // Into a new or empty folder, or over an earlier merge's files; never into someone's folder.
+  if (fs::exists(out) &&
+      (!fs::is_directory(out) || (!fs::is_empty(out) && !fs::exists(out / "campaign.json"))))
+    refuse(out, "a folder (or file) that iwdsim campaign merge did not write",
+           "a new or empty folder, or an earlier merge's");
   fs::create_directories(out);
   io::ResultLock lock(out, out.string());
   write_outputs(plan, shards, out);

@@ -144,6 +144,12 @@ TEST(Campaign, ThreeShardsMergedGiveTheSameBytesAsOneRun) {
                            d);
   EXPECT_EQ(part.status, 2);
   EXPECT_NE(part.err.find("no record of job 2"), std::string::npos) << part.err;
+  // Nor is a folder of someone else's a place for the merged files.
+  write_text(d / "mine" / "notes.txt", "mine");
+  const auto into = iwdsim("campaign merge" + dirs + " -o '" + (d / "mine").string() + "'", d);
+  EXPECT_EQ(into.status, 2);
+  EXPECT_NE(into.err.find("did not write"), std::string::npos) << into.err;
+  EXPECT_FALSE(fs::exists(d / "mine" / "campaign.csv"));
 }
 
 TEST(Campaign, KilledAndResumedGivesTheSameBytes) {
