@@ -92,25 +92,18 @@ std::vector<std::uint64_t> read_seeds(io::MapReader& m) {
   return seeds;
 }
 
-/// A design key: a dotted scenario key path (letters, digits, '_', '.').
-bool valid_key(const std::string& k) {
-  if (k.empty() || k.front() == '.' || k.back() == '.') return false;
-  for (char c : k)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
-  return k.find("..") == std::string::npos;
-}
-
-/// Where a design key of the plan is, for the diagnostics of the scenarios it makes.
-struct KeySource {
-  std::string key, key_path;
-  int line = 0;
-};
-
 std::string shortest(double x) {
   return fmt::format("{}", x);
 }
 
 }  // namespace
+
+bool is_key_path(const std::string& k) {
+  if (k.empty() || k.front() == '.' || k.back() == '.') return false;
+  for (char c : k)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return k.find("..") == std::string::npos;
+}
 
 std::size_t Plan::routes_per_point() const {
   return seeds.size() * std::max<std::size_t>(roads.size(), 1);
@@ -165,17 +158,9 @@ std::vector<std::vector<double>> latin_hypercube(const std::vector<LhsVariable>&
   return pts;
 }
 
-Plan load_plan(const fs::path& file) {
-  io::Diagnostics diag;
-  io::YamlFile doc = io::load_yaml_file(file, diag);
-  diag.throw_if_any();
-  Plan p;
+std::vector<KeySource> read_plan_routes(io::MapReader& m, const io::YamlFile& doc, Plan& p) {
+  io::Diagnostics& diag = m.diagnostics();
   p.file = doc.name;
-  if (!doc.root.IsMap()) {
-    diag.add({doc.name, "", 0, io::describe_node(doc.root), "a campaign plan mapping"});
-    throw io::InputError(diag);
-  }
-  io::MapReader m(doc.root, doc.name, "", diag);
   const std::string scenario = m.string("scenario");
   if (!scenario.empty()) {
     p.scenario_path = fs::path(scenario).is_absolute() ? fs::path(scenario) : doc.dir / scenario;
@@ -201,14 +186,14 @@ Plan load_plan(const fs::path& file) {
     }
   }
 
-  std::vector<KeySource> sources;  // for every key a job's scenario gets from the plan
+  std::vector<KeySource> sources;  // for every key a job's scenario gets from the plan's set:
   if (m.has("set")) {
     io::MapReader set = m.map("set");
     if (set.valid())
       for (auto it = set.yaml().begin(); it != set.yaml().end(); ++it) {
         const std::string k = it->first.Scalar();
         set.accept(k);
-        if (!valid_key(k) || !it->second.IsScalar()) {
+        if (!is_key_path(k) || !it->second.IsScalar()) {
           set.problem(k, io::describe_node(it->second), "KEY.PATH: a scalar value");
           continue;
         }
@@ -216,6 +201,21 @@ Plan load_plan(const fs::path& file) {
         sources.push_back({k, set.key_path(k), set.line_of(k)});
       }
   }
+  return sources;
+}
+
+Plan load_plan(const fs::path& file) {
+  io::Diagnostics diag;
+  io::YamlFile doc = io::load_yaml_file(file, diag);
+  diag.throw_if_any();
+  Plan p;
+  p.file = doc.name;
+  if (!doc.root.IsMap()) {
+    diag.add({doc.name, "", 0, io::describe_node(doc.root), "a campaign plan mapping"});
+    throw io::InputError(diag);
+  }
+  io::MapReader m(doc.root, doc.name, "", diag);
+  std::vector<KeySource> sources = read_plan_routes(m, doc, p);
 
   // Design: a grid, a Latin-hypercube sample, or neither (the base scenario alone).
   if (m.has("design")) {
@@ -235,7 +235,7 @@ Plan load_plan(const fs::path& file) {
         for (auto it = g.yaml().begin(); it != g.yaml().end(); ++it) {
           const std::string k = it->first.Scalar();
           g.accept(k);
-          if (!valid_key(k)) {
+          if (!is_key_path(k)) {
             g.problem(k, "'" + k + "'", "a dotted scenario key path, e.g. vehicle.gear.ratio");
             continue;
           }
@@ -295,7 +295,7 @@ Plan load_plan(const fs::path& file) {
       if (keys.valid())
         for (auto it = keys.yaml().begin(); it != keys.yaml().end(); ++it) {
           const std::string k = it->first.Scalar();
-          if (!valid_key(k)) {
+          if (!is_key_path(k)) {
             keys.accept(k);
             keys.problem(k, "'" + k + "'", "a dotted scenario key path, e.g. vehicle.gear.ratio");
             continue;
@@ -331,30 +331,47 @@ Plan load_plan(const fs::path& file) {
     diag.add({doc.name, "", 0, fmt::format("{} jobs", p.jobs()),
               fmt::format("at most {} jobs (design points × roads × seeds)", kMaxJobs)});
   diag.throw_if_any();
+  check_plan(p, file, m, sources);
+  return p;
+}
 
+void relocate_problems(const io::InputError& e, const io::MapReader& m,
+                       const std::vector<KeySource>& sources, io::Diagnostics& out) {
+  for (io::Diagnostic dd : e.diagnostics().items()) {
+    for (const KeySource& ks : sources)
+      if (dd.file.rfind("--set " + ks.key + "=", 0) == 0) {
+        dd.found += " (" + dd.file.substr(6) + ")";
+        dd.file = m.file();
+        dd.key_path = ks.key_path;
+        dd.line = ks.line;
+        break;
+      }
+    if (dd.file.rfind("--set route.road=", 0) == 0) {
+      dd.file = m.file();
+      dd.key_path = "roads";
+      dd.line = m.line_of("roads");
+    }
+    // One problem once: every design point that repeats it says the same.
+    bool dup = false;
+    for (const auto& o : out.items())
+      if (o.to_string() == dd.to_string()) dup = true;
+    if (!dup) out.add(dd);
+  }
+}
+
+void check_plan(Plan& p, const fs::path& file, const io::MapReader& m,
+                const std::vector<KeySource>& sources,
+                const std::vector<std::vector<KeySource>>& point_sources) {
   // Every design point's scenario, and every road, loaded once: a key the scenario does not
   // have, or a value out of its range, is told here, at the plan's line, before any job runs.
   auto relocate = [&](const io::InputError& e, io::Diagnostics& out) {
-    for (io::Diagnostic dd : e.diagnostics().items()) {
-      for (const KeySource& ks : sources)
-        if (dd.file.rfind("--set " + ks.key + "=", 0) == 0) {
-          dd.found += " (" + dd.file.substr(6) + ")";
-          dd.file = doc.name;
-          dd.key_path = ks.key_path;
-          dd.line = ks.line;
-          break;
-        }
-      if (dd.file.rfind("--set route.road=", 0) == 0) {
-        dd.file = doc.name;
-        dd.key_path = "roads";
-        dd.line = m.line_of("roads");
-      }
-      // One problem once: every design point that repeats it says the same.
-      bool dup = false;
-      for (const auto& o : out.items())
-        if (o.to_string() == dd.to_string()) dup = true;
-      if (!dup) out.add(dd);
-    }
+    relocate_problems(e, m, sources, out);
+  };
+  auto relocate_point = [&](const io::InputError& e, std::size_t pt, io::Diagnostics& out) {
+    if (pt >= point_sources.size()) return relocate(e, out);
+    std::vector<KeySource> all = point_sources[pt];
+    all.insert(all.end(), sources.begin(), sources.end());
+    relocate_problems(e, m, all, out);
   };
   io::Diagnostics found;
   std::string base_resolved;
@@ -375,10 +392,10 @@ Plan load_plan(const fs::path& file) {
           if (!known) vehicles.emplace_back(s.vehicle, s.environment);
         }
         if (s.driver.type == "human")
-          found.add({doc.name, "scenario", m.line_of("scenario"), "a scenario driven by a person",
+          found.add({m.file(), "scenario", m.line_of("scenario"), "a scenario driven by a person",
                      "a scenario with an automatic, open-loop or replay driver"});
       } catch (const io::InputError& e) {
-        relocate(e, found);
+        relocate_point(e, pt, found);
       }
       if (found.items().size() > 50) break;
     }
@@ -394,7 +411,6 @@ Plan load_plan(const fs::path& file) {
   std::stringstream bytes;
   bytes << in.rdbuf();
   p.hash = io::sha256_hex(bytes.str() + "\n--- base scenario\n" + base_resolved);
-  return p;
 }
 
 }  // namespace iwdsim::campaign

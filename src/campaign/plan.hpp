@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/scenario.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace iwdsim::campaign {
 
@@ -66,6 +67,39 @@ io::Overrides job_overrides(const Plan& plan, const Job& j);
 /// as `--set` checks them); a problem is told at the plan's line of the key that caused it.
 /// Throws io::InputError with every problem found, before any job runs.
 Plan load_plan(const std::filesystem::path& file);
+
+/// Where a plan file writes a key that it sets in its jobs' scenarios: a problem of those
+/// scenarios with that key is told at this line of the plan.
+struct KeySource {
+  std::string key;       ///< dotted scenario key path, as --set names it
+  std::string key_path;  ///< the plan's own key path, e.g. set.stop.distance_m
+  int line = 0;          ///< its line in the plan
+};
+
+/// Whether `k` is a dotted scenario key path (letters, digits, '_' and single '.' between).
+bool is_key_path(const std::string& k);
+
+/// The parts of a plan file that campaign and sizing plans share (docs/sizing.md "Plan files"):
+/// reads `scenario`, `seeds`, `roads` and `set` from the plan's top-level mapping `m` (of
+/// `doc`) into p.file, p.scenario_path, p.seeds, p.roads and p.set, problems into m's
+/// diagnostics. Returns where each key of `set:` is.
+std::vector<KeySource> read_plan_routes(io::MapReader& m, const io::YamlFile& doc, Plan& p);
+
+/// Adds the problems of `e` (a job scenario's) to `out`, those of a key the plan sets told at
+/// the plan's line of that key (`sources`; a road at the plan's `roads:`), each problem once.
+void relocate_problems(const io::InputError& e, const io::MapReader& m,
+                       const std::vector<KeySource>& sources, io::Diagnostics& out);
+
+/// Loads the scenario of every design point of `p` (with its first road and seed) and of every
+/// road (with its first point) once, so that a key the scenario does not have, or a value out
+/// of its range, is told at the plan's line (relocate_problems) before any job runs. Sets
+/// p.handling_maps and p.hash (SHA-256 of `file`'s bytes and of the resolved base scenario).
+/// `m` is the plan's top-level mapping; `point_sources[k]`, when given, are looked up before
+/// `sources` for design point k (a sizing plan tells a grid point's problem at its bound).
+/// Throws io::InputError with every problem found.
+void check_plan(Plan& p, const std::filesystem::path& file, const io::MapReader& m,
+                const std::vector<KeySource>& sources,
+                const std::vector<std::vector<KeySource>>& point_sources = {});
 
 /// Latin-hypercube sample (McKay, Beckman and Conover 1979): `n` points over the variables,
 /// each variable's range cut into n equal strata, one point per stratum, at a uniform position
