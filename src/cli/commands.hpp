@@ -29,6 +29,8 @@ void register_route(CLI::App& app, int& status);
 void register_run(CLI::App& app, int& status);
 /// `iwdsim campaign PLAN.yaml -o DIR` and `iwdsim campaign merge` (cmd_campaign.cpp).
 void register_campaign(CLI::App& app, int& status);
+/// `iwdsim size PLAN.yaml -o DIR`: the smallest design that meets targets (cmd_size.cpp).
+void register_size(CLI::App& app, int& status);
 /// `iwdsim check FILE.yaml | --list [vehicle|road|driver]` (cmd_check.cpp).
 void register_check(CLI::App& app, int& status);
 /// `iwdsim report DIR`: rebuilds DIR/report.html from summary.json, timeseries.csv, route.csv.

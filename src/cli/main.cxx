@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   iwdsim::cli::register_report(app, status);
   iwdsim::cli::register_route(app, status);
   iwdsim::cli::register_campaign(app, status);
+  iwdsim::cli::register_size(app, status);
 #ifdef IWDSIM_WINDOW
   iwdsim::cli::register_drive(app, status);
   iwdsim::cli::register_devices(app, status);
