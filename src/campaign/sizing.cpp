@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
-#include <sstream>
 
 #include "campaign/campaign.hpp"
 #include "campaign/job.hpp"
