@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "campaign/plan.hpp"
+#include "campaign/sizing.hpp"
 #include "cli/commands.hpp"
 #include "core/param_table.hpp"
 #include "core/vehicle_params.hpp"
@@ -76,11 +77,13 @@ int list_params(const std::string& what) {
   return kExitOk;
 }
 
-/// A campaign plan (docs/campaigns.md §1) has `seeds:` and no sizing `targets:`.
-bool is_campaign_plan(const std::string& file) {
+/// A campaign plan (docs/campaigns.md §1) has `seeds:`; a sizing plan (docs/sizing.md) also
+/// `targets:`. 0: neither, 1: campaign, 2: sizing.
+int plan_kind(const std::string& file) {
   io::Diagnostics diag;
   const io::YamlFile doc = io::load_yaml_file(file, diag);
-  return diag.empty() && doc.root.IsMap() && doc.root["seeds"] && !doc.root["targets"];
+  if (!diag.empty() || !doc.root.IsMap() || !doc.root["seeds"]) return 0;
+  return doc.root["targets"] || doc.root["free"] ? 2 : 1;
 }
 
 int do_check(const CheckArgs& a) {
@@ -94,7 +97,14 @@ int do_check(const CheckArgs& a) {
     diag.add({"check", "", 0, "no file and no --list", "iwdsim check FILE.yaml, or --list"});
     diag.throw_if_any();
   }
-  if (is_campaign_plan(a.file)) {
+  if (plan_kind(a.file) == 2) {
+    const campaign::SizingPlan p = campaign::load_sizing_plan(a.file);
+    fmt::print("{}: ok (sizing plan: {} free variable{}, {} target{}, {} routes)\n", a.file,
+               p.swept ? 2 : 1, p.swept ? "s" : "", p.targets.size(),
+               p.targets.size() == 1 ? "" : "s", p.routes.routes_per_point());
+    return kExitOk;
+  }
+  if (plan_kind(a.file) == 1) {
     const campaign::Plan p = campaign::load_plan(a.file);
     fmt::print("{}: ok (campaign plan: {} design points × {} routes = {} jobs, {} handling maps)\n",
                a.file, p.points.size(), p.routes_per_point(), p.jobs(), p.handling_maps);
