@@ -85,6 +85,31 @@ nlohmann::ordered_json ojnum(double x) {
 
 }  // namespace
 
+CampaignProgress progress_of(std::size_t done, std::size_t total, std::size_t resumed,
+                             double elapsed_s) {
+  CampaignProgress p;
+  p.done = done;
+  p.total = total;
+  p.resumed = resumed;
+  p.jobs_per_s = elapsed_s > 0 ? static_cast<double>(done - resumed) / elapsed_s : 0.0;
+  p.eta_s = p.jobs_per_s > 0 ? static_cast<double>(total - done) / p.jobs_per_s : 0.0;
+  return p;
+}
+
+nlohmann::ordered_json summary_json(const std::vector<double>& values) {
+  const Summary s = summarise(values);
+  return {{"n", s.n},
+          {"mean", ojnum(s.mean)},
+          {"sd", ojnum(s.sd)},
+          {"p5", ojnum(s.p5)},
+          {"p50", ojnum(s.p50)},
+          {"p95", ojnum(s.p95)},
+          {"min", ojnum(s.min)},
+          {"max", ojnum(s.max)},
+          {"ci95_low", ojnum(s.ci95_low)},
+          {"ci95_high", ojnum(s.ci95_high)}};
+}
+
 const std::string& build_id() {
   static const std::string id = io::sha256_file("/proc/self/exe");
   return id;
@@ -204,17 +229,10 @@ void run_campaign(const Plan& plan, const fs::path& dir, const CampaignOptions& 
     folder.write(r);
     std::lock_guard<std::mutex> g(mutex);
     ++done;
-    if (opt.progress) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      CampaignProgress p;
-      p.done = done;
-      p.total = total;
-      p.resumed = resumed;
-      p.jobs_per_s = el > 0 ? static_cast<double>(done - resumed) / el : 0.0;
-      p.eta_s = p.jobs_per_s > 0 ? static_cast<double>(total - done) / p.jobs_per_s : 0.0;
-      opt.progress(p);
-    }
+    if (opt.progress)
+      opt.progress(progress_of(
+          done, total, resumed,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
     io::checkpoint("job");
   });
   io::throw_if_interrupted();
@@ -283,17 +301,7 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
     for (const auto& kv : plan.points[p].values) design[kv.first] = kv.second;
     nlohmann::ordered_json figures = nlohmann::ordered_json::object();
     for (std::size_t f = 0; f < defs.size(); ++f) {
-      const Summary s = summarise(fig[f]);
-      figures[defs[f].column] = {{"n", s.n},
-                                 {"mean", ojnum(s.mean)},
-                                 {"sd", ojnum(s.sd)},
-                                 {"p5", ojnum(s.p5)},
-                                 {"p50", ojnum(s.p50)},
-                                 {"p95", ojnum(s.p95)},
-                                 {"min", ojnum(s.min)},
-                                 {"max", ojnum(s.max)},
-                                 {"ci95_low", ojnum(s.ci95_low)},
-                                 {"ci95_high", ojnum(s.ci95_high)}};
+      figures[defs[f].column] = summary_json(fig[f]);
     }
     // The 95 % half width of the mean against the number of routes, over the first n routes in
     // job order: how many routes are enough.

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,15 @@ struct CampaignProgress {
   double jobs_per_s = 0.0;  ///< this process's rate
   double eta_s = 0.0;       ///< time left at that rate [s]
 };
+
+/// The progress after `done` of `total` jobs, `resumed` of them finished before this process
+/// started, `elapsed_s` after it started.
+CampaignProgress progress_of(std::size_t done, std::size_t total, std::size_t resumed,
+                             double elapsed_s);
+
+/// The statistics of `values` as campaign.json and sizing.json hold them (summarise(); a figure
+/// with no value is null).
+nlohmann::ordered_json summary_json(const std::vector<double>& values);
 
 struct CampaignOptions {
   int threads = 1;         ///< sessions at once (-j)

@@ -96,17 +96,10 @@ void dispatcher(const Plan& plan, const std::filesystem::path& dir, const Campai
       JobResult r = from_record(nlohmann::json::parse(text));
       folder.write(r);
       ++done;
-      if (opt.progress) {
-        const double el =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        CampaignProgress p;
-        p.done = done;
-        p.total = total;
-        p.resumed = resumed;
-        p.jobs_per_s = el > 0 ? static_cast<double>(done - resumed) / el : 0.0;
-        p.eta_s = p.jobs_per_s > 0 ? static_cast<double>(total - done) / p.jobs_per_s : 0.0;
-        opt.progress(p);
-      }
+      if (opt.progress)
+        opt.progress(progress_of(
+            done, total, resumed,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
       io::checkpoint("job");
     }
     long long job = -1;

@@ -652,20 +652,6 @@ SizingCase size_case(const SizingPlan& plan, const std::string* swept_value, Eva
   return c;
 }
 
-nlohmann::ordered_json summary_json(const std::vector<double>& values) {
-  const Summary s = summarise(values);
-  return {{"n", s.n},
-          {"mean", ojnum(s.mean)},
-          {"sd", ojnum(s.sd)},
-          {"p5", ojnum(s.p5)},
-          {"p50", ojnum(s.p50)},
-          {"p95", ojnum(s.p95)},
-          {"min", ojnum(s.min)},
-          {"max", ojnum(s.max)},
-          {"ci95_low", ojnum(s.ci95_low)},
-          {"ci95_high", ojnum(s.ci95_high)}};
-}
-
 /// "target 1 (max_motor_outlet_c p95 <= 65)".
 std::string target_name(const SizingPlan& plan, std::size_t t) {
   return fmt::format("target {} ({})", t + 1, plan.targets[t].describe());
