@@ -14,7 +14,10 @@ bool solve3(const double a[3][3], const double b[3], double c[3]) {
                      a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   double scale = 0.0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) scale = std::fmax(scale, std::fabs(a[i][j]));
+    for (int j = 0; j < 3; ++j) {
+      const double v = std::fabs(a[i][j]);
+      if (v > scale) scale = v;  // not std::fmax, a library call here
+    }
   if (!(std::fabs(det) > 1e-12 * scale * scale * scale)) return false;
   for (int k = 0; k < 3; ++k) {
     double m[3][3];

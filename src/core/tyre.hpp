@@ -43,7 +43,11 @@ inline TyreForcePerLoad tyre_force_per_load(const TyreDef& t, double mu_max, dou
   TyreForcePerLoad out;
   const double vsx = u_mps - omega_r_mps;
   const double vsy = w_mps;
-  const double v_ref = std::fmax(std::fmax(std::fabs(u_mps), std::fabs(omega_r_mps)), t.v_min_mps);
+  // Plain comparisons rather than std::fmax, which is a library call here; equal for the
+  // non-negative, non-NaN operands.
+  const double au = std::fabs(u_mps), aw = std::fabs(omega_r_mps);
+  const double v_big = au > aw ? au : aw;
+  const double v_ref = v_big > t.v_min_mps ? v_big : t.v_min_mps;
   const double vs = std::sqrt(vsx * vsx + vsy * vsy);
   out.v_slip_mps = vs;
   out.slip = vs / v_ref;

@@ -163,8 +163,10 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const double sin_a = road_cg.grade * cos_a;
 
   // 1. Tyre forces per unit load from the slip kinematics (docs/model.md §3.1–§3.2).
-  std::array<double, kMaxWheels> x{}, yw{}, gx{}, gy{}, fxw{}, fyw{}, mu{}, f{}, vs{}, slip_x{},
-      slip{}, normal{}, u_w{}, w_w{};
+  // Only the first n entries are used, and each is written before it is read: no zeroing, except
+  // for the loads, which solve_normal_loads reads back when the load plane has no solution.
+  std::array<double, kMaxWheels> x, yw, gx, gy, fxw, fyw, mu, f, vs, slip_x, slip, u_w, w_w;
+  std::array<double, kMaxWheels> normal{};
   for (int i = 0; i < n; ++i) {
     const WheelInfo& w = wheels_[i];
     x[i] = w.x_m;

@@ -98,14 +98,16 @@ RouteGeometry::Projection RouteGeometry::project(double x, double y, double s_gu
   const auto lo = static_cast<std::size_t>(std::floor(lo_s / kStep_m));
   const auto hi = static_cast<std::size_t>(std::ceil(hi_s / kStep_m));
   // Nearest node within the window, then Newton refinement on the interpolated centre line.
-  auto d2 = [&](std::size_t i) {
-    const double dx = x - node(i).x, dy = y - node(i).y;
-    return dx * dx + dy * dy;
-  };
+  // One pass of a deque iterator over the window (it runs every frame: no bounds checks or
+  // index arithmetic per node).
+  node(lo);  // throws for a window before the forgotten part
+  auto node_it = nodes_.cbegin() + static_cast<std::ptrdiff_t>(lo - first_);
   std::size_t best = lo;
-  double best_d2 = d2(lo);
-  for (std::size_t i = lo + 1; i <= hi; ++i)
-    if (const double d = d2(i); d < best_d2) best_d2 = d, best = i;
+  double best_d2 = 1e300;
+  for (std::size_t i = lo; i <= hi; ++i, ++node_it) {
+    const double dx = x - node_it->x, dy = y - node_it->y;
+    if (const double d = dx * dx + dy * dy; d < best_d2) best_d2 = d, best = i;
+  }
   double s = static_cast<double>(best) * kStep_m;
   for (int it = 0; it < 20; ++it) {
     const PlanPoint c = at(s);
