@@ -2,6 +2,7 @@
 // §5).
 #include "core/simulator.hpp"
 
+#include <arkode/arkode_butcher_erk.h>
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -204,6 +205,40 @@ int Simulator::rhs(double, const double* y, double* ydot) {
   return 0;
 }
 
+double Simulator::initial_step_s() const {
+  return last_step_s_ > 0 ? std::min(last_step_s_, settings_.frame_s) : 0.0;
+}
+
+StepProbe Simulator::probe_first_step() const {
+  StepProbe p;
+  p.h_s = initial_step_s();
+  if (p.h_s <= 0) p.h_s = settings_.frame_s;
+  ARKodeButcherTable b = ARKodeButcherTable_LoadERK(ARKODE_FEHLBERG_6_4_5);
+  const std::size_t n = y_.size();
+  const auto stages = static_cast<std::size_t>(b->stages);
+  std::vector<std::vector<double>> k(stages, std::vector<double>(n));
+  std::vector<double> ys(n);
+  for (std::size_t i = 0; i < stages; ++i) {
+    for (std::size_t m = 0; m < n; ++m) {
+      double acc = 0.0;
+      for (std::size_t j = 0; j < i; ++j) acc += b->A[i][j] * k[j][m];
+      ys[m] = y_[m] + p.h_s * acc;
+    }
+    model_.derivatives(fi_, ys.data(), k[i].data(), nullptr);
+  }
+  p.weighted_error.resize(n);
+  double sum = 0.0;
+  for (std::size_t m = 0; m < n; ++m) {
+    double e = 0.0;
+    for (std::size_t j = 0; j < stages; ++j) e += (b->b[j] - b->d[j]) * k[j][m];
+    p.weighted_error[m] = std::fabs(p.h_s * e) / (settings_.rtol * std::fabs(y_[m]) + abstol_[m]);
+    sum += p.weighted_error[m] * p.weighted_error[m];
+  }
+  p.error_norm = std::sqrt(sum / static_cast<double>(n));
+  ARKodeButcherTable_Free(b);
+  return p;
+}
+
 void Simulator::ensure_integrator() {
   if (ark_) return;
   ark_ = std::make_unique<Arkode>();
@@ -221,6 +256,11 @@ void Simulator::ensure_integrator() {
   ERKStepSetTableNum(ark_->mem, ARKODE_FEHLBERG_6_4_5);
   ERKStepSVtolerances(ark_->mem, settings_.rtol, ark_->abstol);
   ERKStepSetMaxNumSteps(ark_->mem, settings_.max_steps_per_frame);
+  // Every frame ends on its stop time, so nothing is ever interpolated; the default Hermite
+  // interpolant of degree 5 would still cost one extra right-hand side per frame (at 2/3 of the
+  // last step) to build itself. The Lagrange interpolant keeps past solutions only.
+  ERKStepSetInterpolantType(ark_->mem, ARK_INTERP_LAGRANGE);
+  ERKStepSetInterpolantDegree(ark_->mem, 1);
 }
 
 void Simulator::step_frame(const DriverInput& input) {
@@ -237,7 +277,7 @@ void Simulator::step_frame(const DriverInput& input) {
   // step size, so that no step-size estimation is paid for every frame.
   for (std::size_t i = 0; i < y_.size(); ++i) NV_Ith_S(ark_->y, i) = y_[i];
   ERKStepReset(ark_->mem, t_, ark_->y);
-  if (last_step_s_ > 0) ERKStepSetInitStep(ark_->mem, std::min(last_step_s_, settings_.frame_s));
+  if (const double h0 = initial_step_s(); h0 > 0) ERKStepSetInitStep(ark_->mem, h0);
   const double t_end = t_ + settings_.frame_s;
   ERKStepSetStopTime(ark_->mem, t_end);
   long nst0 = 0, netf0 = 0, nfe0 = 0;

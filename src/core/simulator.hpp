@@ -78,6 +78,15 @@ struct SimulatorState {
   SolverStats stats;
 };
 
+/// The error test of one trial step, replayed outside the integrator (docs/model.md §5.1): the
+/// Fehlberg 6-4-5 step of size `h_s` from the current state under the current frame's
+/// inputs, its embedded error estimate e and ARKODE's test ‖e ⊘ (rtol |y| + atol)‖_rms ≤ 1.
+struct StepProbe {
+  double h_s = 0.0;         ///< the step tried [s]
+  double error_norm = 0.0;  ///< weighted RMS norm of the error estimate; > 1 fails the test
+  std::vector<double> weighted_error;  ///< |e_i| / (rtol |y_i| + atol_i) per state [-]
+};
+
 /// Owns the integrator for one vehicle on one route.
 class Simulator {
  public:
@@ -107,6 +116,9 @@ class Simulator {
   /// Quantities at the current state under the current frame's inputs.
   void evaluate(Outputs& out, std::vector<double>* ydot = nullptr) const;
   SolverStats stats() const { return stats_; }
+  /// The first step the next step_frame will try (frame_s or the step carried over from the last
+  /// frame, whichever is shorter), replayed with its error test; changes nothing.
+  StepProbe probe_first_step() const;
 
   /// Everything that decides what comes next; restore() puts it back, after which the
   /// simulator continues bit for bit as it did from the snapshot.
@@ -118,6 +130,7 @@ class Simulator {
 
  private:
   void ensure_integrator();
+  double initial_step_s() const;
 
   const VehicleModel& model_;
   const Route& route_;

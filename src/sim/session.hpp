@@ -81,6 +81,7 @@ class Session {
   const core::VehicleModel& model() const { return *model_; }
   const core::Route& route() const { return *route_; }
   const core::Driver& driver() const { return *driver_; }
+  const core::Simulator& simulator() const { return *sim_; }
   const Scenario& scenario() const { return scenario_; }
   /// Share of the way to the nearest stop [0, 1].
   double progress() const;

@@ -1,0 +1,44 @@
+// Frame stepping (docs/model.md §5.1): the replayed error test of a frame's first step agrees
+// with the integrator's own.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim_fixture.hpp"
+
+using namespace iwdsim;
+
+namespace {
+
+// The paper 8x8 at 8 m/s on a dry road, the pedal alternating every frame between two values as
+// the automatic driver's does: the case in which first steps are rejected.
+core::DriverInput pedal(long k) {
+  return {k % 2 ? 0.35 : 0.3, 0.0, 0.0};
+}
+
+}  // namespace
+
+TEST(FrameStepping, ReplayedErrorTestPredictsTheRejectedFirstSteps) {
+  test::Run run(core::paper_8x8(), {0, 0, 0.8, 0.02}, 8.0);
+  core::Simulator& sim = *run.sim;
+  long probe_fails = 0, rejected_frames = 0, both = 0, frames = 0;
+  for (long k = 0; k < 500; ++k) {
+    sim.set_input(pedal(k));
+    const core::StepProbe p = sim.probe_first_step();
+    const long before = sim.stats().rejected_steps;
+    sim.step_frame(pedal(k));
+    const bool rejected = sim.stats().rejected_steps > before;
+    const bool fails = p.error_norm > 1.0;
+    probe_fails += fails;
+    rejected_frames += rejected;
+    both += fails && rejected;
+    ++frames;
+    ASSERT_EQ(p.weighted_error.size(), sim.state().size());
+  }
+  std::printf("%ld frames: first try fails (replayed) %ld, frames with a rejection %ld, both %ld\n",
+              frames, probe_fails, rejected_frames, both);
+  EXPECT_GT(probe_fails, 10);            // the case does reject
+  EXPECT_EQ(both, probe_fails);          // every predicted failure happened
+  EXPECT_LE(rejected_frames - both, 2);  // and nearly every rejection was predicted
+}
