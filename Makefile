@@ -10,7 +10,7 @@ CMAKE_ARGS ?=
 # Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build test test-asan bench bench-campaign bench-compare bench-drive-soak validation demo format format-check clean
+.PHONY: all deps build test test-asan bench bench-campaign bench-compare bench-solver bench-drive-soak validation demo format format-check clean
 
 all: build
 
@@ -76,6 +76,19 @@ bench-compare: build
 	cmake -S build/baseline -B build/baseline/build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DIWDSIM_BENCH=OFF
 	cmake --build build/baseline/build -j $(JOBS) --target iwdsim
 	bash scripts/bench-compare.sh build/baseline/build/src/iwdsim build/release/src/iwdsim $(SCENARIO) $(RUNS)
+
+# Solver throughput against an earlier commit (docs/performance.md §1), interleaved runs and the
+# Google Benchmark figures of both builds (this commit's bench/bench_solver.cpp built in both):
+#   make bench-solver BASELINE=c98c10b [RUNS=7]
+bench-solver: PRESET = release
+bench-solver: build
+	rm -rf build/baseline-solver && git worktree prune
+	git worktree add --detach build/baseline-solver $(BASELINE)
+	cp bench/bench_solver.cpp build/baseline-solver/bench/
+	mkdir -p build/baseline-solver/bench/scenarios && cp bench/scenarios/*.yaml build/baseline-solver/bench/scenarios/
+	cmake -S build/baseline-solver -B build/baseline-solver/build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DIWDSIM_BENCH=ON -DIWDSIM_WINDOW=OFF
+	cmake --build build/baseline-solver/build -j $(JOBS) --target iwdsim bench_solver
+	bash scripts/bench-solver.sh build/baseline-solver/build/src/iwdsim build/release/src/iwdsim $(RUNS) build/baseline-solver/build/bench/bench_solver build/release/bench/bench_solver
 
 validation: PRESET = release
 validation: build
