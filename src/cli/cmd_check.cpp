@@ -13,6 +13,7 @@
 #include "core/param_table.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#include "driver/trace_driver.hpp"
 #include "io/yaml_reader.hpp"
 #ifdef IWDSIM_WINDOW
 #include "input/input_map.hpp"
@@ -74,6 +75,8 @@ int list_params(const std::string& what) {
         "scenario driver: keys of type auto; defaults novice / average / expert where they "
         "differ",
         driver::auto_driver_param_list());
+  table("driver", "scenario driver: keys of type trace (docs/model.md §7.1)",
+        driver::trace_driver_param_list());
   return kExitOk;
 }
 

@@ -14,6 +14,7 @@
 #include "io/csv.hpp"
 #include "io/road_file.hpp"
 #include "io/route_csv.hpp"
+#include "io/trace_csv.hpp"
 #include "io/vehicle_file.hpp"
 #include "io/yaml_reader.hpp"
 #include "road/statistical_route.hpp"
@@ -442,14 +443,19 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
     if (v.valid()) s.vehicle = read_vehicle(v);
   }
+  // A trace run needs neither a route (a straight road with the trace's grade) nor a stop (the
+  // trace's end): docs/interface.md "Scenario files".
+  const YAML::Node dn = doc.root["driver"];
+  const bool trace_run = dn.IsMap() && dn["type"].IsScalar() && dn["type"].Scalar() == "trace";
   {
-    MapReader r = m.map("route", true);
+    MapReader r = m.map("route", !trace_run);
     if (r.valid() && m.has("route")) s.route = read_route(r, doc.dir, s, seed);
     r.finish();
   }
   {
     MapReader d = m.map("driver", true);
-    s.driver.type = d.string("type", "open_loop", {"auto", "open_loop", "replay", "human"});
+    s.driver.type =
+        d.string("type", "open_loop", {"auto", "open_loop", "replay", "human", "trace"});
     if (s.driver.type == "auto" || s.driver.type == "human") {
       // A person's autopilot is an automatic driver of the same keys.
       const std::string q = d.string("qualification", "average", {"novice", "average", "expert"});
@@ -463,6 +469,21 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
       }
     } else if (s.driver.type == "open_loop") {
       for (const InputChannel& c : kInputChannels) s.driver.*c.table = time_table(d, c);
+    } else if (s.driver.type == "trace") {
+      // A speed trace (docs/model.md §7.1), its path relative to the scenario.
+      if (!d.has("file"))
+        d.problem("file", "no value (missing key)", "a path to a speed-trace CSV file");
+      if (const auto f = file_key(d, "file", doc.dir, "a speed-trace CSV file"))
+        s.driver.trace = read_trace_csv(*f, diag);
+      read_fields(d, driver::trace_driver_params(), s.driver.trace_params);
+      // Without a route: a straight road whose grade follows the trace's against its distance.
+      if (s.driver.trace && !m.has("route")) {
+        const core::RoadPoint base;
+        s.route = std::make_shared<core::TraceGradeRoute>(*s.driver.trace, base);
+        s.route_description = fmt::format(
+            "straight road{}, mu {:g}, f {:g}",
+            s.driver.trace->has_grade() ? " with the trace's grade" : "", base.mu, base.f);
+      }
     } else {
       read_replay(d, doc.dir, s.driver);
     }
@@ -479,7 +500,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     so.finish();
   }
   {
-    MapReader st = m.map("stop", true);
+    MapReader st = m.map("stop", !trace_run);
     read_fields(st, stop_params(), s.stop);
     if (st.has("convergence")) {
       MapReader c = st.map("convergence");

@@ -65,6 +65,33 @@ nlohmann::json summary_json(const sim::RunResult& r) {
   add_analysis(j, r.duty, r.duty_config);
   j[k::kVehicle]["name"] = r.vehicle_name;
   j[k::kWarnings] = r.warnings;  // an array, empty when every check of the run passed
+  if (r.drive_quality) {         // trace runs only: other runs' summaries stay as they were
+    const analysis::DriveQuality& q = *r.drive_quality;
+    auto terms = [](const analysis::DriveTerms& t) {
+      return json{{"cycle_energy_kj", t.cycle_energy_j * 1e-3},
+                  {"distance_m", t.distance_m},
+                  {"abs_speed_change_mps", t.abs_speed_change},
+                  {"inertial_work_kj", t.inertial_work_j * 1e-3}};
+    };
+    j[k::kDriveQuality] = {{"er_pct", q.er_pct},
+                           {"dr_pct", q.dr_pct},
+                           {"eer_pct", q.eer_pct},
+                           {"ascr_pct", q.ascr_pct},
+                           {"iwr_pct", q.iwr_pct},
+                           {"rmsse_kmh", core::mps_to_kmh(q.rmsse_mps)},
+                           {"rmsse_mph", q.rmsse_mps / 0.44704},
+                           {"time_outside_band_s", q.time_outside_band_s},
+                           {"band_excursions", q.band_excursions},
+                           {"worst_excursion_kmh", core::mps_to_kmh(q.worst_excursion_mps)},
+                           {"samples", q.samples},
+                           {"road_load",
+                            {{"a_n", r.road_load.a_n},
+                             {"b_n_per_mps", r.road_load.b_nspm},
+                             {"c_n_per_mps2", r.road_load.c_ns2pm2},
+                             {"mass_eff_kg", r.road_load.mass_eff_kg}}},
+                           {"driven", terms(q.driven)},
+                           {"target", terms(q.target)}};
+  }
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/drive_quality.hpp"
 #include "analysis/duty.hpp"
 #include "core/simulator.hpp"
 
@@ -62,6 +63,9 @@ struct RunResult {
   /// The run's own checks that failed (sim/run_checks.hpp), one sentence each; summary.json
   /// `warnings`, and `warning: ...` lines on stderr.
   std::vector<std::string> warnings;
+  /// A trace run's drive quality against its trace (docs/model.md §7.2); none for other runs.
+  std::optional<analysis::DriveQuality> drive_quality;
+  analysis::RoadLoad road_load;  ///< the road-load terms drive_quality was computed with
   double average_speed_mps() const { return duration_s > 0 ? distance_m / duration_s : 0.0; }
   /// Net electrical energy of the motors per distance [kWh/km].
   double kwh_per_km() const {

@@ -13,8 +13,10 @@
 
 #include "core/route.hpp"
 #include "core/simulator.hpp"
+#include "core/trace.hpp"
 #include "core/vehicle_params.hpp"
 #include "driver/auto_driver.hpp"
+#include "driver/trace_driver.hpp"
 #include "road/road_def.hpp"
 
 namespace iwdsim::sim {
@@ -43,7 +45,7 @@ struct OutputSpec {
 
 /// Driver description; the driver object is made by make_driver().
 struct DriverSpec {
-  std::string type = "open_loop";         ///< auto | open_loop | replay | human
+  std::string type = "open_loop";         ///< auto | open_loop | replay | human | trace
   driver::AutoDriverParams auto_params;   ///< auto; for human: the autopilot's
   std::string human_device = "keyboard";  ///< human: keyboard | gamepad | wheel
   std::string human_input_map;            ///< human: axis map of a wheel (a path)
@@ -51,6 +53,8 @@ struct DriverSpec {
   std::vector<std::pair<double, double>> h, steer_wheel_rad, brake;  ///< open_loop tables
   std::vector<double> replay_t_s;
   std::vector<core::DriverInput> replay_inputs;
+  std::shared_ptr<const core::Trace> trace;  ///< trace: the speed trace it follows
+  driver::TraceDriverParams trace_params;    ///< trace
 };
 
 /// A validated scenario, ready to run.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vehicle_model.hpp"
+#include "driver/trace_driver.hpp"
 
 namespace iwdsim::sim::schema {
 
@@ -13,6 +14,12 @@ namespace iwdsim::sim::schema {
 inline constexpr const char* kTime = "t_s";
 inline constexpr const char* kDistance = "s_m";
 inline constexpr const char* kSpeedKmh = "speed_kmh";
+/// A trace run's driver columns (driver::TraceDriver): the trace, the driver's target and the EPA
+/// band at each row [km/h].
+inline constexpr const char* kTraceSpeedKmh = driver::TraceDriver::kTraceSpeedColumn;
+inline constexpr const char* kTargetSpeedKmh = driver::TraceDriver::kTargetSpeedColumn;
+inline constexpr const char* kBandLowKmh = driver::TraceDriver::kBandLowColumn;
+inline constexpr const char* kBandHighKmh = driver::TraceDriver::kBandHighColumn;
 /// Body and input columns, in file order.
 inline const std::vector<std::string>& base_columns() {
   static const std::vector<std::string> c = {"t_s",
@@ -83,6 +90,8 @@ inline constexpr const char* kRunningAverage = "running_average";
 inline constexpr const char* kRequirements = "requirements";
 /// The run's own checks that failed, one sentence each (sim/run_checks.hpp); [] when none.
 inline constexpr const char* kWarnings = "warnings";
+/// A trace run's drive quality (docs/model.md §7.2): SAE J2951 ratings and the EPA band.
+inline constexpr const char* kDriveQuality = "drive_quality";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/units.hpp"
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
+#include "driver/trace_driver.hpp"
 #include "road/route_geometry.hpp"
 
 namespace iwdsim::sim {
@@ -19,6 +21,8 @@ std::unique_ptr<core::Driver> make_driver(const Scenario& s, const core::Vehicle
   if (s.driver.type == "human")
     throw std::invalid_argument(
         "a human driver needs the real-time simulator: `iwdsim drive`, not a batch run");
+  if (s.driver.type == "trace")
+    return std::make_unique<driver::TraceDriver>(s.driver.trace_params, s.driver.trace);
   if (s.driver.type == "replay")
     return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
   return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),
@@ -71,6 +75,8 @@ Session::Session(const Scenario& s, const DriverFactory& make)
   stats_ = std::make_unique<RunStatistics>(
       *model_, analysis::make_config(s.vehicle, s.environment.ambient_c), sim_->view(),
       s.lane_width_m);
+  // A trace run keeps the driven speed on the 10 Hz basis of its drive-quality metrics.
+  if (s.driver.trace) stats_->log_speed(analysis::kDriveQualityPeriod_s, sim_->view());
   geometry_ = std::make_unique<road::RouteGeometry>(*route_);
   sim_->evaluate(outputs_);
   check_stop();
@@ -230,6 +236,18 @@ RunResult Session::finish() {
   std::vector<std::string> wheels;
   for (const auto& w : model_->wheels()) wheels.push_back(w.name);
   r.warnings = run_warnings(r, stats_->tally(), wheels, scenario_.lane_width_m);
+  if (scenario_.driver.trace) {
+    // SAE J2951's road load with the test mass (docs/model.md §7.2): A = f m g with the road's
+    // rolling resistance at the start, B = 0, C = ½ ρ C_dA; m_e with the wheels' inertia.
+    const core::VehicleDef& vd = model_->def();
+    const double r_w = vd.tyre.rolling_radius_m;
+    r.road_load.a_n = route_->at(0.0).f * vd.mass_kg * core::kGravity_mps2;
+    r.road_load.c_ns2pm2 = 0.5 * vd.aero.air_density_kgpm3 * vd.aero.cda_m2;
+    r.road_load.mass_eff_kg =
+        vd.mass_kg + model_->layout().n_wheels * model_->wheel_inertia_kgm2() / (r_w * r_w);
+    r.drive_quality =
+        analysis::drive_quality(*scenario_.driver.trace, stats_->speed_log_mps(), r.road_load);
+  }
   return r;
 }
 

@@ -1,6 +1,8 @@
 // Running statistics of a run (docs/report.md §1).
 #include "sim/statistics.hpp"
 
+#include <algorithm>
+
 #include "core/units.hpp"
 
 namespace iwdsim::sim {
@@ -37,8 +39,27 @@ RunStatistics::RunStatistics(const core::VehicleModel& model, const analysis::Co
   duty_.add_initial(sample_);
 }
 
+void RunStatistics::log_speed(double period_s, const core::StateView& initial) {
+  log_period_s_ = period_s;
+  last_t_s_ = 0.0;
+  last_vx_mps_ = initial.vx_mps();
+  speed_log_.assign(1, last_vx_mps_);
+}
+
 void RunStatistics::add(const FrameEnd& f) {
   const core::StateView& y = f.state;
+  if (log_period_s_ > 0.0) {
+    const double vx = y.vx_mps();
+    for (;;) {  // every sample time up to this frame end (a hair early: rounding of the times)
+      const double t = static_cast<double>(speed_log_.size()) * log_period_s_;
+      if (t > f.t_s + 1e-9) break;
+      const double w =
+          f.t_s > last_t_s_ ? std::clamp((t - last_t_s_) / (f.t_s - last_t_s_), 0.0, 1.0) : 1.0;
+      speed_log_.push_back(last_vx_mps_ + w * (vx - last_vx_mps_));
+    }
+    last_t_s_ = f.t_s;
+    last_vx_mps_ = vx;
+  }
   sample_.t_s = f.t_s;
   sample_.dt_s = f.frame_s;
   // The run's checks (sim/run_checks.hpp): loads and the offset at the frame end, held over it.

@@ -33,6 +33,13 @@ class RunStatistics {
   /// What the run's checks counted (wheels lifted, time off the road).
   const RunTally& tally() const { return tally_; }
 
+  /// From now on, keep the forward speed every `period_s` of simulated time (t = 0, period,
+  /// 2 period, …; linear between frame ends), starting with `initial` at t = 0: the driven speed
+  /// of a trace run's drive-quality metrics (docs/model.md §7.2).
+  void log_speed(double period_s, const core::StateView& initial);
+  /// The speeds kept [m/s] (empty unless log_speed was called).
+  const std::vector<double>& speed_log_mps() const { return speed_log_; }
+
  private:
   analysis::DutyAnalyzer duty_;
   analysis::FrameSample sample_;
@@ -40,6 +47,8 @@ class RunStatistics {
   RunTally tally_;
   double half_road_width_m_ = 0.0;
   long frames_ = 0;
+  std::vector<double> speed_log_;
+  double log_period_s_ = 0.0, last_t_s_ = 0.0, last_vx_mps_ = 0.0;
 };
 
 }  // namespace iwdsim::sim

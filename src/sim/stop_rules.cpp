@@ -88,7 +88,14 @@ double default_time_limit_s(const Scenario& s) {
 
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
   const double stop_distance = stop_distance_m(s);
-  if (!std::isfinite(stop_distance) && !std::isfinite(s.stop.time_s) && !s.stop.open_end)
+  // A trace run ends with its trace (docs/model.md §7.1), or at stop.time_s when that is sooner.
+  double time_s = s.stop.time_s;
+  std::string time_reason = TimeStop::kTimeReached;
+  if (s.driver.trace && s.driver.trace->end_s() <= time_s) {
+    time_s = s.driver.trace->end_s();
+    time_reason = TimeStop::kEndOfTrace;
+  }
+  if (!std::isfinite(stop_distance) && !std::isfinite(time_s) && !s.stop.open_end)
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
   std::vector<std::unique_ptr<StopRule>> rules;
   if (s.stop.convergence) rules.push_back(std::make_unique<ConvergenceStop>(*s.stop.convergence));
@@ -101,12 +108,12 @@ std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
     rules.push_back(std::make_unique<DistanceStop>(stop_distance, std::move(reason)));
   }
   if (s.stop.open_end) {  // a person ends it (iwdsim drive): no bound of ours
-    if (std::isfinite(s.stop.time_s)) rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+    if (std::isfinite(time_s)) rules.push_back(std::make_unique<TimeStop>(time_s, time_reason));
     return rules;
   }
   rules.push_back(std::make_unique<RollBackStop>());
-  if (std::isfinite(s.stop.time_s)) {
-    rules.push_back(std::make_unique<TimeStop>(s.stop.time_s));
+  if (std::isfinite(time_s)) {
+    rules.push_back(std::make_unique<TimeStop>(time_s, time_reason));
   } else {
     rules.push_back(std::make_unique<NoProgressStop>());
     rules.push_back(std::make_unique<TimeStop>(default_time_limit_s(s), TimeStop::kDefaultLimit));

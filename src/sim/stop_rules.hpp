@@ -57,6 +57,8 @@ class TimeStop final : public StopRule {
   std::unique_ptr<StopRule> clone() const override { return std::make_unique<TimeStop>(*this); }
 
   static constexpr const char* kTimeReached = "time reached";
+  /// The end of a trace run's trace (docs/model.md §7.1).
+  static constexpr const char* kEndOfTrace = "end of trace";
   /// The bound of a run without stop.time_s (default_time_limit_s).
   static constexpr const char* kDefaultLimit = "default time limit reached";
 
@@ -136,10 +138,11 @@ class ConvergenceStop final : public StopRule {
 double default_time_limit_s(const Scenario& s);
 
 /// The rules of a scenario, in the order they are asked: convergence, distance, rolled back, no
-/// progress, time. Every run that is not open-ended (a person at the controls, iwdsim drive) is
-/// bounded: it gets the rolled-back rule, and without stop.time_s the no-progress rule and the
-/// default time limit (docs/interface.md "stop"). Throws std::runtime_error when the run would
-/// have no end.
+/// progress, time (a trace run's: the trace's end, or stop.time_s when sooner, without the
+/// no-progress rule: a trace may stand still for minutes). Every run that is not open-ended (a
+/// person at the controls, iwdsim drive) is bounded: it gets the rolled-back rule, and without
+/// stop.time_s the no-progress rule and the default time limit (docs/interface.md "stop"). Throws
+/// std::runtime_error when the run would have no end.
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s);
 
 }  // namespace iwdsim::sim
