@@ -200,6 +200,8 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
     if (col.count(name)) cols.push_back({name, col.at(name), digits});
   };
   want(schema::kSpeedKmh, 4);
+  for (const char* c : {schema::kTraceSpeedKmh, schema::kBandLowKmh, schema::kBandHighKmh})
+    want(c, 4);  // a trace run's driver columns
   for (const auto& w : wheels) want(schema::wheel_column(WheelColumn::kMotorTorque, w), 4);
   for (const auto& w : wheels) want(schema::wheel_column(WheelColumn::kMotorSpeed, w), 4);
   want(schema::kT1, 5);
@@ -415,6 +417,9 @@ json schema_json() {
   };
   return {{"columns",
            {{"speed", schema::kSpeedKmh},
+            {"trace_speed", schema::kTraceSpeedKmh},
+            {"band_low", schema::kBandLowKmh},
+            {"band_high", schema::kBandHighKmh},
             {"t1", schema::kT1},
             {"t3", schema::kT3},
             {"t4", schema::kT4},
@@ -427,7 +432,39 @@ json schema_json() {
            {{"running_average", schema::summary::kRunningAverage},
             {"coolant", schema::summary::kCoolant},
             {"analysis", schema::summary::kAnalysis},
-            {"vehicle", schema::summary::kVehicle}}}};
+            {"vehicle", schema::summary::kVehicle},
+            {"drive_quality", schema::summary::kDriveQuality}}}};
+}
+
+/// A trace run's drive quality (summary.json drive_quality; docs/model.md §7.2, docs/report.md §3):
+/// "" for other runs.
+std::string drive_quality_table(const json& s) {
+  if (!s.contains(sk::kDriveQuality)) return "";
+  const json& q = s[sk::kDriveQuality];
+  std::string h = "<table class=\"kv\" id=\"table-drive-quality\">";
+  const auto kv = [&](const std::string& label, const std::string& value) {
+    h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
+  };
+  kv("time outside the EPA band (±2 mph, ±1 s) [s]", num(q, {"time_outside_band_s"}, 1));
+  kv("excursions outside the band / largest [km/h]",
+     num(q, {"band_excursions"}, 0) + " / " + num(q, {"worst_excursion_kmh"}, 2));
+  kv("RMSSE, root mean squared speed error [km/h]", num(q, {"rmsse_kmh"}, 3));
+  kv("ER, energy rating [%]", num(q, {"er_pct"}, 2));
+  kv("DR, distance rating [%]", num(q, {"dr_pct"}, 2));
+  kv("EER, energy economy rating [%]", num(q, {"eer_pct"}, 2));
+  kv("ASCR, absolute speed change rating [%]", num(q, {"ascr_pct"}, 2));
+  kv("IWR, inertial work rating [%]", num(q, {"iwr_pct"}, 2));
+  kv("cycle energy driven / target [kJ]",
+     num(q, {"driven", "cycle_energy_kj"}, 1) + " / " + num(q, {"target", "cycle_energy_kj"}, 1));
+  kv("distance driven / target [m]",
+     num(q, {"driven", "distance_m"}, 1) + " / " + num(q, {"target", "distance_m"}, 1));
+  kv("road load A [N], B [N/(m/s)], C [N/(m/s)²], m<sub>e</sub> [kg]",
+     num(q, {"road_load", "a_n"}, 1) + ", " + num(q, {"road_load", "b_n_per_mps"}, 1) + ", " +
+         num(q, {"road_load", "c_n_per_mps2"}, 3) + ", " + num(q, {"road_load", "mass_eff_kg"}, 0));
+  h += "</table><p class=\"note\">SAE J2951 on a 10 Hz basis, speeds filtered twice by a "
+       "centred 5-point average; the band is counted on the driven speed as recorded "
+       "(docs/model.md §7.2).</p>";
+  return h;
 }
 
 }  // namespace
@@ -460,6 +497,9 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
   fig("route-f", "Route plan view coloured by rolling resistance f", "paper Figure 5");
   fig("curvature", "Curvature, μ and f along the route", "paper Figure 5");
   fig("speed", "Speed and running average speed", "paper Figure 7");
+  if (summary.contains(sk::kDriveQuality))  // a trace run: how well it followed its trace
+    fig("trace", "Trace, EPA speed-tolerance band and driven speed", "SAE J2951",
+        drive_quality_table(summary));
   fig("torque", "Motor torques", "paper Figure 8",
       "<p class=\"hint\">Click a wheel in the legend to hide or show it; drag or scroll to "
       "zoom.</p>");

@@ -106,6 +106,23 @@
     timeChart('speed', 'v [km/h]', series);
   }
 
+  // A trace run (its figure only exists then): the trace, the EPA band (±2 mph, ±1 s) and the
+  // speed as driven.
+  function trace() {
+    if (!document.getElementById('chart-trace')) return;
+    if (!TS.present) return noData('trace', 'no timeseries.csv (output.rate_hz = 0): see the table');
+    const C = SC.columns;
+    const band = { type: 'dashed', color: '#888', width: 1 };
+    const series = [
+      [C.band_low, 'band low', { lineStyle: band, color: '#888' }, (v) => Math.max(v, 0)],
+      [C.band_high, 'band high', { lineStyle: band, color: '#888' }, (v) => v],
+      [C.trace_speed, 'trace', { lineStyle: { color: '#2171b5', width: 2 }, color: '#2171b5' }, (v) => v],
+      [C.speed, 'driven', { lineStyle: { color: '#e6550d', width: 1 }, color: '#e6550d' }, (v) => v],
+    ].filter(([k]) => TS.series[k]).map(([k, name, style, f]) =>
+      Object.assign({ name, data: TS.series[k].t.map((t, i) => [t, f(TS.series[k].v[i])]) }, style));
+    timeChart('trace', 'v [km/h]', series);
+  }
+
   function perWheel(id, kind, yName) {
     if (!TS.present) return noData(id, 'no timeseries.csv (output.rate_hz = 0): see the tables');
     const series = TS.wheels.filter((w) => TS.series[wheelCol(kind, w)])
@@ -190,7 +207,7 @@
   const steps = [
     () => routeMap('route-mu', 'mu', 'μ', ['#a50026', '#f46d43', '#fdae61', '#fee08b', '#a6d96a', '#1a9850']),
     () => routeMap('route-f', 'f', 'f', ['#1a9850', '#a6d96a', '#fee08b', '#fdae61', '#f46d43', '#a50026']),
-    curvature, speed,
+    curvature, speed, trace,
     () => perWheel('torque', 'motor_torque', 'T [N·m]'),
     () => perWheel('rotor', 'motor_speed', 'n [rpm]'),
     coolant, heatmap,
