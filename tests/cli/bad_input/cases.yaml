@@ -748,6 +748,64 @@ cases:
   files: [{ path: corpus/rec.csv, repeat: "2,9,0,0\n", times: 30 }]
   expect: ["corpus/rec.csv:24: h: found 9 (at t_s 2)", "corpus/rec.csv:24: found more problems (the first 20 are shown)"]
 
+- name: trace_time_decreasing
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "1.5,1,0\n" }]
+  expect: ["corpus/trace.csv:5: t_s: found 1.5 s after 2 s (decreasing); allowed strictly increasing times"]
+
+- name: trace_time_repeated
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "2,1,0\n" }]
+  expect: ["corpus/trace.csv:5: t_s: found 2 s after 2 s (repeated); allowed strictly increasing times"]
+
+- name: trace_speed_negative
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "3,-1,0\n" }]
+  expect: ["corpus/trace.csv:5: speed_mps: found -1 m/s; allowed a speed >= 0 m/s"]
+
+- name: trace_speed_missing
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "3,,0\n" }]
+  expect: ["corpus/trace.csv:5: speed_mps: found ''; allowed a finite number"]
+
+- name: trace_one_row
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n" }]
+  expect: ["corpus/trace.csv: found 1 row; allowed a trace of at least 2 rows"]
+
+- name: trace_grade_vertical
+  class: range
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "3,1,1\n" }]
+  expect: ["corpus/trace.csv:5: grade: found 1; allowed a grade (tan α) in (-1, 1)"]
+
+- name: trace_without_file
+  class: located
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.yaml, replace: [["type: trace, file: trace.csv", "type: trace"]] }]
+  expect: ["corpus/trace.yaml:3: driver.file: found no value (missing key); allowed a path to a speed-trace CSV file"]
+
+- name: trace_unreachable_speed_is_not_an_error
+  class: range
+  kind: trace_csv
+  note: 100 m/s is beyond the truck; the run reports it as time outside the EPA band
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n2,100\n" }]
+  status: 0
+  stop_reason: end of trace
+
 - name: replay_file_is_a_folder
   class: limits
   kind: replay_csv
