@@ -8,9 +8,11 @@
 #include <sundials/sundials_context.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace iwdsim::core {
@@ -198,7 +200,20 @@ void Simulator::evaluate(Outputs& out, std::vector<double>* ydot) const {
   model_.derivatives(fi_, y_.data(), d.data(), &out);
 }
 
-int Simulator::rhs(double, const double* y, double* ydot) {
+int Simulator::rhs(double t, const double* y, double* ydot) {
+  if (!frame_start_ydot_) {
+    frame_start_y_ = y;
+    frame_start_ydot_ = ydot;
+  } else if (ydot == frame_start_ydot_ && y != frame_start_y_ &&
+             std::fabs(t - frame_end_s_) <= 16.0 * DBL_EPSILON * std::fabs(frame_end_s_)) {
+    // ARKODE evaluates f at the end of every accepted step for the first stage of the next one
+    // (into the buffer of the frame's first evaluation, from its stage vector). After the
+    // frame's last step the next frame's reset discards that value, so it is not computed. NaN,
+    // not stale numbers: were it ever used, the state would turn non-finite and the frame fail.
+    std::fill(ydot, ydot + y_.size(), std::numeric_limits<double>::quiet_NaN());
+    ++skipped_rhs_;
+    return 0;
+  }
   model_.derivatives(fi_, y, ydot, nullptr);
   for (std::size_t i = 0; i < y_.size(); ++i)
     if (!std::isfinite(ydot[i])) return 1;  // recoverable: ARKODE retries with a smaller step
@@ -280,6 +295,9 @@ void Simulator::step_frame(const DriverInput& input) {
   if (const double h0 = initial_step_s(); h0 > 0) ERKStepSetInitStep(ark_->mem, h0);
   const double t_end = t_ + settings_.frame_s;
   ERKStepSetStopTime(ark_->mem, t_end);
+  frame_end_s_ = t_end;
+  frame_start_y_ = frame_start_ydot_ = nullptr;
+  const long skipped0 = skipped_rhs_;
   long nst0 = 0, netf0 = 0, nfe0 = 0;
   ERKStepGetNumSteps(ark_->mem, &nst0);
   ERKStepGetNumErrTestFails(ark_->mem, &netf0);
@@ -292,7 +310,7 @@ void Simulator::step_frame(const DriverInput& input) {
   ERKStepGetNumRhsEvals(ark_->mem, &nfe);
   stats_.steps += nst - nst0;
   stats_.rejected_steps += netf - netf0;
-  stats_.rhs_evals += nfe - nfe0;
+  stats_.rhs_evals += nfe - nfe0 - (skipped_rhs_ - skipped0);
   double h_last = 0.0;
   ERKStepGetLastStep(ark_->mem, &h_last);
   // The step cut short by the stop time is not a good guess for the next frame.

@@ -144,6 +144,12 @@ class Simulator {
   bool prepared_ = false;  // fi_ holds the inputs of the next frame already
   SolverStats stats_;
   double last_step_s_ = 0.0;
+  // The frame's first evaluation (ARKODE's f(t_n, y_n) after the reset) and the frame's end, to
+  // recognise the evaluation at the end of the frame's last step that the next reset discards.
+  double frame_end_s_ = 0.0;
+  const double* frame_start_y_ = nullptr;
+  const double* frame_start_ydot_ = nullptr;
+  long skipped_rhs_ = 0;
   struct Arkode;
   std::unique_ptr<Arkode> ark_;
 };
