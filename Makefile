@@ -45,6 +45,7 @@ bench: PRESET = release
 bench: build
 	./build/release/bench/bench_vehicle
 	./build/release/bench/bench_route
+	./build/release/bench/bench_solver
 
 # Real-time soak of `iwdsim drive` on llvmpipe (docs/drive.md): make bench-drive-soak [SOAK_S=600]
 SOAK_S ?= 600
