@@ -14,8 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A folder of the running test's own: ctest runs the tests of this file in parallel processes.
 fs::path write(const std::string& name, const std::string& text) {
-  const auto dir = fs::path(IWDSIM_BINARY_DIR) / "test-scratch" / "trace-csv";
+  const auto dir = fs::path(IWDSIM_BINARY_DIR) / "test-scratch" / "trace-csv" /
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   const auto file = dir / name;
   std::ofstream(file) << text;
