@@ -26,7 +26,8 @@ void bracket(const std::vector<double>& v, double x, std::size_t& i, double& w) 
 
 }  // namespace
 
-MotorLoss motor_loss(const MotorLossDef& d, double torque_nm, double omega_radps) {
+MotorLoss motor_loss(const MotorDef& m, double torque_nm, double omega_radps) {
+  const MotorLossDef& d = m.loss;
   const double t = std::fabs(torque_nm);
   const double w = std::fabs(omega_radps);
   MotorLoss out;
@@ -40,6 +41,17 @@ MotorLoss motor_loss(const MotorLossDef& d, double torque_nm, double omega_radps
     const double l00 = d.map_loss_w[i * ns + j], l01 = d.map_loss_w[i * ns + j + 1];
     const double l10 = d.map_loss_w[(i + 1) * ns + j], l11 = d.map_loss_w[(i + 1) * ns + j + 1];
     out.total_w = (1 - wt) * ((1 - ws) * l00 + ws * l01) + wt * ((1 - ws) * l10 + ws * l11);
+    out.copper_w = std::min(out.copper_w, out.total_w);
+    return out;
+  }
+  if (!d.efficiency.empty()) {
+    const double p_mech = torque_nm * omega_radps;
+    const double p_abs = std::fabs(p_mech);
+    std::size_t i = 0;
+    double wp = 0.0;
+    bracket(d.efficiency_power_fraction, p_abs / m.max_power_w, i, wp);
+    const double eta = (1 - wp) * d.efficiency[i] + wp * d.efficiency[i + 1];
+    out.total_w = p_mech >= 0.0 ? p_abs * (1.0 / eta - 1.0) : p_abs * (1.0 - eta);
     out.copper_w = std::min(out.copper_w, out.total_w);
     return out;
   }

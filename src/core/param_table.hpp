@@ -37,6 +37,7 @@ struct Scale {
   double to_file(double x) const { return x * div / mul; }
 };
 inline constexpr Scale kFromKilo{1e3, 1.0};   ///< kW → W
+inline constexpr Scale kFromKwh{3.6e6, 1.0};  ///< kWh → J
 inline constexpr Scale kFromRpm{kPi, 30.0};   ///< rpm → rad/s
 inline constexpr Scale kFromDeg{kPi, 180.0};  ///< deg → rad
 

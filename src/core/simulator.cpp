@@ -159,13 +159,17 @@ Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettin
       road_(route) {
   // Absolute tolerances by state group: velocities atol; positions and distance 100·atol (they
   // grow to kilometres and are controlled by rtol); temperatures 100·atol [K]; energies
-  // 1e6·atol [J] (megajoule-sized integrals).
+  // 1e6·atol [J] (megajoule-sized integrals); the battery's state of charge atol.
   const StateLayout& l = model_.layout();
   abstol_.assign(l.size, settings_.atol);
   abstol_[kX] = abstol_[kY] = abstol_[kDistance] = 100.0 * settings_.atol;
   if (l.thermal >= 0)
     for (int i = l.thermal; i < l.energy; ++i) abstol_[i] = 100.0 * settings_.atol;
-  for (int i = l.energy; i < l.size; ++i) abstol_[i] = 1e6 * settings_.atol;
+  for (int i = l.energy; i < l.energy + kEnergyStates; ++i) abstol_[i] = 1e6 * settings_.atol;
+  // Battery: the state of charge (order 1) at atol, its energy integrals as the others.
+  if (l.battery >= 0)
+    for (int i = l.battery + 1; i < l.battery + kBatteryStates; ++i)
+      abstol_[i] = 1e6 * settings_.atol;
   set_input(DriverInput{});
   prepared_ = false;
 }

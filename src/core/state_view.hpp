@@ -45,6 +45,12 @@ class StateView {
   double winding_k(int motor) const { return y_[l_->winding + 2 * motor]; }     ///< [K]
   double stator_k(int motor) const { return y_[l_->winding + 2 * motor + 1]; }  ///< [K]
 
+  // Battery (docs/model.md §6); only when has_battery().
+  bool has_battery() const { return l_->battery >= 0; }
+  double battery_soc() const { return y_[l_->battery + kSoc]; }  ///< state of charge [-]
+  /// Battery integral `b` (BatteryState other than kSoc) [J].
+  double battery_j(BatteryState b) const { return y_[l_->battery + b]; }
+
   /// Energy integral `e` (EnergyState) [J].
   double energy_j(EnergyState e) const { return y_[l_->energy + e]; }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/battery.hpp"
 #include "core/loads.hpp"
 #include "core/motor.hpp"
 #include "core/motor_loss.hpp"
@@ -100,7 +101,12 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
     }
   }
   layout_.energy = next;
-  layout_.size = next + kEnergyStates;
+  next += kEnergyStates;
+  if (def_.battery.present) {
+    layout_.battery = next;
+    next += kBatteryStates;
+  }
+  layout_.size = next;
 }
 
 std::vector<double> VehicleModel::initial_state(double speed_mps) const {
@@ -113,6 +119,7 @@ std::vector<double> VehicleModel::initial_state(double speed_mps) const {
     for (int i = 0; i < layout_.n_motors + 3; ++i) y[layout_.thermal + i] = t0;
   if (layout_.winding >= 0)
     for (int i = 0; i < 2 * layout_.n_motors; ++i) y[layout_.winding + i] = t0;
+  if (layout_.battery >= 0) y[layout_.battery + kSoc] = def_.battery.soc_initial;
   return y;
 }
 
@@ -136,6 +143,9 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
     fi.radiator_eps_cmin_wpk = radiator_eps_cmin_wpk(def_.cooling, def_.aero.air_density_kgpm3,
                                                      y[kVx], cooling_.mdot_c_wpk);
   fi.distance_sign = y[kVx] < 0.0 ? -1.0 : 1.0;
+  if (layout_.battery >= 0)
+    fi.battery_charge_limit_w =
+        y[layout_.battery + kSoc] < def_.battery.soc_max ? def_.battery.max_charge_power_w : 0.0;
   // The road under every wheel for as far as the vehicle can go in this frame.
   const double v = std::hypot(y[kVx], y[kVy]);
   double x_lo = 0.0, x_hi = 0.0;
@@ -199,6 +209,53 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
          p_turn = 0, p_brake = 0;
   std::array<double, kMaxWheels> q_motor{}, q_copper{};
   const double h = fi.driver.h;
+  // Control after the slip limiter (docs/model.md §2.2): when the motor pushes the wheel towards
+  // more slip (drive with positive, braking with negative longitudinal slip) and the
+  // longitudinal slip passes the threshold, h_i is cut smoothly — traction control and anti-lock.
+  auto limited_control = [&](int i) {
+    if (d.slip_limiter.enabled && h != 0.0 && (h > 0) == (slip_x[i] > 0)) {
+      const double excess = std::fabs(slip_x[i]) - d.slip_limiter.slip_threshold;
+      return h * (1.0 - smoothstep(excess / d.slip_limiter.slip_band));
+    }
+    return h;
+  };
+  // Battery (docs/model.md §6): every motor torque scaled by one factor k ∈ [0, 1] so that the
+  // terminal power, motors and auxiliary, stays within the discharge and charge limits.
+  double torque_scale = 1.0, p_terminal = 0.0;
+  if (layout_.battery >= 0) {
+    const BatteryDef& b = d.battery;
+    std::array<double, kMaxWheels> t_cmd{}, w_motor{};
+    for (int i = 0; i < n; ++i)
+      if (wheels_[i].motor >= 0) {
+        const double omega = y[layout_.wheels + i];
+        t_cmd[i] = motor_torque_nm(d.motor, d.gear.ratio, limited_control(i), omega);
+        w_motor[i] = d.gear.ratio * omega;
+      }
+    auto terminal_w = [&](double k) {
+      double p = b.auxiliary_power_w;
+      for (int i = 0; i < n; ++i)
+        if (wheels_[i].motor >= 0)
+          p += motor_electrical_power_w(k * t_cmd[i], w_motor[i],
+                                        motor_loss(d.motor, k * t_cmd[i], w_motor[i]).total_w);
+      return p;
+    };
+    const double p_full = terminal_w(1.0);
+    const double hi = b.max_discharge_power_w, lo = -fi.battery_charge_limit_w;
+    if (p_full > hi || p_full < lo) {
+      // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the
+      // last k inside the limit.
+      const double target = p_full > hi ? hi : lo;
+      const bool over = p_full > hi;
+      double k_in = 0.0, k_out = 1.0;
+      if (over ? terminal_w(0.0) > hi : terminal_w(0.0) < lo) k_out = 0.0;
+      for (int it = 0; it < 50 && k_out > 0.0; ++it) {
+        const double k = 0.5 * (k_in + k_out);
+        const double p = terminal_w(k);
+        ((over ? p > target : p < target) ? k_out : k_in) = k;
+      }
+      torque_scale = k_in;
+    }
+  }
   for (int i = 0; i < n; ++i) {
     const WheelInfo& w = wheels_[i];
     const double omega = y[layout_.wheels + i];
@@ -208,18 +265,12 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0;
     MotorLoss loss;
     if (w.motor >= 0) {
-      h_i = h;
-      // Slip limiter (docs/model.md §2.2): when the motor pushes the wheel towards more slip
-      // (drive with positive, braking with negative longitudinal slip) and the longitudinal slip
-      // passes the threshold, h_i is cut smoothly — traction control and anti-lock.
-      if (d.slip_limiter.enabled && h != 0.0 && (h > 0) == (slip_x[i] > 0)) {
-        const double excess = std::fabs(slip_x[i]) - d.slip_limiter.slip_threshold;
-        h_i = h * (1.0 - smoothstep(excess / d.slip_limiter.slip_band));
-      }
+      h_i = limited_control(i);
       t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
+      if (torque_scale != 1.0) t_motor *= torque_scale;
       t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
       const double w_m = d.gear.ratio * omega;
-      loss = motor_loss(d.motor.loss, t_motor, w_m);
+      loss = motor_loss(d.motor, t_motor, w_m);
       const double pm = t_motor * w_m;
       p_motor += pm;
       p_traction += std::max(pm, 0.0);
@@ -324,12 +375,31 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   e[kEBrake] = p_brake;
   e[kEHeatRejected] = q_rad;
 
+  // 7. Battery (docs/model.md §6).
+  double p_battery_loss = 0.0;
+  if (layout_.battery >= 0) {
+    const BatteryDef& b = d.battery;
+    p_terminal = p_motor + p_loss + b.auxiliary_power_w;
+    const double soc = y[layout_.battery + kSoc];
+    const BatteryPower bp = battery_power(b, p_terminal, soc);
+    p_battery_loss = bp.loss_w;
+    double* bd = ydot + layout_.battery;
+    bd[kSoc] = battery_soc_rate_per_s(b, bp.internal_w);
+    bd[kEBatteryLoss] = bp.loss_w;
+    bd[kEAuxiliary] = b.auxiliary_power_w;
+    bd[kEDischarged] = std::max(p_terminal, 0.0);
+    bd[kECharged] = std::max(-p_terminal, 0.0);
+  }
+
   if (out) {
     out->q_rad_w = q_rad;
     out->ax_mps2 = ax;
     out->ay_mps2 = ay;
     out->grade = road_cg.grade;
     out->lifted_wheels = lifted;
+    out->battery_power_w = p_terminal;
+    out->battery_loss_w = p_battery_loss;
+    out->battery_torque_scale = torque_scale;
   }
 }
 

@@ -53,6 +53,16 @@ enum EnergyState : int {
   kEnergyStates
 };
 
+/// Battery states (docs/model.md §6), after the energy integrals; only with a battery.
+enum BatteryState : int {
+  kSoc = 0,       ///< state of charge [-]
+  kEBatteryLoss,  ///< ∫ (P_i − P_t) dt [J], heat in the battery
+  kEAuxiliary,    ///< ∫ P_aux dt [J]
+  kEDischarged,   ///< ∫ max(P_t, 0) dt [J], terminal energy drawn
+  kECharged,      ///< ∫ max(−P_t, 0) dt [J], terminal energy fed back
+  kBatteryStates
+};
+
 /// Where each group of states lives in the flat state vector.
 struct StateLayout {
   int wheels = kBodyStates;  ///< first wheel speed ω_i [rad/s]
@@ -61,6 +71,7 @@ struct StateLayout {
   int thermal = -1;  ///< T1, T2[0..n_motors), T3, T4 [K]; −1 without cooling
   int winding = -1;  ///< T_winding[i], T_stator[i] pairs [K]; −1 without winding model
   int energy = 0;    ///< first EnergyState
+  int battery = -1;  ///< first BatteryState; −1 without a battery
   int size = 0;
 };
 
@@ -86,6 +97,9 @@ struct FrameInputs {
   /// Direction along the route, held over the frame: −1 when vx < 0 at the frame start, else +1
   /// (ṡ = distance_sign · |v|, docs/model.md §1).
   double distance_sign = 1.0;
+  /// Terminal power the battery may take back over the frame [W]: its charge limit, or 0 once
+  /// the state of charge at the frame start is at soc_max (docs/model.md §6).
+  double battery_charge_limit_w = 0.0;
 };
 
 /// Per-wheel quantities of one evaluation, for recording (not needed to step).
@@ -110,6 +124,10 @@ struct Outputs {
   double ax_mps2 = 0, ay_mps2 = 0;  ///< acceleration of the centre of mass, body axes [m/s²]
   double grade = 0;
   int lifted_wheels = 0;
+  /// Battery (docs/model.md §6), 0 without one: terminal power (motors + auxiliary, > 0
+  /// discharging), its loss, and the factor on every motor torque that keeps the terminal power
+  /// within the battery's limits (1 when no limit binds).
+  double battery_power_w = 0, battery_loss_w = 0, battery_torque_scale = 1;
 };
 
 /// Immutable vehicle model built once from a definition; all methods are const.

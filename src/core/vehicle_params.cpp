@@ -152,6 +152,13 @@ const ParamTable<MotorLossDef>& motor_loss_params() {
       {.key = "map.loss_w", .unit = "W", .member = &D::map_loss_w, .range = Range::non_negative(),
        .doc = "loss map: rows [loss at each speed], one per torque",
        .absent = "none (the formula)"},
+      {.key = "efficiency_map.power_fraction", .unit = "-", .member = &D::efficiency_power_fraction,
+       .range = Range::closed(0.0, 1.0),
+       .doc = "efficiency curve: output power / max_power_kw, strictly increasing",
+       .absent = "none (the formula)"},
+      {.key = "efficiency_map.efficiency", .unit = "-", .member = &D::efficiency,
+       .range = Range::open_closed(0.0, 1.0), .doc = "efficiency curve: η at each power fraction",
+       .absent = "none (the formula)"},
   };
   // clang-format on
   return t;
@@ -306,6 +313,56 @@ const ParamTable<CoolingDef>& cooling_params() {
 }
 
 namespace {
+bool battery_round_trip(const BatteryDef& b) {
+  return b.present && b.loss_model == BatteryDef::LossModel::kRoundTrip;
+}
+bool battery_resistance(const BatteryDef& b) {
+  return b.present && b.loss_model == BatteryDef::LossModel::kInternalResistance;
+}
+bool battery_present(const BatteryDef& b) {
+  return b.present;
+}
+}  // namespace
+
+const ParamTable<BatteryDef>& battery_params() {
+  using D = BatteryDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "capacity_kwh", .unit = "kWh", .member = &D::capacity_j, .range = Range::positive(),
+       .doc = "usable energy from state of charge 0 to 1", .required = true, .scale = kFromKwh,
+       .when = battery_present},
+      {.key = "soc_initial", .unit = "-", .member = &D::soc_initial, .range = Range::closed(0, 1),
+       .doc = "state of charge at the start, in (soc_min, soc_max]", .when = battery_present},
+      {.key = "soc_min", .unit = "-", .member = &D::soc_min, .range = Range::closed(0, 1),
+       .doc = "the run stops when the state of charge falls to it", .when = battery_present},
+      {.key = "soc_max", .unit = "-", .member = &D::soc_max, .range = Range::closed(0, 1),
+       .doc = "no charging (regeneration) at or above it", .when = battery_present},
+      {.key = "max_discharge_power_kw", .unit = "kW", .member = &D::max_discharge_power_w,
+       .range = Range::positive(), .doc = "limit of the terminal power drawn (motors + auxiliary)",
+       .required = true, .scale = kFromKilo, .when = battery_present},
+      {.key = "max_charge_power_kw", .unit = "kW", .member = &D::max_charge_power_w,
+       .range = Range::non_negative(), .doc = "limit of the terminal power fed back (regeneration)",
+       .required = true, .scale = kFromKilo, .when = battery_present},
+      {.key = "round_trip_efficiency", .unit = "-", .member = &D::round_trip_efficiency,
+       .range = Range::open_closed(0, 1), .doc = "η_rt, applied as √η_rt each way",
+       .when = battery_round_trip},
+      {.key = "internal_resistance_ohm", .unit = "Ω", .member = &D::internal_resistance_ohm,
+       .range = Range::positive(), .doc = "R_int", .required = true, .when = battery_resistance},
+      {.key = "ocv.soc", .unit = "-", .member = &D::ocv_soc, .range = Range::closed(0, 1),
+       .doc = "open-circuit voltage table: states of charge, strictly increasing",
+       .required = true, .when = battery_resistance},
+      {.key = "ocv.voltage_v", .unit = "V", .member = &D::ocv_v, .range = Range::positive(),
+       .doc = "open-circuit voltage at each state of charge", .required = true,
+       .when = battery_resistance},
+      {.key = "auxiliary_power_kw", .unit = "kW", .member = &D::auxiliary_power_w,
+       .range = Range::non_negative(), .doc = "constant auxiliary load on the battery",
+       .scale = kFromKilo, .when = battery_present},
+  };
+  // clang-format on
+  return t;
+}
+
+namespace {
 
 // Calls f(prefix, table, part) for every part of `v`, in the order a vehicle file is read;
 // the axles as `axles[i]`, or all as `axles[]` for a listing.
@@ -325,6 +382,7 @@ void for_each_part(const VehicleDef& v, F&& f, bool listing = false) {
   f("cooling", cooling_params(), v.cooling);
   f("steering_feel", steering_feel_params(), v.steering_feel);
   f("cab", cab_params(), v.cab);
+  f("battery", battery_params(), v.battery);
 }
 
 std::string count(std::size_t n, const char* what) {
@@ -432,6 +490,56 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
     };
     increasing(lm.map_torque_nm, "motor.loss.map.torque_nm");
     increasing(lm.map_speed_radps, "motor.loss.map.speed_rpm");
+  }
+  auto increasing = [&p](const std::vector<double>& xs, const std::string& key) {
+    for (std::size_t i = 1; i < xs.size(); ++i)
+      if (!(xs[i] > xs[i - 1])) {
+        p.push_back({key, "values not strictly increasing", "strictly increasing values"});
+        return;
+      }
+  };
+  if (!lm.efficiency.empty() || !lm.efficiency_power_fraction.empty()) {
+    if (lm.efficiency.size() < 2 || lm.efficiency.size() != lm.efficiency_power_fraction.size())
+      p.push_back({"motor.loss.efficiency_map",
+                   count(lm.efficiency.size(), "efficiency") + " for " +
+                       count(lm.efficiency_power_fraction.size(), "power fraction"),
+                   ">= 2 power fractions and one efficiency per power fraction"});
+    increasing(lm.efficiency_power_fraction, "motor.loss.efficiency_map.power_fraction");
+    if (!lm.map_loss_w.empty())
+      p.push_back({"motor.loss.efficiency_map", "both a loss map and an efficiency map",
+                   "one of motor.loss.map and motor.loss.efficiency_map"});
+  }
+  const BatteryDef& b = v.battery;
+  if (b.present) {
+    if (!(b.soc_min < b.soc_max))
+      p.push_back(
+          {"battery.soc_max",
+           format_number(b.soc_max) + " (not above soc_min = " + format_number(b.soc_min) + ")",
+           "a number in (soc_min, 1]"});
+    else if (!(b.soc_initial > b.soc_min && b.soc_initial <= b.soc_max))
+      p.push_back({"battery.soc_initial", format_number(b.soc_initial),
+                   "a number in (" + format_number(b.soc_min) + ", " + format_number(b.soc_max) +
+                       "]: above soc_min, at most soc_max"});
+    if (b.loss_model == BatteryDef::LossModel::kInternalResistance) {
+      if (b.ocv_soc.size() < 2 || b.ocv_soc.size() != b.ocv_v.size()) {
+        p.push_back({"battery.ocv",
+                     count(b.ocv_v.size(), "voltage") + " for " + count(b.ocv_soc.size(), "state") +
+                         " of charge",
+                     ">= 2 states of charge and one voltage per state of charge"});
+      } else {
+        increasing(b.ocv_soc, "battery.ocv.soc");
+        // The terminal can give at most V²/(4 R) (matched load); the discharge limit must stay
+        // below it at the lowest voltage of the table.
+        const double v_min = *std::min_element(b.ocv_v.begin(), b.ocv_v.end());
+        const double p_max = v_min * v_min / (4.0 * b.internal_resistance_ohm);
+        if (!(b.max_discharge_power_w < p_max))
+          p.push_back({"battery.max_discharge_power_kw",
+                       format_number(b.max_discharge_power_w / 1e3) +
+                           " (not below V_min² / (4 R_int) = " + format_number(p_max / 1e3) +
+                           " kW, the most the terminal can give)",
+                       "a number < " + format_number(p_max / 1e3)});
+      }
+    }
   }
   return p;
 }

@@ -56,6 +56,11 @@ struct MotorLossDef {
   std::vector<double> map_torque_nm;    ///< increasing
   std::vector<double> map_speed_radps;  ///< increasing
   std::vector<double> map_loss_w;       ///< row-major [torque][speed]
+  /// Optional efficiency curve in FASTSim's form (docs/model.md §2.4): efficiency against the
+  /// output-power fraction |T ω| / max_power of the motor; linear interpolation, clamped at the
+  /// ends. Used instead of the formula when non-empty (not together with a loss map).
+  std::vector<double> efficiency_power_fraction;  ///< increasing, from 0, in [0, 1]
+  std::vector<double> efficiency;                 ///< η at each fraction, (0, 1]
   bool operator==(const MotorLossDef&) const = default;
 };
 
@@ -153,6 +158,26 @@ struct CabDef {
   bool operator==(const CabDef&) const = default;
 };
 
+/// Traction battery and the auxiliary load it supplies (docs/model.md §6). Optional: a vehicle
+/// without one (`present` false) has no battery states and no battery outputs.
+struct BatteryDef {
+  enum class LossModel { kRoundTrip, kInternalResistance };
+  bool present = false;                  ///< the vehicle file has a `battery` section
+  double capacity_j = 3.6e6 * 60.0;      ///< usable energy between SOC 0 and 1 [J] (file: kWh)
+  double soc_initial = 0.9;              ///< state of charge at the start [-]
+  double soc_min = 0.05;                 ///< the run stops when the state of charge reaches it [-]
+  double soc_max = 0.98;                 ///< no charging at or above it [-]
+  double max_discharge_power_w = 160e3;  ///< limit of the terminal power drawn [W]
+  double max_charge_power_w = 160e3;     ///< limit of the terminal power fed back [W]
+  LossModel loss_model = LossModel::kRoundTrip;
+  double round_trip_efficiency = 0.97;   ///< η_rt, applied as √η_rt each way [-]
+  double internal_resistance_ohm = 0.1;  ///< R_int [Ω]
+  std::vector<double> ocv_soc;     ///< open-circuit voltage table: states of charge, increasing
+  std::vector<double> ocv_v;       ///< open-circuit voltage at each [V]
+  double auxiliary_power_w = 0.0;  ///< constant auxiliary load on the battery [W]
+  bool operator==(const BatteryDef&) const = default;
+};
+
 /// A whole vehicle. Any number of axles from 2 to 6 (docs/model.md §1).
 struct VehicleDef {
   std::string name = "vehicle";
@@ -171,6 +196,7 @@ struct VehicleDef {
   CoolingDef cooling;
   SteeringFeelDef steering_feel;  ///< steering torque for force feedback (an output only)
   CabDef cab;
+  BatteryDef battery;  ///< optional (battery.present)
   bool operator==(const VehicleDef&) const = default;
 };
 
@@ -193,6 +219,7 @@ const ParamTable<SteeringFeelDef>& steering_feel_params();
 std::vector<std::string> validate(const SteeringFeelDef& def);
 const ParamTable<CabDef>& cab_params();
 const ParamTable<CoolingDef>& cooling_params();
+const ParamTable<BatteryDef>& battery_params();
 
 /// Every field against its table, then the cross-field checks (axles, steering pole, motor
 /// envelope, loss map shape); empty when the vehicle may be built. Key paths as in a file.

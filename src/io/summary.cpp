@@ -55,6 +55,20 @@ nlohmann::json summary_json(const sim::RunResult& r) {
     j[k::kCoolant] = {{"max_motor_outlet_c", significant(cool.max_motor_outlet_c)},
                       {"max_radiator_c", significant(cool.max_t4_c)}};
   }
+  if (r.battery) {  // vehicles with a battery only: other summaries stay as they were
+    const sim::BatteryResult& b = *r.battery;
+    j[k::kBattery] = {{"capacity_kwh", b.capacity_j * kwh},
+                      {"soc_initial", b.soc_initial},
+                      {"soc_final", b.soc_final},
+                      {"soc_lowest", b.soc_lowest},
+                      {"drawn_kwh", b.drawn_j * kwh},
+                      {"discharged_kwh", b.discharged_j * kwh},
+                      {"charged_kwh", b.charged_j * kwh},
+                      {"loss_kwh", b.loss_j * kwh},
+                      {"auxiliary_kwh", b.auxiliary_j * kwh},
+                      {"kwh_per_km", r.battery_kwh_per_km()},
+                      {"balance_error", b.relative_error}};
+  }
   const core::SolverStats& st = r.solver;
   j[k::kSolver] = {{"steps", st.steps},
                    {"rejected_steps", st.rejected_steps},

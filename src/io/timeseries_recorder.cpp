@@ -65,6 +65,12 @@ void TimeseriesRecorder::write_row(const sim::FrameStart& f) {
         add(line_, core::k_to_c(y.stator_k(k)));
       }
   }
+  if (y.has_battery()) {
+    add(line_, y.battery_soc());
+    add(line_, out.battery_power_w * 1e-3);
+    add(line_, out.battery_loss_w * 1e-3);
+    add(line_, out.battery_torque_scale);
+  }
   f.driver->channels(channels_.data());
   for (double x : channels_) add(line_, x);
   line_ += '\n';

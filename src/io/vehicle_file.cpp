@@ -62,6 +62,15 @@ core::VehicleDef read_vehicle(MapReader& m) {
         }
       mp.finish();
     }
+    if (l.has("efficiency_map")) {
+      MapReader em = l.map("efficiency_map");
+      const auto& table = core::motor_loss_params();
+      v.motor.loss.efficiency_power_fraction = em.numbers(
+          "power_fraction", core::param(table, "efficiency_map.power_fraction").range, 2, 1000);
+      v.motor.loss.efficiency =
+          em.numbers("efficiency", core::param(table, "efficiency_map.efficiency").range, 2, 1000);
+      em.finish();
+    }
     l.finish();
     mo.finish();
   }
@@ -100,6 +109,24 @@ core::VehicleDef read_vehicle(MapReader& m) {
     MapReader c = m.map("cab");
     read_fields(c, core::cab_params(), v.cab);
     c.finish();
+  }
+  if (m.has("battery")) {
+    MapReader b = m.map("battery");
+    v.battery.present = true;
+    const std::string model =
+        b.string("loss_model", "round_trip", {"round_trip", "internal_resistance"});
+    v.battery.loss_model = model == "internal_resistance"
+                               ? core::BatteryDef::LossModel::kInternalResistance
+                               : core::BatteryDef::LossModel::kRoundTrip;
+    read_fields(b, core::battery_params(), v.battery);
+    if (v.battery.loss_model == core::BatteryDef::LossModel::kInternalResistance) {
+      MapReader o = b.map("ocv", true);
+      const auto& table = core::battery_params();
+      v.battery.ocv_soc = o.numbers("soc", core::param(table, "ocv.soc").range, 2, 1000);
+      v.battery.ocv_v = o.numbers("voltage_v", core::param(table, "ocv.voltage_v").range, 2, 1000);
+      o.finish();
+    }
+    b.finish();
   }
   m.finish();
   // The checks across fields (the fields themselves passed above), with the line of their key.

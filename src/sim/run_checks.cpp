@@ -22,6 +22,11 @@ std::vector<std::string> run_warnings(const RunResult& r, const RunTally& t,
         "coolant heat balance error {:.3g} (coolant.heat_balance_error) beyond {:g}: the "
         "cooling figures do not add up; tighten solver.rtol or solver.atol",
         r.heat->relative_error, kMaxBalanceError));
+  if (r.battery && !(std::fabs(r.battery->relative_error) <= kMaxBalanceError))
+    out.push_back(
+        fmt::format("battery energy balance error {:.3g} (battery.balance_error) beyond {:g}: the "
+                    "battery figures do not add up; tighten solver.rtol or solver.atol",
+                    r.battery->relative_error, kMaxBalanceError));
   if (t.time_s > 0.0) {
     for (std::size_t i = 0; i < t.lifted_s.size() && i < wheel_names.size(); ++i) {
       const double share = t.lifted_s[i] / t.time_s;

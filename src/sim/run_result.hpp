@@ -38,6 +38,19 @@ struct HeatBalance {
   double relative_error = 0;
 };
 
+/// The battery over the run (docs/model.md §6), from its ODE states [J]. The balance: the
+/// energy drawn from storage, capacity · (SOC_0 − SOC_1), against the motors' net electrical
+/// energy, the auxiliary load and the battery's loss, relative to half their absolute sum.
+struct BatteryResult {
+  double capacity_j = 0, soc_initial = 0, soc_final = 0, soc_lowest = 0;
+  double drawn_j = 0;       ///< capacity · (SOC_0 − SOC_1): stored energy used (< 0: gained)
+  double discharged_j = 0;  ///< ∫ max(P_t, 0) dt at the terminal
+  double charged_j = 0;     ///< ∫ max(−P_t, 0) dt at the terminal
+  double loss_j = 0, auxiliary_j = 0;
+  double motor_elec_j = 0;  ///< ∫ Σ (T ω + P_loss) dt
+  double residual_j = 0, relative_error = 0;
+};
+
 /// Outcome of the convergence stop rule.
 struct ConvergenceOutcome {
   bool converged = false;
@@ -56,9 +69,10 @@ struct RunResult {
   double max_speed_mps = 0.0;
   MotorEnergy motors;
   EnergyBalance energy;
-  std::optional<HeatBalance> heat;  ///< without a cooling loop: none
-  core::SolverStats solver;         ///< wall_s: the whole run loop
-  analysis::Results duty;           ///< motors, axles, windows, histograms, running average
+  std::optional<HeatBalance> heat;       ///< without a cooling loop: none
+  std::optional<BatteryResult> battery;  ///< without a battery: none
+  core::SolverStats solver;              ///< wall_s: the whole run loop
+  analysis::Results duty;                ///< motors, axles, windows, histograms, running average
   analysis::Config duty_config;
   /// The run's own checks that failed (sim/run_checks.hpp), one sentence each; summary.json
   /// `warnings`, and `warning: ...` lines on stderr.
@@ -67,6 +81,10 @@ struct RunResult {
   std::optional<analysis::DriveQuality> drive_quality;
   analysis::RoadLoad road_load;  ///< the road-load terms drive_quality was computed with
   double average_speed_mps() const { return duration_s > 0 ? distance_m / duration_s : 0.0; }
+  /// Stored energy drawn from the battery per distance [kWh/km]; 0 without a battery.
+  double battery_kwh_per_km() const {
+    return battery && distance_m > 0 ? battery->drawn_j * (1.0 / 3.6e6) / (distance_m / 1e3) : 0.0;
+  }
   /// Net electrical energy of the motors per distance [kWh/km].
   double kwh_per_km() const {
     return distance_m > 0 ? motors.elec_j * (1.0 / 3.6e6) / (distance_m / 1e3) : 0.0;

@@ -57,6 +57,9 @@ std::vector<std::string> timeseries_columns(const core::VehicleModel& model,
           c.push_back(wheel_column(WheelColumn::kStator, w.name));
         }
   }
+  if (l.battery >= 0)
+    for (const char* k : {kBatterySoc, kBatteryPower, kBatteryLoss, kBatteryTorqueScale})
+      c.push_back(k);
   for (const auto& ch : driver_channels) c.push_back(ch);
   return c;
 }

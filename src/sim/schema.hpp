@@ -63,6 +63,10 @@ inline constexpr const char* kT1 = "t1_c";
 inline constexpr const char* kT3 = "t3_c";
 inline constexpr const char* kT4 = "t4_c";
 inline constexpr const char* kRadiatorHeat = "q_rad_w";
+inline constexpr const char* kBatterySoc = "battery_soc";         ///< state of charge [-]
+inline constexpr const char* kBatteryPower = "battery_power_kw";  ///< terminal, > 0 discharging
+inline constexpr const char* kBatteryLoss = "battery_loss_kw";    ///< heat in the battery
+inline constexpr const char* kBatteryTorqueScale = "battery_torque_scale";  ///< limit factor [-]
 
 /// Every column of a run of `model` whose driver records `driver_channels`, in file order.
 std::vector<std::string> timeseries_columns(const core::VehicleModel& model,
@@ -92,6 +96,8 @@ inline constexpr const char* kRequirements = "requirements";
 inline constexpr const char* kWarnings = "warnings";
 /// A trace run's drive quality (docs/model.md §7.2): SAE J2951 ratings and the EPA band.
 inline constexpr const char* kDriveQuality = "drive_quality";
+/// The battery (docs/model.md §6); only for a vehicle with one.
+inline constexpr const char* kBattery = "battery";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

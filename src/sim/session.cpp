@@ -228,6 +228,29 @@ RunResult Session::finish() {
     h.relative_error = scale > 0 ? (h.loss_j - h.stored_j - h.rejected_j) / scale : 0.0;
     r.heat = h;
   }
+  if (b.has_battery()) {
+    const core::BatteryDef& bd = model_->def().battery;
+    auto db = [&](core::BatteryState k) { return b.battery_j(k) - a.battery_j(k); };
+    BatteryResult br;
+    br.capacity_j = bd.capacity_j;
+    br.soc_initial = a.battery_soc();
+    br.soc_final = b.battery_soc();
+    br.soc_lowest = br.soc_final;
+    for (const auto& rule : stops_)
+      if (const auto* be = dynamic_cast<const BatteryEmptyStop*>(rule.get()))
+        br.soc_lowest = std::min(br.soc_final, be->lowest_soc());
+    br.drawn_j = bd.capacity_j * (br.soc_initial - br.soc_final);
+    br.discharged_j = db(core::kEDischarged);
+    br.charged_j = db(core::kECharged);
+    br.loss_j = db(core::kEBatteryLoss);
+    br.auxiliary_j = db(core::kEAuxiliary);
+    br.motor_elec_j = d(core::kEMotorElec);
+    br.residual_j = br.drawn_j - (br.motor_elec_j + br.auxiliary_j + br.loss_j);
+    const double scale = 0.5 * (std::fabs(br.drawn_j) + std::fabs(br.motor_elec_j) +
+                                std::fabs(br.auxiliary_j) + std::fabs(br.loss_j));
+    br.relative_error = scale > 0 ? br.residual_j / scale : 0.0;
+    r.battery = br;
+  }
   r.solver = sim_->stats();
   r.solver.wall_s = wall_s_;
   r.duty = stats_->results();

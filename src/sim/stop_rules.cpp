@@ -86,6 +86,14 @@ double default_time_limit_s(const Scenario& s) {
   return std::max(600.0, 10.0 * stop_distance_m(s));
 }
 
+std::optional<std::string> BatteryEmptyStop::check(const StopContext& c) {
+  const double soc = c.state.battery_soc();
+  lowest_ = std::min(lowest_, soc);
+  if (soc > soc_min_) return std::nullopt;
+  return fmt::format("{}: state of charge {:.4f} at or below battery.soc_min = {:g}", kReason, soc,
+                     soc_min_);
+}
+
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
   const double stop_distance = stop_distance_m(s);
   // A trace run ends with its trace (docs/model.md §7.1), or at stop.time_s when that is sooner.
@@ -98,6 +106,8 @@ std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
   if (!std::isfinite(stop_distance) && !std::isfinite(time_s) && !s.stop.open_end)
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
   std::vector<std::unique_ptr<StopRule>> rules;
+  if (s.vehicle.battery.present)
+    rules.push_back(std::make_unique<BatteryEmptyStop>(s.vehicle.battery.soc_min));
   if (s.stop.convergence) rules.push_back(std::make_unique<ConvergenceStop>(*s.stop.convergence));
   if (std::isfinite(stop_distance)) {
     std::string reason;

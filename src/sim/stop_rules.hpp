@@ -90,6 +90,24 @@ class NoProgressStop final : public StopRule {
   double mark_t_s_ = 0.0, mark_s_m_ = 0.0, furthest_m_ = 0.0;
 };
 
+/// Stops when the battery's state of charge has fallen to `soc_min` (docs/model.md §6): the
+/// battery is empty. Keeps the lowest state of charge seen at a frame end.
+class BatteryEmptyStop final : public StopRule {
+ public:
+  explicit BatteryEmptyStop(double soc_min) : soc_min_(soc_min) {}
+  std::optional<std::string> check(const StopContext& c) override;
+  double fraction(const StopContext&) const override { return 0.0; }
+  std::unique_ptr<StopRule> clone() const override {
+    return std::make_unique<BatteryEmptyStop>(*this);
+  }
+  double lowest_soc() const { return lowest_; }
+  static constexpr const char* kReason = "battery empty";
+
+ private:
+  double soc_min_;
+  double lowest_ = 1e300;
+};
+
 /// Stops with "rolled back" when the vehicle has gone backwards along the route (signed s,
 /// docs/model.md §1) more than `behind_m` below the furthest point it reached, or below
 /// `-behind_start_m` (behind the start): a vehicle that cannot climb the grade says so instead

@@ -92,7 +92,7 @@ TEST(Cooling, LoopSteadyStateMatchesClosedForm) {
 }
 
 TEST(MotorLoss, FormulaValues) {
-  const core::MotorLossDef d;
+  const core::MotorDef d;
   // 1000 N·m at 500 rpm: k_c T² = 12000, k_i ω^1.5, k_w ω³, P0, k_p T ω.
   const double w = core::rpm_to_radps(500), T = 1000;
   const double expect =
@@ -119,10 +119,10 @@ TEST(MotorLoss, FormulaValues) {
 }
 
 TEST(MotorLoss, MapInterpolatesLossesBilinearly) {
-  core::MotorLossDef d;
-  d.map_torque_nm = {0, 1000};
-  d.map_speed_radps = {0, 100};
-  d.map_loss_w = {100, 300, 1100, 2300};
+  core::MotorDef d;
+  d.loss.map_torque_nm = {0, 1000};
+  d.loss.map_speed_radps = {0, 100};
+  d.loss.map_loss_w = {100, 300, 1100, 2300};
   EXPECT_NEAR(core::motor_loss(d, 500, 50).total_w, 0.25 * (100 + 300 + 1100 + 2300), 1e-9);
   EXPECT_NEAR(core::motor_loss(d, 2000, 50).total_w, 0.5 * (1100 + 2300), 1e-9);  // clamped
 }

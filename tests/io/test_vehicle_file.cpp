@@ -111,11 +111,26 @@ TEST(VehicleFile, EveryListedKeyIsReadAndItsDefaultAccepted) {
     if (row.key_path == "steering.pole_x_from_rear_m") value = "0.77";
     if (row.key_path == "steering_feel.saturation_slip") value = "0.24";
     if (row.key_path == "cab.eye_x_from_rear_m") value = "5.4";
-    if (row.key_path.rfind("motor.loss.map.", 0) == 0) continue;  // lists: below
+    if (row.key_path.rfind("motor.loss.map.", 0) == 0) continue;             // lists: below
+    if (row.key_path.rfind("motor.loss.efficiency_map.", 0) == 0) continue;  // lists: below
+    if (row.key_path.rfind("battery.ocv.", 0) == 0) continue;                // lists: below
     std::string path = row.key_path;
     if (path.rfind("axles[].", 0) == 0) path = "axles.0." + path.substr(8);
+    std::vector<std::pair<std::string, std::string>> set = {{path, value}};
+    if (path.rfind("battery.", 0) == 0) {  // a battery's own keys exist in a battery section
+      for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
+               {"battery.capacity_kwh", "60"},
+               {"battery.max_discharge_power_kw", "100"},
+               {"battery.max_charge_power_kw", "50"}})
+        if (k != path) set.emplace_back(k, v);
+      if (path == "battery.internal_resistance_ohm") {
+        set.emplace_back("battery.loss_model", "internal_resistance");
+        set.emplace_back("battery.ocv.soc", "[0, 1]");
+        set.emplace_back("battery.ocv.voltage_v", "[300, 400]");
+      }
+    }
     Diagnostics diag;
-    read_text(paper, diag, {{path, value}});
+    read_text(paper, diag, set);
     EXPECT_TRUE(diag.empty()) << row.key_path << " = " << value << ":\n" << diag.to_string();
   }
   Diagnostics diag;
@@ -124,13 +139,31 @@ TEST(VehicleFile, EveryListedKeyIsReadAndItsDefaultAccepted) {
              {"motor.loss.map.speed_rpm", "[0, 4000]"},
              {"motor.loss.map.loss_w", "[[300, 900], [2000, 4000]]"}});
   EXPECT_TRUE(diag.empty()) << diag.to_string();
+  Diagnostics eff;
+  read_text(paper, eff,
+            {{"motor.loss.efficiency_map.power_fraction", "[0, 0.5, 1]"},
+             {"motor.loss.efficiency_map.efficiency", "[0.8, 0.95, 0.93]"}});
+  EXPECT_TRUE(eff.empty()) << eff.to_string();
+  Diagnostics ocv;
+  read_text(paper, ocv,
+            {{"battery.capacity_kwh", "60"},
+             {"battery.max_discharge_power_kw", "100"},
+             {"battery.max_charge_power_kw", "50"},
+             {"battery.loss_model", "internal_resistance"},
+             {"battery.internal_resistance_ohm", "0.1"},
+             {"battery.ocv.soc", "[0, 0.5, 1]"},
+             {"battery.ocv.voltage_v", "[320, 360, 400]"}});
+  EXPECT_TRUE(ocv.empty()) << ocv.to_string();
 }
 
 TEST(VehicleFile, EveryRequiredListedKeyIsMissedInAnEmptyFile) {
   Diagnostics diag;
   read_text("name: nothing\n", diag);
   for (const auto& row : core::vehicle_param_list()) {
-    if (row.default_value != "required" || row.key_path.rfind("axles[]", 0) == 0) continue;
+    // A battery's required keys are required only in a battery section (none here).
+    if (row.default_value != "required" || row.key_path.rfind("axles[]", 0) == 0 ||
+        row.key_path.rfind("battery.", 0) == 0)
+      continue;
     bool missed = false;
     for (const auto& d : diag.items())
       missed = missed || (d.key_path == row.key_path && d.found == "no value (missing key)");
