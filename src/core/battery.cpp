@@ -1,4 +1,4 @@
-// Traction battery (docs/model.md §6).
+// Traction battery (docs/model.md §8).
 #include "core/battery.hpp"
 
 #include <algorithm>

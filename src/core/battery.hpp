@@ -1,4 +1,4 @@
-// Traction battery (docs/model.md §6): terminal power to the power drawn from storage, with a
+// Traction battery (docs/model.md §8): terminal power to the power drawn from storage, with a
 // round-trip efficiency or an internal resistance behind an open-circuit voltage.
 #pragma once
 

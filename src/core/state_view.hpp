@@ -45,7 +45,7 @@ class StateView {
   double winding_k(int motor) const { return y_[l_->winding + 2 * motor]; }     ///< [K]
   double stator_k(int motor) const { return y_[l_->winding + 2 * motor + 1]; }  ///< [K]
 
-  // Battery (docs/model.md §6); only when has_battery().
+  // Battery (docs/model.md §8); only when has_battery().
   bool has_battery() const { return l_->battery >= 0; }
   double battery_soc() const { return y_[l_->battery + kSoc]; }  ///< state of charge [-]
   /// Battery integral `b` (BatteryState other than kSoc) [J].

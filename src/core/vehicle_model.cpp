@@ -219,7 +219,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     }
     return h;
   };
-  // Battery (docs/model.md §6): every motor torque scaled by one factor k ∈ [0, 1] so that the
+  // Battery (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that the
   // terminal power, motors and auxiliary, stays within the discharge and charge limits.
   double torque_scale = 1.0, p_terminal = 0.0;
   if (layout_.battery >= 0) {
@@ -375,7 +375,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   e[kEBrake] = p_brake;
   e[kEHeatRejected] = q_rad;
 
-  // 7. Battery (docs/model.md §6).
+  // 7. Battery (docs/model.md §8).
   double p_battery_loss = 0.0;
   if (layout_.battery >= 0) {
     const BatteryDef& b = d.battery;

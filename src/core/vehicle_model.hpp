@@ -53,7 +53,7 @@ enum EnergyState : int {
   kEnergyStates
 };
 
-/// Battery states (docs/model.md §6), after the energy integrals; only with a battery.
+/// Battery states (docs/model.md §8), after the energy integrals; only with a battery.
 enum BatteryState : int {
   kSoc = 0,       ///< state of charge [-]
   kEBatteryLoss,  ///< ∫ (P_i − P_t) dt [J], heat in the battery
@@ -98,7 +98,7 @@ struct FrameInputs {
   /// (ṡ = distance_sign · |v|, docs/model.md §1).
   double distance_sign = 1.0;
   /// Terminal power the battery may take back over the frame [W]: its charge limit, or 0 once
-  /// the state of charge at the frame start is at soc_max (docs/model.md §6).
+  /// the state of charge at the frame start is at soc_max (docs/model.md §8).
   double battery_charge_limit_w = 0.0;
 };
 
@@ -124,7 +124,7 @@ struct Outputs {
   double ax_mps2 = 0, ay_mps2 = 0;  ///< acceleration of the centre of mass, body axes [m/s²]
   double grade = 0;
   int lifted_wheels = 0;
-  /// Battery (docs/model.md §6), 0 without one: terminal power (motors + auxiliary, > 0
+  /// Battery (docs/model.md §8), 0 without one: terminal power (motors + auxiliary, > 0
   /// discharging), its loss, and the factor on every motor torque that keeps the terminal power
   /// within the battery's limits (1 when no limit binds).
   double battery_power_w = 0, battery_loss_w = 0, battery_torque_scale = 1;

@@ -158,7 +158,7 @@ struct CabDef {
   bool operator==(const CabDef&) const = default;
 };
 
-/// Traction battery and the auxiliary load it supplies (docs/model.md §6). Optional: a vehicle
+/// Traction battery and the auxiliary load it supplies (docs/model.md §8). Optional: a vehicle
 /// without one (`present` false) has no battery states and no battery outputs.
 struct BatteryDef {
   enum class LossModel { kRoundTrip, kInternalResistance };

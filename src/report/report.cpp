@@ -209,6 +209,8 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   want(schema::kT3, 5);
   want(schema::kT4, 5);
   want(schema::kRadiatorHeat, 4);
+  want(schema::kBatterySoc, 6);  // a vehicle with a battery
+  want(schema::kBatteryPower, 4);
   const std::size_t it = col.at(schema::kTime);
 
   double t_end = duration_hint;
@@ -423,7 +425,9 @@ json schema_json() {
             {"t1", schema::kT1},
             {"t3", schema::kT3},
             {"t4", schema::kT4},
-            {"q_rad", schema::kRadiatorHeat}}},
+            {"q_rad", schema::kRadiatorHeat},
+            {"battery_soc", schema::kBatterySoc},
+            {"battery_power", schema::kBatteryPower}}},
           {"wheel",
            {{"motor_torque", parts(WheelColumn::kMotorTorque)},
             {"motor_speed", parts(WheelColumn::kMotorSpeed)},
@@ -433,7 +437,37 @@ json schema_json() {
             {"coolant", schema::summary::kCoolant},
             {"analysis", schema::summary::kAnalysis},
             {"vehicle", schema::summary::kVehicle},
-            {"drive_quality", schema::summary::kDriveQuality}}}};
+            {"drive_quality", schema::summary::kDriveQuality},
+            {"battery", schema::summary::kBattery}}}};
+}
+
+/// The battery's figures (summary.json battery; docs/model.md §8): "" without a battery.
+std::string battery_table(const json& s) {
+  if (!s.contains(sk::kBattery)) return "";
+  const json& b = s[sk::kBattery];
+  std::string h = "<table class=\"kv\" id=\"table-battery\">";
+  const auto kv = [&](const std::string& label, const std::string& value) {
+    h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
+  };
+  const double km = s.value(sk::kDistance, 0.0) / 1e3;
+  const double per_km = b.value("kwh_per_km", 0.0);
+  kv("energy at the battery [kWh/km] / [kWh/mi]",
+     num(b, {"kwh_per_km"}, 4) + " / " + fmt::format("{:.4f}", per_km * 1.609344));
+  kv("the motors' net electrical energy [kWh/km]", num(s, {sk::kEnergy, "kwh_per_km"}, 4));
+  kv("stored energy used [kWh] over [km]",
+     num(b, {"drawn_kwh"}, 4) + fmt::format(" over {:.3f}", km));
+  kv("state of charge initial / lowest / final [-]", num(b, {"soc_initial"}, 4) + " / " +
+                                                         num(b, {"soc_lowest"}, 4) + " / " +
+                                                         num(b, {"soc_final"}, 4));
+  kv("discharged / charged at the terminal [kWh]",
+     num(b, {"discharged_kwh"}, 4) + " / " + num(b, {"charged_kwh"}, 4));
+  kv("battery loss / auxiliary load [kWh]",
+     num(b, {"loss_kwh"}, 4) + " / " + num(b, {"auxiliary_kwh"}, 4));
+  kv("capacity [kWh]", num(b, {"capacity_kwh"}, 1));
+  kv("battery balance error [-]", fmt::format("{:.2e}", b.value("balance_error", 0.0)));
+  h += "</table><p class=\"note\">Energy at the battery: capacity × fall of the state of charge "
+       "over the distance driven (docs/model.md §8).</p>";
+  return h;
 }
 
 /// A trace run's drive quality (summary.json drive_quality; docs/model.md §7.2, docs/report.md §3):
@@ -500,6 +534,9 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
   if (summary.contains(sk::kDriveQuality))  // a trace run: how well it followed its trace
     fig("trace", "Trace, EPA speed-tolerance band and driven speed", "SAE J2951",
         drive_quality_table(summary));
+  if (summary.contains(sk::kBattery))  // a vehicle with a battery
+    fig("battery", "Battery state of charge and terminal power", "docs/model.md §8",
+        battery_table(summary));
   fig("torque", "Motor torques", "paper Figure 8",
       "<p class=\"hint\">Click a wheel in the legend to hide or show it; drag or scroll to "
       "zoom.</p>");

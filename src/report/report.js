@@ -47,9 +47,13 @@
     const half = 0.55 * Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1);
     const lo = Math.min(...vals), hi = Math.max(...vals);
     const nc = colors.length, w = (hi - lo) / nc || 1;
-    const classes = colors.map((c, i) => ({ name: `${label} ${(lo + i * w).toFixed(3)}–${(lo + (i + 1) * w).toFixed(3)}`,
+    const classes = colors.map((c, i) => ({
+      name: hi > lo ? `${label} ${(lo + i * w).toFixed(3)}–${(lo + (i + 1) * w).toFixed(3)}` : `${label} ${lo.toFixed(3)}`,
       type: 'scatter', symbolSize: 4, large: true, largeThreshold: 0, itemStyle: { color: c }, data: [] }));
     vals.forEach((v, i) => classes[Math.min(nc - 1, Math.floor((v - lo) / w))].data.push([xs[i], ys[i], v, R.s[i]]));
+    // Only the classes with points: echarts' large scatter fails on an empty one (a constant
+    // road has a single class).
+    const used = classes.filter((c) => c.data.length > 0);
     make(id, {
       grid: { left: 70, right: 190, top: 30, bottom: 50 },
       tooltip: { trigger: 'axis', axisPointer: { type: 'cross' } },
@@ -57,7 +61,7 @@
       xAxis: { type: 'value', name: 'x [m]', min: Math.floor(cx - half), max: Math.ceil(cx + half) },
       yAxis: { type: 'value', name: 'y [m]', min: Math.floor(cy - half), max: Math.ceil(cy + half) },
       dataZoom: [{ type: 'inside', xAxisIndex: 0 }, { type: 'inside', yAxisIndex: 0 }],
-      series: classes,
+      series: used,
     }, xs.length);
   }
 
@@ -123,6 +127,28 @@
     timeChart('trace', 'v [km/h]', series);
   }
 
+  // A vehicle with a battery (its figure only exists then): state of charge and terminal power.
+  function battery() {
+    if (!document.getElementById('chart-battery')) return;
+    if (!TS.present) return noData('battery', 'no timeseries.csv (output.rate_hz = 0): see the table');
+    const C = SC.columns;
+    const p = TS.series[C.battery_power], soc = TS.series[C.battery_soc];
+    if (!p || !soc) return noData('battery', 'no battery columns in timeseries.csv');
+    let n = 0;
+    const series = [
+      { name: 'terminal power [kW]', data: pairs(p) },
+      { name: 'state of charge', yAxisIndex: 1, data: pairs(soc) },
+    ].map((s) => { n += s.data.length; return Object.assign({ type: 'line', showSymbol: false }, s); });
+    make('battery', {
+      legend: { top: 5 },
+      xAxis: { type: 'value', name: 't [s]' },
+      yAxis: [{ type: 'value', name: 'P [kW] (> 0 discharging)', scale: true },
+        { type: 'value', name: 'SOC [-]', scale: true }],
+      dataZoom: zoom,
+      series,
+    }, n);
+  }
+
   function perWheel(id, kind, yName) {
     if (!TS.present) return noData(id, 'no timeseries.csv (output.rate_hz = 0): see the tables');
     const series = TS.wheels.filter((w) => TS.series[wheelCol(kind, w)])
@@ -137,6 +163,7 @@
       .concat(TS.wheels.map((w) => [wheelCol('coolant_outlet', w), 'T2 ' + w]),
         [[C.t3, 'T3 motors → radiator'], [C.t4, 'T4 radiator']]);
     const series = nodes.filter(([k]) => TS.series[k]).map(([k, name]) => ({ name, data: pairs(TS.series[k]) }));
+    if (!series.length) return noData('coolant', 'no cooling loop in this vehicle (cooling.enabled: false)');
     const c = S[SK.coolant] || {};
     if (series.length && c.target_outlet_c !== undefined) {
       series[0].markLine = { symbol: 'none', lineStyle: { type: 'dashed' },
@@ -207,7 +234,7 @@
   const steps = [
     () => routeMap('route-mu', 'mu', 'μ', ['#a50026', '#f46d43', '#fdae61', '#fee08b', '#a6d96a', '#1a9850']),
     () => routeMap('route-f', 'f', 'f', ['#1a9850', '#a6d96a', '#fee08b', '#fdae61', '#f46d43', '#a50026']),
-    curvature, speed, trace,
+    curvature, speed, trace, battery,
     () => perWheel('torque', 'motor_torque', 'T [N·m]'),
     () => perWheel('rotor', 'motor_speed', 'n [rpm]'),
     coolant, heatmap,

@@ -38,7 +38,7 @@ struct HeatBalance {
   double relative_error = 0;
 };
 
-/// The battery over the run (docs/model.md §6), from its ODE states [J]. The balance: the
+/// The battery over the run (docs/model.md §8), from its ODE states [J]. The balance: the
 /// energy drawn from storage, capacity · (SOC_0 − SOC_1), against the motors' net electrical
 /// energy, the auxiliary load and the battery's loss, relative to half their absolute sum.
 struct BatteryResult {

@@ -96,7 +96,7 @@ inline constexpr const char* kRequirements = "requirements";
 inline constexpr const char* kWarnings = "warnings";
 /// A trace run's drive quality (docs/model.md §7.2): SAE J2951 ratings and the EPA band.
 inline constexpr const char* kDriveQuality = "drive_quality";
-/// The battery (docs/model.md §6); only for a vehicle with one.
+/// The battery (docs/model.md §8); only for a vehicle with one.
 inline constexpr const char* kBattery = "battery";
 }  // namespace summary
 

@@ -90,7 +90,7 @@ class NoProgressStop final : public StopRule {
   double mark_t_s_ = 0.0, mark_s_m_ = 0.0, furthest_m_ = 0.0;
 };
 
-/// Stops when the battery's state of charge has fallen to `soc_min` (docs/model.md §6): the
+/// Stops when the battery's state of charge has fallen to `soc_min` (docs/model.md §8): the
 /// battery is empty. Keeps the lowest state of charge seen at a frame end.
 class BatteryEmptyStop final : public StopRule {
  public:

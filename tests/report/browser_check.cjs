@@ -4,7 +4,7 @@
 // of the whole page.
 // Usage: node browser_check.cjs REPORT.html OUT_DIR [campaign]
 //        (NODE_PATH = build/report-js/node_modules)
-// The run report must draw its 8 charts; a campaign report ("campaign", docs/report.md "The
+// The run report must draw its 8 charts and any optional one it has; a campaign report ("campaign", docs/report.md "The
 // campaign report") every chart container the page holds, whatever their number.
 // Prints one JSON line {ok, open_ms, charts: [...], problems: [...]}; exit 1 when not ok.
 'use strict';
@@ -17,6 +17,8 @@ const [reportPath, outDir, kind] = process.argv.slice(2);
 const CAMPAIGN = kind === 'campaign';
 const CHROMIUM = process.env.IWDSIM_CHROMIUM || '/usr/bin/chromium';
 const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor', 'coolant', 'heatmap'];
+// Figures of some runs only (a trace run's, a battery's): checked when the page has them.
+const OPTIONAL = ['trace', 'battery'];
 
 (async () => {
   const problems = [];
@@ -51,7 +53,8 @@ const EXPECTED = ['route-mu', 'route-f', 'curvature', 'speed', 'torque', 'rotor'
     // from what the report's script says it drew.
     const expected = CAMPAIGN
       ? await page.evaluate(() => Array.from(document.querySelectorAll('div.chart'), (el) => el.id.replace(/^chart-/, '')))
-      : EXPECTED;
+      : EXPECTED.concat(await page.evaluate((opt) => opt.filter((id) => document.getElementById('chart-' + id)),
+        OPTIONAL));
     if (CAMPAIGN && expected.length === 0) problems.push('no chart in the page');
     result.expected = expected.length;
     for (const id of expected) {

@@ -41,6 +41,11 @@ TEST(TraceReport, OtherRunsHaveNoTraceFigure) {
   EXPECT_EQ(html.find("id=\"fig-trace\""), std::string::npos);
   EXPECT_EQ(html.find("id=\"table-drive-quality\""), std::string::npos);
   EXPECT_EQ(test::read_text(d / "out" / "summary.json").find("drive_quality"), std::string::npos);
+  // Nor a battery's (docs/model.md §8): no figure, table, key or column.
+  EXPECT_EQ(html.find("id=\"fig-battery\""), std::string::npos);
+  EXPECT_EQ(html.find("id=\"table-battery\""), std::string::npos);
+  EXPECT_EQ(test::read_text(d / "out" / "summary.json").find("\"battery\""), std::string::npos);
+  EXPECT_EQ(test::read_text(d / "out" / "timeseries.csv").find("battery_soc"), std::string::npos);
 }
 
 }  // namespace
