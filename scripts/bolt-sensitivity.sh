@@ -9,7 +9,7 @@ scenario=${2:-scenarios/trace-bolt-udds.yaml}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 kwh_mi() {  # kWh/mi at the battery and the time outside the band of a run with overrides "$@"
-  "$iwdsim" run "$scenario" -o "$out/r" --set output.rate_hz=0 "$@" > /dev/null
+  "$iwdsim" run "$scenario" -o "$out/r" --set output.rate_hz=0 "$@" > /dev/null 2>&1
   python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); print("%.5f %.1f" % (s["battery"]["kwh_per_km"]*1.609344, s["drive_quality"]["time_outside_band_s"]))' "$out/r/summary.json"
 }
 set -- "yaw_inertia_kgm2 2495" "axles.0.track_m 1.5" "axles.1.track_m 1.5" \

@@ -501,7 +501,7 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
   if (!lm.efficiency.empty() || !lm.efficiency_power_fraction.empty()) {
     if (lm.efficiency.size() < 2 || lm.efficiency.size() != lm.efficiency_power_fraction.size())
       p.push_back({"motor.loss.efficiency_map",
-                   count(lm.efficiency.size(), "efficiency") + " for " +
+                   count(lm.efficiency.size(), "efficiency value") + " for " +
                        count(lm.efficiency_power_fraction.size(), "power fraction"),
                    ">= 2 power fractions and one efficiency per power fraction"});
     increasing(lm.efficiency_power_fraction, "motor.loss.efficiency_map.power_fraction");

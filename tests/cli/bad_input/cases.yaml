@@ -1494,3 +1494,41 @@ cases:
   note: used to blame a file called "road"
   command: route --road moon-dust --length-m 10 -o r.csv
   expect: ["error: command line: --road: found unknown preset 'moon-dust'; allowed one of gravel"]
+
+- name: battery_starts_below_its_minimum
+  class: range
+  kind: vehicle
+  note: a battery (docs/model.md §8) whose initial state of charge is at or below soc_min would stop the run before its first frame
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["soc_initial: 0.98", "soc_initial: 0.05"]] }]
+  expect: ["bolt-2017.yaml:54: ", "battery.soc_initial: found 0.05; allowed a number in (0.05, 0.98]: above soc_min, at most soc_max"]
+
+- name: battery_without_capacity
+  class: range
+  kind: vehicle
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["  capacity_kwh: 60 ", "  capacity_kwhh: 60 "]] }]
+  expect: ["bolt-2017.yaml:53: ", "battery.capacity_kwh: found no value (missing key)", "battery.capacity_kwhh: found unknown key"]
+
+- name: battery_resistance_too_high_for_its_power
+  class: range
+  kind: vehicle
+  note: 400 V behind 1 Ω gives at most V²/(4R) = 40 kW at the terminal, below the 160 kW asked
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["  loss_model: round_trip\n  round_trip_efficiency: 0.97   # FASTSim essRoundTripEff\n", "  loss_model: internal_resistance\n  internal_resistance_ohm: 1\n  ocv: { soc: [0, 1], voltage_v: [400, 400] }\n"]] }]
+  expect: ["bolt-2017.yaml:57: ", "battery.max_discharge_power_kw: found 160 (not below V_min² / (4 R_int) = 40 kW, the most the terminal can give); allowed a number < 40"]
+
+- name: efficiency_map_one_entry_short
+  class: range
+  kind: vehicle
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["efficiency: [0.84, 0.86, ", "efficiency: [0.86, "]] }]
+  expect: ["bolt-2017.yaml:39: ", "motor.loss.efficiency_map: found 10 efficiency values for 11 power fractions; allowed >= 2 power fractions and one efficiency per power fraction"]
