@@ -69,10 +69,21 @@ int do_run(const RunArgs& a) {
       e["motor_mech_kwh"].get<double>(), e["motor_elec_kwh"].get<double>(),
       e["regen_kwh"].get<double>(), e["loss_kwh"].get<double>(), e["kwh_per_km"].get<double>());
   fmt::print("  energy balance relative error {:.2e}\n", e["balance_error"].get<double>());
-  if (!j["coolant"].is_null())
+  if (j.contains("battery")) {  // docs/model.md §8
+    const auto& b = j["battery"];
+    fmt::print(
+        "  battery        {:.4f} kWh/km at the battery ({:.4f} kWh/mi), {:.3f} kWh drawn, state "
+        "of charge {:.4f} → {:.4f}, balance error {:.2e}\n",
+        b["kwh_per_km"].get<double>(), b["kwh_per_km"].get<double>() * 1.609344,
+        b["drawn_kwh"].get<double>(), b["soc_initial"].get<double>(), b["soc_final"].get<double>(),
+        b["balance_error"].get<double>());
+  }
+  if (!j["coolant"].is_null() && j["coolant"].contains("heat_balance_error"))
     fmt::print("  coolant        max motor outlet {:.2f} °C, max radiator {:.2f} °C\n",
                j["coolant"]["max_motor_outlet_c"].get<double>(),
                j["coolant"]["max_radiator_c"].get<double>());
+  else if (!j["coolant"].is_null())
+    fmt::print("  coolant        none (cooling.enabled: false)\n");
   const auto& so = j["solver"];
   fmt::print(
       "  solver         {} steps ({} rejected), {} rhs evaluations, {:.3f} s wall, "
