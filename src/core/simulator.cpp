@@ -2,10 +2,14 @@
 // §5).
 #include "core/simulator.hpp"
 
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_butcher_dirk.h>
 #include <arkode/arkode_butcher_erk.h>
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -101,7 +105,142 @@ std::string flag_text(int flag) {
   return s;
 }
 
+// IMEX (docs/performance.md §7): ARKStep with an additive Runge–Kutta pair, the implicit part's
+// Newton systems solved with a band matrix of bandwidth 0 (the implicit part's Jacobian is
+// diagonal), the Jacobian from the user.
+struct ImexData {
+  ImexOdeFunction* f;
+};
+
+int imex_fe(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<ImexData*>(user)->f->explicit_rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int imex_fi(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<ImexData*>(user)->f->implicit_rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int imex_jac(realtype t, N_Vector y, N_Vector, SUNMatrix jac, void* user, N_Vector, N_Vector,
+             N_Vector) {
+  static_cast<ImexData*>(user)->f->implicit_diagonal(t, N_VGetArrayPointer(y), SM_DATA_B(jac));
+  return 0;
+}
+
+int sim_fe(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  return static_cast<Simulator*>(user)->rhs_explicit(t, N_VGetArrayPointer(y),
+                                                     N_VGetArrayPointer(ydot));
+}
+
+int sim_fi(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  return static_cast<Simulator*>(user)->rhs_implicit(t, N_VGetArrayPointer(y),
+                                                     N_VGetArrayPointer(ydot));
+}
+
+int sim_jac(realtype t, N_Vector y, N_Vector, SUNMatrix jac, void* user, N_Vector, N_Vector,
+            N_Vector) {
+  // Bandwidth 0: the band matrix's data are its diagonal, one entry per column.
+  static_cast<Simulator*>(user)->implicit_diagonal(t, N_VGetArrayPointer(y), SM_DATA_B(jac));
+  return 0;
+}
+
+void imex_tables(SolverSettings::Method m, ARKODE_DIRKTableID& dirk, ARKODE_ERKTableID& erk) {
+  switch (m) {
+    case SolverSettings::Method::kImexArk324:
+      dirk = ARKODE_ARK324L2SA_DIRK_4_2_3;
+      erk = ARKODE_ARK324L2SA_ERK_4_2_3;
+      return;
+    case SolverSettings::Method::kImexArk437:
+      dirk = ARKODE_ARK437L2SA_DIRK_7_3_4;
+      erk = ARKODE_ARK437L2SA_ERK_7_3_4;
+      return;
+    case SolverSettings::Method::kImexArk548:
+      dirk = ARKODE_ARK548L2SA_DIRK_8_4_5;
+      erk = ARKODE_ARK548L2SA_ERK_8_4_5;
+      return;
+    case SolverSettings::Method::kRkf45:
+      break;
+  }
+  throw std::invalid_argument("not an IMEX method");
+}
+
+// ARKStep for `method` on y0 with a band (bandwidth 0) Newton matrix and solver.
+void* create_imex(SolverSettings::Method method, ARKRhsFn fe, ARKRhsFn fi, ARKLsJacFn jac,
+                  double t0, N_Vector y0, SUNContext ctx, SUNMatrix& a, SUNLinearSolver& ls) {
+  ARKODE_DIRKTableID dirk{};
+  ARKODE_ERKTableID erk{};
+  imex_tables(method, dirk, erk);
+  void* mem = ARKStepCreate(fe, fi, t0, y0, ctx);
+  ARKStepSetTableNum(mem, dirk, erk);
+  a = SUNBandMatrix(N_VGetLength(y0), 0, 0, ctx);
+  if (SM_LDIM_B(a) != 1) throw std::logic_error("a band matrix of bandwidth 0 is not its diagonal");
+  ls = SUNLinSol_Band(y0, a, ctx);
+  ARKStepSetLinearSolver(mem, ls, a);
+  ARKStepSetJacFn(mem, jac);
+  // A new Newton matrix I − γJ at every step (a diagonal: cheap), and no scaling of the Newton
+  // correction for a γ that changed since the last one. With ARKODE's defaults (a matrix kept
+  // over up to 20 steps, its correction scaled by 2/(1 + γ/γ_old)) the correction of a row whose
+  // Jacobian is 0 is off by that factor − 1, and the convergence test, whose rate estimate
+  // carries over from the last solve, accepts it after one iteration: on the closed-form test
+  // (tests/core/test_integrator.cpp) the error of ARK5(4)8L[2]SA at rtol 1e-6 was 3.2e-3
+  // instead of 2.6e-8 once the step had changed by 6 %.
+  ARKStepSetLSetupFrequency(mem, 1);
+  ARKStepSetLinearSolutionScaling(mem, SUNFALSE);
+  return mem;
+}
+
+void add_imex_stats(void* mem, SolverStats& st, long sign) {
+  long nst = 0, netf = 0, nfe = 0, nfi = 0, nni = 0, ncfn = 0, nje = 0;
+  ARKStepGetNumSteps(mem, &nst);
+  ARKStepGetNumErrTestFails(mem, &netf);
+  ARKStepGetNumRhsEvals(mem, &nfe, &nfi);
+  ARKStepGetNumNonlinSolvIters(mem, &nni);
+  ARKStepGetNumNonlinSolvConvFails(mem, &ncfn);
+  ARKStepGetNumJacEvals(mem, &nje);
+  st.steps += sign * nst;
+  st.rejected_steps += sign * netf;
+  st.rhs_evals += sign * nfe;
+  st.rhs_evals_implicit += sign * nfi;
+  st.newton_iters += sign * nni;
+  st.linear_solves += sign * nni;  // a direct solver: one solve per Newton iteration
+  st.jac_evals += sign * nje;
+  st.newton_fails += sign * ncfn;
+}
+
 }  // namespace
+
+SolverStats integrate_ode_imex(ImexOdeFunction& f, SolverSettings::Method method, double t0,
+                               double t1, std::vector<double>& y, double rtol, double atol,
+                               double fixed_step_s) {
+  SUNContext ctx = nullptr;
+  SUNContext_Create(nullptr, &ctx);
+  N_Vector v = N_VNew_Serial(static_cast<sunindextype>(y.size()), ctx);
+  install_fast_kernels(v);
+  for (std::size_t i = 0; i < y.size(); ++i) NV_Ith_S(v, i) = y[i];
+  ImexData data{&f};
+  SUNMatrix a = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = create_imex(method, imex_fe, imex_fi, imex_jac, t0, v, ctx, a, ls);
+  ARKStepSetUserData(mem, &data);
+  ARKStepSStolerances(mem, rtol, atol);
+  ARKStepSetMaxNumSteps(mem, 10000000);
+  if (fixed_step_s > 0) ARKStepSetFixedStep(mem, fixed_step_s);
+  ARKStepSetStopTime(mem, t1);
+  double t = t0;
+  const int flag = ARKStepEvolve(mem, t1, v, &t, ARK_NORMAL);
+  SolverStats st;
+  add_imex_stats(mem, st, 1);
+  st.sim_s = t - t0;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = NV_Ith_S(v, i);
+  ARKStepFree(&mem);
+  SUNLinSolFree(ls);
+  SUNMatDestroy(a);
+  N_VDestroy(v);
+  SUNContext_Free(&ctx);
+  if (flag < 0) throw std::runtime_error("integrate_ode_imex failed: " + flag_text(flag));
+  return st;
+}
 
 SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y, double rtol,
                           double atol, double fixed_step_s) {
@@ -142,8 +281,14 @@ struct Simulator::Arkode {
   N_Vector y = nullptr;
   N_Vector abstol = nullptr;
   void* mem = nullptr;
+  bool imex = false;  // ARKStep (with a and ls), else ERKStep
+  SUNMatrix a = nullptr;
+  SUNLinearSolver ls = nullptr;
   ~Arkode() {
-    if (mem) ERKStepFree(&mem);
+    if (mem && imex) ARKStepFree(&mem);
+    if (mem && !imex) ERKStepFree(&mem);
+    if (ls) SUNLinSolFree(ls);
+    if (a) SUNMatDestroy(a);
     if (y) N_VDestroy(y);
     if (abstol) N_VDestroy(abstol);
     if (ctx) SUNContext_Free(&ctx);
@@ -220,6 +365,48 @@ int Simulator::rhs(double t, const double* y, double* ydot) {
   return 0;
 }
 
+int Simulator::rhs_explicit(double, const double* y, double* ydot) {
+  // The frame's first evaluation, at the frame start, also gives the loads that the implicit
+  // part holds over the frame.
+  if (!held_normal_ready_) {
+    model_.derivatives(fi_, y, ydot, &imex_out_);
+    for (int i = 0; i < model_.layout().n_wheels; ++i) held_normal_[i] = imex_out_.wheel[i].fz_n;
+    held_normal_ready_ = true;
+  } else {
+    model_.derivatives(fi_, y, ydot, nullptr);
+  }
+  for (std::size_t i = 0; i < y_.size(); ++i)
+    if (!std::isfinite(ydot[i])) return 1;
+  const StateLayout& l = model_.layout();
+  imex_fi_.resize(static_cast<std::size_t>(l.n_wheels));
+  model_.wheel_stiff_terms(fi_, y, held_normal_.data(), imex_fi_.data(), nullptr);
+  for (int i = 0; i < l.n_wheels; ++i) ydot[l.wheels + i] -= imex_fi_[i];
+  return 0;
+}
+
+int Simulator::rhs_implicit(double, const double* y, double* ydot) {
+  if (!held_normal_ready_) {  // ARKODE asked for fi before fe at the frame start
+    scratch_.assign(y_.size(), 0.0);
+    model_.derivatives(fi_, y, scratch_.data(), &imex_out_);
+    for (int i = 0; i < model_.layout().n_wheels; ++i) held_normal_[i] = imex_out_.wheel[i].fz_n;
+    held_normal_ready_ = true;
+    ++stats_.rhs_evals;
+  }
+  const StateLayout& l = model_.layout();
+  std::fill(ydot, ydot + y_.size(), 0.0);
+  model_.wheel_stiff_terms(fi_, y, held_normal_.data(), ydot + l.wheels, nullptr);
+  for (int i = 0; i < l.n_wheels; ++i)
+    if (!std::isfinite(ydot[l.wheels + i])) return 1;
+  return 0;
+}
+
+void Simulator::implicit_diagonal(double, const double* y, double* diag) {
+  const StateLayout& l = model_.layout();
+  std::fill(diag, diag + y_.size(), 0.0);
+  imex_fi_.resize(static_cast<std::size_t>(l.n_wheels));
+  model_.wheel_stiff_terms(fi_, y, held_normal_.data(), imex_fi_.data(), diag + l.wheels);
+}
+
 double Simulator::initial_step_s() const {
   return last_step_s_ > 0 ? std::min(last_step_s_, settings_.frame_s) : 0.0;
 }
@@ -266,6 +453,17 @@ void Simulator::ensure_integrator() {
     NV_Ith_S(ark_->y, i) = y_[i];
     NV_Ith_S(ark_->abstol, i) = abstol_[i];
   }
+  if (imex()) {
+    ark_->imex = true;
+    ark_->mem = create_imex(settings_.method, sim_fe, sim_fi, sim_jac, t_, ark_->y, ark_->ctx,
+                            ark_->a, ark_->ls);
+    ARKStepSetUserData(ark_->mem, this);
+    ARKStepSVtolerances(ark_->mem, settings_.rtol, ark_->abstol);
+    ARKStepSetMaxNumSteps(ark_->mem, settings_.max_steps_per_frame);
+    ARKStepSetInterpolantType(ark_->mem, ARK_INTERP_LAGRANGE);
+    ARKStepSetInterpolantDegree(ark_->mem, 1);
+    return;
+  }
   ark_->mem = ERKStepCreate(sim_rhs, t_, ark_->y, ark_->ctx);
   ERKStepSetUserData(ark_->mem, this);
   ERKStepSetTableNum(ark_->mem, ARKODE_FEHLBERG_6_4_5);
@@ -279,6 +477,10 @@ void Simulator::ensure_integrator() {
 }
 
 void Simulator::step_frame(const DriverInput& input) {
+  if (imex()) {
+    step_frame_imex(input);
+    return;
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   const DriverInput& held = fi_.driver;
   if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
@@ -316,6 +518,46 @@ void Simulator::step_frame(const DriverInput& input) {
   // The step cut short by the stop time is not a good guess for the next frame.
   double h_cur = 0.0;
   ERKStepGetCurrentStep(ark_->mem, &h_cur);
+  last_step_s_ = std::max(h_last, h_cur);
+  bool finite = true;
+  for (std::size_t i = 0; i < y_.size(); ++i)
+    finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
+  if (flag < 0 || !finite) {
+    std::vector<double> bad(y_.size());
+    for (std::size_t i = 0; i < y_.size(); ++i) bad[i] = NV_Ith_S(ark_->y, i);
+    throw NumericalError("integration failed (" + flag_text(flag) + ")", t_reached, bad,
+                         model_.layout(), input);
+  }
+  for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = NV_Ith_S(ark_->y, i);
+  t_ = t_end;
+  stats_.sim_s = t_;
+  ++stats_.frames;
+  stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+// The same frame as step_frame's, by ARKStep (docs/performance.md §7).
+void Simulator::step_frame_imex(const DriverInput& input) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const DriverInput& held = fi_.driver;
+  if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
+      held.steer_wheel_rad != input.steer_wheel_rad ||
+      held.brake != std::clamp(input.brake, 0.0, 1.0))
+    set_input(input);
+  prepared_ = false;
+  ensure_integrator();
+  for (std::size_t i = 0; i < y_.size(); ++i) NV_Ith_S(ark_->y, i) = y_[i];
+  ARKStepReset(ark_->mem, t_, ark_->y);
+  if (const double h0 = initial_step_s(); h0 > 0) ARKStepSetInitStep(ark_->mem, h0);
+  const double t_end = t_ + settings_.frame_s;
+  ARKStepSetStopTime(ark_->mem, t_end);
+  held_normal_ready_ = false;
+  add_imex_stats(ark_->mem, stats_, -1);
+  double t_reached = t_;
+  const int flag = ARKStepEvolve(ark_->mem, t_end, ark_->y, &t_reached, ARK_NORMAL);
+  add_imex_stats(ark_->mem, stats_, 1);
+  double h_last = 0.0, h_cur = 0.0;
+  ARKStepGetLastStep(ark_->mem, &h_last);
+  ARKStepGetCurrentStep(ark_->mem, &h_cur);
   last_step_s_ = std::max(h_last, h_cur);
   bool finite = true;
   for (std::size_t i = 0; i < y_.size(); ++i)

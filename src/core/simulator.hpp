@@ -4,6 +4,7 @@
 // simulator both step through Simulator::step_frame, so the same inputs give the same trajectory.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,17 @@ namespace iwdsim::core {
 
 /// Integrator settings (scenario key `solver`).
 struct SolverSettings {
+  /// The integration method. kRkf45 (the default, the only one scenario files reach) is ARKODE
+  /// ERKStep with the Fehlberg 6-4-5 table. The others are ARKODE ARKStep additive Runge–Kutta
+  /// (IMEX) pairs with the stiff wheel-spin terms of each ω̇ implicit (docs/performance.md §7),
+  /// for the benchmarks only.
+  enum class Method {
+    kRkf45,
+    kImexArk324,  ///< ARK3(2)4L[2]SA, order 3
+    kImexArk437,  ///< ARK4(3)7L[2]SA, order 4
+    kImexArk548,  ///< ARK5(4)8L[2]SA, order 5
+  };
+  Method method = Method::kRkf45;
   double rtol = 1.0e-6;   ///< relative tolerance, > 0 (scenario files: (0, 1e-3])
   double atol = 1.0e-8;   ///< absolute tolerance of velocities [m/s, rad/s]; others scaled, > 0
   double frame_s = 0.01;  ///< frame length: inputs held constant over it [s], > 0
@@ -27,9 +39,15 @@ struct SolverSettings {
 struct SolverStats {
   long steps = 0;
   long rejected_steps = 0;  ///< error-test failures
-  long rhs_evals = 0;
-  double wall_s = 0.0;  ///< wall time spent inside step_frame [s]
-  double sim_s = 0.0;   ///< simulated time [s]
+  long rhs_evals = 0;       ///< right-hand sides (IMEX: of the explicit part fe)
+  // IMEX only (zero for RKF45):
+  long rhs_evals_implicit = 0;  ///< evaluations of the implicit part fi
+  long newton_iters = 0;        ///< nonlinear (Newton) iterations
+  long linear_solves = 0;       ///< linear solves of the Newton iterations
+  long jac_evals = 0;           ///< Jacobian evaluations
+  long newton_fails = 0;        ///< steps retried because Newton did not converge
+  double wall_s = 0.0;          ///< wall time spent inside step_frame [s]
+  double sim_s = 0.0;           ///< simulated time [s]
   long frames = 0;
   double realtime_factor() const { return wall_s > 0 ? sim_s / wall_s : 0.0; }
 };
@@ -65,6 +83,20 @@ struct OdeFunction {
 };
 SolverStats integrate_ode(OdeFunction& f, double t0, double t1, std::vector<double>& y, double rtol,
                           double atol, double fixed_step_s = 0.0);
+
+/// A split ODE dy/dt = fe(t, y) + fi(t, y) whose implicit part fi has a diagonal Jacobian.
+struct ImexOdeFunction {
+  virtual ~ImexOdeFunction() = default;
+  virtual void explicit_rhs(double t, const double* y, double* ydot) = 0;
+  virtual void implicit_rhs(double t, const double* y, double* ydot) = 0;
+  /// ∂fi_k/∂y_k for every k.
+  virtual void implicit_diagonal(double t, const double* y, double* diag) = 0;
+};
+/// The IMEX integrator of `method` (not kRkf45) on a split ODE, as the Simulator uses it
+/// (ARKStep, Newton with a diagonal Jacobian); for order-of-accuracy tests with `fixed_step_s`.
+SolverStats integrate_ode_imex(ImexOdeFunction& f, SolverSettings::Method method, double t0,
+                               double t1, std::vector<double>& y, double rtol, double atol,
+                               double fixed_step_s = 0.0);
 
 /// Everything of a Simulator that decides what comes next (plain data, copyable): time, ODE
 /// state, the last step size, the frame's held inputs and the road grid under the wheels.
@@ -127,6 +159,12 @@ class Simulator {
 
   /// Called by ARKODE; public for the C callback.
   int rhs(double t, const double* y, double* ydot);
+  /// IMEX (docs/performance.md §7): the explicit part fe = f − fi, the implicit part fi (the
+  /// wheel-spin terms of every ω̇ at the loads held over the frame) and ∂fi_i/∂ω_i. Called by
+  /// ARKODE; public for the C callbacks.
+  int rhs_explicit(double t, const double* y, double* ydot);
+  int rhs_implicit(double t, const double* y, double* ydot);
+  void implicit_diagonal(double t, const double* y, double* diag);
 
  private:
   void ensure_integrator();
@@ -150,6 +188,13 @@ class Simulator {
   const double* frame_start_y_ = nullptr;
   const double* frame_start_ydot_ = nullptr;
   long skipped_rhs_ = 0;
+  // IMEX: the normal loads the implicit part holds over the frame, from its first evaluation.
+  bool imex() const { return settings_.method != SolverSettings::Method::kRkf45; }
+  void step_frame_imex(const DriverInput& input);
+  std::array<double, kMaxWheels> held_normal_{};
+  bool held_normal_ready_ = false;
+  Outputs imex_out_;
+  std::vector<double> imex_fi_;
   struct Arkode;
   std::unique_ptr<Arkode> ark_;
 };

@@ -333,6 +333,35 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   }
 }
 
+void VehicleModel::wheel_stiff_terms(const FrameInputs& fi, const double* y, const double* normal,
+                                     double* wdot, double* diag) const {
+  // The same formulae as derivatives() §1 and §3 for the tyre's longitudinal force and the
+  // rolling resistance, at the given loads.
+  const TyreDef& tyre = def_.tyre;
+  const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], s_cg = y[kDistance];
+  const double rd = tyre.rolling_radius_m;
+  const double inv_j = 1.0 / j_wheel_;
+  for (int i = 0; i < layout_.n_wheels; ++i) {
+    const WheelInfo& w = wheels_[i];
+    const RoadPoint rp = fi.road->at(s_cg + w.x_m);
+    const double vcx = vx - r * w.y_m, vcy = vy + r * w.x_m;
+    const double c = fi.cos_steer[i], s = fi.sin_steer[i];
+    const double u = c * vcx + s * vcy, wv = -s * vcx + c * vcy;
+    const double nz = normal[i];
+    auto term = [&](double omega) {
+      const TyreForcePerLoad t = tyre_force_per_load(tyre, rp.mu, u, wv, omega * rd);
+      const double m_roll = rp.f * nz * rd * smooth_sign(omega, tyre.rolling_omega_eps_radps);
+      return (-nz * t.fx_per_n * rd - m_roll) * inv_j;
+    };
+    const double omega = y[layout_.wheels + i];
+    wdot[i] = term(omega);
+    if (diag) {
+      const double dw = 1.5e-8 * std::max(1.0, std::fabs(omega));
+      diag[i] = (term(omega + dw) - wdot[i]) / dw;
+    }
+  }
+}
+
 double VehicleModel::kinetic_energy_j(const double* y) const {
   double e = 0.5 * def_.mass_kg * (y[kVx] * y[kVx] + y[kVy] * y[kVy]) +
              0.5 * def_.yaw_inertia_kgm2 * y[kYawRate] * y[kYawRate];

@@ -138,6 +138,13 @@ class VehicleModel {
   /// Right-hand side dy/dt. `out` may be null (the integrator's hot path).
   void derivatives(const FrameInputs& fi, const double* y, double* ydot, Outputs* out) const;
 
+  /// The stiff part of every wheel's ω̇ (docs/performance.md §7), the implicit part of the IMEX
+  /// methods: (−F_x(ω_i) r_d − M_f(ω_i)) / J_w at the normal loads `normal` (held by the caller),
+  /// everything else as derivatives() computes it. Into wdot[i] for wheel i; with `diag` also
+  /// ∂wdot_i/∂ω_i (one-sided difference).
+  void wheel_stiff_terms(const FrameInputs& fi, const double* y, const double* normal, double* wdot,
+                         double* diag) const;
+
   /// Kinetic energy of body (translation and yaw) and wheels [J].
   double kinetic_energy_j(const double* y) const;
   /// Heat stored in coolant and motor nodes relative to 0 K [J].
