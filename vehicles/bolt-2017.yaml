@@ -5,8 +5,8 @@
 # result. FASTSim's one front motor of 150 kW / 360 N·m (data sheet) is two front-wheel motors of
 # half its power and torque each.
 name: bolt-2017
-# FASTSim's test mass: glider 648 kg, cargo 136 kg, transmission 114 kg and the component mass
-# multiplier 1.4 on motor (150 kW · 0.833 kg/kW + 21.6 kg) and battery (60 kWh · 6 kg/kWh + 75 kg).
+# FASTSim's test mass as given (glider 648, cargo 136, transmission 114 kg and 1.4 × (motor 146.6 +
+# battery 435 kg) sum to 1712.2 kg; the row's 1757.8 kg counts more than these; docs/validation.md).
 mass_kg: 1757.8
 # Estimate: m · a · b, the two-point-mass yaw inertia of the axle loads (a = 0.78 m, b = 1.82 m).
 yaw_inertia_kgm2: 2495
