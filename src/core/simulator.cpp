@@ -523,6 +523,11 @@ void Simulator::step_frame(const DriverInput& input) {
   double h_cur = 0.0;
   ERKStepGetCurrentStep(ark_->mem, &h_cur);
   last_step_s_ = std::max(h_last, h_cur);
+  finish_frame(flag, t_reached, t_end, input, wall0);
+}
+
+void Simulator::finish_frame(int flag, double t_reached, double t_end, const DriverInput& input,
+                             std::chrono::steady_clock::time_point wall0) {
   bool finite = true;
   for (std::size_t i = 0; i < y_.size(); ++i)
     finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
@@ -563,20 +568,7 @@ void Simulator::step_frame_imex(const DriverInput& input) {
   ARKStepGetLastStep(ark_->mem, &h_last);
   ARKStepGetCurrentStep(ark_->mem, &h_cur);
   last_step_s_ = std::max(h_last, h_cur);
-  bool finite = true;
-  for (std::size_t i = 0; i < y_.size(); ++i)
-    finite = finite && std::isfinite(NV_Ith_S(ark_->y, i));
-  if (flag < 0 || !finite) {
-    std::vector<double> bad(y_.size());
-    for (std::size_t i = 0; i < y_.size(); ++i) bad[i] = NV_Ith_S(ark_->y, i);
-    throw NumericalError("integration failed (" + flag_text(flag) + ")", t_reached, bad,
-                         model_.layout(), input);
-  }
-  for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = NV_Ith_S(ark_->y, i);
-  t_ = t_end;
-  stats_.sim_s = t_;
-  ++stats_.frames;
-  stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  finish_frame(flag, t_reached, t_end, input, wall0);
 }
 
 }  // namespace iwdsim::core

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -168,6 +169,10 @@ class Simulator {
 
  private:
   void ensure_integrator();
+  /// The end of a frame, whichever method stepped it: refuses a failed or non-finite result
+  /// (NumericalError), else takes the integrator's state at `t_end` and counts the frame.
+  void finish_frame(int flag, double t_reached, double t_end, const DriverInput& input,
+                    std::chrono::steady_clock::time_point wall0);
   double initial_step_s() const;
 
   const VehicleModel& model_;

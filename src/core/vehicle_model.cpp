@@ -222,9 +222,10 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   // Battery (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that the
   // terminal power, motors and auxiliary, stays within the discharge and charge limits.
   double torque_scale = 1.0, p_terminal = 0.0;
+  std::array<double, kMaxWheels> t_cmd{};  // with a battery: the torques before the factor
   if (layout_.battery >= 0) {
     const BatteryDef& b = d.battery;
-    std::array<double, kMaxWheels> t_cmd{}, w_motor{};
+    std::array<double, kMaxWheels> w_motor{};
     for (int i = 0; i < n; ++i)
       if (wheels_[i].motor >= 0) {
         const double omega = y[layout_.wheels + i];
@@ -266,8 +267,11 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
     MotorLoss loss;
     if (w.motor >= 0) {
       h_i = limited_control(i);
-      t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
-      if (torque_scale != 1.0) t_motor *= torque_scale;
+      if (layout_.battery >= 0) {
+        t_motor = torque_scale != 1.0 ? t_cmd[i] * torque_scale : t_cmd[i];
+      } else {
+        t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
+      }
       t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
       const double w_m = d.gear.ratio * omega;
       loss = motor_loss(d.motor, t_motor, w_m);

@@ -473,6 +473,13 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                  "a number > " + corner});
   }
   const auto& lm = m.loss;
+  auto increasing = [&p](const std::vector<double>& xs, const char* key) {
+    for (std::size_t i = 1; i < xs.size(); ++i)
+      if (!(xs[i] > xs[i - 1])) {
+        p.push_back({key, "values not strictly increasing", "strictly increasing values"});
+        return;
+      }
+  };
   if (!lm.map_loss_w.empty() || !lm.map_speed_radps.empty() || !lm.map_torque_nm.empty()) {
     if (lm.map_torque_nm.size() < 2 || lm.map_speed_radps.size() < 2 ||
         lm.map_loss_w.size() != lm.map_torque_nm.size() * lm.map_speed_radps.size())
@@ -481,23 +488,9 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                        count(lm.map_torque_nm.size(), "torque") + " and " +
                        count(lm.map_speed_radps.size(), "speed"),
                    ">= 2 torques, >= 2 speeds and one loss per (torque, speed)"});
-    auto increasing = [&p](const std::vector<double>& xs, const char* key) {
-      for (std::size_t i = 1; i < xs.size(); ++i)
-        if (!(xs[i] > xs[i - 1])) {
-          p.push_back({key, "values not strictly increasing", "strictly increasing values"});
-          return;
-        }
-    };
     increasing(lm.map_torque_nm, "motor.loss.map.torque_nm");
     increasing(lm.map_speed_radps, "motor.loss.map.speed_rpm");
   }
-  auto increasing = [&p](const std::vector<double>& xs, const std::string& key) {
-    for (std::size_t i = 1; i < xs.size(); ++i)
-      if (!(xs[i] > xs[i - 1])) {
-        p.push_back({key, "values not strictly increasing", "strictly increasing values"});
-        return;
-      }
-  };
   if (!lm.efficiency.empty() || !lm.efficiency_power_fraction.empty()) {
     if (lm.efficiency.size() < 2 || lm.efficiency.size() != lm.efficiency_power_fraction.size())
       p.push_back({"motor.loss.efficiency_map",
