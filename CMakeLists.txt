@@ -18,6 +18,15 @@ option(IWDSIM_MPI "Campaigns across machines with mpirun (OpenMPI; docs/campaign
 option(IWDSIM_FUZZ
   "Build the loaders' libFuzzer targets in fuzz/ instead of the tests (clang; docs/fuzzing.md)" OFF)
 
+# Rebuilds of unchanged sources come from ccache when it is installed (it is optional).
+option(IWDSIM_CCACHE "Compile through ccache when it is found" ON)
+if(IWDSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(IWDSIM_CCACHE_PROGRAM ccache)
+  if(IWDSIM_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${IWDSIM_CCACHE_PROGRAM}")
+  endif()
+endif()
+
 add_library(iwdsim_warnings INTERFACE)
 target_compile_options(iwdsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${IWDSIM_WERROR}>:-Werror>
