@@ -1,6 +1,6 @@
 # Two commands do everything on a fresh Debian 12 machine (README):
 #   make demo   install, build (release), run the paper's scenario, print where the report is
-#   make test   install, build (debug), run every test
+#   make test   install, build (ASan + UBSan), run every test; GUI-less Release build; fuzzers
 PRESET ?= release
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper-8x8-soil.yaml
@@ -10,7 +10,7 @@ CMAKE_ARGS ?=
 # Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build test test-asan bench bench-campaign bench-compare bench-solver bench-drive-soak validation demo format format-check clean
+.PHONY: all deps build test test-debug test-asan bench bench-campaign bench-compare bench-solver bench-drive-soak validation demo format format-check clean
 
 all: build
 
@@ -21,14 +21,20 @@ build: deps
 	cmake --preset $(PRESET) $(CMAKE_ARGS)
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
+# One sanitised build runs every test (ASan + UBSan at -O2: it catches what a Debug build would,
+# and runs faster). Then the GUI-less Release build, which also runs the tests that need an
+# unsanitised, optimised process (RELEASE_TESTS: the pinned hash of the paper run), and builds
+# the benchmarks; then the loaders' fuzz targets.
+RELEASE_TESTS ?= Session.PaperRunTimeseriesHasThePinnedHash
 test: deps format-check
-	cmake --preset debug $(CMAKE_ARGS)
-	cmake --build --preset debug -j $(JOBS)
-	ctest --preset debug -j $(JOBS)
-	@echo "GUI-less build (IWDSIM_WINDOW=OFF: servers and campaigns build without SDL or OpenGL)"
-	cmake -S . -B build/nowindow -G Ninja -DCMAKE_BUILD_TYPE=Debug -DIWDSIM_WERROR=ON \
-	  -DIWDSIM_WINDOW=OFF -DBUILD_TESTING=OFF -DIWDSIM_BENCH=OFF
-	cmake --build build/nowindow -j $(JOBS)
+	cmake --preset asan $(CMAKE_ARGS)
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+	@echo "GUI-less Release build (IWDSIM_WINDOW=OFF: servers and campaigns build without SDL or OpenGL)"
+	cmake -S . -B build/nowindow -G Ninja -DCMAKE_BUILD_TYPE=Release -DIWDSIM_WERROR=ON \
+	  -DIWDSIM_WINDOW=OFF -DIWDSIM_BROWSER_TEST=OFF -DIWDSIM_BENCH=ON $(CMAKE_ARGS)
+	cmake --build build/nowindow -j $(JOBS) --target iwdsim test_sim iwdsim_benches
+	./build/nowindow/tests/test_sim --gtest_filter='$(RELEASE_TESTS)'
 	./build/nowindow/src/iwdsim run scenarios/demo-8x8-open-loop.yaml -o build/nowindow/demo > /dev/null
 	./build/nowindow/src/iwdsim drive scenarios/paper-8x8-soil.yaml 2>&1 | grep -q "built without the window"
 	@echo "Fuzz targets of the loaders (docs/fuzzing.md): clang, libFuzzer, $(FUZZ_SECONDS) s each"
@@ -36,8 +42,15 @@ test: deps format-check
 	cmake --build --preset fuzz -j $(JOBS)
 	ctest --preset fuzz
 
+# The whole suite in a Debug build (no sanitizers), for a debugger: make test-debug
+test-debug: deps
+	cmake --preset debug $(CMAKE_ARGS)
+	cmake --build --preset debug -j $(JOBS)
+	ctest --preset debug -j $(JOBS)
+
+# The sanitised suite alone (make test runs it first)
 test-asan: deps
-	cmake --preset asan -DIWDSIM_BENCH=OFF $(CMAKE_ARGS)
+	cmake --preset asan $(CMAKE_ARGS)
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
