@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.hpp"
+
 namespace iwdsim::window {
 
 namespace {
@@ -110,14 +112,13 @@ void draw_dashboard(const DashboardData& d, int width, int height) {
 
 namespace {
 
-void draw_layout(ImDrawList* dl, const DashboardData& d, float W, float H) {
-  const float fs = ImGui::GetFontSize();
-
-  // Speed dial with the running average as a second, hollow marker.
-  const DialGeometry g = dial_in_layout(W, H);
+// Speed dial with the running average as a second, hollow marker.
+void draw_speed_dial(ImDrawList* dl, const DashboardData& d, const DialGeometry& g, float fs) {
+  const double speed_kmh = core::mps_to_kmh(d.live.speed_mps);
+  const double average_kmh = core::mps_to_kmh(d.live.average_speed_mps);
   dl->AddCircleFilled({g.cx, g.cy}, g.radius + 8, kPanel, 48);
-  for (int v = 0; v <= static_cast<int>(d.max_speed_kmh); v += 10) {
-    const float a = g.angle_of(v, d.max_speed_kmh);
+  for (int v = 0; v <= static_cast<int>(d.dial_max_kmh); v += 10) {
+    const float a = g.angle_of(v, d.dial_max_kmh);
     const float r0 = g.radius * (v % 20 == 0 ? 0.82f : 0.9f);
     dl->AddLine({g.cx + r0 * std::cos(a), g.cy - r0 * std::sin(a)},
                 {g.cx + g.radius * std::cos(a), g.cy - g.radius * std::sin(a)}, kText, 2.0f);
@@ -126,174 +127,197 @@ void draw_layout(ImDrawList* dl, const DashboardData& d, float W, float H) {
                    kDim, fmt::format("{}", v), fs * 0.9f);
   }
   {
-    const float a = g.angle_of(d.average_kmh, d.max_speed_kmh);
+    const float a = g.angle_of(average_kmh, d.dial_max_kmh);
     const ImVec2 p{g.cx + 0.95f * g.radius * std::cos(a), g.cy - 0.95f * g.radius * std::sin(a)};
     dl->AddCircle(p, 6, kBlue, 12, 2.5f);
-    const float n = g.angle_of(d.speed_kmh, d.max_speed_kmh);
+    const float n = g.angle_of(speed_kmh, d.dial_max_kmh);
     dl->AddLine({g.cx, g.cy},
                 {g.cx + 0.92f * g.radius * std::cos(n), g.cy - 0.92f * g.radius * std::sin(n)},
                 kRed, 4.0f);
     dl->AddCircleFilled({g.cx, g.cy}, 7, kRed, 16);
   }
-  text_centred(dl, g.cx, g.cy + 0.38f * g.radius, kText, fmt::format("{:.0f}", d.speed_kmh),
+  text_centred(dl, g.cx, g.cy + 0.38f * g.radius, kText, fmt::format("{:.0f}", speed_kmh),
                fs * 2.0f);
   text_centred(dl, g.cx, g.cy + 0.62f * g.radius, kDim, "km/h", fs);
-  text_centred(dl, g.cx, g.cy - 0.35f * g.radius, kBlue, fmt::format("avg {:.1f}", d.average_kmh),
+  text_centred(dl, g.cx, g.cy - 0.35f * g.radius, kBlue, fmt::format("avg {:.1f}", average_kmh),
                fs);
+}
 
-  // Left panel: distance, energy, controls.
+// Left of the dial: distance, energy, pedals and steering.
+void draw_left_panel(ImDrawList* dl, const DashboardData& d, const DialGeometry& g, float H,
+                     float fs) {
+  const sim::LiveFigures& f = d.live;
   const float lx = g.cx - g.radius - 250, ly = H - 170;
   dl->AddRectFilled({lx, ly}, {lx + 225, H - 12}, kPanel, 6);
-  text(dl, lx + 10, ly + 8, kText, fmt::format("distance {:.2f} km", d.distance_m / 1e3));
+  text(dl, lx + 10, ly + 8, kText, fmt::format("distance {:.2f} km", f.distance_m / 1e3));
   if (d.remaining_m >= 0) {
     text(dl, lx + 10, ly + 8 + fs * 1.3f, kDim,
          fmt::format("remaining {:.2f} km", d.remaining_m / 1e3));
-    const float f = static_cast<float>(d.distance_m / std::max(d.distance_m + d.remaining_m, 1.0));
+    const float share =
+        static_cast<float>(f.distance_m / std::max(f.distance_m + d.remaining_m, 1.0));
     dl->AddRectFilled({lx + 10, ly + 10 + fs * 2.6f}, {lx + 215, ly + 18 + fs * 2.6f},
                       rgba(40, 44, 50));
-    dl->AddRectFilled({lx + 10, ly + 10 + fs * 2.6f}, {lx + 10 + 205 * f, ly + 18 + fs * 2.6f},
+    dl->AddRectFilled({lx + 10, ly + 10 + fs * 2.6f}, {lx + 10 + 205 * share, ly + 18 + fs * 2.6f},
                       kBlue);
   } else {
     text(dl, lx + 10, ly + 8 + fs * 1.3f, kDim, "endless route");
   }
-  text(dl, lx + 10, ly + 24 + fs * 3.0f, kText, fmt::format("{:.2f} kWh/km", d.kwh_per_km));
+  text(dl, lx + 10, ly + 24 + fs * 3.0f, kText, fmt::format("{:.2f} kWh/km", f.energy_per_km_kwh));
   // Pedals and steering.
   const float py = ly + 30 + fs * 4.2f;
-  bar(dl, lx + 10, py, 14, 60, std::max(d.h, 0.0), false, kGreen);
-  bar(dl, lx + 30, py, 14, 60, std::max(-d.h, 0.0), false, kBlue);
-  bar(dl, lx + 50, py, 14, 60, d.brake, false, kRed);
+  bar(dl, lx + 10, py, 14, 60, std::max(f.motor_command, 0.0), false, kGreen);
+  bar(dl, lx + 30, py, 14, 60, std::max(-f.motor_command, 0.0), false, kBlue);
+  bar(dl, lx + 50, py, 14, 60, f.brake, false, kRed);
   text(dl, lx + 8, py + 62, kDim, "h+ h- brk");
   {
     const float cx = lx + 150, cy = py + 30, r = 28;
     dl->AddCircle({cx, cy}, r, kText, 32, 3.0f);
-    const float a = static_cast<float>(d.steer_wheel_rad);
+    const float a = static_cast<float>(f.steer_wheel_rad);
     dl->AddLine({cx, cy}, {cx - r * std::sin(a), cy - r * std::cos(a)}, kAmber, 3.0f);
     text(dl, cx - 40, cy + r + 2, kDim,
-         fmt::format("{:+.0f}° {:+.0f} N·m", a * 180 / kPi, d.steering_torque_nm));
+         fmt::format("{:+.0f}° {:+.0f} N·m", a * 180 / kPi, f.steering_torque_nm));
   }
+}
 
-  // Right panel: motors (torque against the envelope at their speed), coolant.
+// Coolant temperatures against their limit, in a panel from x = cx; bars of height mh.
+void draw_coolant(ImDrawList* dl, const sim::LiveFigures& f, float cx, float H, float mh,
+                  float fs) {
+  const float cw = static_cast<float>(f.motor_outlet_c.size() + 3) * 14 + 30;
+  dl->AddRectFilled({cx, H - 170}, {cx + cw, H - 12}, kPanel, 6);
+  text(dl, cx + 6, H - 166, kDim, "coolant °C");
+  const double lo = std::min(f.ambient_c, f.outlet_limit_c) - 5,
+               hi = std::max(f.ambient_c, f.outlet_limit_c) + 15;
+  const auto tbar = [&](float x, double t, ImU32 c) {
+    bar(dl, x, H - 148, 10, mh, (t - lo) / (hi - lo), false, t > f.outlet_limit_c ? kRed : c);
+  };
+  float x = cx + 8;
+  tbar(x, f.motor_inlet_c, kBlue);
+  x += 14;
+  double hottest = -1e9;
+  for (double t : f.motor_outlet_c) {
+    tbar(x, t, kAmber);
+    x += 14;
+    hottest = std::max(hottest, t);
+  }
+  tbar(x, f.radiator_inlet_c, kAmber);
+  x += 14;
+  tbar(x, f.radiator_c, kBlue);
+  const float ylim = H - 148 + mh * static_cast<float>(1 - (f.outlet_limit_c - lo) / (hi - lo));
+  dl->AddLine({cx + 4, ylim}, {x + 14, ylim}, kRed, 2.0f);
+  text(dl, cx + 6, H - 50, kText, fmt::format("out {:.1f}", hottest));
+  text(dl, cx + 6, H - 50 + fs * 1.1f, kDim, fmt::format("limit {:.0f}", f.outlet_limit_c));
+}
+
+// Right of the dial: motors (torque against the envelope at their speed), then the coolant.
+void draw_right_panels(ImDrawList* dl, const DashboardData& d, const DialGeometry& g, float H,
+                       float fs) {
+  const sim::LiveFigures& f = d.live;
   const float rx = g.cx + g.radius + 25;
-  const float n = static_cast<float>(std::max<std::size_t>(d.motors.size(), 1));
+  const float n = static_cast<float>(std::max<std::size_t>(f.motors.size(), 1));
   const float bw = 18, gap = 8, pw = n * (bw + gap) + 20;
   const float mh = 90;
   dl->AddRectFilled({rx, H - 170}, {rx + pw, H - 12}, kPanel, 6);
   text(dl, rx + 8, H - 166, kDim, "motor torque / envelope");
-  for (std::size_t i = 0; i < d.motors.size(); ++i) {
-    const auto& m = d.motors[i];
+  for (std::size_t i = 0; i < f.motors.size(); ++i) {
+    const auto& m = f.motors[i];
     const float x = rx + 10 + static_cast<float>(i) * (bw + gap);
-    const double share = m.limit_nm > 0 ? m.torque_nm / m.limit_nm : 0.0;
+    const double share = m.torque_limit_nm > 0 ? m.torque_nm / m.torque_limit_nm : 0.0;
     bar(dl, x, H - 148, bw, mh, share, true, share >= 0 ? kGreen : kBlue);
     // Slip limiter active: the wheel gets less than the driver asked.
-    const bool limited = std::fabs(m.h) < std::fabs(m.h_commanded) - 0.02;
+    const bool limited = std::fabs(m.motor_command) < std::fabs(f.motor_command) - 0.02;
     dl->AddCircleFilled({x + bw / 2, H - 48}, 5, limited ? kAmber : rgba(60, 60, 60), 10);
-    // Friction use of the wheel, coloured by μ.
+    // The friction under the wheel, coloured by μ.
     const int mu8 = static_cast<int>(std::clamp(m.mu, 0.0, 1.0) * 255);
     dl->AddRectFilled({x, H - 38}, {x + bw, H - 30}, rgba(255 - mu8, mu8, 60));
-    text(dl, x, H - 28, kDim, m.name);
+    text(dl, x, H - 28, kDim, m.wheel);
   }
   text(dl, rx + 8, H - 56 + 2 - fs * 0.2f, kDim, "");
-  if (!d.motors.empty()) {
+  if (!f.motors.empty()) {
     double pk = 0, rpm = 0;
-    for (const auto& m : d.motors) {
+    for (const auto& m : f.motors) {
       pk = std::max(pk, std::fabs(m.power_kw));
-      rpm = std::max(rpm, std::fabs(m.rpm));
+      rpm = std::max(rpm, std::fabs(m.speed_rpm));
     }
     text(dl, rx + pw + 8 - pw, H - 166 + fs * 1.2f, kText,
          fmt::format("max {:.0f} kW  {:.0f} rpm", pk, rpm));
   }
-  if (d.cooling) {
-    const float cx = rx + pw + 10;
-    const float cw = static_cast<float>(d.t2_c.size() + 3) * 14 + 30;
-    dl->AddRectFilled({cx, H - 170}, {cx + cw, H - 12}, kPanel, 6);
-    text(dl, cx + 6, H - 166, kDim, "coolant °C");
-    const double lo = std::min(d.ambient_c, d.limit_c) - 5,
-                 hi = std::max(d.ambient_c, d.limit_c) + 15;
-    const auto tbar = [&](float x, double t, ImU32 c) {
-      bar(dl, x, H - 148, 10, mh, (t - lo) / (hi - lo), false, t > d.limit_c ? kRed : c);
-    };
-    float x = cx + 8;
-    tbar(x, d.t1_c, kBlue);
-    x += 14;
-    double t2max = -1e9;
-    for (double t : d.t2_c) {
-      tbar(x, t, kAmber);
-      x += 14;
-      t2max = std::max(t2max, t);
-    }
-    tbar(x, d.t3_c, kAmber);
-    x += 14;
-    tbar(x, d.t4_c, kBlue);
-    const float ylim = H - 148 + mh * static_cast<float>(1 - (d.limit_c - lo) / (hi - lo));
-    dl->AddLine({cx + 4, ylim}, {x + 14, ylim}, kRed, 2.0f);
-    text(dl, cx + 6, H - 50, kText, fmt::format("out {:.1f}", t2max));
-    text(dl, cx + 6, H - 50 + fs * 1.1f, kDim, fmt::format("limit {:.0f}", d.limit_c));
-  }
+  if (f.cooling) draw_coolant(dl, f, rx + pw + 10, H, mh, fs);
+}
 
-  // Top left: route map with the vehicle.
-  {
-    const float mx = 12, my = 12, ms = 190;
-    dl->AddRectFilled({mx, my}, {mx + ms, my + ms}, kPanel, 6);
-    if (d.map_x.size() > 1) {
-      const auto [x0, x1] = std::minmax_element(d.map_x.begin(), d.map_x.end());
-      const auto [y0, y1] = std::minmax_element(d.map_y.begin(), d.map_y.end());
-      const float span = std::max({*x1 - *x0, *y1 - *y0, 1.0f});
-      const float sc = (ms - 20) / span;
-      const float ox = mx + 10 + (ms - 20 - (*x1 - *x0) * sc) / 2 - *x0 * sc;
-      const float oy = my + 10 + (ms - 20 - (*y1 - *y0) * sc) / 2 + *y1 * sc;
-      std::vector<ImVec2> pts;
-      for (std::size_t i = 0; i < d.map_x.size(); ++i)
-        pts.push_back({ox + d.map_x[i] * sc, oy - d.map_y[i] * sc});
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), kDim, 0, 2.0f);
-      const ImVec2 v{ox + d.vehicle_x * sc, oy - d.vehicle_y * sc};
-      dl->AddCircleFilled(v, 5, kRed, 12);
-      dl->AddLine(v, {v.x + 12 * std::cos(d.vehicle_yaw), v.y - 12 * std::sin(d.vehicle_yaw)}, kRed,
-                  2);
-    }
-    // The road ahead: curvature (bars, left up) and grade (line) over the next few hundred m.
-    const float ax = mx, ay = my + ms + 8, aw = ms, ah = 70;
-    dl->AddRectFilled({ax, ay}, {ax + aw, ay + ah}, kPanel, 6);
-    text(dl, ax + 6, ay + 2, kDim, "ahead: curve, grade");
-    const float mid = ay + ah / 2 + 6;
-    dl->AddLine({ax + 4, mid}, {ax + aw - 4, mid}, rgba(80, 80, 80));
-    const std::size_t na = d.ahead_k.size();
-    for (std::size_t i = 0; i < na; ++i) {
-      const float x =
-          ax + 6 +
-          (aw - 12) * static_cast<float>(i) / static_cast<float>(std::max<std::size_t>(na, 1));
-      const float k = std::clamp(d.ahead_k[i] * 600.0f, -25.0f, 25.0f);  // 1/40 m fills the bar
-      dl->AddLine({x, mid}, {x, mid - k}, std::fabs(d.ahead_k[i]) > 1.0f / 60 ? kAmber : kGreen,
-                  2.0f);
-      if (i + 1 < d.ahead_grade.size()) {
-        const float x2 = ax + 6 + (aw - 12) * static_cast<float>(i + 1) / static_cast<float>(na);
-        dl->AddLine({x, mid - std::clamp(d.ahead_grade[i] * 150.0f, -25.0f, 25.0f)},
-                    {x2, mid - std::clamp(d.ahead_grade[i + 1] * 150.0f, -25.0f, 25.0f)}, kBlue,
-                    1.5f);
-      }
+// Top left: the route map with the vehicle, and the road ahead below it.
+void draw_map_and_ahead(ImDrawList* dl, const DashboardData& d) {
+  const float mx = 12, my = 12, ms = 190;
+  dl->AddRectFilled({mx, my}, {mx + ms, my + ms}, kPanel, 6);
+  if (d.map_x.size() > 1) {
+    const auto [x0, x1] = std::minmax_element(d.map_x.begin(), d.map_x.end());
+    const auto [y0, y1] = std::minmax_element(d.map_y.begin(), d.map_y.end());
+    const float span = std::max({*x1 - *x0, *y1 - *y0, 1.0f});
+    const float sc = (ms - 20) / span;
+    const float ox = mx + 10 + (ms - 20 - (*x1 - *x0) * sc) / 2 - *x0 * sc;
+    const float oy = my + 10 + (ms - 20 - (*y1 - *y0) * sc) / 2 + *y1 * sc;
+    std::vector<ImVec2> pts;
+    for (std::size_t i = 0; i < d.map_x.size(); ++i)
+      pts.push_back({ox + d.map_x[i] * sc, oy - d.map_y[i] * sc});
+    dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), kDim, 0, 2.0f);
+    const float vx = static_cast<float>(d.live.x_m), vy = static_cast<float>(d.live.y_m),
+                yaw = static_cast<float>(d.live.yaw_rad);
+    const ImVec2 v{ox + vx * sc, oy - vy * sc};
+    dl->AddCircleFilled(v, 5, kRed, 12);
+    dl->AddLine(v, {v.x + 12 * std::cos(yaw), v.y - 12 * std::sin(yaw)}, kRed, 2);
+  }
+  // The road ahead: curvature (bars, left up) and grade (line) over the next few hundred m.
+  const float ax = mx, ay = my + ms + 8, aw = ms, ah = 70;
+  dl->AddRectFilled({ax, ay}, {ax + aw, ay + ah}, kPanel, 6);
+  text(dl, ax + 6, ay + 2, kDim, "ahead: curve, grade");
+  const float mid = ay + ah / 2 + 6;
+  dl->AddLine({ax + 4, mid}, {ax + aw - 4, mid}, rgba(80, 80, 80));
+  const std::size_t na = d.ahead_k.size();
+  for (std::size_t i = 0; i < na; ++i) {
+    const float x =
+        ax + 6 +
+        (aw - 12) * static_cast<float>(i) / static_cast<float>(std::max<std::size_t>(na, 1));
+    const float k = std::clamp(d.ahead_k[i] * 600.0f, -25.0f, 25.0f);  // 1/40 m fills the bar
+    dl->AddLine({x, mid}, {x, mid - k}, std::fabs(d.ahead_k[i]) > 1.0f / 60 ? kAmber : kGreen,
+                2.0f);
+    if (i + 1 < d.ahead_grade.size()) {
+      const float x2 = ax + 6 + (aw - 12) * static_cast<float>(i + 1) / static_cast<float>(na);
+      dl->AddLine({x, mid - std::clamp(d.ahead_grade[i] * 150.0f, -25.0f, 25.0f)},
+                  {x2, mid - std::clamp(d.ahead_grade[i + 1] * 150.0f, -25.0f, 25.0f)}, kBlue,
+                  1.5f);
     }
   }
+}
 
-  // Top right: the simulator's state and timing.
-  {
-    const float tw = 250, tx = W - tw - 12, ty = 12;
-    dl->AddRectFilled({tx, ty}, {tx + tw, ty + fs * 7.6f}, kPanel, 6);
-    float y = ty + 6;
-    const auto line = [&](const std::string& s, ImU32 c) {
-      text(dl, tx + 8, y, c, s);
-      y += fs * 1.2f;
-    };
-    line(fmt::format("t {:.1f} s   x{:g}{}", d.time_s, d.time_scale, d.paused ? "  PAUSED" : ""),
-         d.paused ? kAmber : kText);
-    line(fmt::format("{} {}", d.autopilot ? "AUTOPILOT" : "driver:", d.autopilot ? "" : d.device),
-         d.autopilot ? kAmber : kText);
-    line("camera: " + d.camera, kDim);
-    if (!d.hide_wall_time) {
-      line(fmt::format("physics {:.0f} us/frame", d.physics_us_per_frame), kDim);
-      line(fmt::format("render {:.0f} fps", d.render_fps), kDim);
-      line(fmt::format("late frames {} of {}", d.late_frames, d.frames),
-           d.late_frames ? kAmber : kDim);
-    }
+// Top right: the simulator's state and timing.
+void draw_status(ImDrawList* dl, const DashboardData& d, float W, float fs) {
+  const float tw = 250, tx = W - tw - 12, ty = 12;
+  dl->AddRectFilled({tx, ty}, {tx + tw, ty + fs * 7.6f}, kPanel, 6);
+  float y = ty + 6;
+  const auto line = [&](const std::string& s, ImU32 c) {
+    text(dl, tx + 8, y, c, s);
+    y += fs * 1.2f;
+  };
+  line(fmt::format("t {:.1f} s   x{:g}{}", d.live.time_s, d.time_scale, d.paused ? "  PAUSED" : ""),
+       d.paused ? kAmber : kText);
+  line(fmt::format("{} {}", d.autopilot ? "AUTOPILOT" : "driver:", d.autopilot ? "" : d.device),
+       d.autopilot ? kAmber : kText);
+  line("camera: " + d.camera, kDim);
+  if (!d.hide_wall_time) {
+    line(fmt::format("physics {:.0f} us/frame", d.physics_us_per_frame), kDim);
+    line(fmt::format("render {:.0f} fps", d.render_fps), kDim);
+    line(fmt::format("late frames {} of {}", d.late_frames, d.frames),
+         d.late_frames ? kAmber : kDim);
   }
+}
+
+void draw_layout(ImDrawList* dl, const DashboardData& d, float W, float H) {
+  const float fs = ImGui::GetFontSize();
+  const DialGeometry g = dial_in_layout(W, H);
+  draw_speed_dial(dl, d, g, fs);
+  draw_left_panel(dl, d, g, H, fs);
+  draw_right_panels(dl, d, g, H, fs);
+  draw_map_and_ahead(dl, d);
+  draw_status(dl, d, W, fs);
   if (!d.message.empty()) text_centred(dl, W / 2, 30, kAmber, d.message, fs * 1.4f);
 }
 

@@ -7,28 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "sim/live_figures.hpp"
+
 namespace iwdsim::window {
 
-/// Everything the dashboard shows, filled once per drawn frame.
+/// Everything the dashboard shows, filled once per drawn frame: the run's live figures as sim
+/// computed them, and what only the window knows (the route ahead, the view, its timing).
 struct DashboardData {
-  double speed_kmh = 0, max_speed_kmh = 120, average_kmh = 0;
-  double distance_m = 0, remaining_m = -1;  ///< remaining < 0: endless route
-  double time_s = 0;
-  struct Motor {
-    std::string name;
-    double torque_nm = 0, limit_nm = 1, power_kw = 0, rpm = 0;
-    double h = 0, h_commanded = 0;  ///< after and before the slip limiter
-    double mu = 0, use = 0;         ///< friction under the wheel and the share used
-  };
-  std::vector<Motor> motors;
-  bool cooling = false;
-  double t1_c = 0, t3_c = 0, t4_c = 0, limit_c = 65, ambient_c = 40;
-  std::vector<double> t2_c;
-  double kwh_per_km = 0;
-  std::vector<float> map_x, map_y;  ///< route plan view [m]
-  float vehicle_x = 0, vehicle_y = 0, vehicle_yaw = 0;
+  sim::LiveFigures live;                    ///< the session's figures (sim/live_figures.hpp)
+  double dial_max_kmh = 120;                ///< the speed dial's full scale [km/h]
+  double remaining_m = -1;                  ///< to the route's end [m]; < 0: endless route
+  std::vector<float> map_x, map_y;          ///< the route's plan view (x, y every 10 m) [m]
   std::vector<float> ahead_k, ahead_grade;  ///< curvature [1/m] and grade [-] every 10 m ahead
-  double h = 0, brake = 0, steer_wheel_rad = 0, steer_max_rad = 1, steering_torque_nm = 0;
   // The simulator itself.
   double physics_us_per_frame = 0, render_fps = 0, time_scale = 1;
   long late_frames = 0, frames = 0;

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <memory>
 
+#include "core/units.hpp"
 #include "core/vehicle_params.hpp"
 #include "io/diagnostics.hpp"
 #include "io/road_file.hpp"
@@ -131,9 +132,8 @@ TEST(View, SpeedDialNeedlePointsAtTheSpeed) {
   ImGui_ImplOpenGL3_Init("#version 330 core");
   for (const double kmh : {23.0, 61.0}) {
     window::DashboardData d;
-    d.speed_kmh = kmh;
-    d.max_speed_kmh = 100;
-    d.average_kmh = 0;
+    d.live.speed_mps = core::kmh_to_mps(kmh);
+    d.dial_max_kmh = 100;
     glViewport(0, 0, kW, kH);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -148,7 +148,7 @@ TEST(View, SpeedDialNeedlePointsAtTheSpeed) {
     const window::DialGeometry g = window::speed_dial_geometry(kW, kH);
     // Red needle pixels along the speed's angle, none along an angle 40 km/h away.
     const auto red_along = [&](double v) {
-      const float a = g.angle_of(v, d.max_speed_kmh);
+      const float a = g.angle_of(v, d.dial_max_kmh);
       int red = 0;
       for (float f = 0.3f; f < 0.85f; f += 0.05f) {
         const Rgb q = pixel(img, static_cast<int>(g.cx + f * g.radius * std::cos(a)),
