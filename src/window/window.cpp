@@ -37,6 +37,13 @@ Window::Window(int width, int height, const std::string& title) {
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS | SDL_INIT_TIMER | SDL_INIT_JOYSTICK |
                SDL_INIT_GAMECONTROLLER) != 0)
     throw Unavailable(fmt::format("no display for the window ({})", SDL_GetError()));
+  // With SDL_VIDEODRIVER set (even to a list) SDL tries only the drivers it names; unset or
+  // empty, it tries them all and ends at the offscreen one when no display answers.
+  const char* asked = SDL_GetHint(SDL_HINT_VIDEODRIVER);
+  if ((!asked || !*asked) && offscreen())
+    throw Unavailable(
+        "no display for the window (DISPLAY and WAYLAND_DISPLAY are unset or answer not; SDL "
+        "found only its offscreen driver, which has no window and no keyboard)");
   SDL_InitSubSystem(SDL_INIT_HAPTIC);  // force feedback where there is any
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);

@@ -120,6 +120,54 @@ TEST(Drive, NoDisplayIsRefusedWithAHint) {
   EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
 }
 
+// Without a display and without SDL_VIDEODRIVER, SDL would fall back to its offscreen driver by
+// itself: a drive with no window and no keyboard that nobody can end. The offscreen driver is
+// taken only when it is named; otherwise the drive is refused like any missing display. (The
+// drive is bounded by --quit-at-s on the fake clock, so a fallback ends with status 0, not never.)
+TEST(Drive, NoDisplayAndNoDriverNamedIsRefusedNotRunOffscreen) {
+  const fs::path d = test::scratch("drive-no-display-no-driver");
+  const Env env({{"SDL_VIDEODRIVER", nullptr}, {"DISPLAY", nullptr}, {"WAYLAND_DISPLAY", nullptr}});
+  const auto r = test::iwdsim(drive(d / "out", "--quit-at-s 0.5"), d);
+  EXPECT_EQ(r.status, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("error: no display for the window"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only its offscreen driver"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SDL_VIDEODRIVER=offscreen"), std::string::npos) << r.err;  // the hint
+  EXPECT_NE(r.err.find("iwdsim run"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(d / "out"));
+  // Named, the same drive runs headless (as every test here does).
+  const Env named({{"SDL_VIDEODRIVER", "offscreen"}});
+  const auto ok = test::iwdsim(drive(d / "out", "--quit-at-s 0.5"), d);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
+}
+
+// Outputs the drive writes during or after it (--screenshot, --stats) are checked at its start:
+// an unwritable one is refused before the window opens (exit status 2, nothing written), not
+// after the person has driven. The corpus (tests/cli/bad_input/cases.yaml, drive_*) holds the
+// malformed ones; these are the writable and unwritable pair of each, end to end.
+TEST(Drive, UnwritableScreenshotOrStatsIsRefusedAtTheStart) {
+  const fs::path d = test::scratch("drive-unwritable-outputs");
+  const Env env({{"SDL_VIDEODRIVER", "offscreen"}});
+  test::write_text(d / "file", "a file, not a folder\n");
+  for (const std::string opt : {"--screenshot 0.2:top:", "--stats "}) {
+    const std::string bad = opt + (d / "file" / "x.out").string();
+    const auto r = test::iwdsim(drive(d / "out", "--quit-at-s 0.5 " + bad), d);
+    EXPECT_EQ(r.status, 2) << opt << r.err;
+    EXPECT_NE(r.err.find("which is not a folder"), std::string::npos) << opt << r.err;
+    EXPECT_FALSE(fs::exists(d / "out")) << opt;
+  }
+  const auto r = test::iwdsim(drive(d / "out", fmt::format("--quit-at-s 0.5 --screenshot "
+                                                           "0.2:top:'{}' --stats '{}'",
+                                                           (d / "shots" / "top.png").string(),
+                                                           (d / "stats.json").string())),
+                              d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "shots" / "top.png"));
+  const auto stats = nlohmann::json::parse(test::read_text(d / "stats.json"));
+  EXPECT_EQ(stats.value("physics_frames", 0), 50);
+}
+
 TEST(Drive, OpenGlBelow33IsRefusedWithAHint) {
   const fs::path d = test::scratch("drive-gl30");
   const Env env({{"SDL_VIDEODRIVER", "offscreen"}, {"MESA_GL_VERSION_OVERRIDE", "3.0"}});

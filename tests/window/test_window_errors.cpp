@@ -79,3 +79,14 @@ TEST(WindowErrors, NoDisplayReleasesSdl) {
   EXPECT_EQ(drive_once("window-no-display"), 2);
   expect_nothing_left("no display");
 }
+
+// No display and no driver named: SDL's own fallback to its offscreen driver is refused (as a
+// missing display) and released like the others.
+TEST(WindowErrors, OffscreenFallbackWithoutADriverNamedIsRefusedAndReleasesSdl) {
+  const ScopedEnv video("SDL_VIDEODRIVER", nullptr);
+  const ScopedEnv display("DISPLAY", nullptr);
+  const ScopedEnv wayland("WAYLAND_DISPLAY", nullptr);
+  ASSERT_EQ(SDL_WasInit(SDL_INIT_EVERYTHING), 0u);
+  EXPECT_EQ(drive_once("window-offscreen-fallback"), 2);
+  expect_nothing_left("the offscreen fallback");
+}

@@ -2,7 +2,12 @@
 // [--seed N] [--set ...]` (docs/drive.md): the real-time simulator with a person at the controls.
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cmath>
+#include <filesystem>
 #include <optional>
+#include <string>
+#include <system_error>
 
 #include "cli/commands.hpp"
 #include "io/diagnostics.hpp"
@@ -40,12 +45,43 @@ window::CameraMode camera_mode(const std::string& name, const std::string& optio
   throw io::InputError(d);
 }
 
+[[noreturn]] void refuse_screenshot(const std::string& spec, const std::string& why) {
+  io::Diagnostics d;
+  d.add({"--screenshot", "", 0, "'" + spec + "' (" + why + ")",
+         "T_S:CAMERA:FILE.png, with T_S the simulated time in seconds (a number >= 0) and "
+         "CAMERA one of driver, chase, top"});
+  throw io::InputError(d);
+}
+
+/// One `--screenshot T_S:CAMERA:FILE.png`; refuses a malformed one, naming the part at fault.
+window::DriveOptions::Shot parse_screenshot(const std::string& spec) {
+  const auto c1 = spec.find(':');
+  const auto c2 = c1 == std::string::npos ? c1 : spec.find(':', c1 + 1);
+  if (c2 == std::string::npos) refuse_screenshot(spec, "not three parts separated by ':'");
+  const std::string t = spec.substr(0, c1), camera = spec.substr(c1 + 1, c2 - c1 - 1);
+  double t_s = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), t_s);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size())
+    refuse_screenshot(spec, "the time '" + t + "' is not a number");
+  if (!std::isfinite(t_s) || t_s < 0) refuse_screenshot(spec, "the time " + t + " is not >= 0");
+  if (camera != "driver" && camera != "chase" && camera != "top")
+    refuse_screenshot(spec, "the camera '" + camera + "' is none of driver, chase, top");
+  const std::filesystem::path file = spec.substr(c2 + 1);
+  if (file.empty()) refuse_screenshot(spec, "no file name");
+  io::check_output_file(file, "--screenshot");  // refused now, not at the end of the drive
+  return {t_s, file, camera_mode(camera, "--screenshot")};
+}
+
 int do_drive(const DriveArgs& a) {
   const std::optional<std::uint64_t> seed = parse_seed(a.seed);
   const io::Overrides sets = parse_sets(a.sets);
-  io::check_output_folder(a.out);  // before the window opens, as `run` does before simulating
-  const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
+  // Every output path before the window opens, as `run` checks before simulating: what a drive
+  // cannot write is refused at its start, not after it.
+  io::check_output_folder(a.out);
+  if (!a.stats.empty()) io::check_output_file(a.stats, "--stats");
   window::DriveOptions o;
+  for (const auto& spec : a.screenshots) o.screenshots.push_back(parse_screenshot(spec));
+  const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
   o.out = a.out;
   o.input = !a.input.empty()           ? a.input
             : s.driver.type == "human" ? s.driver.human_device
@@ -60,16 +96,6 @@ int do_drive(const DriveArgs& a) {
   o.width = a.width;
   o.virtual_device = a.virtual_device;
   o.height = a.height;
-  for (const auto& spec : a.screenshots) {
-    const auto c1 = spec.find(':'), c2 = spec.find(':', c1 == std::string::npos ? c1 : c1 + 1);
-    if (c1 == std::string::npos || c2 == std::string::npos) {
-      io::Diagnostics d;
-      d.add({"--screenshot", "", 0, "'" + spec + "'", "T_S:CAMERA:FILE.png"});
-      throw io::InputError(d);
-    }
-    o.screenshots.push_back({std::stod(spec.substr(0, c1)), spec.substr(c2 + 1),
-                             camera_mode(spec.substr(c1 + 1, c2 - c1 - 1), "--screenshot")});
-  }
   return window::run_drive(s, o);
 }
 
@@ -94,11 +120,13 @@ void register_drive(CLI::App& app, int& status) {
   c->add_option("--stats", a->stats, "Write pacing and drawing figures here (JSON; benchmarks)")
       ->group("");
   c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
-  c->add_option("--width", a->width, "Window width")->group("");
+  c->add_option("--width", a->width, "Window width [px]")->check(CLI::Range(64, 16384))->group("");
   c->add_option("--virtual", a->virtual_device, "Attach a scripted virtual wheel|gamepad (tests)")
       ->check(CLI::IsMember({"wheel", "gamepad"}))
       ->group("");
-  c->add_option("--height", a->height, "Window height")->group("");
+  c->add_option("--height", a->height, "Window height [px]")
+      ->check(CLI::Range(64, 16384))
+      ->group("");
   c->callback([a, &status] { status = guarded([&] { return do_drive(*a); }); });
 }
 

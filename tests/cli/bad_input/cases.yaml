@@ -1062,6 +1062,96 @@ cases:
   expect: ["inputs/generic-wheel.yaml: found a file of", "at most 4 MiB"]
 
 # ---------------------------------------------------------------------------------------------
+# `iwdsim drive` options (docs/interface.md, "iwdsim drive"): refused at the start, before the
+# window opens, so no display is needed; an output the drive could not write at its end is
+# refused here instead of discarding the drive.
+
+- name: drive_screenshot_time_not_a_number
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot abc:driver:shot.png
+  expect: ["error: --screenshot: found 'abc:driver:shot.png' (the time 'abc' is not a number); allowed T_S:CAMERA:FILE.png, with T_S the simulated time in seconds (a number >= 0) and CAMERA one of driver, chase, top"]
+
+- name: drive_screenshot_time_with_trailing_text
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot 3s:driver:shot.png
+  expect: ["error: --screenshot: found '3s:driver:shot.png' (the time '3s' is not a number)"]
+
+- name: drive_screenshot_time_negative
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot=-1:driver:shot.png
+  expect: ["error: --screenshot: found '-1:driver:shot.png' (the time -1 is not >= 0)"]
+
+- name: drive_screenshot_too_few_parts
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot 3:shot.png
+  expect: ["error: --screenshot: found '3:shot.png' (not three parts separated by ':')"]
+
+- name: drive_screenshot_camera_unknown
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot 3:side:shot.png
+  expect: ["error: --screenshot: found '3:side:shot.png' (the camera 'side' is none of driver, chase, top)"]
+
+- name: drive_screenshot_no_file
+  class: messages
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot "3:driver:"
+  expect: ["error: --screenshot: found '3:driver:' (no file name)"]
+
+- name: drive_screenshot_is_a_folder
+  class: output
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot 3:driver:corpus
+  expect: ["error: corpus: found a folder (--screenshot names a file)"]
+
+- name: drive_screenshot_through_a_file
+  class: output
+  kind: cli
+  command: drive corpus/truck.yaml -o out --screenshot 3:driver:corpus/truck.yaml/shot.png
+  expect: ["error: corpus/truck.yaml/shot.png: found a path through", "which is not a folder"]
+
+- name: drive_screenshot_read_only_folder
+  class: output
+  kind: cli
+  not_root: true
+  command: drive corpus/truck.yaml -o out --screenshot 3:driver:ro/shot.png
+  files: [{ path: ro, dir: true, mode: "0555" }]
+  expect: ["error: ro/shot.png: ", "which this user cannot write"]
+
+- name: drive_stats_through_a_file
+  class: output
+  kind: cli
+  command: drive corpus/truck.yaml -o out --stats corpus/truck.yaml/stats.json
+  expect: ["error: corpus/truck.yaml/stats.json: found a path through", "which is not a folder"]
+
+- name: drive_stats_read_only_folder
+  class: output
+  kind: cli
+  not_root: true
+  command: drive corpus/truck.yaml -o out --stats ro/stats.json
+  files: [{ path: ro, dir: true, mode: "0555" }]
+  expect: ["error: ro/stats.json: ", "which this user cannot write"]
+
+- name: drive_window_too_small
+  class: range
+  kind: cli
+  parser: true
+  command: drive corpus/truck.yaml -o out --width 0
+  expect: ["--width", "not in range"]
+
+- name: drive_without_a_display
+  class: messages
+  kind: cli
+  note: without DISPLAY and SDL_VIDEODRIVER, SDL falls back to its offscreen driver (no window, no keyboard); only a driver asked for by name is taken
+  env: DISPLAY= WAYLAND_DISPLAY= SDL_VIDEODRIVER=
+  command: drive corpus/truck.yaml -o out --fake-clock --quit-at-s 1
+  expect: ["error: no display for the window", "hint: `iwdsim drive` needs a display with OpenGL 3.3", "`iwdsim run` runs the same scenario in batch"]
+
+# ---------------------------------------------------------------------------------------------
 # command-line options: --seed, --set, -o and the parser
 
 - name: seed_minus_one
