@@ -17,6 +17,7 @@
 #include "input/devices.hpp"
 #include "input/inventory.hpp"
 #include "input/virtual_device.hpp"
+#include "io/interrupt.hpp"
 
 namespace iwdsim::cli {
 
@@ -81,7 +82,9 @@ void watch(double seconds, input::VirtualDevice* virtual_device) {
     if (line_open) std::fputs("\n", stdout);
     line_open = false;
   };
-  while (!quit) {
+  // SIGINT and SIGTERM end the watch (io/interrupt.hpp: main installs the handlers before SDL
+  // starts, so SDL keeps them and sends no SDL_QUIT for them); the status says which (130, 143).
+  while (!quit && io::interrupt_signal() == 0) {
     const double t = std::chrono::duration<double>(clock::now() - start).count();
     if (seconds > 0 && t >= seconds) break;
     if (virtual_device)  // something to watch move: axis 0 sweeps ±half over 2 s
@@ -89,7 +92,7 @@ void watch(double seconds, input::VirtualDevice* virtual_device) {
                                static_cast<Sint16>(std::lround(16384.0 * std::sin(core::kPi * t))));
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
-      if (e.type == SDL_QUIT) quit = true;  // SDL turns SIGINT and SIGTERM into this
+      if (e.type == SDL_QUIT) quit = true;
       if (e.type == SDL_JOYDEVICEADDED) {
         const std::size_t before = open.size();
         open_index(e.jdevice.which);
