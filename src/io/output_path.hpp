@@ -13,7 +13,8 @@ namespace iwdsim::io {
 void check_output_folder(const std::filesystem::path& dir);
 
 /// The same for an output file (`iwdsim route -o ROUTE.csv`, `--xodr`): not a folder, and its
-/// folder writable (it is written beside, under a temporary name, and renamed).
+/// folder writable (it is written beside, under a temporary name, and renamed). `option` is
+/// the command-line option that names it, for the message and its hint.
 void check_output_file(const std::filesystem::path& file, const std::string& option);
 
 }  // namespace iwdsim::io
