@@ -165,8 +165,9 @@ void plan_view(const core::Route& route, std::vector<float>& x, std::vector<floa
 
 /// The drive: a session stepped in real time with a person's (or the autopilot's, or a
 /// script's) input, pictures of it handed to the painter, and the run's files at the end.
-/// Members are made in the order of the checks of docs/interface.md ("iwdsim drive"): the
-/// session, the ghost, the devices' options, the window, then the result folder.
+/// Members are made in the order of the checks of docs/interface.md ("`iwdsim drive`: its
+/// contract"): the session, the ghost, the devices' options, the result folder (refused when it
+/// is another's or locked), then the window; what fails leaves nothing behind.
 class DriveLoop {
  public:
   DriveLoop(const sim::Scenario& scenario, const DriveOptions& opt);
@@ -212,8 +213,8 @@ class DriveLoop {
   const core::VehicleModel& model_;
   const Ghost ghost_;
   const input::DeviceOptions device_options_;
-  const std::unique_ptr<Window> window_;
   Recording recording_;
+  const std::unique_ptr<Window> window_;
   Painter painter_;
   /// The route's centre line (the physics thread's own): where along it the vehicle is.
   road::RouteGeometry centre_line_;
@@ -257,8 +258,8 @@ DriveLoop::DriveLoop(const sim::Scenario& scenario, const DriveOptions& opt)
       model_(session_.model()),
       ghost_(load_ghost(opt.ghost)),
       device_options_(device_options(opt)),
-      window_(open_window(opt, scenario_.vehicle.name)),
       recording_(session_, opt.out),
+      window_(open_window(opt, scenario_.vehicle.name)),
       painter_(*window_, model_, *scenario_.route, road_look(scenario_), window_->offscreen()),
       centre_line_(*scenario_.route),
       clock_(opt.fake_clock ? static_cast<sim::Clock&>(fake_) : steady_),
