@@ -42,8 +42,9 @@ Window::Window(int width, int height, const std::string& title) {
   const char* asked = SDL_GetHint(SDL_HINT_VIDEODRIVER);
   if ((!asked || !*asked) && offscreen())
     throw Unavailable(
-        "no display for the window (DISPLAY and WAYLAND_DISPLAY are unset or answer not; SDL "
-        "found only its offscreen driver, which has no window and no keyboard)");
+        "no display for the window (no X or Wayland display answers: DISPLAY and "
+        "WAYLAND_DISPLAY are unset or unreachable; SDL offered only its offscreen driver, which "
+        "has no window and no keyboard)");
   SDL_InitSubSystem(SDL_INIT_HAPTIC);  // force feedback where there is any
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);

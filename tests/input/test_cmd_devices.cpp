@@ -7,8 +7,8 @@
 
 #include <chrono>
 #include <set>
-#include <thread>
 #include <sstream>
+#include <thread>
 
 #include "../cli/cli_fixture.hpp"
 

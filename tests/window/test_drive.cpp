@@ -130,7 +130,7 @@ TEST(Drive, NoDisplayAndNoDriverNamedIsRefusedNotRunOffscreen) {
   const auto r = test::iwdsim(drive(d / "out", "--quit-at-s 0.5"), d);
   EXPECT_EQ(r.status, 2) << r.err << r.out;
   EXPECT_NE(r.err.find("error: no display for the window"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("only its offscreen driver"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SDL offered only its offscreen driver"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("SDL_VIDEODRIVER=offscreen"), std::string::npos) << r.err;  // the hint
   EXPECT_NE(r.err.find("iwdsim run"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");

@@ -72,7 +72,16 @@ window::DriveOptions::Shot parse_screenshot(const std::string& spec) {
   return {t_s, file, camera_mode(camera, "--screenshot")};
 }
 
+void check_window_size(int px, const char* option) {
+  if (px >= 64 && px <= 16384) return;
+  io::Diagnostics d;
+  d.add({option, "", 0, std::to_string(px), "a whole number of pixels in [64, 16384]"});
+  throw io::InputError(d);
+}
+
 int do_drive(const DriveArgs& a) {
+  check_window_size(a.width, "--width");
+  check_window_size(a.height, "--height");
   const std::optional<std::uint64_t> seed = parse_seed(a.seed);
   const io::Overrides sets = parse_sets(a.sets);
   // Every output path before the window opens, as `run` checks before simulating: what a drive
@@ -120,13 +129,11 @@ void register_drive(CLI::App& app, int& status) {
   c->add_option("--stats", a->stats, "Write pacing and drawing figures here (JSON; benchmarks)")
       ->group("");
   c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
-  c->add_option("--width", a->width, "Window width [px]")->check(CLI::Range(64, 16384))->group("");
+  c->add_option("--width", a->width, "Window width [px], 64 to 16384")->group("");
   c->add_option("--virtual", a->virtual_device, "Attach a scripted virtual wheel|gamepad (tests)")
       ->check(CLI::IsMember({"wheel", "gamepad"}))
       ->group("");
-  c->add_option("--height", a->height, "Window height [px]")
-      ->check(CLI::Range(64, 16384))
-      ->group("");
+  c->add_option("--height", a->height, "Window height [px], 64 to 16384")->group("");
   c->callback([a, &status] { status = guarded([&] { return do_drive(*a); }); });
 }
 

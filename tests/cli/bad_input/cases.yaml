@@ -1139,9 +1139,14 @@ cases:
 - name: drive_window_too_small
   class: range
   kind: cli
-  parser: true
   command: drive corpus/truck.yaml -o out --width 0
-  expect: ["--width", "not in range"]
+  expect: ["error: --width: found 0; allowed a whole number of pixels in [64, 16384]"]
+
+- name: drive_window_too_tall
+  class: range
+  kind: cli
+  command: drive corpus/truck.yaml -o out --height 100000
+  expect: ["error: --height: found 100000; allowed a whole number of pixels in [64, 16384]"]
 
 - name: drive_without_a_display
   class: messages
