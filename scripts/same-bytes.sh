@@ -27,7 +27,9 @@ print(json.dumps(walk(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))'
     if [[ ! -f "$b/$f" ]]; then echo "missing in $b: $f"; bad=1; continue; fi
     case "$f" in
       *summary.json | *campaign.json | *sizing.json | *manifest.json | *campaign-state.json)
-        if [[ "$f" == *manifest.json ]]; then continue; fi  # holds the others' hashes
+        # The manifest holds the other files' hashes; the campaign state the build's id and the
+        # folder's absolute path.
+        if [[ "$f" == *manifest.json || "$f" == *campaign-state.json ]]; then continue; fi
         if ! diff -q <(strip "$a/$f") <(strip "$b/$f") > /dev/null; then
           echo "differs: $f"; diff <(strip "$a/$f") <(strip "$b/$f") | head -5; bad=1
         fi ;;
