@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -15,10 +16,12 @@
 #include <sstream>
 #include <thread>
 
+#include "campaign/own_files.hpp"
 #include "campaign/stats.hpp"
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_path.hpp"
 #include "report/campaign_report.hpp"
 
 namespace iwdsim::campaign {
@@ -29,13 +32,12 @@ namespace {
 
 constexpr const char* kStateFile = "campaign-state.json";
 constexpr const char* kStateFormat = "iwdsim-campaign-state";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+constexpr const char* kStateIs = "the campaign-state.json iwdsim campaign writes";
+/// The largest shard count (--shard I/N).
+constexpr std::uint64_t kMaxShards = 100000;
+/// The files a campaign (or a merge) writes into its folder, besides rows/ and runs/.
+const std::vector<std::string> kResultFiles = {"campaign.csv", "campaign.json", "timing.csv",
+                                               "report.html"};
 
 [[noreturn]] void refuse(const fs::path& dir, const std::string& found,
                          const std::string& allowed) {
@@ -55,19 +57,82 @@ nlohmann::json state_of(const Plan& plan, std::optional<Shard> shard) {
   return s;
 }
 
-nlohmann::json read_state(const fs::path& dir) {
-  const fs::path f = dir / kStateFile;
-  nlohmann::json s;
-  try {
-    s = nlohmann::json::parse(slurp(f));
-  } catch (const nlohmann::json::exception& e) {
-    refuse(dir, fmt::format("an unreadable {} ({})", kStateFile, e.what()),
-           "a campaign folder that iwdsim campaign started");
+/// A campaign folder's campaign-state.json, every key checked.
+struct State {
+  std::string plan, plan_hash, build_id;
+  std::size_t jobs = 0;
+  std::optional<Shard> shard;
+};
+
+State read_state(const fs::path& dir) {
+  const OwnJson f(dir / kStateFile, kStateIs, 1u << 20);
+  const nlohmann::json& j = f.root();
+  if (const std::string format = f.string(j, "format", "format"); format != kStateFormat)
+    f.refuse("format", fmt::format("'{}', not {} (not a campaign's state)", format, kStateFormat));
+  if (const auto v = f.unsigned_integer(j, "format_version", "format_version", 1u << 30); v != 1)
+    f.refuse("format_version", fmt::format("{} (this iwdsim reads version 1)", v));
+  State s;
+  s.plan = f.string(j, "plan", "plan");
+  if (s.plan.empty()) f.refuse("plan", "an empty path");
+  s.plan_hash = f.string(j, "plan_hash", "plan_hash");
+  s.build_id = f.string(j, "build_id", "build_id");
+  s.jobs = static_cast<std::size_t>(f.unsigned_integer(j, "jobs", "jobs", kMaxRecordJob + 1));
+  const nlohmann::json& sh = f.at(j, "shard", "shard");
+  if (!sh.is_null()) {
+    if (!sh.is_array() || sh.size() != 2)
+      f.refuse("shard", describe_json(sh) + ", not null or a list [I, N]");
+    const std::uint64_t n = f.unsigned_of(sh[1], "shard[1]", kMaxShards);
+    const std::uint64_t i = f.unsigned_of(sh[0], "shard[0]", n);
+    if (i < 1) f.refuse("shard[0]", "0 (shards count from 1)");
+    s.shard = Shard{static_cast<int>(i), static_cast<int>(n)};
   }
-  if (!s.is_object() || s.value("format", "") != kStateFormat)
-    refuse(dir, fmt::format("a {} that is not a campaign's", kStateFile),
-           "a campaign folder that iwdsim campaign started");
   return s;
+}
+
+std::string shard_text(std::optional<Shard> s) {
+  return s ? fmt::format("{}/{}", s->index, s->count) : std::string("none (the whole campaign)");
+}
+
+/// The job number of a record's file name (NNNNNNN.json), or nullopt.
+std::optional<std::size_t> record_number(const std::string& name) {
+  if (name.size() != 12 || name.compare(7, 5, ".json") != 0) return std::nullopt;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < 7; ++i) {
+    if (name[i] < '0' || name[i] > '9') return std::nullopt;
+    k = k * 10 + static_cast<std::size_t>(name[i] - '0');
+  }
+  return k;
+}
+
+/// Whether `name` is a temporary of an atomic write of one of `files` (io::temp_beside:
+/// `.NAME.iwdsim-tmp-PID`); with `records`, of a job record.
+bool is_temp_of(const std::string& name, const std::vector<std::string>& files, bool records) {
+  const std::string tag = ".iwdsim-tmp-";
+  const auto at = name.find(tag);
+  if (name.empty() || name[0] != '.' || at == std::string::npos) return false;
+  const std::string pid = name.substr(at + tag.size()), of = name.substr(1, at - 1);
+  if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) return false;
+  if (records && record_number(of)) return true;
+  return std::find(files.begin(), files.end(), of) != files.end();
+}
+
+/// Removes the temporaries of killed writers in `dir`: only regular files with their names,
+/// never following a link. Called with the folder's lock held, so no live writer owns them.
+void remove_temps(const fs::path& dir, const std::vector<std::string>& files, bool records) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (is_temp_of(n, files, records) && not_regular(e.path()).empty()) fs::remove(e.path(), ec);
+  }
+}
+
+/// Creates `dir` (and its parents): refused with the path and why, as `run` refuses -o DIR.
+void create_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    refuse(dir, fmt::format("a folder that cannot be created ({})", ec.message()),
+           "a folder this user can create and write");
 }
 
 std::string record_name(std::size_t job) {
@@ -119,37 +184,79 @@ CampaignDir::CampaignDir(const Plan& plan, const fs::path& dir, std::optional<Sh
     : plan_(plan), dir_(dir), shard_(shard) {
   for (std::size_t k = 0; k < plan.jobs(); ++k)
     if (!shard || shard->owns(k)) jobs_.push_back(k);
-  if (fs::exists(dir) && !fs::is_directory(dir))
+  done_.assign(plan.jobs(), false);
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
     refuse(dir, "a file, not a folder", "a new folder or a campaign folder to resume");
-  const bool fresh = !fs::exists(dir) || fs::is_empty(dir);
-  if (!fresh && !fs::exists(dir / kStateFile))
+  io::check_output_folder(dir);
+  const bool fresh = !fs::exists(st) || fs::is_empty(dir, ec);
+  if (!fresh && not_regular(dir / kStateFile) == "absent")
     refuse(dir, "a folder that iwdsim campaign did not start (no " + std::string(kStateFile) + ")",
            "a new or empty folder, or a campaign folder to resume");
-  fs::create_directories(dir / "rows");
-  lock_ = std::make_unique<io::ResultLock>(dir, dir.string());
-  const nlohmann::json want = state_of(plan, shard);
   if (fresh) {
-    io::write_file_atomic(dir / kStateFile, want.dump(2) + "\n");
-  } else {
-    const nlohmann::json have = read_state(dir);
-    if (have.value("plan_hash", "") != plan.hash)
-      refuse(dir,
-             fmt::format("a campaign started with another plan, or with scenario files that "
-                         "have changed since (plan hash {}, this plan's {})",
-                         have.value("plan_hash", "?").substr(0, 12), plan.hash.substr(0, 12)),
-             "the plan and files it was started with, or a new folder");
-    if (have.value("build_id", "") != build_id())
-      refuse(dir,
-             fmt::format("a campaign started by another build of iwdsim (build {}, this one {})",
-                         have.value("build_id", "?").substr(0, 12), build_id().substr(0, 12)),
-             "the build it was started with, or a new folder");
-    if (have["shard"] != want["shard"])
-      refuse(dir,
-             fmt::format("a campaign folder of shard {} (this run: {})", have["shard"].dump(),
-                         want["shard"].dump()),
-             "the same --shard as when it was started");
+    create_folder(dir);
+    lock_ = std::make_unique<io::ResultLock>(dir, dir.string());
+    create_folder(dir / "rows");
+    io::write_file_atomic(dir / kStateFile, state_of(plan, shard).dump(2) + "\n");
+    return;
   }
-  io::remove_stale_temps(dir / "rows" / "x");
+  lock_ = std::make_unique<io::ResultLock>(dir, dir.string());
+  resume_checks();
+  // Only once nothing was refused: the temporaries of writers that were killed (no live writer
+  // is left: the lock is held).
+  remove_temps(dir, kResultFiles, false);
+  remove_temps(dir / "rows", {}, true);
+}
+
+void CampaignDir::resume_checks() {
+  const State have = read_state(dir_);
+  if (have.plan_hash != plan_.hash)
+    refuse(dir_,
+           fmt::format("a campaign started with another plan, or with scenario files that "
+                       "have changed since (plan hash {}, this plan's {})",
+                       have.plan_hash.substr(0, 12), plan_.hash.substr(0, 12)),
+           "the plan and files it was started with, or a new folder");
+  if (have.build_id != build_id())
+    refuse(dir_,
+           fmt::format("a campaign started by another build of iwdsim (build {}, this one {})",
+                       have.build_id.substr(0, 12), build_id().substr(0, 12)),
+           "the build it was started with, or a new folder");
+  if (have.jobs != plan_.jobs())
+    refuse(
+        dir_ / kStateFile,
+        fmt::format("jobs: {} (this plan has {}; the file was changed)", have.jobs, plan_.jobs()),
+        kStateIs);
+  const bool same_shard =
+      have.shard.has_value() == shard_.has_value() &&
+      (!shard_ || (have.shard->index == shard_->index && have.shard->count == shard_->count));
+  if (!same_shard)
+    refuse(dir_,
+           fmt::format("a campaign folder of shard {} (this run: {})", shard_text(have.shard),
+                       shard_text(shard_)),
+           "the same --shard as when it was started");
+  const fs::path rows = dir_ / "rows";
+  const std::string rows_kind = not_regular(rows);
+  if (rows_kind == "absent") {
+    create_folder(rows);  // killed between the state and its rows folder
+    return;
+  }
+  if (rows_kind != "a folder")
+    refuse(rows, (rows_kind.empty() ? "a regular file" : rows_kind) + ", not a folder",
+           "the rows/ folder of job records iwdsim campaign writes");
+  // The records there: regular files (a fifo would hang the aggregation), the others ignored.
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(rows, ec)) {
+    const auto k = record_number(e.path().filename().string());
+    if (!k || *k >= done_.size()) continue;
+    if (const std::string kind = not_regular(e.path()); !kind.empty())
+      refuse(e.path(), kind + ", not a job record",
+             "the record iwdsim campaign wrote (a regular file); remove it to run the job again");
+    done_[*k] = true;
+  }
+  if (ec)
+    refuse(rows, fmt::format("a folder that cannot be read ({})", ec.message()),
+           "a readable folder");
 }
 
 CampaignDir::~CampaignDir() = default;
@@ -165,7 +272,7 @@ fs::path CampaignDir::run_dir(std::size_t job) const {
 std::vector<std::size_t> CampaignDir::pending() const {
   std::vector<std::size_t> p;
   for (std::size_t k : jobs_)
-    if (!fs::exists(record_file(k))) p.push_back(k);
+    if (!done_[k]) p.push_back(k);
   return p;
 }
 
@@ -214,29 +321,42 @@ std::vector<JobResult> run_jobs(const Plan& plan, const std::vector<std::size_t>
   return out;
 }
 
+JobRecorder::JobRecorder(CampaignDir& folder, const CampaignOptions& opt)
+    : folder_(folder),
+      opt_(opt),
+      todo_(folder.pending()),
+      total_(folder.jobs().size()),
+      resumed_(total_ - todo_.size()),
+      done_(resumed_),
+      t0_(std::chrono::steady_clock::now()) {}
+
+void JobRecorder::record(const JobResult& r) {
+  folder_.write(r);
+  std::lock_guard<std::mutex> g(mutex_);
+  ++done_;
+  if (opt_.progress)
+    opt_.progress(
+        progress_of(done_, total_, resumed_,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count()));
+  io::checkpoint("job");
+}
+
+void JobRecorder::finish(const Plan& plan) {
+  io::throw_if_interrupted();
+  if (!opt_.shard) write_outputs(plan, {folder_.path()}, folder_.path());
+}
+
 void run_campaign(const Plan& plan, const fs::path& dir, const CampaignOptions& opt) {
   CampaignDir folder(plan, dir, opt.shard);
-  const std::vector<std::size_t> todo = folder.pending();
-  const std::size_t total = folder.jobs().size(), resumed = total - todo.size();
+  JobRecorder jobs(folder, opt);
   sim::HandlingMaps maps;  // one per vehicle, shared by every thread
-  std::mutex mutex;        // progress and the test hooks
-  std::size_t done = resumed;
-  const auto t0 = std::chrono::steady_clock::now();
-  if (opt.keep_runs) fs::create_directories(dir / "runs");
+  if (opt.keep_runs) create_folder(dir / "runs");
+  const std::vector<std::size_t>& todo = jobs.todo();
   parallel_for(todo.size(), opt.threads, [&](std::size_t i) {
-    const JobResult r = run_job(plan, job_at(plan, todo[i]), maps,
-                                opt.keep_runs ? folder.run_dir(todo[i]) : fs::path());
-    folder.write(r);
-    std::lock_guard<std::mutex> g(mutex);
-    ++done;
-    if (opt.progress)
-      opt.progress(progress_of(
-          done, total, resumed,
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
-    io::checkpoint("job");
+    jobs.record(run_job(plan, job_at(plan, todo[i]), maps,
+                        opt.keep_runs ? folder.run_dir(todo[i]) : fs::path()));
   });
-  io::throw_if_interrupted();
-  if (!opt.shard) write_outputs(plan, {dir}, dir);
+  jobs.finish(plan);
 }
 
 namespace {
@@ -245,15 +365,13 @@ namespace {
 JobResult read_record(const std::vector<fs::path>& dirs, std::size_t k) {
   for (const fs::path& d : dirs) {
     const fs::path f = d / "rows" / record_name(k);
-    if (!fs::exists(f)) continue;
-    try {
-      JobResult r = from_record(nlohmann::json::parse(slurp(f)));
-      if (r.index != k) throw std::runtime_error(fmt::format("it is job {}'s", r.index));
-      return r;
-    } catch (const std::exception& e) {
-      refuse(f, fmt::format("a malformed job record ({})", e.what()),
+    if (not_regular(f) == "absent") continue;
+    const JobResult r = from_record(OwnJson(
+        f, "the record iwdsim campaign wrote; remove it to run the job again", kMaxRecordBytes));
+    if (r.index != k)
+      refuse(f, fmt::format("job: {} (the record of another job, in job {}'s place)", r.index, k),
              "the record iwdsim campaign wrote; remove it to run the job again");
-    }
+    return r;
   }
   refuse(dirs.front(), fmt::format("no record of job {}", k),
          "every job of the plan done (resume the campaign, or merge every shard)");
@@ -280,6 +398,7 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
     std::size_t failed = 0;
     for (std::size_t r = 0; r < per_point; ++r) {
       const std::size_t k = p * per_point + r;
+      if (k % 256 == 0) io::throw_if_interrupted();
       const JobResult jr = read_record(record_dirs, k);
       csv.stream() << csv_row(plan, jr);
       timing.stream() << k << "," << num(jr.wall_s) << "\n";
@@ -354,43 +473,109 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
                                     {"design_points", points}};
   io::AtomicFile js(out / "campaign.json");
   js.stream() << j.dump(1) << "\n";
+  io::checkpoint("outputs");  // every file written aside, none renamed yet
   csv.commit();
   timing.commit();
   js.commit();
   report::write_campaign_report(out);
 }
 
-void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
-  if (shards.empty()) refuse("command line", "no shard folder", "one or more shard folders");
-  const nlohmann::json first = read_state(shards.front());
-  const std::string plan_file = first.value("plan", "");
-  const Plan plan = load_plan(plan_file);
-  std::set<int> seen;
-  int count = 0;
-  for (const fs::path& d : shards) {
-    const nlohmann::json s = read_state(d);
-    if (s.value("plan_hash", "") != plan.hash)
+namespace {
+
+/// Why `out` may not receive a merge of `plan` ("" when it may): it must be absent, empty, or
+/// hold only the files of an earlier merge of the same plan (its campaign.json says which).
+std::string why_not_merge_folder(const fs::path& out, const Plan& plan) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (!fs::exists(st)) return "";
+  if (!fs::is_directory(st)) return "a file, not a folder";
+  std::vector<std::string> foreign;
+  bool has_json = false;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n == "campaign.json") has_json = true;
+    if (std::find(kResultFiles.begin(), kResultFiles.end(), n) == kResultFiles.end() &&
+        !is_temp_of(n, kResultFiles, false))
+      foreign.push_back(n);
+  }
+  if (ec) return fmt::format("a folder that cannot be read ({})", ec.message());
+  std::sort(foreign.begin(), foreign.end());
+  if (!foreign.empty())
+    return fmt::format("a folder that iwdsim campaign merge did not write (it holds '{}'{})",
+                       foreign.front(),
+                       foreign.size() > 1 ? fmt::format(" and {} more", foreign.size() - 1) : "");
+  if (!has_json)
+    return fs::is_empty(out, ec) ? "" : "a folder without the campaign.json of a merge";
+  const OwnJson j(out / "campaign.json", "the campaign.json iwdsim campaign merge writes",
+                  1u << 30);
+  if (j.string(j.root(), "format", "format") != "iwdsim-campaign")
+    return "a campaign.json that is not iwdsim campaign's";
+  if (j.string(j.root(), "plan_hash", "plan_hash") != plan.hash)
+    return fmt::format(
+        "the merge of another plan, or of this plan before it changed (plan hash "
+        "{}, the shards' {})",
+        j.string(j.root(), "plan_hash", "plan_hash").substr(0, 12), plan.hash.substr(0, 12));
+  return "";
+}
+
+/// The shards' states: one plan, one build, one division, each shard once, all of them.
+void check_shards(const std::vector<fs::path>& shards, const std::vector<State>& states,
+                  const Plan& plan) {
+  std::vector<bool> seen;
+  for (std::size_t s = 0; s < shards.size(); ++s) {
+    const fs::path& d = shards[s];
+    const State& st = states[s];
+    if (st.plan_hash != plan.hash)
       refuse(d, "a shard of another plan, or of a plan that has changed since",
              "shards of one plan, as it was when they ran");
-    if (s.value("build_id", "") != build_id())
+    if (st.build_id != build_id())
       refuse(d, "a shard run by another build of iwdsim", "shards of this build");
-    if (!s["shard"].is_array())
-      refuse(d, "a whole campaign, not a shard", "folders of --shard I/N runs");
-    const int i = s["shard"][0].get<int>(), n = s["shard"][1].get<int>();
-    if (count != 0 && n != count)
-      refuse(d, fmt::format("a shard of {} (the first is of {})", n, count),
+    if (!st.shard) refuse(d, "a whole campaign, not a shard", "folders of --shard I/N runs");
+    if (st.jobs != plan.jobs())
+      refuse(d / kStateFile,
+             fmt::format("jobs: {} (the plan has {}; the file was changed)", st.jobs, plan.jobs()),
+             kStateIs);
+    const int i = st.shard->index, n = st.shard->count;
+    if (seen.empty()) seen.assign(static_cast<std::size_t>(n), false);
+    if (static_cast<std::size_t>(n) != seen.size())
+      refuse(d, fmt::format("a shard of {} (the first is of {})", n, seen.size()),
              "shards of one division");
-    count = n;
-    if (!seen.insert(i).second)
+    if (seen[static_cast<std::size_t>(i - 1)])
       refuse(d, fmt::format("shard {}/{} a second time", i, n), "each shard once");
+    seen[static_cast<std::size_t>(i - 1)] = true;
   }
-  // Into a new or empty folder, or over an earlier merge's files; never into someone's folder.
-  if (fs::exists(out) &&
-      (!fs::is_directory(out) || (!fs::is_empty(out) && !fs::exists(out / "campaign.json"))))
-    refuse(out, "a folder (or file) that iwdsim campaign merge did not write",
-           "a new or empty folder, or an earlier merge's");
-  fs::create_directories(out);
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (!seen[i] && i < plan.jobs())
+      refuse(shards.front(),
+             fmt::format("no record of job {} (shard {}/{} is not among the folders)", i, i + 1,
+                         seen.size()),
+             "every shard of the division, each once");
+}
+
+}  // namespace
+
+void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
+  if (shards.empty()) refuse("command line", "no shard folder", "one or more shard folders");
+  std::vector<State> states;
+  for (const fs::path& d : shards) {
+    if (!fs::is_directory(d))
+      refuse(d, not_regular(d) == "absent" ? "no folder" : "not a folder",
+             "the folder of a --shard I/N run");
+    if (not_regular(d / kStateFile) == "absent")
+      refuse(d, std::string("a folder that iwdsim campaign did not start (no ") + kStateFile + ")",
+             "the folder of a --shard I/N run");
+    states.push_back(read_state(d));
+    io::throw_if_interrupted();
+  }
+  const Plan plan = load_plan(states.front().plan);
+  check_shards(shards, states, plan);
+  // Into a new or empty folder, or over an earlier merge of this plan; never into someone's.
+  io::check_output_folder(out);
+  if (const std::string why = why_not_merge_folder(out, plan); !why.empty())
+    refuse(out, why, "a new or empty folder, or an earlier merge of the same plan");
+  create_folder(out);
   io::ResultLock lock(out, out.string());
+  remove_temps(out, kResultFiles, false);
   write_outputs(plan, shards, out);
 }
 

@@ -5,10 +5,12 @@
 // timing.csv and report.html — the same bytes however the jobs were scheduled.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -79,11 +81,37 @@ class CampaignDir {
 
  private:
   std::filesystem::path record_file(std::size_t job) const;
+  /// An existing folder: its state is this campaign's, its records regular files (done_).
+  void resume_checks();
   const Plan& plan_;
   std::filesystem::path dir_;
   std::optional<Shard> shard_;
   std::unique_ptr<io::ResultLock> lock_;
   std::vector<std::size_t> jobs_;
+  std::vector<bool> done_;  ///< per job of the plan: its record is in rows/
+};
+
+/// The jobs of a campaign's folder as they finish, wherever they ran (threads, MPI ranks):
+/// writes each record, tells the progress, and is the `job` checkpoint (io/interrupt.hpp); at the
+/// end, the aggregated files (unless a shard).
+class JobRecorder {
+ public:
+  JobRecorder(CampaignDir& folder, const CampaignOptions& opt);
+  /// The jobs without a record when the campaign (re)started, in job order.
+  const std::vector<std::size_t>& todo() const { return todo_; }
+  /// Records a finished job; from any thread. Throws io::Interrupted after SIGINT or SIGTERM.
+  void record(const JobResult& r);
+  /// Once every job of todo() is recorded: throws io::Interrupted after a signal, else writes
+  /// campaign.csv, campaign.json, timing.csv and report.html (a shard writes none).
+  void finish(const Plan& plan);
+
+ private:
+  CampaignDir& folder_;
+  const CampaignOptions& opt_;
+  std::vector<std::size_t> todo_;
+  std::size_t total_, resumed_, done_;
+  std::chrono::steady_clock::time_point t0_;
+  std::mutex mutex_;
 };
 
 /// Runs `jobs` of `plan` in memory on `threads` threads, one session each, sharing `maps`; the

@@ -195,27 +195,39 @@ nlohmann::json to_record(const JobResult& r) {
             {"seconds", h.seconds}}}};
 }
 
-JobResult from_record(const nlohmann::json& j) {
-  try {
-    JobResult r;
-    r.index = j.at("job").get<std::size_t>();
-    for (const auto& x : j.at("figures")) r.figures.push_back(x.is_null() ? kNaN : x.get<double>());
-    if (r.figures.size() != figure_defs().size())
-      throw std::runtime_error(
-          fmt::format("{} figures, not {}", r.figures.size(), figure_defs().size()));
-    r.stop_reason = j.at("stop_reason").get<std::string>();
-    r.failure = j.at("failure").get<std::string>();
-    r.wall_s = j.at("wall_s").get<double>();
-    const auto& h = j.at("histogram");
-    r.histogram.speed_max_radps = h.at("speed_max_radps").get<double>();
-    r.histogram.torque_max_nm = h.at("torque_max_nm").get<double>();
-    r.histogram.speed_bins = h.at("speed_bins").get<int>();
-    r.histogram.torque_bins = h.at("torque_bins").get<int>();
-    r.histogram.seconds = h.at("seconds").get<std::vector<double>>();
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(e.what());
-  }
+JobResult from_record(const OwnJson& f) {
+  const nlohmann::json& j = f.root();
+  JobResult r;
+  r.index = static_cast<std::size_t>(f.unsigned_integer(j, "job", "job", kMaxRecordJob));
+  const nlohmann::json& fig = f.at(j, "figures", "figures");
+  if (!fig.is_array() || fig.size() != figure_defs().size())
+    f.refuse("figures", fmt::format("{} (not a list of {} figures)", describe_json(fig),
+                                    figure_defs().size()));
+  for (std::size_t i = 0; i < fig.size(); ++i)
+    r.figures.push_back(f.number_of(fig[i], fmt::format("figures[{}]", i), true));
+  r.stop_reason = f.string(j, "stop_reason", "stop_reason");
+  if (r.stop_reason.empty()) f.refuse("stop_reason", "an empty string");
+  r.failure = f.string(j, "failure", "failure");
+  r.wall_s = f.number(j, "wall_s", "wall_s");
+  const nlohmann::json& h = f.at(j, "histogram", "histogram");
+  r.histogram.speed_max_radps = f.number(h, "histogram.speed_max_radps", "speed_max_radps");
+  r.histogram.torque_max_nm = f.number(h, "histogram.torque_max_nm", "torque_max_nm");
+  const auto bins = [&](const char* key) {
+    return static_cast<int>(f.unsigned_integer(h, std::string("histogram.") + key, key, 100000));
+  };
+  r.histogram.speed_bins = bins("speed_bins");
+  r.histogram.torque_bins = bins("torque_bins");
+  const nlohmann::json& sec = f.at(h, "histogram.seconds", "seconds");
+  const std::size_t cells = static_cast<std::size_t>(r.histogram.speed_bins) *
+                            static_cast<std::size_t>(r.histogram.torque_bins);
+  if (!sec.is_array() || sec.size() != cells)
+    f.refuse("histogram.seconds",
+             fmt::format("{} (not a list of speed_bins × torque_bins = {} numbers)",
+                         describe_json(sec), cells));
+  r.histogram.seconds.reserve(cells);
+  for (std::size_t i = 0; i < sec.size(); ++i)
+    r.histogram.seconds.push_back(f.number_of(sec[i], fmt::format("histogram.seconds[{}]", i)));
+  return r;
 }
 
 }  // namespace iwdsim::campaign

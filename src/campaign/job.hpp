@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/duty.hpp"
+#include "campaign/own_files.hpp"
 #include "campaign/plan.hpp"
 #include "sim/handling_maps.hpp"
 
@@ -46,9 +47,14 @@ std::string csv_header(const Plan& plan);
 /// The row of campaign.csv of `r` (numbers as the shortest text that reads back the same).
 std::string csv_row(const Plan& plan, const JobResult& r);
 
-/// A job's record in the campaign folder (rows/NNNNNN.json) and back. from_record throws
-/// std::runtime_error on a malformed record.
+/// A job's record in the campaign folder (rows/NNNNNNN.json) and back. from_record checks every
+/// key (io::InputError naming the file and key of a damaged or foreign record).
 nlohmann::json to_record(const JobResult& r);
-JobResult from_record(const nlohmann::json& j);
+JobResult from_record(const OwnJson& record);
+
+/// The largest job number a record may hold (a plan has at most 10^6 jobs).
+inline constexpr std::uint64_t kMaxRecordJob = 999999;
+/// The largest record read back (one job's figures and histogram: about 12.5 kB).
+inline constexpr std::uintmax_t kMaxRecordBytes = 16u << 20;
 
 }  // namespace iwdsim::campaign

@@ -74,12 +74,11 @@ void worker(const Plan& plan) {
 
 void dispatcher(const Plan& plan, const std::filesystem::path& dir, const CampaignOptions& opt) {
   CampaignDir folder(plan, dir, opt.shard);
-  const std::vector<std::size_t> todo = folder.pending();
-  const std::size_t total = folder.jobs().size(), resumed = total - todo.size();
+  JobRecorder jobs(folder, opt);
+  const std::vector<std::size_t>& todo = jobs.todo();
   const int workers = mpi_size() - 1;
-  std::size_t next = 0, done = resumed;
+  std::size_t next = 0;
   int stopped = 0;
-  const auto t0 = std::chrono::steady_clock::now();
   while (stopped < workers) {
     int flag = 0;
     MPI_Status st;
@@ -92,22 +91,15 @@ void dispatcher(const Plan& plan, const std::filesystem::path& dir, const Campai
     const std::string text = recv_text(st);
     if (st.MPI_TAG == kFailed)
       throw std::runtime_error(fmt::format("rank {}: {}", st.MPI_SOURCE, text));
-    if (!text.empty()) {
-      JobResult r = from_record(nlohmann::json::parse(text));
-      folder.write(r);
-      ++done;
-      if (opt.progress)
-        opt.progress(progress_of(
-            done, total, resumed,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
-      io::checkpoint("job");
-    }
+    if (!text.empty())
+      jobs.record(from_record(OwnJson(text, fmt::format("the record rank {} sent", st.MPI_SOURCE),
+                                      "a job record as iwdsim campaign's ranks send it")));
     long long job = -1;
     if (next < todo.size()) job = static_cast<long long>(todo[next++]);
     if (job < 0) ++stopped;
     MPI_Send(&job, 1, MPI_LONG_LONG, st.MPI_SOURCE, kJob, MPI_COMM_WORLD);
   }
-  if (!opt.shard) write_outputs(plan, {dir}, dir);
+  jobs.finish(plan);
 }
 
 }  // namespace

@@ -76,6 +76,16 @@ struct KeySource {
   int line = 0;          ///< its line in the plan
 };
 
+/// A scenario key that the campaign sets in every job itself (docs/campaigns.md §2): why, and
+/// what to write instead; `why` empty when the plan may set the key.
+struct OwnedKey {
+  std::string why, instead;
+};
+/// Whether `key` (or the mapping it is in) is set by the campaign in every job: route.seed
+/// (seeds:), with `roads_given` route.road (roads:), and in a design (`in_design`)
+/// output.rate_hz. A design key or `set:` key the campaign overrides is refused at its line.
+OwnedKey campaign_sets_key(const std::string& key, bool roads_given, bool in_design);
+
 /// Whether `k` is a dotted scenario key path (letters, digits, '_' and single '.' between).
 bool is_key_path(const std::string& k);
 
@@ -90,16 +100,34 @@ std::vector<KeySource> read_plan_routes(io::MapReader& m, const io::YamlFile& do
 void relocate_problems(const io::InputError& e, const io::MapReader& m,
                        const std::vector<KeySource>& sources, io::Diagnostics& out);
 
-/// Loads the scenario of every design point of `p` (with its first road and seed) and of every
-/// road (with its first point) once, so that a key the scenario does not have, or a value out
-/// of its range, is told at the plan's line (relocate_problems) before any job runs. Sets
-/// p.handling_maps and p.hash (SHA-256 of `file`'s bytes and of the resolved base scenario).
-/// `m` is the plan's top-level mapping; `point_sources[k]`, when given, are looked up before
-/// `sources` for design point k (a sizing plan tells a grid point's problem at its bound).
-/// Throws io::InputError with every problem found.
+/// The scenarios a plan's check loads: (design point, road) pairs, and, for a grid, which of
+/// them vary each group of related keys (indices into `cases`).
+struct CheckCases {
+  std::vector<std::pair<std::size_t, std::size_t>> cases;
+  std::vector<std::vector<std::size_t>> groups;
+};
+
+/// Loads the scenario of every (design point, road) of `cases.cases` (when empty: every design
+/// point with the first road, every road with the first point), with the first seed, once, so
+/// that a key the scenario does not have, or a value out of its range, is told at the plan's line
+/// (relocate_problems) before any job runs; SIGINT and SIGTERM end it at once (io::Interrupted).
+/// Sets p.handling_maps (with `cases.groups`: the product over the groups of the distinct
+/// vehicles each group's cases make, the groups' keys being independent) and p.hash (SHA-256 of
+/// `file`'s bytes and of the resolved base scenario). `m` is the plan's top-level mapping;
+/// `point_sources[k]`, when given, are looked up before `sources` for design point k (a sizing
+/// plan tells a grid point's problem at its bound). Throws io::InputError with every problem.
 void check_plan(Plan& p, const std::filesystem::path& file, const io::MapReader& m,
                 const std::vector<KeySource>& sources,
-                const std::vector<std::vector<KeySource>>& point_sources = {});
+                const std::vector<std::vector<KeySource>>& point_sources = {},
+                CheckCases cases = {});
+
+/// The cases that check a grid (docs/campaigns.md §1): for each group of related keys (keys of
+/// one mapping, a section's own keys with its mappings', the solver with the stop and output
+/// rules; route keys with the roads), every combination of its values, the other keys at their
+/// first value. `keys` in grid order with `counts` values each; `roads` of the plan (0: none
+/// given). A grid of k independent keys of n values each costs about k·n loads, not n^k.
+CheckCases grid_check_cases(const std::vector<std::string>& keys,
+                            const std::vector<std::size_t>& counts, std::size_t roads);
 
 /// Latin-hypercube sample (McKay, Beckman and Conover 1979): `n` points over the variables,
 /// each variable's range cut into n equal strata, one point per stratum, at a uniform position

@@ -87,6 +87,14 @@ int do_campaign(const CampaignArgs& a) {
            "a build with IWDSIM_MPI=ON under mpirun, or -j N threads, or --shard I/N"});
     throw io::InputError(d);
   }
+  if (a.keep_runs && campaign::mpi_size() > 1) {
+    // The ranks may run on other machines: their runs' folders would be written there.
+    io::Diagnostics d;
+    d.add({"command line", "--keep-runs", 0,
+           fmt::format("--keep-runs under MPI ({} ranks)", campaign::mpi_size()),
+           "--keep-runs with threads (-j N, no mpirun) or with --shard I/N on each machine"});
+    throw io::InputError(d);
+  }
   campaign::CampaignOptions opt;
   if (a.shard) opt.shard = parse_shard(*a.shard);
   opt.threads = a.threads > 0 ? a.threads
