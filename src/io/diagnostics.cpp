@@ -6,6 +6,7 @@ namespace iwdsim::io {
 std::string Diagnostic::to_string() const {
   std::string s = "error: " + file;
   if (line > 0) s += ":" + std::to_string(line);
+  if (line > 0 && column > 0) s += ":" + std::to_string(column);
   s += ": ";
   if (!key_path.empty()) s += key_path + ": ";
   s += "found " + found;
@@ -51,6 +52,7 @@ void Diagnostics::add(Diagnostic d) {
       if (!(at_or_below(k, path) || (d.line == 0 && at_or_below(path, k)))) continue;
       d.file = "--set " + path + "=" + value;
       d.line = 0;
+      d.column = 0;
       if (k == path) d.key_path.clear();
       break;
     }

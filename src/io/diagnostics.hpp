@@ -16,7 +16,8 @@ struct Diagnostic {
   int line = 0;          ///< 1-based line, 0 when unknown
   std::string found;     ///< what was found
   std::string allowed;   ///< what is allowed
-  /// "error: FILE:LINE: KEY: found FOUND; allowed ALLOWED"
+  int column = 0;        ///< 1-based column of `line`, 0 when unknown (told only with a line)
+  /// "error: FILE:LINE: KEY: found FOUND; allowed ALLOWED" ("FILE:LINE:COLUMN:" with a column)
   std::string to_string() const;
 };
 
