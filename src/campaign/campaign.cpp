@@ -32,7 +32,7 @@ namespace {
 
 constexpr const char* kStateFile = "campaign-state.json";
 constexpr const char* kStateFormat = "iwdsim-campaign-state";
-constexpr const char* kStateIs = "the campaign-state.json iwdsim campaign writes";
+constexpr const char* kStateIs = "a campaign-state.json written by iwdsim campaign";
 /// The largest shard count (--shard I/N).
 constexpr std::uint64_t kMaxShards = 100000;
 /// The files a campaign (or a merge) writes into its folder, besides rows/ and runs/.
@@ -65,25 +65,29 @@ struct State {
 };
 
 State read_state(const fs::path& dir) {
-  const OwnJson f(dir / kStateFile, kStateIs, 1u << 20);
-  const nlohmann::json& j = f.root();
-  if (const std::string format = f.string(j, "format", "format"); format != kStateFormat)
-    f.refuse("format", fmt::format("'{}', not {} (not a campaign's state)", format, kStateFormat));
-  if (const auto v = f.unsigned_integer(j, "format_version", "format_version", 1u << 30); v != 1)
-    f.refuse("format_version", fmt::format("{} (this iwdsim reads version 1)", v));
+  const io::JsonDocument doc = read_own_json(dir / kStateFile, kStateIs, "", 1u << 20);
+  const io::JsonValue j = doc.root();
+  const io::JsonValue format = j.member("format");
+  if (format.string() != kStateFormat)
+    format.refuse(format.describe(), std::string(kStateFormat) + ", a campaign's state");
+  const io::JsonValue version = j.member("format_version");
+  if (version.integer(0, 1 << 30) != 1)
+    version.refuse(version.describe(), "1, the version this iwdsim reads");
   State s;
-  s.plan = f.string(j, "plan", "plan");
-  if (s.plan.empty()) f.refuse("plan", "an empty path");
-  s.plan_hash = f.string(j, "plan_hash", "plan_hash");
-  s.build_id = f.string(j, "build_id", "build_id");
-  s.jobs = static_cast<std::size_t>(f.unsigned_integer(j, "jobs", "jobs", kMaxRecordJob + 1));
-  const nlohmann::json& sh = f.at(j, "shard", "shard");
-  if (!sh.is_null()) {
-    if (!sh.is_array() || sh.size() != 2)
-      f.refuse("shard", describe_json(sh) + ", not null or a list [I, N]");
-    const std::uint64_t n = f.unsigned_of(sh[1], "shard[1]", kMaxShards);
-    const std::uint64_t i = f.unsigned_of(sh[0], "shard[0]", n);
-    if (i < 1) f.refuse("shard[0]", "0 (shards count from 1)");
+  const io::JsonValue plan = j.member("plan");
+  s.plan = plan.string();
+  if (s.plan.empty()) plan.refuse("empty text", "the plan's path");
+  s.plan_hash = j.member("plan_hash").string();
+  s.build_id = j.member("build_id").string();
+  s.jobs = j.member("jobs").size(kMaxRecordJob + 1);
+  const io::JsonValue sh = j.member("shard");
+  if (!sh.json().is_null()) {
+    if (!sh.json().is_array() || sh.json().size() != 2)
+      sh.refuse(sh.describe(), "null, or a list [I, N] of shard I of N");
+    const std::vector<io::JsonValue> in = sh.array(2, 2);
+    const std::size_t n = in[1].size(kMaxShards);
+    const std::size_t i = in[0].size(n);
+    if (i < 1) in[0].refuse(in[0].describe(), "a shard number from 1 to N");
     s.shard = Shard{static_cast<int>(i), static_cast<int>(n)};
   }
   return s;
@@ -366,8 +370,9 @@ JobResult read_record(const std::vector<fs::path>& dirs, std::size_t k) {
   for (const fs::path& d : dirs) {
     const fs::path f = d / "rows" / record_name(k);
     if (not_regular(f) == "absent") continue;
-    const JobResult r = from_record(OwnJson(
-        f, "the record iwdsim campaign wrote; remove it to run the job again", kMaxRecordBytes));
+    const io::JsonDocument doc = read_own_json(f, "a job record written by iwdsim campaign",
+                                               "remove it to run the job again", kMaxRecordBytes);
+    const JobResult r = from_record(doc.root());
     if (r.index != k)
       refuse(f, fmt::format("job: {} (the record of another job, in job {}'s place)", r.index, k),
              "the record iwdsim campaign wrote; remove it to run the job again");
@@ -506,15 +511,17 @@ std::string why_not_merge_folder(const fs::path& out, const Plan& plan) {
                        foreign.size() > 1 ? fmt::format(" and {} more", foreign.size() - 1) : "");
   if (!has_json)
     return fs::is_empty(out, ec) ? "" : "a folder without the campaign.json of a merge";
-  const OwnJson j(out / "campaign.json", "the campaign.json iwdsim campaign merge writes",
-                  1u << 30);
-  if (j.string(j.root(), "format", "format") != "iwdsim-campaign")
+  const io::JsonDocument doc =
+      read_own_json(out / "campaign.json", "a campaign.json written by iwdsim campaign merge",
+                    "name a new folder with -o", 256u << 20);
+  const io::JsonValue j = doc.root();
+  if (j.member("format").string() != "iwdsim-campaign")
     return "a campaign.json that is not iwdsim campaign's";
-  if (j.string(j.root(), "plan_hash", "plan_hash") != plan.hash)
+  if (const std::string hash = j.member("plan_hash").string(); hash != plan.hash)
     return fmt::format(
         "the merge of another plan, or of this plan before it changed (plan hash "
         "{}, the shards' {})",
-        j.string(j.root(), "plan_hash", "plan_hash").substr(0, 12), plan.hash.substr(0, 12));
+        hash.substr(0, 12), plan.hash.substr(0, 12));
   return "";
 }
 

@@ -195,38 +195,30 @@ nlohmann::json to_record(const JobResult& r) {
             {"seconds", h.seconds}}}};
 }
 
-JobResult from_record(const OwnJson& f) {
-  const nlohmann::json& j = f.root();
+JobResult from_record(const io::JsonValue& j) {
   JobResult r;
-  r.index = static_cast<std::size_t>(f.unsigned_integer(j, "job", "job", kMaxRecordJob));
-  const nlohmann::json& fig = f.at(j, "figures", "figures");
-  if (!fig.is_array() || fig.size() != figure_defs().size())
-    f.refuse("figures", fmt::format("{} (not a list of {} figures)", describe_json(fig),
-                                    figure_defs().size()));
-  for (std::size_t i = 0; i < fig.size(); ++i)
-    r.figures.push_back(f.number_of(fig[i], fmt::format("figures[{}]", i), true));
-  r.stop_reason = f.string(j, "stop_reason", "stop_reason");
-  if (r.stop_reason.empty()) f.refuse("stop_reason", "an empty string");
-  r.failure = f.string(j, "failure", "failure");
-  r.wall_s = f.number(j, "wall_s", "wall_s");
-  const nlohmann::json& h = f.at(j, "histogram", "histogram");
-  r.histogram.speed_max_radps = f.number(h, "histogram.speed_max_radps", "speed_max_radps");
-  r.histogram.torque_max_nm = f.number(h, "histogram.torque_max_nm", "torque_max_nm");
-  const auto bins = [&](const char* key) {
-    return static_cast<int>(f.unsigned_integer(h, std::string("histogram.") + key, key, 100000));
-  };
-  r.histogram.speed_bins = bins("speed_bins");
-  r.histogram.torque_bins = bins("torque_bins");
-  const nlohmann::json& sec = f.at(h, "histogram.seconds", "seconds");
+  r.index = j.member("job").size(kMaxRecordJob);
+  const io::JsonValue fig = j.member("figures");
+  r.figures = fig.numbers(true);
+  if (r.figures.size() != figure_defs().size())
+    fig.refuse(fig.describe(), fmt::format("a list of {} figures", figure_defs().size()));
+  const io::JsonValue stop = j.member("stop_reason");
+  r.stop_reason = stop.string();
+  if (r.stop_reason.empty()) stop.refuse("empty text", "the reason the job's run stopped");
+  r.failure = j.member("failure").string();
+  r.wall_s = j.member("wall_s").number();
+  const io::JsonValue h = j.member("histogram");
+  r.histogram.speed_max_radps = h.member("speed_max_radps").number();
+  r.histogram.torque_max_nm = h.member("torque_max_nm").number();
+  r.histogram.speed_bins = static_cast<int>(h.member("speed_bins").size(100000));
+  r.histogram.torque_bins = static_cast<int>(h.member("torque_bins").size(100000));
+  const io::JsonValue sec = h.member("seconds");
+  r.histogram.seconds = sec.numbers();
   const std::size_t cells = static_cast<std::size_t>(r.histogram.speed_bins) *
                             static_cast<std::size_t>(r.histogram.torque_bins);
-  if (!sec.is_array() || sec.size() != cells)
-    f.refuse("histogram.seconds",
-             fmt::format("{} (not a list of speed_bins × torque_bins = {} numbers)",
-                         describe_json(sec), cells));
-  r.histogram.seconds.reserve(cells);
-  for (std::size_t i = 0; i < sec.size(); ++i)
-    r.histogram.seconds.push_back(f.number_of(sec[i], fmt::format("histogram.seconds[{}]", i)));
+  if (r.histogram.seconds.size() != cells)
+    sec.refuse(sec.describe(),
+               fmt::format("a list of speed_bins × torque_bins = {} numbers", cells));
   return r;
 }
 

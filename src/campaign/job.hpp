@@ -50,7 +50,7 @@ std::string csv_row(const Plan& plan, const JobResult& r);
 /// A job's record in the campaign folder (rows/NNNNNNN.json) and back. from_record checks every
 /// key (io::InputError naming the file and key of a damaged or foreign record).
 nlohmann::json to_record(const JobResult& r);
-JobResult from_record(const OwnJson& record);
+JobResult from_record(const io::JsonValue& record);
 
 /// The largest job number a record may hold (a plan has at most 10^6 jobs).
 inline constexpr std::uint64_t kMaxRecordJob = 999999;

@@ -92,8 +92,10 @@ void dispatcher(const Plan& plan, const std::filesystem::path& dir, const Campai
     if (st.MPI_TAG == kFailed)
       throw std::runtime_error(fmt::format("rank {}: {}", st.MPI_SOURCE, text));
     if (!text.empty())
-      jobs.record(from_record(OwnJson(text, fmt::format("the record rank {} sent", st.MPI_SOURCE),
-                                      "a job record as iwdsim campaign's ranks send it")));
+      jobs.record(from_record(
+          io::parse_json_text(text, {fmt::format("the record rank {} sent", st.MPI_SOURCE),
+                                     "a job record as iwdsim campaign's ranks send it", ""})
+              .root()));
     long long job = -1;
     if (next < todo.size()) job = static_cast<long long>(todo[next++]);
     if (job < 0) ++stopped;

@@ -131,20 +131,22 @@ std::vector<Damage> state_damages() {
                  },
                  "campaign-state.json: " + key + ": found "});
   }
-  v.push_back({"shard of one element",
-               [](const fs::path& f) {
-                 auto j = nlohmann::json::parse(read_text(f));
-                 j["shard"] = {1};
-                 write_text(f, j.dump(2));
-               },
-               "campaign-state.json: shard: found a list of 1, not null or a list [I, N]"});
-  v.push_back({"shard 0 of 3",
-               [](const fs::path& f) {
-                 auto j = nlohmann::json::parse(read_text(f));
-                 j["shard"] = {0, 3};
-                 write_text(f, j.dump(2));
-               },
-               "campaign-state.json: shard[0]: found 0 (shards count from 1)"});
+  v.push_back(
+      {"shard of one element",
+       [](const fs::path& f) {
+         auto j = nlohmann::json::parse(read_text(f));
+         j["shard"] = {1};
+         write_text(f, j.dump(2));
+       },
+       "campaign-state.json: shard: found a list of 1 item; allowed null, or a list [I, N]"});
+  v.push_back(
+      {"shard 0 of 3",
+       [](const fs::path& f) {
+         auto j = nlohmann::json::parse(read_text(f));
+         j["shard"] = {0, 3};
+         write_text(f, j.dump(2));
+       },
+       "campaign-state.json: shard[0]: found a number (0); allowed a shard number from 1 to N"});
   v.push_back({"truncated",
                [](const fs::path& f) {
                  const std::string t = read_text(f);
@@ -152,9 +154,9 @@ std::vector<Damage> state_damages() {
                },
                "campaign-state.json:"});
   v.push_back({"empty", [](const fs::path& f) { write_text(f, ""); },
-               "campaign-state.json:1: found an empty file"});
+               "campaign-state.json:1:1: found malformed JSON (it ends too early)"});
   v.push_back({"a list", [](const fs::path& f) { write_text(f, "[1, 2]\n"); },
-               "campaign-state.json: found a list of 2, not a JSON object"});
+               "campaign-state.json: found a list of 2 items; allowed a campaign-state.json"});
   v.push_back({"a folder",
                [](const fs::path& f) {
                  fs::remove(f);
@@ -206,9 +208,10 @@ TEST(CampaignFaults, DamagedRecordIsRefusedThenRunAgainWhenRemoved) {
       {"truncated",
        [](const fs::path& f) {
          const std::string t = read_text(f);
-         write_text(f, t.substr(0, t.size() / 3));
+         write_text(f, t.substr(0, 40));
        },
-       "rows/0000001.json:1: found malformed JSON"},
+       "rows/0000001.json:1:41: found malformed JSON (it ends too early); allowed a job record "
+       "written by iwdsim campaign; hint: remove it to run the job again"},
       {"no figures",
        [](const fs::path& f) {
          auto j = nlohmann::json::parse(read_text(f));
@@ -222,7 +225,7 @@ TEST(CampaignFaults, DamagedRecordIsRefusedThenRunAgainWhenRemoved) {
          j["figures"][2] = "fast";
          write_text(f, j.dump());
        },
-       "rows/0000001.json: figures[2]: found the string 'fast', not a number"},
+       "rows/0000001.json: figures[2]: found text ('fast'); allowed a number or null"},
       {"the histogram one cell short",
        [](const fs::path& f) {
          auto j = nlohmann::json::parse(read_text(f));

@@ -1532,3 +1532,289 @@ cases:
   same_errors: false
   files: [{ path: vehicles/bolt-2017.yaml, replace: [["efficiency: [0.84, 0.86, ", "efficiency: [0.86, "]] }]
   expect: ["bolt-2017.yaml:39: ", "motor.loss.efficiency_map: found 10 efficiency values for 11 power fractions; allowed >= 2 power fractions and one efficiency per power fraction"]
+
+# ---------------------------------------------------------------------------------------------
+# campaign folders (docs/campaigns.md §3): damaged or foreign state files, resumed or merged; plans
+# that set a key every job overrides, or count past the cap
+
+- name: campaign_state_without_format
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: format: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_format_version
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: format_version: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_plan
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: plan: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_plan_hash
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: plan_hash: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_build_id
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: build_id: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_jobs
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "shard": null}' }
+  expect: ['error: camp/campaign-state.json: jobs: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_without_shard
+  class: nonsense
+  kind: cli
+  note: 'a damaged state file: every key is checked before any is used (a missing shard was a crash)'
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1}' }
+  expect: ['error: camp/campaign-state.json: shard: found no value (missing key); allowed a campaign-state.json written by iwdsim campaign']
+
+- name: campaign_state_format_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": 7, "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: format: found a number (7); allowed text']
+
+- name: campaign_state_format_version_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": "1", "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: format_version: found text (''1''); allowed an integer in [0, 1073741824]']
+
+- name: campaign_state_plan_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": [], "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: plan: found a list of 0 items; allowed text']
+
+- name: campaign_state_plan_hash_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": 12, "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: plan_hash: found a number (12); allowed text']
+
+- name: campaign_state_build_id_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": null, "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: build_id: found null; allowed text']
+
+- name: campaign_state_jobs_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": -1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: jobs: found a number (-1); allowed an integer in [0, 1000000]']
+
+- name: campaign_state_shard_of_wrong_type
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": "1/3"}' }
+  expect: ['error: camp/campaign-state.json: shard: found text (''1/3''); allowed null, or a list [I, N] of shard I of N']
+
+- name: campaign_state_truncated
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "pl' }
+  expect: ['error: camp/campaign-state.json:1:61: found malformed JSON (it ends too early)']
+
+- name: campaign_state_empty
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '' }
+  expect: ['error: camp/campaign-state.json:1:1: found malformed JSON (it ends too early)']
+
+- name: campaign_state_not_an_object
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '["iwdsim-campaign-state"]' }
+  expect: ['error: camp/campaign-state.json: found a list of 1 item; allowed a campaign-state.json']
+
+- name: campaign_state_of_another_program
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-result", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp/campaign-state.json: format: found text (''iwdsim-result''); allowed iwdsim-campaign-state, a campaign''s state']
+
+- name: campaign_state_of_another_plan
+  class: nonsense
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+  expect: ['error: camp: found a campaign started with another plan, or with scenario files that have changed since (plan hash 0, this plan''s ']
+
+- name: campaign_state_is_a_folder
+  class: limits
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, dir: true }
+  expect: ['error: camp/campaign-state.json: found a folder, not a regular file']
+
+- name: campaign_state_is_a_fifo
+  class: limits
+  kind: cli
+  note: 'a fifo blocked the command until SIGKILL'
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/campaign-state.json, fifo: true }
+  expect: ['error: camp/campaign-state.json: found a fifo (named pipe), not a regular file']
+
+- name: campaign_state_is_a_symlink
+  class: limits
+  kind: cli
+  command: campaign corpus/campaign.yaml -o camp
+  files:
+    - { path: camp/state-copy.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": null}' }
+    - { path: camp/campaign-state.json, symlink: state-copy.json }
+  expect: ['error: camp/campaign-state.json: found a symbolic link, not a regular file']
+
+- name: merge_shard_of_one_element
+  class: nonsense
+  kind: cli
+  note: 'merge read past the end of a one-element shard'
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": [1]}' }
+  expect: ['error: shard1/campaign-state.json: shard: found a list of 1 item; allowed null, or a list [I, N] of shard I of N']
+
+- name: merge_shard_beyond_its_count
+  class: nonsense
+  kind: cli
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": [4, 3]}' }
+  expect: ['error: shard1/campaign-state.json: shard[0]: found a number (4); allowed an integer in [0, 3]']
+
+- name: merge_shard_zero
+  class: nonsense
+  kind: cli
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": [0, 3]}' }
+  expect: ['error: shard1/campaign-state.json: shard[0]: found a number (0); allowed a shard number from 1 to N']
+
+- name: merge_shard_count_text
+  class: nonsense
+  kind: cli
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/campaign-state.json, text: '{"format": "iwdsim-campaign-state", "format_version": 1, "plan": "{work}/corpus/campaign.yaml", "plan_hash": "0", "build_id": "0", "jobs": 1, "shard": [1, "three"]}' }
+  expect: ['error: shard1/campaign-state.json: shard[1]: found text (''three''); allowed an integer in [0, 100000]']
+
+- name: merge_state_is_a_fifo
+  class: limits
+  kind: cli
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/campaign-state.json, fifo: true }
+  expect: ['error: shard1/campaign-state.json: found a fifo (named pipe), not a regular file']
+
+- name: merge_of_a_folder_without_state
+  class: nonsense
+  kind: cli
+  command: campaign merge shard1 -o merged
+  files:
+    - { path: shard1/notes.txt, text: mine }
+  expect: ['error: shard1: found a folder that iwdsim campaign did not start (no campaign-state.json)']
+
+- name: plan_roads_and_a_grid_over_route_road
+  class: located
+  kind: cli
+  note: 'every job ran the grid''s road while its row was labelled with the roads: name'
+  command: campaign corpus/p.yaml -o camp
+  check: corpus/p.yaml
+  files:
+    - { path: corpus/p.yaml, text: "scenario: ../scenarios/paper-8x8-soil.yaml\nseeds: 1\nroads: [gravel, soil-compacted]\ndesign:\n  grid:\n    route.road: [gravel, soil-compacted]\n" }
+  expect: ['error: corpus/p.yaml:6: design.grid.route.road: found a key the campaign sets itself (every job''s route.road is its road from roads:); allowed the roads in roads:, or a design over route.road without roads:']
+
+- name: plan_grid_over_route_seed
+  class: located
+  kind: cli
+  command: campaign corpus/p.yaml -o camp
+  check: corpus/p.yaml
+  files:
+    - { path: corpus/p.yaml, text: "scenario: ../scenarios/paper-8x8-soil.yaml\nseeds: 1..2\ndesign:\n  grid:\n    route.seed: [5, 6]\n" }
+  expect: ['error: corpus/p.yaml:5: design.grid.route.seed: found a key the campaign sets itself (every job''s route.seed is its seed from seeds:); allowed the routes'' seeds in seeds:']
+
+- name: plan_grid_over_output_rate
+  class: located
+  kind: cli
+  command: campaign corpus/p.yaml -o camp
+  check: corpus/p.yaml
+  files:
+    - { path: corpus/p.yaml, text: "scenario: ../scenarios/paper-8x8-soil.yaml\nseeds: 1\ndesign:\n  grid:\n    output.rate_hz: [10, 20]\n" }
+  expect: ['error: corpus/p.yaml:5: design.grid.output.rate_hz: found a key the campaign sets itself (every job runs with output.rate_hz 0 (no time series))']
+
+- name: plan_set_route_seed
+  class: located
+  kind: cli
+  command: campaign corpus/p.yaml -o camp
+  check: corpus/p.yaml
+  files:
+    - { path: corpus/p.yaml, text: "scenario: ../scenarios/paper-8x8-soil.yaml\nseeds: 1\nset: { route.seed: 3 }\n" }
+  expect: ['error: corpus/p.yaml:3: set.route.seed: found ''3'', a key the campaign sets itself']
+
+- name: plan_grid_of_2_to_the_64_points
+  class: located
+  kind: cli
+  note: 'the count wrapped round to 0 jobs: check said ok, campaign wrote empty results and refused its own folder'
+  command: campaign corpus/p.yaml -o camp
+  check: corpus/p.yaml
+  files:
+    - { path: corpus/p.yaml, text: "scenario: ../scenarios/paper-8x8-soil.yaml\nseeds: 1\ndesign:\n  grid:\n    vehicle.k0: [1, 2]\n    vehicle.k1: [1, 2]\n    vehicle.k2: [1, 2]\n    vehicle.k3: [1, 2]\n    vehicle.k4: [1, 2]\n    vehicle.k5: [1, 2]\n    vehicle.k6: [1, 2]\n    vehicle.k7: [1, 2]\n    vehicle.k8: [1, 2]\n    vehicle.k9: [1, 2]\n    vehicle.k10: [1, 2]\n    vehicle.k11: [1, 2]\n    vehicle.k12: [1, 2]\n    vehicle.k13: [1, 2]\n    vehicle.k14: [1, 2]\n    vehicle.k15: [1, 2]\n    vehicle.k16: [1, 2]\n    vehicle.k17: [1, 2]\n    vehicle.k18: [1, 2]\n    vehicle.k19: [1, 2]\n    vehicle.k20: [1, 2]\n    vehicle.k21: [1, 2]\n    vehicle.k22: [1, 2]\n    vehicle.k23: [1, 2]\n    vehicle.k24: [1, 2]\n    vehicle.k25: [1, 2]\n    vehicle.k26: [1, 2]\n    vehicle.k27: [1, 2]\n    vehicle.k28: [1, 2]\n    vehicle.k29: [1, 2]\n    vehicle.k30: [1, 2]\n    vehicle.k31: [1, 2]\n    vehicle.k32: [1, 2]\n    vehicle.k33: [1, 2]\n    vehicle.k34: [1, 2]\n    vehicle.k35: [1, 2]\n    vehicle.k36: [1, 2]\n    vehicle.k37: [1, 2]\n    vehicle.k38: [1, 2]\n    vehicle.k39: [1, 2]\n    vehicle.k40: [1, 2]\n    vehicle.k41: [1, 2]\n    vehicle.k42: [1, 2]\n    vehicle.k43: [1, 2]\n    vehicle.k44: [1, 2]\n    vehicle.k45: [1, 2]\n    vehicle.k46: [1, 2]\n    vehicle.k47: [1, 2]\n    vehicle.k48: [1, 2]\n    vehicle.k49: [1, 2]\n    vehicle.k50: [1, 2]\n    vehicle.k51: [1, 2]\n    vehicle.k52: [1, 2]\n    vehicle.k53: [1, 2]\n    vehicle.k54: [1, 2]\n    vehicle.k55: [1, 2]\n    vehicle.k56: [1, 2]\n    vehicle.k57: [1, 2]\n    vehicle.k58: [1, 2]\n    vehicle.k59: [1, 2]\n    vehicle.k60: [1, 2]\n    vehicle.k61: [1, 2]\n    vehicle.k62: [1, 2]\n    vehicle.k63: [1, 2]\n" }
+  expect: ['error: corpus/p.yaml:5: design.grid: found 1.845e+19 design points (the product of the numbers of values of 64 keys); allowed at most 1000000 design points']
+
+- name: campaign_folder_below_a_file
+  class: output
+  kind: cli
+  note: 'an unwritable campaign folder was a raw filesystem error and exit status 1'
+  command: campaign corpus/campaign.yaml -o corpus/truck.yaml/camp
+  expect: ['corpus/truck.yaml/camp']
