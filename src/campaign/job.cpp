@@ -195,27 +195,31 @@ nlohmann::json to_record(const JobResult& r) {
             {"seconds", h.seconds}}}};
 }
 
-JobResult from_record(const nlohmann::json& j) {
-  try {
-    JobResult r;
-    r.index = j.at("job").get<std::size_t>();
-    for (const auto& x : j.at("figures")) r.figures.push_back(x.is_null() ? kNaN : x.get<double>());
-    if (r.figures.size() != figure_defs().size())
-      throw std::runtime_error(
-          fmt::format("{} figures, not {}", r.figures.size(), figure_defs().size()));
-    r.stop_reason = j.at("stop_reason").get<std::string>();
-    r.failure = j.at("failure").get<std::string>();
-    r.wall_s = j.at("wall_s").get<double>();
-    const auto& h = j.at("histogram");
-    r.histogram.speed_max_radps = h.at("speed_max_radps").get<double>();
-    r.histogram.torque_max_nm = h.at("torque_max_nm").get<double>();
-    r.histogram.speed_bins = h.at("speed_bins").get<int>();
-    r.histogram.torque_bins = h.at("torque_bins").get<int>();
-    r.histogram.seconds = h.at("seconds").get<std::vector<double>>();
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(e.what());
-  }
+JobResult from_record(const io::JsonValue& j) {
+  JobResult r;
+  r.index = j.member("job").size(kMaxRecordJob);
+  const io::JsonValue fig = j.member("figures");
+  r.figures = fig.numbers(true);
+  if (r.figures.size() != figure_defs().size())
+    fig.refuse(fig.describe(), fmt::format("a list of {} figures", figure_defs().size()));
+  const io::JsonValue stop = j.member("stop_reason");
+  r.stop_reason = stop.string();
+  if (r.stop_reason.empty()) stop.refuse("empty text", "the reason the job's run stopped");
+  r.failure = j.member("failure").string();
+  r.wall_s = j.member("wall_s").number();
+  const io::JsonValue h = j.member("histogram");
+  r.histogram.speed_max_radps = h.member("speed_max_radps").number();
+  r.histogram.torque_max_nm = h.member("torque_max_nm").number();
+  r.histogram.speed_bins = static_cast<int>(h.member("speed_bins").size(100000));
+  r.histogram.torque_bins = static_cast<int>(h.member("torque_bins").size(100000));
+  const io::JsonValue sec = h.member("seconds");
+  r.histogram.seconds = sec.numbers();
+  const std::size_t cells = static_cast<std::size_t>(r.histogram.speed_bins) *
+                            static_cast<std::size_t>(r.histogram.torque_bins);
+  if (r.histogram.seconds.size() != cells)
+    sec.refuse(sec.describe(),
+               fmt::format("a list of speed_bins × torque_bins = {} numbers", cells));
+  return r;
 }
 
 }  // namespace iwdsim::campaign
