@@ -1,10 +1,13 @@
 // Traction battery (docs/model.md §8): terminal power to the power drawn from storage, with a
-// round-trip efficiency or an internal resistance behind an open-circuit voltage.
+// round-trip efficiency or an internal resistance behind an open-circuit voltage; the limits of
+// the terminal power over a frame, which keep the state of charge within its bounds.
 #pragma once
 
 #include "core/vehicle_params.hpp"
 
 namespace iwdsim::core {
+
+class StateView;
 
 /// One operating point of the battery.
 struct BatteryPower {
@@ -15,6 +18,10 @@ struct BatteryPower {
 /// Open-circuit voltage at state of charge `soc` [V]: the table, linear, clamped at its ends.
 double battery_ocv_v(const BatteryDef& b, double soc);
 
+/// Lowest open-circuit voltage over the states of charge [soc_lo, soc_hi] [V] (a piecewise-linear
+/// table has it at an end or at a table point inside).
+double battery_ocv_min_v(const BatteryDef& b, double soc_lo, double soc_hi);
+
 /// Storage power for terminal power `terminal_w` (> 0 discharging) at state of charge `soc`:
 /// round trip: P_i = P_t/√η_rt discharging, P_t·√η_rt charging; internal resistance: the current
 /// I = (V − √(V² − 4 R P_t)) / (2 R) of the open-circuit voltage V, P_i = V I, loss I² R.
@@ -24,5 +31,24 @@ BatteryPower battery_power(const BatteryDef& b, double terminal_w, double soc);
 inline double battery_soc_rate_per_s(const BatteryDef& b, double internal_w) {
   return -internal_w / b.capacity_j;
 }
+
+/// The terminal power allowed over one frame [W] (docs/model.md §8, "Power limits").
+struct BatteryLimits {
+  double discharge_w = 0.0;  ///< most terminal power drawn (motors + auxiliary)
+  double charge_w = 0.0;     ///< most terminal power fed back (regeneration), >= 0
+};
+
+/// The limits of a frame of `frame_s` that starts at state of charge `soc`: drawn, the discharge
+/// limit, and no more than makes the storage give, over the whole frame, the charge it holds above
+/// soc_min (at the lowest open-circuit voltage on the way down); fed back, the charge limit, 0 at
+/// or above soc_max, and no more than fills the storage to a state of charge of 1 over the frame
+/// (charging, |P_i| <= |P_t| in both loss models). Holding the terminal power within them keeps
+/// the state of charge in [soc_min, 1] over the frame.
+BatteryLimits battery_frame_limits(const BatteryDef& b, double soc, double frame_s);
+
+/// Terminal power the battery must give even when every motor torque is 0 [W]: the auxiliary
+/// load and the motors' losses at zero torque at the wheel speeds of `y` (the vehicle's
+/// battery power limits cannot scale them away).
+double battery_idle_demand_w(const VehicleDef& v, const StateView& y);
 
 }  // namespace iwdsim::core

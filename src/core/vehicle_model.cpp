@@ -143,9 +143,11 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
     fi.radiator_eps_cmin_wpk = radiator_eps_cmin_wpk(def_.cooling, def_.aero.air_density_kgpm3,
                                                      y[kVx], cooling_.mdot_c_wpk);
   fi.distance_sign = y[kVx] < 0.0 ? -1.0 : 1.0;
-  if (layout_.battery >= 0)
-    fi.battery_charge_limit_w =
-        y[layout_.battery + kSoc] < def_.battery.soc_max ? def_.battery.max_charge_power_w : 0.0;
+  if (layout_.battery >= 0) {
+    const BatteryLimits l = battery_frame_limits(def_.battery, y[layout_.battery + kSoc], frame_s);
+    fi.battery_charge_limit_w = l.charge_w;
+    fi.battery_discharge_limit_w = l.discharge_w;
+  }
   // The road under every wheel for as far as the vehicle can go in this frame.
   const double v = std::hypot(y[kVx], y[kVy]);
   double x_lo = 0.0, x_hi = 0.0;
@@ -241,7 +243,7 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
       return p;
     };
     const double p_full = terminal_w(1.0);
-    const double hi = b.max_discharge_power_w, lo = -fi.battery_charge_limit_w;
+    const double hi = fi.battery_discharge_limit_w, lo = -fi.battery_charge_limit_w;
     if (p_full > hi || p_full < lo) {
       // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the
       // last k inside the limit.

@@ -97,9 +97,13 @@ struct FrameInputs {
   /// Direction along the route, held over the frame: −1 when vx < 0 at the frame start, else +1
   /// (ṡ = distance_sign · |v|, docs/model.md §1).
   double distance_sign = 1.0;
-  /// Terminal power the battery may take back over the frame [W]: its charge limit, or 0 once
-  /// the state of charge at the frame start is at soc_max (docs/model.md §8).
+  /// Terminal power the battery may take back over the frame [W]: its charge limit, 0 once the
+  /// state of charge at the frame start is at soc_max, less where the room left to a state of
+  /// charge of 1 is less (core::battery_frame_limits, docs/model.md §8).
   double battery_charge_limit_w = 0.0;
+  /// Terminal power the battery may give over the frame [W]: its discharge limit, less where the
+  /// charge left above soc_min is less (core::battery_frame_limits).
+  double battery_discharge_limit_w = 0.0;
 };
 
 /// Per-wheel quantities of one evaluation, for recording (not needed to step).

@@ -328,9 +328,9 @@ const ParamTable<BatteryDef>& battery_params() {
   using D = BatteryDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "capacity_kwh", .unit = "kWh", .member = &D::capacity_j, .range = Range::positive(),
-       .doc = "usable energy from state of charge 0 to 1", .required = true, .scale = kFromKwh,
-       .when = battery_present},
+      {.key = "capacity_kwh", .unit = "kWh", .member = &D::capacity_j,
+       .range = Range::closed(1e-3, 1e5), .doc = "usable energy from state of charge 0 to 1",
+       .required = true, .scale = kFromKwh, .when = battery_present},
       {.key = "soc_initial", .unit = "-", .member = &D::soc_initial, .range = Range::closed(0, 1),
        .doc = "state of charge at the start, in (soc_min, soc_max]", .when = battery_present},
       {.key = "soc_min", .unit = "-", .member = &D::soc_min, .range = Range::closed(0, 1),
@@ -338,24 +338,28 @@ const ParamTable<BatteryDef>& battery_params() {
       {.key = "soc_max", .unit = "-", .member = &D::soc_max, .range = Range::closed(0, 1),
        .doc = "no charging (regeneration) at or above it", .when = battery_present},
       {.key = "max_discharge_power_kw", .unit = "kW", .member = &D::max_discharge_power_w,
-       .range = Range::positive(), .doc = "limit of the terminal power drawn (motors + auxiliary)",
+       .range = Range::open_closed(0, 1e5),
+       .doc = "limit of the terminal power drawn (motors + auxiliary)",
        .required = true, .scale = kFromKilo, .when = battery_present},
       {.key = "max_charge_power_kw", .unit = "kW", .member = &D::max_charge_power_w,
-       .range = Range::non_negative(), .doc = "limit of the terminal power fed back (regeneration)",
+       .range = Range::closed(0, 1e5), .doc = "limit of the terminal power fed back (regeneration)",
        .required = true, .scale = kFromKilo, .when = battery_present},
       {.key = "round_trip_efficiency", .unit = "-", .member = &D::round_trip_efficiency,
        .range = Range::open_closed(0, 1), .doc = "η_rt, applied as √η_rt each way",
        .when = battery_round_trip},
       {.key = "internal_resistance_ohm", .unit = "Ω", .member = &D::internal_resistance_ohm,
-       .range = Range::positive(), .doc = "R_int", .required = true, .when = battery_resistance},
+       .range = Range::open_closed(0, 10), .doc = "R_int", .required = true,
+       .when = battery_resistance},
       {.key = "ocv.soc", .unit = "-", .member = &D::ocv_soc, .range = Range::closed(0, 1),
        .doc = "open-circuit voltage table: states of charge, strictly increasing",
        .required = true, .when = battery_resistance},
-      {.key = "ocv.voltage_v", .unit = "V", .member = &D::ocv_v, .range = Range::positive(),
+      {.key = "ocv.voltage_v", .unit = "V", .member = &D::ocv_v,
+       .range = Range::open_closed(0, 2000),
        .doc = "open-circuit voltage at each state of charge", .required = true,
        .when = battery_resistance},
       {.key = "auxiliary_power_kw", .unit = "kW", .member = &D::auxiliary_power_w,
-       .range = Range::non_negative(), .doc = "constant auxiliary load on the battery",
+       .range = Range::closed(0, 1e5),
+       .doc = "constant auxiliary load on the battery, below max_discharge_power_kw",
        .scale = kFromKilo, .when = battery_present},
   };
   // clang-format on
@@ -513,6 +517,15 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
       p.push_back({"battery.soc_initial", format_number(b.soc_initial),
                    "a number in (" + format_number(b.soc_min) + ", " + format_number(b.soc_max) +
                        "]: above soc_min, at most soc_max"});
+    // The auxiliary load is drawn through the discharge limit, which the motor torques' factor
+    // cannot lower (docs/model.md §8).
+    if (!(b.auxiliary_power_w < b.max_discharge_power_w))
+      p.push_back({"battery.auxiliary_power_kw",
+                   format_number(b.auxiliary_power_w / 1e3) +
+                       " (not below battery.max_discharge_power_kw = " +
+                       format_number(b.max_discharge_power_w / 1e3) + ")",
+                   "a number < " + format_number(b.max_discharge_power_w / 1e3) +
+                       ": the auxiliary load is drawn through the discharge limit"});
     if (b.loss_model == BatteryDef::LossModel::kInternalResistance) {
       if (b.ocv_soc.size() < 2 || b.ocv_soc.size() != b.ocv_v.size()) {
         p.push_back({"battery.ocv",

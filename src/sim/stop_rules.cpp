@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/battery.hpp"
+
 namespace iwdsim::sim {
 
 std::optional<std::string> DistanceStop::check(const StopContext& c) {
@@ -83,15 +85,29 @@ double stop_distance_m(const Scenario& s) {
 }  // namespace
 
 double default_time_limit_s(const Scenario& s) {
-  return std::max(600.0, 10.0 * stop_distance_m(s));
+  return std::min(std::max(600.0, 10.0 * stop_distance_m(s)), kMaxRunTime_s);
 }
 
 std::optional<std::string> BatteryEmptyStop::check(const StopContext& c) {
+  const core::BatteryDef& b = vehicle_->battery;
   const double soc = c.state.battery_soc();
   lowest_ = std::min(lowest_, soc);
-  if (soc > soc_min_) return std::nullopt;
-  return fmt::format("{}: state of charge {:.4f} at or below battery.soc_min = {:g}", kReason, soc,
-                     soc_min_);
+  if (soc <= b.soc_min + kSocTolerance)
+    return fmt::format("{}: state of charge {:.4f} at or below battery.soc_min = {:g}", kReason,
+                       soc, b.soc_min);
+  const core::BatteryLimits next = core::battery_frame_limits(b, soc, frame_s_);
+  const double idle_w = core::battery_idle_demand_w(*vehicle_, c.state);
+  if (idle_w <= next.discharge_w) return std::nullopt;
+  if (next.discharge_w < b.max_discharge_power_w)
+    return fmt::format(
+        "{}: state of charge {:.6f}: the charge left above battery.soc_min = {:g} gives at most "
+        "{:.4g} kW over a frame, less than the auxiliary load and the motors' losses at zero "
+        "torque, {:.4g} kW",
+        kReason, soc, b.soc_min, next.discharge_w / 1e3, idle_w / 1e3);
+  return fmt::format(
+      "{}: the auxiliary load and the motors' losses at zero torque need {:.4g} kW, {:.3g} W "
+      "beyond battery.max_discharge_power_kw = {:g}",
+      kOverloaded, idle_w / 1e3, idle_w - b.max_discharge_power_w, b.max_discharge_power_w / 1e3);
 }
 
 std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
@@ -107,7 +123,8 @@ std::vector<std::unique_ptr<StopRule>> make_stop_rules(const Scenario& s) {
     throw std::runtime_error("the run has no end: give stop.distance_m or stop.time_s");
   std::vector<std::unique_ptr<StopRule>> rules;
   if (s.vehicle.battery.present)
-    rules.push_back(std::make_unique<BatteryEmptyStop>(s.vehicle.battery.soc_min));
+    rules.push_back(std::make_unique<BatteryEmptyStop>(
+        std::make_shared<const core::VehicleDef>(s.vehicle), s.solver.frame_s));
   if (s.stop.convergence) rules.push_back(std::make_unique<ConvergenceStop>(*s.stop.convergence));
   if (std::isfinite(stop_distance)) {
     std::string reason;

@@ -91,10 +91,14 @@ class NoProgressStop final : public StopRule {
 };
 
 /// Stops when the battery's state of charge has fallen to `soc_min` (docs/model.md §8): the
-/// battery is empty. Keeps the lowest state of charge seen at a frame end.
+/// battery is empty; or, before a frame, when the terminal power the battery must give even at
+/// a torque factor of 0 (the auxiliary load and the motors' losses at zero torque) is beyond what
+/// the next frame allows (core::battery_frame_limits): the charge left above soc_min (empty), or
+/// the discharge limit (overloaded). Keeps the lowest state of charge seen at a frame end.
 class BatteryEmptyStop final : public StopRule {
  public:
-  explicit BatteryEmptyStop(double soc_min) : soc_min_(soc_min) {}
+  BatteryEmptyStop(std::shared_ptr<const core::VehicleDef> vehicle, double frame_s)
+      : vehicle_(std::move(vehicle)), frame_s_(frame_s) {}
   std::optional<std::string> check(const StopContext& c) override;
   double fraction(const StopContext&) const override { return 0.0; }
   std::unique_ptr<StopRule> clone() const override {
@@ -102,9 +106,14 @@ class BatteryEmptyStop final : public StopRule {
   }
   double lowest_soc() const { return lowest_; }
   static constexpr const char* kReason = "battery empty";
+  static constexpr const char* kOverloaded = "battery overloaded";
+  /// A state of charge this close above soc_min is at it (the frame that the charge left limits
+  /// ends there up to rounding) [-].
+  static constexpr double kSocTolerance = 1e-9;
 
  private:
-  double soc_min_;
+  std::shared_ptr<const core::VehicleDef> vehicle_;
+  double frame_s_;
   double lowest_ = 1e300;
 };
 
@@ -150,9 +159,13 @@ class ConvergenceStop final : public StopRule {
   double settled_at_m_ = -1.0;
 };
 
+/// Longest simulated time of a batch run [s]: one day. stop.time_s and a trace's end are at most
+/// this (docs/interface.md "Scenario files"), and the default time limit stops at it.
+inline constexpr double kMaxRunTime_s = 86400.0;
+
 /// Simulated-time bound of a run without stop.time_s [s]: max(600 s, 10 s per metre of the
 /// distance where the run stops: stop.distance_m, the route's end or convergence.max_distance_m,
-/// whichever is nearest); +∞ when that distance is not finite.
+/// whichever is nearest), at most kMaxRunTime_s.
 double default_time_limit_s(const Scenario& s);
 
 /// The rules of a scenario, in the order they are asked: convergence, distance, rolled back, no

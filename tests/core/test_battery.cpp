@@ -1,9 +1,12 @@
 // The battery (docs/model.md §8): its storage power against hand computation, its state of
-// charge against the closed form under a constant power, and its power limits on the motors.
+// charge against the closed form under a constant power, its power limits on the motors, and
+// the limits of a frame that keep the state of charge within [soc_min, 1].
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/battery.hpp"
 #include "core/state_view.hpp"
@@ -136,6 +139,97 @@ TEST(Battery, NoChargingAtTheHighestStateOfCharge) {
   EXPECT_LT(a.battery_torque_scale, 0.2);
   EXPECT_LT(b.battery_power_w, -50e3);  // with room it takes the regeneration
   EXPECT_LE(full.sim->view().battery_soc(), 0.9);
+}
+
+TEST(Battery, FrameLimitsAgainstHandValues) {
+  // 1 kWh, round trip 0.81 (√η = 0.9), soc_min 0.05, 10 ms frames.
+  core::BatteryDef rt = round_trip(0.81);
+  rt.capacity_j = 3.6e6;
+  rt.soc_min = 0.05;
+  rt.soc_max = 0.98;
+  rt.max_discharge_power_w = 160e3;
+  rt.max_charge_power_w = 100e3;
+  // Far from empty and full: the battery's own limits.
+  auto l = core::battery_frame_limits(rt, 0.5, 0.01);
+  EXPECT_EQ(l.discharge_w, 160e3);
+  EXPECT_EQ(l.charge_w, 100e3);
+  // 1e-4 above soc_min: 360 J left, 36 kW from storage over 10 ms, 0.9 · 36 kW at the terminal.
+  l = core::battery_frame_limits(rt, 0.05 + 1e-4, 0.01);
+  EXPECT_NEAR(l.discharge_w, 32400.0, 1e-6);
+  EXPECT_EQ(core::battery_frame_limits(rt, 0.05, 0.01).discharge_w, 0.0);
+  EXPECT_EQ(core::battery_frame_limits(rt, 0.04, 0.01).discharge_w, 0.0);
+  // No charging at or above soc_max; 1e-5 below 1 (soc_max 1): 36 J of room, 3.6 kW over 10 ms.
+  EXPECT_EQ(core::battery_frame_limits(rt, 0.98, 0.01).charge_w, 0.0);
+  rt.soc_max = 1.0;
+  EXPECT_NEAR(core::battery_frame_limits(rt, 1.0 - 1e-5, 0.01).charge_w, 3600.0, 1e-6);
+  // Internal resistance, 400 V behind 0.1 Ω, 36 kW from storage: I = 36000/400 = 90 A, at the
+  // terminal V I − I² R = 36000 − 810 W.
+  core::BatteryDef ir = resistance(0.1, 400.0);
+  ir.capacity_j = 3.6e6;
+  ir.soc_min = 0.05;
+  l = core::battery_frame_limits(ir, 0.05 + 1e-4, 0.01);
+  EXPECT_NEAR(l.discharge_w, 35190.0, 1e-6);
+  EXPECT_NEAR(core::battery_power(ir, l.discharge_w, 0.5).internal_w, 36000.0, 1e-6);
+  // The voltage on the way down is the table's lowest over [soc_min, soc]: 250 V at the table
+  // point 0.5, below both ends (V(0.05) = 295 V, V(0.6) = 280 V).
+  ir.ocv_soc = {0.0, 0.5, 1.0};
+  ir.ocv_v = {300.0, 250.0, 400.0};
+  EXPECT_DOUBLE_EQ(core::battery_ocv_min_v(ir, 0.05, 0.6), 250.0);
+  EXPECT_DOUBLE_EQ(core::battery_ocv_min_v(ir, 0.6, 0.8), 280.0);
+  ir.max_discharge_power_w = 0.9 * 250.0 * 250.0 / 0.4;
+  // 3.6 MJ · 0.55 over 1 s = 1.98 MW from storage: beyond the matched load at 250 V, so the
+  // discharge limit holds.
+  EXPECT_EQ(core::battery_frame_limits(ir, 0.6, 1.0).discharge_w, ir.max_discharge_power_w);
+}
+
+TEST(Battery, IdleDemandIsTheAuxiliaryLoadAndTheLossesAtZeroTorque) {
+  // The truck's formula losses at zero torque: k_i ω^1.5 + k_w ω³ + p0 (active: ω >= 1 rad/s).
+  core::VehicleDef v = standing_truck(round_trip(0.95));
+  v.motor.loss = core::MotorLossDef{};
+  v.battery.capacity_j = 3.6e8;
+  v.battery.auxiliary_power_w = 2000.0;
+  v.gear.ratio = 12.0;
+  test::Run r(v, {}, 5.0);  // 5 m/s: ω = 10 rad/s at the wheel, 120 rad/s at the motor
+  const core::StateView y = r.sim->view();
+  const double w = v.gear.ratio * y.wheel_omega_radps(0);
+  const double per_motor = 0.15 * w * std::sqrt(w) + 4e-6 * w * w * w + 300.0;
+  const double idle = core::battery_idle_demand_w(v, y);
+  std::printf("idle demand at %.3f rad/s: %.6f W (hand %.6f W)\n", w, idle, 2000.0 + 4 * per_motor);
+  EXPECT_NEAR(w, 120.0, 1e-12);
+  EXPECT_NEAR(idle, 2000.0 + 4.0 * per_motor, 1e-9);
+  // The model's terminal power with every torque 0 (h = 0) is the same.
+  r.sim->set_input({});
+  core::Outputs out;
+  r.sim->evaluate(out);
+  EXPECT_NEAR(out.battery_power_w, idle, 1e-9);
+}
+
+TEST(Battery, StateOfChargeStaysAboveItsMinimumOnATinyBattery) {
+  // 1 Wh (3600 J) at full throttle through a 160 kW limit: 3060 J above soc_min would go in
+  // 0.02 s, less than two frames of 10 ms. The first frame draws 160 kW (168.6 kW from storage,
+  // √η = 0.9487), the second what is left above soc_min, then nothing.
+  core::VehicleDef v = standing_truck(round_trip(0.9));
+  v.battery.capacity_j = 3600.0;
+  v.battery.auxiliary_power_w = 0.0;
+  v.battery.max_discharge_power_w = 160e3;
+  test::Run r(v, {}, 10.0);
+  double lowest = 1.0;
+  std::vector<double> soc;
+  r.run(
+      0.1,
+      [](double) {
+        return core::DriverInput{1.0, 0.0, 0.0};
+      },
+      [&](double, const core::Simulator& sim) {
+        soc.push_back(sim.view().battery_soc());
+        lowest = std::min(lowest, soc.back());
+      });
+  std::printf("SOC after frames 1, 2, 3: %.12f %.12f %.12f; lowest %.3g above soc_min\n", soc[0],
+              soc[1], soc[2], lowest - 0.05);
+  EXPECT_NEAR(soc[0], 0.9 - 160e3 * 0.01 / (std::sqrt(0.9) * 3600.0), 1e-9);
+  EXPECT_NEAR(soc[1], 0.05, 1e-12);
+  EXPECT_GE(lowest, 0.05 - 1e-12);
+  EXPECT_NEAR(soc.back(), 0.05, 1e-12);
 }
 
 }  // namespace

@@ -80,8 +80,10 @@ TEST(BatteryRun, AnEmptyBatteryStopsTheRunAndSaysSo) {
               j["battery"]["soc_final"].get<double>());
   EXPECT_EQ(why.rfind("battery empty: state of charge", 0), 0u) << why;
   EXPECT_LT(j["duration_s"].get<double>(), 1369.0);
-  EXPECT_LE(j["battery"]["soc_final"].get<double>(), 0.05);
-  EXPECT_GT(j["battery"]["soc_final"].get<double>(), 0.049);  // within a frame of the limit
+  // No frame takes the state of charge below soc_min: the last one gets what is left above it
+  // (docs/model.md §8, "Power limits").
+  EXPECT_GE(j["battery"]["soc_lowest"].get<double>(), 0.05 - 1e-12);
+  EXPECT_LE(j["battery"]["soc_final"].get<double>(), 0.05 + 1e-9);
 }
 
 }  // namespace
