@@ -6,7 +6,22 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/param_table.hpp"
+
 namespace iwdsim::core {
+
+std::vector<TraceRangeProblem> trace_range_problems(const TracePoint& p) {
+  std::vector<TraceRangeProblem> out;
+  if (p.t_s > kTraceMaxTime_s)
+    out.push_back({TraceRangeProblem::Value::kTime, format_number(p.t_s) + " s",
+                   "a time of at most " + format_number(kTraceMaxTime_s) +
+                       " s (one day: the longest run iwdsim simulates)"});
+  if (p.speed_mps > kTraceMaxSpeed_mps)
+    out.push_back({TraceRangeProblem::Value::kSpeed, format_number(p.speed_mps) + " m/s",
+                   "a speed in [0, " + format_number(kTraceMaxSpeed_mps) + "] m/s (" +
+                       format_number(kTraceMaxSpeed_mps * 3.6) + " km/h)"});
+  return out;
+}
 
 Trace::Trace(std::vector<TracePoint> points) : pts_(std::move(points)) {
   if (pts_.size() < 2) throw std::invalid_argument("Trace: at least two points");
@@ -14,7 +29,7 @@ Trace::Trace(std::vector<TracePoint> points) : pts_(std::move(points)) {
   for (std::size_t i = 0; i < pts_.size(); ++i) {
     const TracePoint& p = pts_[i];
     if (!std::isfinite(p.t_s) || !std::isfinite(p.speed_mps) || !(p.speed_mps >= 0.0) ||
-        !(std::fabs(p.grade) < 1.0))
+        !(std::fabs(p.grade) < 1.0) || !trace_range_problems(p).empty())
       throw std::invalid_argument("Trace: a point out of range");
     if (i > 0 && !(p.t_s > pts_[i - 1].t_s))
       throw std::invalid_argument("Trace: times must increase strictly");

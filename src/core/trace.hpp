@@ -3,6 +3,7 @@
 // follows the trace's grade against that distance.
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,13 +18,31 @@ struct TracePoint {
   double grade = 0.0;      ///< tan α [-], positive uphill
 };
 
+/// Highest speed of a trace sample [m/s]: 150 m/s (540 km/h), beyond any road vehicle's.
+inline constexpr double kTraceMaxSpeed_mps = 150.0;
+/// Latest time of a trace sample [s]: one day, the longest batch run (sim::kMaxRunTime_s).
+inline constexpr double kTraceMaxTime_s = 86400.0;
+
+/// A sample value beyond its physical range (docs/interface.md "Trace files"): which value, what
+/// was found and what is allowed, in the words of an error line.
+struct TraceRangeProblem {
+  enum class Value { kTime, kSpeed };
+  Value value = Value::kTime;
+  std::string found, allowed;
+};
+
+/// The range checks of one sample beyond the reader's own (first time 0, times increasing,
+/// speed >= 0, |grade| < 1): a time after kTraceMaxTime_s, a speed above kTraceMaxSpeed_mps.
+std::vector<TraceRangeProblem> trace_range_problems(const TracePoint& p);
+
 /// Speed against time, piecewise linear between samples, held beyond the ends. The distance is
 /// the exact integral of the interpolated speed (trapezoids), so that grade(s) and the speed
 /// meet where the trace says.
 class Trace {
  public:
-  /// At least two points, t_s strictly increasing from 0, speeds >= 0 and finite, grades in
-  /// (−1, 1) (std::invalid_argument otherwise; the reader io::read_trace_csv says which row).
+  /// At least two points, t_s strictly increasing from 0 to at most kTraceMaxTime_s, speeds in
+  /// [0, kTraceMaxSpeed_mps], grades in (−1, 1) (std::invalid_argument otherwise; the reader
+  /// io::read_trace_csv says which row).
   explicit Trace(std::vector<TracePoint> points);
 
   double end_s() const { return pts_.back().t_s; }  ///< time of the last sample [s]

@@ -18,6 +18,7 @@
 #include "io/vehicle_file.hpp"
 #include "io/yaml_reader.hpp"
 #include "road/statistical_route.hpp"
+#include "sim/stop_rules.hpp"
 
 namespace iwdsim::io {
 
@@ -66,6 +67,12 @@ SubDoc sub_document(MapReader& parent, const std::string& key, const fs::path& b
 // Parameter tables of the scenario's own sections (their structs belong to the run); the
 // vehicle's, the road's and the driver's are declared with their definition structs.
 
+// Physical ranges of a run (docs/interface.md "Scenario files"): distances at most 10 000 km,
+// as `iwdsim route --length-m`; simulated time at most one day, the bound of every batch run
+// (sim::kMaxRunTime_s).
+constexpr double kMaxDistance_m = 1e7;
+constexpr double kMaxRunTime_s = sim::kMaxRunTime_s;
+
 struct RouteLength {
   double length_m = std::numeric_limits<double>::infinity();
 };
@@ -77,7 +84,8 @@ const core::ParamTable<RouteLength>& constant_length_params() {
   // clang-format off
   static const core::ParamTable<RouteLength> t = {
       {.key = "length_m", .unit = "m", .member = &RouteLength::length_m,
-       .range = Range::positive(), .doc = "length of the constant road", .required = true},
+       .range = Range::open_closed(0.0, kMaxDistance_m), .doc = "length of the constant road",
+       .required = true},
   };
   // clang-format on
   return t;
@@ -104,7 +112,8 @@ const core::ParamTable<RouteLength>& route_length_params() {
   // clang-format off
   static const core::ParamTable<RouteLength> t = {
       {.key = "length_m", .unit = "m", .member = &RouteLength::length_m,
-       .range = Range::positive(), .doc = "length of the generated route", .absent = "endless"},
+       .range = Range::open_closed(0.0, kMaxDistance_m), .doc = "length of the generated route",
+       .absent = "endless"},
   };
   // clang-format on
   return t;
@@ -163,9 +172,11 @@ const core::ParamTable<StopSpec>& stop_params() {
   // clang-format off
   static const core::ParamTable<StopSpec> t = {
       {.key = "distance_m", .unit = "m", .member = &StopSpec::distance_m,
-       .range = Range::positive(), .doc = "stop after this distance", .absent = "none"},
-      {.key = "time_s", .unit = "s", .member = &StopSpec::time_s, .range = Range::positive(),
-       .doc = "stop after this time", .absent = "none"},
+       .range = Range::open_closed(0.0, kMaxDistance_m), .doc = "stop after this distance",
+       .absent = "none"},
+      {.key = "time_s", .unit = "s", .member = &StopSpec::time_s,
+       .range = Range::open_closed(0.0, kMaxRunTime_s), .doc = "stop after this time",
+       .absent = "none"},
   };
   // clang-format on
   return t;
@@ -175,14 +186,15 @@ const core::ParamTable<ConvergenceSpec>& convergence_params() {
   using D = ConvergenceSpec;
   // clang-format off
   static const core::ParamTable<D> t = {
-      {.key = "window_m", .unit = "m", .member = &D::window_m, .range = Range::positive(),
+      {.key = "window_m", .unit = "m", .member = &D::window_m,
+       .range = Range::open_closed(0.0, kMaxDistance_m),
        .doc = "distance window over which the running average must hold"},
       {.key = "tolerance_kmh", .unit = "km/h", .member = &D::tolerance_kmh,
-       .range = Range::positive(), .doc = "allowed max − min of the running average"},
+       .range = Range::open_closed(0.0, 100.0), .doc = "allowed max − min of the running average"},
       {.key = "min_distance_m", .unit = "m", .member = &D::min_distance_m,
-       .range = Range::non_negative(), .doc = "never stop before this distance"},
+       .range = Range::closed(0.0, kMaxDistance_m), .doc = "never stop before this distance"},
       {.key = "max_distance_m", .unit = "m", .member = &D::max_distance_m,
-       .range = Range::positive(), .doc = "give up after this distance"},
+       .range = Range::open_closed(0.0, kMaxDistance_m), .doc = "give up after this distance"},
   };
   // clang-format on
   return t;
@@ -411,6 +423,21 @@ void check_buildable(MapReader& v, const core::VehicleDef& def, const core::Envi
   }
 }
 
+// A trace run follows its trace for at least one frame (docs/interface.md "Trace files"): a
+// trace that ends before the first frame does would end the run with figures of nothing. Told
+// at the scenario's driver.file, as the reader cannot know the frame.
+void check_trace_length(MapReader& m, const Scenario& s) {
+  if (!s.driver.trace || !std::isfinite(s.solver.frame_s)) return;
+  const double end_s = s.driver.trace->end_s();
+  if (end_s >= s.solver.frame_s) return;
+  const YAML::Node d = m.node("driver");
+  m.diagnostics().add(
+      {m.file(), "driver.file", mark_line_of(d.IsMap() ? d["file"] : d),
+       fmt::format("a trace of {} s (shorter than one frame, solver.frame_s = {:g} s)",
+                   core::format_number(end_s), s.solver.frame_s),
+       fmt::format("a trace whose last time is at least one frame, >= {:g} s", s.solver.frame_s)});
+}
+
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const Overrides& overrides,
@@ -499,8 +526,11 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     read_fields(so, solver_params(), s.solver);
     so.finish();
   }
+  // A run needs a stop unless its trace or its route's end ends it (docs/interface.md "stop").
+  const bool finite_route = s.route && std::isfinite(s.route->length_m());
+  const bool stop_needed = !trace_run && !finite_route;
   {
-    MapReader st = m.map("stop", !trace_run);
+    MapReader st = m.map("stop", stop_needed);
     read_fields(st, stop_params(), s.stop);
     if (st.has("convergence")) {
       MapReader c = st.map("convergence");
@@ -518,10 +548,12 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
           fmt::format("{} (shorter than one frame, solver.frame_s = {:g} s)",
                       core::format_number(s.stop.time_s), s.solver.frame_s),
           fmt::format("a number >= {:g} (solver.frame_s: at least one frame)", s.solver.frame_s));
+    // A stop mapping given must hold a condition (an empty one is a slip), needed or not.
     if (!st.has("distance_m") && !st.has("time_s") && !st.has("convergence") && m.has("stop"))
       st.problem("", "no stop condition", "distance_m, time_s and/or convergence");
     st.finish();
   }
+  check_trace_length(m, s);
   {
     MapReader o = m.map("output");
     read_fields(o, output_params(), s.output);

@@ -84,6 +84,11 @@ std::shared_ptr<const core::Trace> read_trace_csv(const std::filesystem::path& f
               {name, grade_col, ln, core::format_number(p.grade), "a grade (tan α) in (-1, 1)"});
           ok = false;
         }
+        for (const core::TraceRangeProblem& q : core::trace_range_problems(p)) {
+          const bool time = q.value == core::TraceRangeProblem::Value::kTime;
+          local.add({name, time ? time_col : speed_col, ln, q.found, q.allowed});
+          ok = false;
+        }
         if (ok) pts.push_back(p);
         if (!previous_t || p.t_s > *previous_t) previous_t = p.t_s;
         if (local.items().size() < 20) return true;

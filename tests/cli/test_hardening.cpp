@@ -315,7 +315,7 @@ TEST(Hardening, SetErrorsNameTheOption) {
                  files,
                  run + "stop.time_s=-1",
                  2,
-                 {"error: --set stop.time_s=-1: found -1; allowed a number > 0"}},
+                 {"error: --set stop.time_s=-1: found -1; allowed a number in (0, 86400]"}},
                 {"no-key", files, run + "=1", 2, {"error: --set =1: found no key before '='"}},
                 {"list-ok", files, run + "vehicle.axles.1.track_m=2.1", 0, {}},
             });

@@ -49,6 +49,23 @@ TEST(Trace, RefusesWhatTheReaderRefuses) {
   EXPECT_THROW(Trace({{1, 0, 0}, {2, 1, 0}}), std::invalid_argument);
   EXPECT_THROW(Trace({{0, 0, 0}, {1, -1, 0}}), std::invalid_argument);
   EXPECT_THROW(Trace({{0, 0, 0}, {1, 1, 1.0}}), std::invalid_argument);
+  // Physical ranges: speeds up to 150 m/s, times up to one day.
+  EXPECT_THROW(Trace({{0, 0, 0}, {1, 1e308, 0}}), std::invalid_argument);
+  EXPECT_THROW(Trace({{0, 0, 0}, {1e9, 1, 0}}), std::invalid_argument);
+  EXPECT_NO_THROW(Trace({{0, 0, 0}, {86400, 150, 0}}));
+}
+
+TEST(Trace, RangeProblemsNameTheValueAndItsBound) {
+  EXPECT_TRUE(trace_range_problems({86400.0, 150.0, 0.0}).empty());
+  const auto speed = trace_range_problems({1.0, std::nextafter(150.0, 200.0), 0.0});
+  ASSERT_EQ(speed.size(), 1u);
+  EXPECT_EQ(speed[0].value, TraceRangeProblem::Value::kSpeed);
+  EXPECT_EQ(speed[0].allowed, "a speed in [0, 150] m/s (540 km/h)");
+  const auto both = trace_range_problems({1e9, 1e308, 0.0});
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].value, TraceRangeProblem::Value::kTime);
+  EXPECT_EQ(both[0].found, "1e+09 s");
+  EXPECT_EQ(both[1].found, "1e+308 m/s");
 }
 
 // The road's grade against distance is the trace's: 0.02 at 50 m, 0.04 at 150 m, between them
