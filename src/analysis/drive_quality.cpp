@@ -72,7 +72,11 @@ DriveQuality drive_quality(const core::Trace& trace, const std::vector<double>& 
   q.target = j2951_terms(vt, load);
   q.er_pct = rating_pct(q.driven.cycle_energy_j, q.target.cycle_energy_j);
   q.dr_pct = rating_pct(q.driven.distance_m, q.target.distance_m);
-  q.eer_pct = (1.0 - (1.0 + q.dr_pct / 100.0) / (1.0 + q.er_pct / 100.0)) * 100.0;
+  // With no driven cycle energy (ER = −100 %: the vehicle did not move) the economy is not
+  // defined: given as 0, like a rating whose target term is 0 (docs/model.md §7.2).
+  q.eer_pct = q.driven.cycle_energy_j > 0.0
+                  ? (1.0 - (1.0 + q.dr_pct / 100.0) / (1.0 + q.er_pct / 100.0)) * 100.0
+                  : 0.0;
   q.ascr_pct = rating_pct(q.driven.abs_speed_change, q.target.abs_speed_change);
   q.iwr_pct = rating_pct(q.driven.inertial_work_j, q.target.inertial_work_j);
   double sq = 0.0;

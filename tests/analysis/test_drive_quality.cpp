@@ -73,6 +73,18 @@ TEST(DriveQuality, DrivingTheTraceExactlyRatesZero) {
   EXPECT_GT(q.target.cycle_energy_j, 0.0);
 }
 
+// A vehicle that stands while the trace drives: no driven cycle energy or distance, ER = DR =
+// −100 %, and EER (0/0 by its formula) given as 0, a number (docs/model.md §7.2).
+TEST(DriveQuality, StandingAgainstAMovingTraceRatesMinusOneHundredAndEerZero) {
+  const core::Trace trace({{0.0, 0.0, 0.0}, {10.0, 10.0, 0.0}});
+  const std::vector<double> driven(101, 0.0);
+  const DriveQuality q = drive_quality(trace, driven, {500.0, 0.0, 3.6, 26000.0});
+  EXPECT_EQ(q.driven.cycle_energy_j, 0.0);
+  EXPECT_DOUBLE_EQ(q.er_pct, -100.0);
+  EXPECT_DOUBLE_EQ(q.dr_pct, -100.0);
+  EXPECT_EQ(q.eer_pct, 0.0);
+}
+
 // The band is widened by ±1 s: trace 0 m/s until 2 s, 10 m/s from 2.1 s on (5 s, 51 samples).
 // At t = 1.0 s the window [0, 2] holds only 0: band [−0.89408, 0.89408]; 1.0 m/s is outside by
 // 0.10592 m/s. At t = 1.2 s the window [0.2, 2.2] reaches 10 m/s: band [−0.89408, 10.89408];
