@@ -5,7 +5,8 @@
 // the exit status; the substrings stderr must hold (file, line, key path, what is allowed);
 // the error-line format; and, for a refusal, that nothing in the scratch folder changed (the -o
 // folder was not created, a previous result and user files are byte for byte as they were, no
-// temporary left). check and run must agree: the same status and, when check is given the
+// temporary left); for an accepted case, that every JSON and CSV file it wrote holds only finite
+// numbers. check and run must agree: the same status and, when check is given the
 // scenario run is given, the same error lines. tests/cli/bad_input/README.md describes the table.
 #include <gtest/gtest.h>
 #include <sys/file.h>
@@ -15,7 +16,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -379,6 +382,85 @@ std::string not_error_lines(const std::string& err) {
   return bad;
 }
 
+// Every output number is finite (docs/interface.md "Outputs of `iwdsim run`"). JSON: no null but
+// where a key is "not applicable" by its definition (kNullable, key paths with list indices as
+// []); a non-finite number cannot be in JSON (nlohmann writes it as null), and a file that does
+// not parse fails. CSV: no cell that reads as a non-finite number (inf, nan, their spellings) or
+// says null, and no empty cell but the `peak` rows' t_end_s of requirements.csv (a peak has no
+// window that ends); text cells (labels) pass. Returns one line per problem, at most 10 per file.
+const std::set<std::string> kNullable = {
+    // no settled distance: the running average left its band in the last bucket (docs/report.md)
+    "running_average.settled_distance_m",
+    // no radiator suffices at this coolant flow (docs/report.md §1, cooling need)
+    "coolant.required_eps_cmin_wpk",
+    "requirements.radiator_eps_cmin_wpk",
+};
+
+void null_paths(const nlohmann::json& j, const std::string& path, std::vector<std::string>& out) {
+  if (j.is_null()) {
+    if (!kNullable.count(path)) out.push_back(path + ": null");
+  } else if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) null_paths(v, path.empty() ? k : path + "." + k, out);
+  } else if (j.is_array()) {
+    for (const auto& v : j) null_paths(v, path + "[]", out);
+  } else if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    out.push_back(path + ": " + j.dump());
+  }
+}
+
+// A CSV cell that stands for a number that is not one: empty, null, or inf/nan as strtod reads it.
+bool bad_cell(const std::string& cell) {
+  if (cell.empty()) return true;
+  std::string lower;
+  for (char ch : cell) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (lower == "null" || lower == "none") return true;
+  char* end = nullptr;
+  const double x = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() + cell.size() && !std::isfinite(x);
+}
+
+std::vector<std::string> non_finite_numbers(const fs::path& file) {
+  std::vector<std::string> out;
+  const std::string text = test::read_text(file);
+  if (file.extension() == ".json") {
+    try {
+      null_paths(nlohmann::json::parse(text), "", out);
+    } catch (const std::exception& e) {
+      out.push_back(std::string("does not parse: ") + e.what());
+    }
+  } else if (file.extension() == ".csv") {
+    std::istringstream in(text);
+    std::string line, header;
+    std::getline(in, header);
+    std::vector<std::string> names;
+    std::stringstream hs(header);
+    for (std::string h; std::getline(hs, h, ',');) names.push_back(h);
+    const bool requirements = file.filename() == "requirements.csv";
+    for (int ln = 2; std::getline(in, line) && out.size() < 10; ++ln) {
+      std::vector<std::string> cells;
+      std::stringstream ls(line);
+      for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+      if (!line.empty() && line.back() == ',') cells.emplace_back();
+      auto column = [&](const char* n) {
+        const auto it = std::find(names.begin(), names.end(), n);
+        return it == names.end() ? std::string::npos : static_cast<std::size_t>(it - names.begin());
+      };
+      const std::size_t label = column("window_label"), t_end = column("t_end_s");
+      const bool peak = requirements && label < cells.size() && cells[label] == "peak";
+      for (std::size_t col = 0; col < cells.size(); ++col) {
+        const std::string& cell = cells[col];
+        if (peak && col == t_end && cell.empty()) continue;
+        if (bad_cell(cell))
+          out.push_back("line " + std::to_string(ln) + ", " +
+                        (col < names.size() ? names[col] : "column " + std::to_string(col + 1)) +
+                        ": '" + cell + "'");
+      }
+    }
+  }
+  if (out.size() > 10) out.resize(10);
+  return out;
+}
+
 // Cases print as their names (gtest_discover_tests shows the parameter beside each test).
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.name;
@@ -445,6 +527,24 @@ TEST_P(Corpus, Case) {
   const std::string other = outcomes.count("run") ? "run" : "command";
   if (c.status != 0 && outcomes.count("check") && outcomes.count(other) && c.same_errors) {
     EXPECT_EQ(outcomes["check"].err, outcomes[other].err) << "check and " << other << " disagree";
+  }
+  if (c.status == 0) {
+    // Every JSON and CSV file the commands wrote or changed holds only finite numbers.
+    const auto after = snapshot(work);
+    int checked = 0;
+    for (const auto& [rel, v] : after) {
+      const auto it = before.find(rel);
+      if (it != before.end() && it->second == v) continue;
+      const fs::path f = work / rel;
+      if (!fs::is_regular_file(f) || (f.extension() != ".json" && f.extension() != ".csv"))
+        continue;
+      ++checked;
+      for (const std::string& p : non_finite_numbers(f))
+        ADD_FAILURE() << rel << ": not a finite number: " << p;
+    }
+    if (!c.run.empty()) {
+      EXPECT_GT(checked, 0) << "an accepted run wrote no JSON or CSV file";
+    }
   }
   if (c.status == 0 && !c.run.empty() && !c.stop_reason.empty()) {
     const fs::path summary = work / c.out / "summary.json";

@@ -356,7 +356,7 @@ cases:
   kind: scenario
   run: scenarios/paper-8x8-soil.yaml --set stop.distance_m=5
   files: [{ path: scenarios/paper-8x8-soil.yaml, replace: [["length_m: 2000", "length_m: -2000"]] }]
-  expect: ["scenarios/paper-8x8-soil.yaml:4: route.length_m: found -2000; allowed a number > 0"]
+  expect: ["scenarios/paper-8x8-soil.yaml:4: route.length_m: found -2000; allowed a number in (0, 1e+07]"]
 
 - name: scenario_frame_below_a_tenth_of_a_millisecond
   class: limits
@@ -1201,7 +1201,7 @@ cases:
   kind: cli
   run: corpus/truck.yaml --set stop.time_s=-1
   check: ~
-  expect: ["error: --set stop.time_s=-1: found -1; allowed a number > 0"]
+  expect: ["error: --set stop.time_s=-1: found -1; allowed a number in (0, 86400]"]
 
 - name: set_open_loop_table_item
   class: set
@@ -1532,3 +1532,175 @@ cases:
   same_errors: false
   files: [{ path: vehicles/bolt-2017.yaml, replace: [["efficiency: [0.84, 0.86, ", "efficiency: [0.86, "]] }]
   expect: ["bolt-2017.yaml:39: ", "motor.loss.efficiency_map: found 10 efficiency values for 11 power fractions; allowed >= 2 power fractions and one efficiency per power fraction"]
+
+# ---------------------------------------------------------------------------------------------
+# physical ranges of traces and runs, battery limits (docs/interface.md "Trace files", "Scenario
+# files", docs/model.md §8); every accepted case's outputs hold only finite numbers
+
+- name: trace_speed_1e308
+  class: range
+  kind: trace_csv
+  note: gave inf in timeseries.csv and null ratings with exit 0
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "3,1e308,0\n" }]
+  expect: ["corpus/trace.csv:5: speed_mps: found 1e+308 m/s; allowed a speed in [0, 150] m/s (540 km/h)"]
+
+- name: trace_one_sample_1e300
+  class: range
+  kind: trace_csv
+  note: one sample of 1e300 m/s reported 0 s outside the band
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, replace: [["1,0.5,0", "1,1e300,0"]] }]
+  expect: ["corpus/trace.csv:3: speed_mps: found 1e+300 m/s; allowed a speed in [0, 150] m/s"]
+
+- name: trace_speed_at_its_bound_runs
+  class: range
+  kind: trace_csv
+  note: 150 m/s is the highest speed a trace may ask; the truck cannot follow it, which is no error
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n2,150\n" }]
+  status: 0
+  stop_reason: end of trace
+
+- name: trace_ending_after_a_day
+  class: range
+  kind: trace_csv
+  note: a trace ending at 1e9 s simulated for 31 years
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "1e9,1,0\n" }]
+  expect: ["corpus/trace.csv:5: t_s: found 1e+09 s; allowed a time of at most 86400 s (one day: the longest run iwdsim simulates)"]
+
+- name: trace_shorter_than_a_frame
+  class: range
+  kind: trace_csv
+  note: a trace of 5 ms with 10 ms frames ran one frame past its end, or none; refused at the scenario's driver.file
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n0.005,0.1\n" }]
+  expect: ["corpus/trace.yaml:3: driver.file: found a trace of 0.005 s (shorter than one frame, solver.frame_s = 0.01 s); allowed a trace whose last time is at least one frame, >= 0.01 s"]
+
+- name: trace_between_frames_runs_to_the_next_frame_end
+  class: range
+  kind: trace_csv
+  note: a trace of 15 ms with 10 ms frames runs two frames, to the first frame end at or after its end
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n0.015,0.1\n" }]
+  status: 0
+  stop_reason: end of trace
+
+- name: scenario_stop_time_beyond_a_day
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: { time_s: 1e9 }"]] }]
+  expect: ["corpus/truck.yaml:5: stop.time_s: found 1e9; allowed a number in (0, 86400]"]
+
+- name: scenario_stop_distance_beyond_10000_km
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: { distance_m: 1e12 }"]] }]
+  expect: ["corpus/truck.yaml:5: stop.distance_m: found 1e12; allowed a number in (0, 1e+07]"]
+
+- name: scenario_route_length_beyond_10000_km
+  class: range
+  kind: scenario
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["length_m: 500,", "length_m: 1e12,"]] }]
+  expect: ["corpus/road.yaml:4: route.length_m: found 1e12; allowed a number in (0, 1e+07]"]
+
+- name: scenario_constant_road_beyond_10000_km
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 1e12 }"]] }]
+  expect: ["corpus/truck.yaml:3: route.constant.length_m: found 1e12; allowed a number in (0, 1e+07]"]
+
+- name: scenario_convergence_tolerance_beyond_range
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, replace: [["stop: { time_s: 1 }", "stop: { time_s: 1, convergence: { tolerance_kmh: 1e300 } }"]] }]
+  expect: ["corpus/truck.yaml:5: stop.convergence.tolerance_kmh: found 1e300; allowed a number in (0, 100]"]
+
+- name: scenario_finite_route_without_stop
+  class: range
+  kind: scenario
+  note: was refused for want of stop although the route's end is enough
+  files: [{ path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 20 }"], ["stop: { time_s: 1 }\n", "solver: { frame_s: 0.05 }\noutput: { rate_hz: 20 }\n"]] }]
+  status: 0
+  stop_reason: end of route
+
+- name: scenario_endless_route_without_stop
+  class: range
+  kind: scenario
+  note: an endless route has no end of its own
+  run: corpus/road.yaml
+  files: [{ path: corpus/road.yaml, replace: [["length_m: 500, ", ""], ["stop: { time_s: 1 }\n", ""]] }]
+  expect: ["corpus/road.yaml", "stop: found no value (missing key)"]
+
+- name: battery_auxiliary_beyond_its_discharge_limit
+  class: range
+  kind: vehicle
+  note: 1000 kW of auxiliary load were drawn through a 160 kW discharge limit without a word
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["auxiliary_power_kw: 0.25", "auxiliary_power_kw: 1000"]] }]
+  expect: ["bolt-2017.yaml:61: ", "battery.auxiliary_power_kw: found 1000 (not below battery.max_discharge_power_kw = 160); allowed a number < 160: the auxiliary load is drawn through the discharge limit"]
+
+- name: battery_resistance_auxiliary_beyond_the_matched_load
+  class: range
+  kind: vehicle
+  note: 400 V behind 0.1 Ω gives at most 400 kW; an auxiliary load of 500 kW ran with a loss equal to what it delivered
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["  loss_model: round_trip\n  round_trip_efficiency: 0.97   # FASTSim essRoundTripEff\n  auxiliary_power_kw: 0.25", "  loss_model: internal_resistance\n  internal_resistance_ohm: 0.1\n  ocv: { soc: [0, 1], voltage_v: [400, 400] }\n  auxiliary_power_kw: 500"]] }]
+  expect: ["bolt-2017.yaml:62: ", "battery.auxiliary_power_kw: found 500 (not below battery.max_discharge_power_kw = 160)"]
+
+- name: battery_capacity_1e_9
+  class: range
+  kind: vehicle
+  note: reported a state of charge of -707
+  run: scenarios/trace-bolt-udds.yaml
+  check: vehicles/bolt-2017.yaml
+  same_errors: false
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["  capacity_kwh: 60 ", "  capacity_kwh: 1e-9 "]] }]
+  expect: ["bolt-2017.yaml:53: ", "battery.capacity_kwh: found 1e-9; allowed a number in [0.001, 100000]"]
+
+- name: battery_of_1_wh_ends_empty_at_its_minimum
+  class: range
+  kind: vehicle
+  note: the Bolt with 1 Wh follows a trace to 10 m/s in 2 s; no frame takes the state of charge below soc_min, whatever the capacity
+  run: corpus/trace.yaml
+  files:
+    - { path: vehicles/bolt-2017.yaml, replace: [["  capacity_kwh: 60 ", "  capacity_kwh: 0.001 "]] }
+    - { path: corpus/trace.yaml, replace: [["../vehicles/truck-4x4.yaml", "../vehicles/bolt-2017.yaml"]] }
+    - { path: corpus/trace.csv, text: "t_s,speed_mps\n0,0\n2,10\n" }
+  status: 0
+  stop_reason: "battery empty: state of charge 0.0500 at or below battery.soc_min = 0.05"
+
+- name: battery_overloaded_by_the_motors_losses_at_zero_torque
+  class: range
+  kind: vehicle
+  note: a 10 kW battery with an 8.6 kW auxiliary load; rolling down a 20 % grade, the four motors' standing, iron and windage losses pass the limit, which no torque factor can hold
+  files:
+    - { path: vehicles/truck-4x4.yaml, append: "battery: { capacity_kwh: 10, max_discharge_power_kw: 10, max_charge_power_kw: 10, auxiliary_power_kw: 8.6 }\n" }
+    - { path: corpus/truck.yaml, replace: [["{ length_m: 500 }", "{ length_m: 500, grade: -0.2 }"], ["stop: { time_s: 1 }", "stop: { time_s: 3 }"]] }
+  status: 0
+  stop_reason: "battery overloaded: the auxiliary load and the motors' losses at zero torque need 10 kW, 0.422 W beyond battery.max_discharge_power_kw = 10"
+
+- name: battery_overloaded_before_the_first_frame
+  class: range
+  kind: vehicle
+  note: at 10 km/h the motors' losses at zero torque and the 9 kW auxiliary load already pass the 10 kW limit; the run of no frame still writes only numbers
+  files:
+    - { path: vehicles/truck-4x4.yaml, append: "battery: { capacity_kwh: 10, max_discharge_power_kw: 10, max_charge_power_kw: 10, auxiliary_power_kw: 9 }\n" }
+    - { path: corpus/truck.yaml, append: "initial: { speed_kmh: 10 }\n" }
+  status: 0
+  stop_reason: "battery overloaded: the auxiliary load and the motors' losses at zero torque need 10.53 kW, 531 W beyond battery.max_discharge_power_kw = 10"
+
+- name: trace_followed_by_a_vehicle_that_cannot_move
+  class: range
+  kind: trace_csv
+  note: motors of 1 N·m leave the truck standing (below the 0.03 m/s of the J2951 filter) while the trace asks 1 m/s; the ratings are still numbers
+  run: corpus/trace.yaml
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_torque_nm: 800", "max_torque_nm: 1"], ["max_power_kw: 60", "max_power_kw: 0.001"]] }]
+  status: 0
+  stop_reason: end of trace
