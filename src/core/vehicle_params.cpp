@@ -168,7 +168,9 @@ const ParamTable<GearDef>& gear_params() {
   using D = GearDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::positive(),
+      // At most 100 (hub reductions are 1 to about 40): at 1e300 the rotor's inertia through the
+      // gear, i_g² J_rotor, was infinite and the run's kinetic energy null, with exit status 0.
+      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::open_closed(0.0, 100.0),
        .doc = "i_g = ω_motor / ω_wheel", .required = true},
       {.key = "efficiency", .unit = "-", .member = &D::efficiency,
        .range = Range::open_closed(0.0, 1.0), .doc = "η_g, applied in the direction of power flow"},

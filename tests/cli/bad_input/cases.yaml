@@ -1704,3 +1704,10 @@ cases:
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_torque_nm: 800", "max_torque_nm: 1"], ["max_power_kw: 60", "max_power_kw: 0.001"]] }]
   status: 0
   stop_reason: end of trace
+
+- name: vehicle_gear_ratio_1e300
+  class: range
+  kind: vehicle
+  note: ran with exit 0 and a null kinetic energy in summary.json (i_g² J_rotor infinite)
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["ratio: 12", "ratio: 1e300"]] }]
+  expect: ["truck-4x4.yaml:20: vehicle.gear.ratio: found 1e300; allowed a number in (0, 100]"]
