@@ -19,6 +19,7 @@
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
+#include "io/number_format.hpp"
 #include "report/campaign_report.hpp"
 
 namespace iwdsim::campaign {
@@ -74,14 +75,8 @@ std::string record_name(std::size_t job) {
   return fmt::format("{:07d}.json", job);
 }
 
-std::string num(double x) {
-  return std::isfinite(x) ? fmt::format("{}", x) : "null";
-}
-
-/// JSON of a number that may be NaN (none).
-nlohmann::ordered_json ojnum(double x) {
-  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
-}
+// Numbers as io writes them (io/number_format.hpp): CSV empty, JSON null for none.
+auto& ojnum = io::ordered_json_number;
 
 }  // namespace
 
@@ -282,7 +277,7 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
       const std::size_t k = p * per_point + r;
       const JobResult jr = read_record(record_dirs, k);
       csv.stream() << csv_row(plan, jr);
-      timing.stream() << k << "," << num(jr.wall_s) << "\n";
+      timing.stream() << k << "," << io::csv_number(jr.wall_s) << "\n";
       for (std::size_t f = 0; f < defs.size(); ++f) fig[f].push_back(jr.figures[f]);
       ++stops[jr.stop_reason];
       if (!jr.failure.empty()) ++failed;

@@ -11,7 +11,9 @@
 
 #include "core/units.hpp"
 #include "io/batch.hpp"
+#include "io/csv.hpp"
 #include "io/interrupt.hpp"
+#include "io/number_format.hpp"
 #include "io/scenario.hpp"
 #include "report/report.hpp"
 #include "sim/session.hpp"
@@ -65,17 +67,8 @@ std::vector<double> figures_of(const sim::RunResult& r, double winding_max_k) {
   return f;
 }
 
-std::string number_text(double x) {
-  return std::isfinite(x) ? fmt::format("{}", x) : "";
-}
-
-/// A CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+using io::csv_field;  // io/csv.hpp: quoted (RFC 4180) when it holds a comma, a quote or a line
+                      // break
 
 }  // namespace
 
@@ -173,14 +166,14 @@ std::string csv_row(const Plan& plan, const JobResult& r) {
   }
   row += "," + csv_field(plan.roads.empty() ? std::string() : plan.roads[j.road]);
   row += fmt::format(",{}", j.seed);
-  for (double x : r.figures) row += "," + number_text(x);
+  for (double x : r.figures) row += "," + io::csv_number(x);
   row += "," + csv_field(r.stop_reason) + "\n";
   return row;
 }
 
 nlohmann::json to_record(const JobResult& r) {
   nlohmann::json fig = nlohmann::json::array();
-  for (double x : r.figures) fig.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
+  for (double x : r.figures) fig.push_back(io::json_number(x));
   const auto& h = r.histogram;
   return {{"job", r.index},
           {"figures", fig},

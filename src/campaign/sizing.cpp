@@ -16,6 +16,7 @@
 #include "campaign/job.hpp"
 #include "campaign/stats.hpp"
 #include "io/diagnostics.hpp"
+#include "io/number_format.hpp"
 #include "io/scenario.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -44,18 +45,10 @@ const char* kTargetsAllowed =
     "a list of one or more targets, each { figure, statistic, at_most or at_least, bound, "
     "monotone }";
 
-std::string num(double x) {
-  return fmt::format("{}", x);
-}
-
-/// A number's text in outputs: shortest round-trip, empty for none.
-std::string csv_num(double x) {
-  return std::isfinite(x) ? num(x) : "";
-}
-
-nlohmann::ordered_json ojnum(double x) {
-  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
-}
+// Numbers as io writes them (io/number_format.hpp): text, CSV (empty for none), JSON (null).
+auto& num = io::text_number;
+auto& csv_num = io::csv_number;
+auto& ojnum = io::ordered_json_number;
 
 Statistic statistic_named(const std::string& s) {
   for (std::size_t i = 0; i < kStatistics.size(); ++i)

@@ -19,7 +19,10 @@ void register_report(CLI::App& app, int& status) {
                                  "rebuild report.html from a run directory (summary.json, "
                                  "timeseries.csv, route.csv) or a campaign's folder");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dir, "run directory written by `iwdsim run`")->required();
+  cmd->add_option("DIR", *dir,
+                  "run directory written by `iwdsim run`, or a campaign's folder (also a merged "
+                  "one)")
+      ->required();
   cmd->callback([dir, &status] {
     status = guarded([&] {
       const std::filesystem::path d = *dir;
@@ -29,8 +32,14 @@ void register_report(CLI::App& app, int& status) {
         throw io::InputError(diag);
       }
       const io::ResultLock lock(d, d.string());
-      // A campaign's folder (docs/campaigns.md §3): its report from campaign.json and .csv.
-      if (std::filesystem::exists(d / "campaign-state.json")) {
+      // A campaign's folder (docs/campaigns.md §3), or the folder of `iwdsim campaign merge`
+      // (which holds no state): its report from campaign.json and .csv. symlink_status: a
+      // dangling link or a fifo there counts as there, and is refused by the reader.
+      std::error_code ec;
+      const auto there = [&](const char* name) {
+        return std::filesystem::exists(std::filesystem::symlink_status(d / name, ec));
+      };
+      if (there("campaign-state.json") || there("campaign.json")) {
         report::write_campaign_report(d);
         fmt::print("{}\n", (std::filesystem::path(*dir) / "report.html").string());
         return static_cast<int>(kExitOk);

@@ -15,13 +15,6 @@
 
 namespace iwdsim::io {
 
-double significant(double x, int digits) {
-  if (x == 0.0 || !std::isfinite(x)) return x;
-  const double p =
-      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
-  return std::round(x * p) / p;
-}
-
 namespace {
 
 using nlohmann::json;

@@ -11,11 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/duty.hpp"
+#include "io/number_format.hpp"  // significant
 
 namespace iwdsim::io {
-
-/// Rounds to `digits` significant digits so the JSON stays small and readable.
-double significant(double x, int digits = 6);
 
 /// The motor object of summary.json `motors.<name>` (units in key names).
 nlohmann::json unit_to_json(const analysis::UnitResults& u);

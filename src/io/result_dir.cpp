@@ -20,6 +20,7 @@
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
+#include "io/json_file.hpp"
 
 #ifndef IWDSIM_VERSION
 #define IWDSIM_VERSION "unknown"
@@ -112,11 +113,10 @@ std::string why_not_replaceable(const fs::path& target) {
   };
   nlohmann::json m;
   if (std::find(names.begin(), names.end(), kManifest) != names.end()) {
-    try {
-      std::ifstream in(target / kManifest);
-      m = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      return "a manifest.json that is not iwdsim's (not JSON)";
+    try {  // a fifo or folder in its place is refused at once (io/json_file.hpp), never read
+      m = read_json_file(target / kManifest, "a manifest.json").tree();
+    } catch (const InputError&) {
+      return "a manifest.json that is not iwdsim's (not a JSON file)";
     }
     if (!m.is_object() || m.value("format", "") != kFormat || !m["files"].is_object())
       return "a manifest.json that is not iwdsim's";
@@ -308,22 +308,24 @@ nlohmann::json make_manifest(const fs::path& dir, const std::string& run_id,
 
 nlohmann::json verify_manifest(const fs::path& dir, const std::string& rebuilt) {
   const std::string shown = dir.string();
-  nlohmann::json m;
-  {
-    std::ifstream in(dir / kManifest);
-    if (!in)
-      refuse((dir / kManifest).string(), "no such file",
-             "the manifest of a folder written by `iwdsim run` or `iwdsim drive`; hint: run the "
-             "scenario again to get one");
-    try {
-      m = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      m = nullptr;
-    }
+  // Read through io/json_file.hpp: a fifo or folder there is refused at once, a damaged file by
+  // line and column or key path.
+  std::error_code exists_ec;
+  if (!fs::exists(fs::symlink_status(dir / kManifest, exists_ec)))
+    refuse((dir / kManifest).string(), "no such file",
+           "the manifest of a folder written by `iwdsim run` or `iwdsim drive`; hint: run the "
+           "scenario again to get one");
+  const JsonDocument doc =
+      read_json_file(dir / kManifest, "the manifest.json iwdsim writes (docs/interface.md)");
+  const JsonValue root = doc.root();
+  if (root.member("format").string() != kFormat)
+    root.member("format").refuse(root.member("format").describe(),
+                                 std::string("\"") + kFormat + "\"");
+  for (const auto& [name, entry] : root.member("files").object()) {
+    (void)entry.member("size_bytes").size(static_cast<std::size_t>(-1));
+    (void)entry.member("sha256").string();
   }
-  if (!m.is_object() || m.value("format", "") != kFormat || !m["files"].is_object())
-    refuse((dir / kManifest).string(), "a file that is not an iwdsim manifest",
-           "the manifest.json iwdsim writes (docs/interface.md)");
+  nlohmann::json m = doc.tree();
   Diagnostics d;
   const auto& files = m["files"];
   for (const auto& e : fs::directory_iterator(dir)) {

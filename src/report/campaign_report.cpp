@@ -6,9 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -21,7 +19,8 @@
 #include "io/analysis_output.hpp"
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
-#include "io/input_file.hpp"
+#include "io/json_file.hpp"
+#include "io/number_format.hpp"
 #include "report/assets.hpp"
 #include "report/html.hpp"
 
@@ -49,37 +48,14 @@ constexpr std::uintmax_t kMaxFileBytes = 1u << 30;
   throw std::logic_error("unreachable");
 }
 
-std::string read_text(const fs::path& file, const char* kind) {
-  io::Diagnostics d;
-  std::string text;
-  if (!io::read_input_file(file, kind, kMaxFileBytes, text, d)) d.throw_if_any();
-  return text;
-}
-
-/// campaign.json parsed and its shape checked: what the report reads must be there with the
-/// right type, so that a broken file is told as such, on a located line where the JSON is bad.
+/// campaign.json parsed (io/json_file.hpp) and its shape checked: what the report reads must be
+/// there with the right type, so that a broken file is told as such, on a located line where
+/// the JSON is bad.
 json read_campaign_json(const fs::path& file) {
-  const std::string text = read_text(file, kJsonKind);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    std::size_t col = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    bad_input(file, line,
-              at >= text.size() ? std::string("malformed JSON (it ends too early)")
-                                : fmt::format("malformed JSON at column {} ('{}')", col, text[at]),
-              std::string(kJsonKind) + "; hint: run `iwdsim campaign` on the plan again");
-  }
+  json j =
+      io::read_json_file(file, kJsonKind, "run `iwdsim campaign` on the plan again", kMaxFileBytes)
+          .any_root()
+          .json();
   const auto want = [&](bool ok, const std::string& what) {
     if (!ok) bad_input(file, 0, what, kJsonKind);
   };
@@ -100,60 +76,9 @@ json read_campaign_json(const fs::path& file) {
   return j;
 }
 
-/// Calls `on_record` with each record of an RFC 4180 CSV text (quoted fields may hold commas,
-/// quotes and line breaks) and the 1-based line it starts on, one record at a time.
-void for_each_csv_record(
-    const fs::path& file, const std::string& text,
-    const std::function<void(const std::vector<std::string>&, int)>& on_record) {
-  std::vector<std::string> row;
-  std::string field;
-  bool quoted = false, in_record = false;
-  int line = 1, start = 1;
-  const auto end_record = [&] {
-    row.push_back(std::move(field));
-    field.clear();
-    on_record(row, start);
-    row.clear();
-    in_record = false;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (!in_record) {
-      start = line;
-      in_record = true;
-    }
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        if (c == '\n') ++line;
-        field += c;
-      }
-    } else if (c == '"' && field.empty()) {
-      quoted = true;
-    } else if (c == ',') {
-      row.push_back(std::move(field));
-      field.clear();
-    } else if (c == '\n') {
-      if (!field.empty() && field.back() == '\r') field.pop_back();
-      end_record();
-      ++line;
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) bad_input(file, start, "a quoted field that does not end", kCsvKind);
-  if (in_record) end_record();
-}
-
+/// A number of a campaign.csv cell, NaN when empty or not a number.
 double number_or_nan(const std::string& t) {
-  if (t.empty()) return kNaN;
-  double v = kNaN;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size() ? v : kNaN;
+  return io::csv_cell_number(t).value_or(kNaN);
 }
 
 /// A number of campaign.json, NaN when it is null or absent.
@@ -163,7 +88,7 @@ double num(const json& obj, const char* key) {
 }
 
 json jnum(double x, int digits = 6) {
-  return std::isfinite(x) ? json(io::significant(x, digits)) : json();
+  return io::json_significant(x, digits);
 }
 
 /// A figure of the report: campaign.json's column, its label and the unit inside the label's
@@ -246,10 +171,11 @@ int decimals_for(double largest) {
 }
 
 struct Point {
-  std::string name;     ///< "P0"
-  std::string design;   ///< "ratio=8, flow_lpm=20"
-  std::string axis;     ///< the name and each key=value on a line of its own
-  const json* summary;  ///< its design_points[] entry
+  std::string name;                 ///< "P0"
+  std::string design;               ///< "ratio=8, flow_lpm=20"
+  std::string axis;                 ///< the name and each key=value on a line of its own
+  const json* summary;              ///< its design_points[] entry
+  std::vector<std::string> values;  ///< its value of each design key, as campaign.csv has it
 };
 
 class Builder {
@@ -259,8 +185,8 @@ class Builder {
     c_ = read_campaign_json(json_file_);
     try {
       collect();
-    } catch (const json::exception& e) {
-      bad_input(json_file_, 0, fmt::format("a campaign.json of another shape ({})", e.what()),
+    } catch (const json::exception&) {
+      bad_input(json_file_, 0, "a campaign.json of another shape (a value of another type)",
                 kJsonKind);
     }
     read_routes();
@@ -296,10 +222,11 @@ class Builder {
     const auto shorts = short_keys(keys_);
     const json& pts = c_["design_points"];
     for (std::size_t p = 0; p < pts.size(); ++p) {
-      Point pt{fmt::format("P{}", p), "", fmt::format("P{}", p), &pts[p]};
+      Point pt{fmt::format("P{}", p), "", fmt::format("P{}", p), &pts[p], {}};
       for (std::size_t k = 0; k < keys_.size(); ++k) {
         const json& d = pts[p]["design"];
         const std::string v = d.contains(keys_[k]) ? d[keys_[k]].get<std::string>() : "–";
+        pt.values.push_back(d.contains(keys_[k]) ? v : "");
         pt.design += (k ? ", " : "") + shorts[k] + "=" + v;
         pt.axis += "\n" + shorts[k] + "=" + v;
       }
@@ -335,22 +262,33 @@ class Builder {
     std::vector<std::string> header;
     std::map<std::string, std::size_t> col;
     std::vector<std::size_t> fig_col;
-    for_each_csv_record(csv_file_, read_text(csv_file_, kCsvKind), [&](const auto& row, int line) {
+    // Read as RFC 4180 records (design values may be quoted); '#' starts no comment here.
+    io::Diagnostics diag;
+    io::CsvReader::Options opt;
+    opt.comments = false;
+    io::CsvReader in(csv_file_, std::string(kCsvKind).substr(2), diag, opt);
+    std::vector<std::string> row;
+    std::size_t jobs = 0;
+    while (in.next(row)) {
+      const int line = in.line();
       if (header.empty()) {
         header = row;
         for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-        for (const char* k : {"point", "seed"})
+        for (const char* k : {"job", "point", "seed"})
           if (!col.count(k))
             bad_input(csv_file_, line, std::string("no ") + k + " column", kCsvKind);
+        for (const auto& k : keys_)  // the plan's design keys (docs/campaigns.md §3)
+          if (!col.count(k))
+            bad_input(csv_file_, line, "no " + k + " column (a design key of campaign.json)",
+                      std::string(kCsvKind) + " of the plan of campaign.json");
         for (const auto& f : figures_) {
           if (!col.count(f.column))
             bad_input(csv_file_, line, "no " + f.column + " column (campaign.json has that figure)",
                       std::string(kCsvKind) + " with campaign.json");
           fig_col.push_back(col.at(f.column));
         }
-        return;
+        continue;
       }
-      if (row.size() == 1 && row[0].empty()) return;  // a blank line
       if (row.size() != header.size())
         bad_input(csv_file_, line,
                   fmt::format("a row of {} fields (the header has {})", row.size(), header.size()),
@@ -361,14 +299,42 @@ class Builder {
         bad_input(csv_file_, line, "point '" + point + "'",
                   fmt::format("a design point of campaign.json (0 to {})", points_.size() - 1));
       const auto pi = static_cast<std::size_t>(p);
+      check_plan_row(row, col, line, jobs++, pi);
       for (std::size_t f = 0; f < figures_.size(); ++f)
         values_[f][pi].push_back(number_or_nan(row[fig_col[f]]));
       const std::string road = col.count("road") ? row[col.at("road")] : "";
       route_names_[pi].push_back((road.empty() ? "" : "road " + road + ", ") + "seed " +
                                  row[col.at("seed")]);
-    });
+    }
+    diag.throw_if_any();
     if (header.empty()) bad_input(csv_file_, 0, "an empty file", kCsvKind);
+    const std::size_t want = c_.value("jobs", std::size_t{0});
+    if (jobs != want)
+      bad_input(csv_file_, 0, fmt::format("{} jobs (campaign.json has {})", jobs, want),
+                std::string(kCsvKind) + " of the plan of campaign.json");
     build_data();
+  }
+
+  /// A campaign.csv row must be the job of campaign.json's plan it says it is: job numbers in
+  /// order, and the design point's values (a campaign.csv of another plan is refused).
+  void check_plan_row(const std::vector<std::string>& row,
+                      const std::map<std::string, std::size_t>& col, int line, std::size_t job,
+                      std::size_t point) const {
+    const std::string& j = row[col.at("job")];
+    if (number_or_nan(j) != static_cast<double>(job))
+      bad_input(csv_file_, line, "job '" + j + "'",
+                fmt::format("job {} (rows in job order, as iwdsim campaign writes them)", job));
+    const std::size_t per = (*points_[point].summary).value("jobs", std::size_t{0});
+    if (per > 0 && job / per != point)
+      bad_input(csv_file_, line, fmt::format("job {} at design point {}", job, point),
+                fmt::format("design point {} ({} jobs a point in campaign.json)", job / per, per));
+    for (std::size_t k = 0; k < keys_.size(); ++k) {
+      const std::string& v = row[col.at(keys_[k])];
+      if (v != points_[point].values[k])
+        bad_input(csv_file_, line, fmt::format("{} = '{}' at design point {}", keys_[k], v, point),
+                  fmt::format("'{}', campaign.json's value (a campaign.csv of its plan)",
+                              points_[point].values[k]));
+    }
   }
 
   // ---- HTML -------------------------------------------------------------------------------

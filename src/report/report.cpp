@@ -18,8 +18,10 @@
 #include <vector>
 
 #include "io/analysis_output.hpp"
+#include "io/csv.hpp"
 #include "io/diagnostics.hpp"
-#include "io/input_file.hpp"
+#include "io/json_file.hpp"
+#include "io/number_format.hpp"
 #include "report/assets.hpp"
 #include "report/html.hpp"
 #include "sim/schema.hpp"
@@ -33,13 +35,6 @@ namespace {
 
 using nlohmann::json;
 
-double sig(double x, int digits) {
-  if (x == 0.0 || !std::isfinite(x)) return std::isfinite(x) ? x : 0.0;
-  const double p =
-      std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::fabs(x)))));
-  return std::round(x * p) / p;
-}
-
 [[noreturn]] void bad_input(const std::filesystem::path& file, const std::string& found,
                             const std::string& allowed) {
   io::Diagnostics d;
@@ -48,39 +43,61 @@ double sig(double x, int digits) {
   throw std::logic_error("unreachable");
 }
 
-/// summary.json parsed; a file that is not there, not a regular file, too large or not JSON is
-/// bad input on one located line (no JSON library text: its position as line and column).
+constexpr const char* kSummaryKind = "a summary.json written by iwdsim run (docs/interface.md)";
+constexpr const char* kTimeseriesKind = "timeseries.csv written by iwdsim run (docs/interface.md)";
+constexpr const char* kRouteKind = "route.csv written by iwdsim run (docs/interface.md)";
+
+/// summary.json parsed (io/json_file.hpp): a file that is not there, not a regular file, too
+/// large or not a JSON object is bad input on one located line.
 json read_summary(const std::filesystem::path& file) {
+  return io::read_json_file(file, kSummaryKind, "run the scenario again").root().json();
+}
+
+/// A CSV file of the run folder, nullopt-like (false) when it is absent: the report draws
+/// without it. A file there that is not a regular file is refused (never read: a fifo would
+/// block).
+bool present(const std::filesystem::path& file) {
+  std::error_code ec;
+  return std::filesystem::exists(std::filesystem::symlink_status(file, ec));
+}
+
+/// The numbers of one record of a CSV file iwdsim wrote into `vals` (NaN for an empty cell): a
+/// record of another length or a cell that is not a number is refused on its line.
+void numbers_of(const io::CsvReader& in, const std::vector<std::string>& header,
+                const std::vector<std::string>& cells, std::vector<double>& vals,
+                const char* kind) {
   io::Diagnostics d;
-  std::string text;
-  if (!io::read_input_file(file, "summary.json written by `iwdsim run`", 64u << 20, text, d))
-    d.throw_if_any();
-  try {
-    json j = json::parse(text);
-    if (!j.is_object())
-      bad_input(file, "JSON that is not an object", "a summary.json written by iwdsim run");
-    return j;
-  } catch (const json::parse_error& e) {
-    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    std::size_t col = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string found = at >= text.size()
-                            ? std::string("malformed JSON (it ends too early)")
-                            : fmt::format("malformed JSON at column {} ('{}')", col, text[at]);
-    d.add({file.string(), "", line, found,
-           "a summary.json written by iwdsim run (docs/interface.md); hint: run the scenario "
-           "again"});
+  if (cells.size() != header.size()) {
+    d.add({in.file_name(), "", in.line(), fmt::format("{} values", cells.size()),
+           fmt::format("{} values, one per header column (a {})", header.size(), kind)});
     d.throw_if_any();
   }
-  throw std::logic_error("unreachable");
+  vals.resize(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (io::trimmed(cells[i]).empty()) {
+      vals[i] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    const auto v = io::csv_cell_number(cells[i]);
+    if (!v) {
+      d.add({in.file_name(), header[i], in.line(),
+             "'" + std::string(io::trimmed(cells[i])).substr(0, 40) + "'",
+             std::string("a number or an empty cell (a ") + kind + ")"});
+      d.throw_if_any();
+    }
+    vals[i] = *v;
+  }
+}
+
+/// The header of a CSV file iwdsim wrote (names without blanks at their ends); false for an
+/// empty file. A reading problem is thrown.
+bool read_header(io::CsvReader& in, std::vector<std::string>& header, io::Diagnostics& d) {
+  if (!in.next(header)) {
+    d.throw_if_any();
+    return false;
+  }
+  for (auto& h : header) h = std::string(io::trimmed(h));
+  return true;
 }
 
 /// Keeps, per time bucket, the samples with the smallest and the largest value, so that a
@@ -112,11 +129,11 @@ class MinMaxDecimator {
       const bool min_first = c.tmin <= c.tmax;
       const double ta = min_first ? c.tmin : c.tmax, va = min_first ? c.vmin : c.vmax;
       const double tb = min_first ? c.tmax : c.tmin, vb = min_first ? c.vmax : c.vmin;
-      t.push_back(sig(ta, 7));
-      v.push_back(sig(va, digits));
+      t.push_back(io::json_significant(ta, 7));
+      v.push_back(io::json_significant(va, digits));
       if (tb != ta) {
-        t.push_back(sig(tb, 7));
-        v.push_back(sig(vb, digits));
+        t.push_back(io::json_significant(tb, 7));
+        v.push_back(io::json_significant(vb, digits));
       }
     }
     return {{"t", std::move(t)}, {"v", std::move(v)}};
@@ -130,37 +147,6 @@ class MinMaxDecimator {
   double t0_, width_;
   std::vector<Cell> b_;
 };
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  std::istringstream is(line);
-  while (std::getline(is, cur, ',')) {
-    while (!cur.empty() && (cur.back() == '\r' || cur.back() == ' ')) cur.pop_back();
-    while (!cur.empty() && cur.front() == ' ') cur.erase(cur.begin());
-    out.push_back(cur);
-  }
-  return out;
-}
-
-/// Parses the numeric fields of one CSV line into `vals` (NaN where empty or not a number).
-void parse_numbers(const std::string& line, std::vector<double>& vals) {
-  // std::from_chars: exact like strtod, without its locale and long-number machinery (the
-  // report reads every cell of timeseries.csv, and strtod was most of its time).
-  vals.clear();
-  const char* p = line.data();
-  const char* const last = line.data() + line.size();
-  while (true) {
-    while (p < last && *p == ' ') ++p;
-    double v = 0.0;
-    const auto r = std::from_chars(p, last, v);
-    vals.push_back(r.ec == std::errc() ? v : std::numeric_limits<double>::quiet_NaN());
-    const char* comma =
-        static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(last - p)));
-    if (!comma) break;
-    p = comma + 1;
-  }
-}
 
 /// Column position by header name.
 std::map<std::string, std::size_t> column_index(const std::vector<std::string>& header) {
@@ -177,11 +163,11 @@ struct Column {
 
 /// Reads timeseries.csv once, streaming, into min/max-decimated series.
 json read_timeseries(const std::filesystem::path& file, double duration_hint, std::size_t buckets) {
-  std::ifstream in(file);
-  if (!in) return json{{"present", false}};
-  std::string line;
-  if (!std::getline(in, line)) return json{{"present", false}};
-  const auto header = split_csv(line);
+  if (!present(file)) return json{{"present", false}};
+  io::Diagnostics diag;
+  io::CsvReader in(file, kTimeseriesKind, diag);
+  std::vector<std::string> header, cells;
+  if (!read_header(in, header, diag)) return json{{"present", false}};
   const auto col = column_index(header);
   if (!col.count(sim::schema::kTime))
     bad_input(file, "no t_s column", "a timeseries.csv written by iwdsim run (docs/interface.md)");
@@ -214,29 +200,27 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
   const std::size_t it = col.at(schema::kTime);
 
   double t_end = duration_hint;
+  std::vector<double> v;
   if (!(t_end > 0.0)) {  // no duration in the summary: one extra pass for the time range
-    std::string l;
-    std::vector<double> v;
-    while (std::getline(in, l)) {
-      parse_numbers(l, v);
-      if (it < v.size() && std::isfinite(v[it])) t_end = v[it];
+    io::CsvReader first(file, kTimeseriesKind, diag);
+    std::vector<std::string> h;
+    read_header(first, h, diag);
+    while (first.next(cells)) {
+      numbers_of(first, header, cells, v, kTimeseriesKind);
+      if (std::isfinite(v[it])) t_end = v[it];
     }
-    in.clear();
-    in.seekg(0);
-    std::getline(in, l);
+    diag.throw_if_any();
   }
   std::vector<MinMaxDecimator> dec(cols.size(), MinMaxDecimator(0.0, t_end, buckets));
-  std::vector<double> v;
   std::size_t rows = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    parse_numbers(line, v);
-    if (it >= v.size() || !std::isfinite(v[it])) continue;
+  while (in.next(cells)) {
+    numbers_of(in, header, cells, v, kTimeseriesKind);
+    if (!std::isfinite(v[it])) continue;
     ++rows;
     const double t = v[it];
-    for (std::size_t c = 0; c < cols.size(); ++c)
-      if (cols[c].index < v.size()) dec[c].add(t, v[cols[c].index]);
+    for (std::size_t c = 0; c < cols.size(); ++c) dec[c].add(t, v[cols[c].index]);
   }
+  diag.throw_if_any();
   json series = json::object();
   for (std::size_t c = 0; c < cols.size(); ++c)
     series[cols[c].key] = dec[c].to_json(cols[c].digits);
@@ -245,11 +229,11 @@ json read_timeseries(const std::filesystem::path& file, double duration_hint, st
 
 /// Reads route.csv: a strided plan view coloured by μ and f, and a min/max curvature profile.
 json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
-  std::ifstream in(file);
-  if (!in) return json{{"present", false}};
-  std::string line;
-  if (!std::getline(in, line)) return json{{"present", false}};
-  const auto header = split_csv(line);
+  if (!present(file)) return json{{"present", false}};
+  io::Diagnostics diag;
+  io::CsvReader in(file, kRouteKind, diag);
+  std::vector<std::string> header, cells;
+  if (!read_header(in, header, diag)) return json{{"present", false}};
   const auto col = column_index(header);
   for (const char* k : {"s_m", "curvature_per_m", "mu", "f"})
     if (!col.count(k))
@@ -258,11 +242,11 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
   const bool has_xy = col.count("x_m") && col.count("y_m");
   std::vector<std::vector<double>> rows;
   std::vector<double> v;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    parse_numbers(line, v);
+  while (in.next(cells)) {
+    numbers_of(in, header, cells, v, kRouteKind);
     rows.push_back(v);
   }
+  diag.throw_if_any();
   if (rows.empty()) return json{{"present", false}};
   const auto at = [&](const std::vector<double>& r, const char* k) {
     const std::size_t i = col.at(k);
@@ -274,13 +258,13 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
        s = json::array();
   for (std::size_t i = 0; i < rows.size(); i += stride) {
     if (i + stride >= rows.size()) i = rows.size() - 1;  // always keep the end point
-    s.push_back(sig(at(rows[i], "s_m"), 7));
+    s.push_back(io::json_significant(at(rows[i], "s_m"), 7));
     if (has_xy) {
-      x.push_back(sig(at(rows[i], "x_m"), 6));
-      y.push_back(sig(at(rows[i], "y_m"), 6));
+      x.push_back(io::json_significant(at(rows[i], "x_m"), 6));
+      y.push_back(io::json_significant(at(rows[i], "y_m"), 6));
     }
-    mu.push_back(sig(at(rows[i], "mu"), 3));
-    f.push_back(sig(at(rows[i], "f"), 3));
+    mu.push_back(io::json_significant(at(rows[i], "mu"), 3));
+    f.push_back(io::json_significant(at(rows[i], "f"), 3));
   }
   const double s_end = at(rows.back(), "s_m"), s0 = at(rows.front(), "s_m");
   MinMaxDecimator k(s0, s_end, opt.profile_buckets);
@@ -503,9 +487,10 @@ std::string drive_quality_table(const json& s) {
 
 }  // namespace
 
-std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
-  const auto summary_path = run_dir / "summary.json";
-  json summary = read_summary(summary_path);
+namespace {
+
+std::string build_html(const std::filesystem::path& run_dir, const json& summary,
+                       const ReportOptions& opt) {
   const double duration = summary.value(sk::kDuration, 0.0);
   json data;
   data["summary"] = summary;
@@ -546,14 +531,30 @@ std::string build_report(const std::filesystem::path& run_dir, const ReportOptio
       "<label>motor <select id=\"heatmap-unit\"></select></label>");
   html +=
       "<section id=\"tables\"><h2>Requirements</h2>" + tables(summary) + "</section>\n</main>\n";
-  html += "<script type=\"application/json\" id=\"iwdsim-data\">" + script_safe(data.dump()) +
-          "</script>\n";
+  // Text that is not UTF-8 (a foreign CSV header) is replaced, not thrown about.
+  html += "<script type=\"application/json\" id=\"iwdsim-data\">" +
+          script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace)) + "</script>\n";
   html += "<script>";
   html += assets::echarts_js();
   html += "</script>\n<script>";
   html += assets::report_js();
   html += "</script>\n</body></html>\n";
   return html;
+}
+
+}  // namespace
+
+std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
+  const auto summary_path = run_dir / "summary.json";
+  const json summary = read_summary(summary_path);
+  try {
+    return build_html(run_dir, summary, opt);
+  } catch (const json::exception&) {
+    // A value of summary.json of another type than iwdsim writes (the tables read them with
+    // defaults, which the library refuses by type): told without the library's text.
+    bad_input(summary_path, "a summary.json whose values are not of the types iwdsim writes",
+              std::string(kSummaryKind) + "; hint: run the scenario again");
+  }
 }
 
 void write_report(const std::filesystem::path& run_dir, const ReportOptions& options) {

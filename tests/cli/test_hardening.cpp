@@ -372,7 +372,7 @@ TEST(Hardening, ReportOnAMalformedSummaryNamesLineAndColumn) {
   test::write_text(d / "out" / "manifest.json", manifest.dump(2) + "\n");
   const auto r = test::iwdsim("report '" + (d / "out").string() + "'", d);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("summary.json:3: found malformed JSON at column"), std::string::npos)
+  EXPECT_NE(r.err.find("summary.json:3:9: found malformed JSON at 'o'"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("allowed a summary.json written by iwdsim run"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;

@@ -123,5 +123,42 @@ TEST(TraceCsv, AMissingSpeedColumnIsRefused) {
             "cycSecs,cycMps[,cycGrade] or t_s,speed_mps[,grade] (other columns ignored)");
 }
 
+TEST(TraceCsv, ANumberWithASpaceInsideIsRefused) {
+  // "1 0" is not 10: blanks around a number are allowed, blanks inside it are not.
+  EXPECT_EQ(only_error("t_s,speed_mps\n0,0\n1,1 0\n"),
+            "error: t.csv:3: speed_mps: found '1 0'; allowed a finite number");
+  const fs::path f = write("blanks.csv", "t_s , speed_mps\n 0 ,\t0\n1, 2 \n");
+  Diagnostics diag;
+  const auto t = read_trace_csv(f, diag);
+  ASSERT_NE(t, nullptr) << diag.to_string();
+  EXPECT_EQ(t->speed_at(1.0), 2.0);
+}
+
+TEST(TraceCsv, AByteOrderMarkAndQuotedHeaderAreRead) {
+  // As spreadsheets export it: a UTF-8 byte-order mark, RFC 4180 quotes, CRLF line ends.
+  for (const char* text : {"\xEF\xBB\xBF"
+                           "cycSecs,cycMps\r\n0,0\r\n2,4\r\n",
+                           "\"cycSecs\",\"cycMps\"\n0,0\n2,4\n",
+                           "\xEF\xBB\xBF\"cycSecs\",\"cycMps\",\"a, "
+                           "\"\"quoted\"\"\nnote\"\r\n0,\"0\",x\r\n2,4,y\r\n"}) {
+    const fs::path f = write("bom.csv", text);
+    Diagnostics diag;
+    const auto t = read_trace_csv(f, diag);
+    if (std::string(text).find("note") != std::string::npos) {
+      // Another column holds text: refused, on the row's line (the quoted header spans two).
+      ASSERT_EQ(t, nullptr);
+      EXPECT_NE(diag.to_string().find("bom.csv:3: a, \"quoted\"\nnote: found 'x'"),
+                std::string::npos)
+          << diag.to_string();
+      continue;
+    }
+    ASSERT_NE(t, nullptr) << text << diag.to_string();
+    EXPECT_EQ(t->speed_at(1.0), 2.0);
+  }
+  EXPECT_EQ(only_error("\"cycSecs,cycMps\n0,0\n"),
+            "error: t.csv:1: found a quoted field that does not end; allowed a CSV file (RFC 4180: "
+            "a quoted field ends with a quote)");
+}
+
 }  // namespace
 }  // namespace iwdsim::io

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -265,5 +266,68 @@ TEST(CampaignReport, CampaignCsvWithoutAFiguresColumnIsInputError) {
     const std::string what = e.what();
     EXPECT_NE(what.find((dir / "campaign.csv").string()), std::string::npos) << what;
     EXPECT_NE(what.find("average_speed_kmh"), std::string::npos) << what;
+  }
+}
+
+TEST(CampaignReport, TheCommandRebuildsAMergedFolder) {
+  // `iwdsim campaign merge` leaves campaign.json and campaign.csv without a campaign state: the
+  // command rebuilds its report all the same, to the bytes of the campaign's own.
+  const fs::path dir = iwdsim::testing::report_out_root() / "campaign-merged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"campaign.json", "campaign.csv"})
+    fs::copy_file(small_campaign_dir() / f, dir / f);
+  const std::string cmd = std::string("'") + IWDSIM_EXE + "' report '" + dir.string() +
+                          "' > /dev/null 2> '" + (dir / "err.txt").string() + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "err.txt");
+  EXPECT_EQ(slurp(dir / "report.html"), slurp(small_campaign_dir() / "report.html"));
+}
+
+TEST(CampaignReport, ACampaignCsvOfAnotherPlanIsRefused) {
+  const std::string good = slurp(small_campaign_dir() / "campaign.json");
+  const std::string key = json::parse(good)["design_keys"][0].get<std::string>();
+  const std::string csv = slurp(small_campaign_dir() / "campaign.csv");
+  const auto lines = [&] {
+    std::vector<std::string> v;
+    std::istringstream in(csv);
+    for (std::string l; std::getline(in, l);) v.push_back(l + "\n");
+    return v;
+  }();
+  ASSERT_EQ(lines.size(), 5u);
+  const auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& l : v) s += l;
+    return s;
+  };
+  // The first job's design value changed: row 2 is `0,0,VALUE,...`.
+  std::vector<std::string> other_value = lines;
+  const auto third = other_value[1].find(',', other_value[1].find(',') + 1);
+  other_value[1].insert(third + 1, "9");
+  std::vector<std::string> short_plan(lines.begin(), lines.end() - 1);
+  std::vector<std::string> other_key = lines;
+  other_key[0].replace(other_key[0].find(key), key.size(), "vehicle.mass_kg");
+  std::vector<std::string> swapped = lines;
+  std::swap(swapped[1], swapped[2]);
+  struct Case {
+    const char* name;
+    std::string text, said;
+  };
+  for (const Case& c : {
+           Case{"other-value", joined(other_value), "campaign.csv:2: found " + key + " = '9"},
+           Case{"fewer-jobs", joined(short_plan),
+                "campaign.csv: found 3 jobs (campaign.json has 4)"},
+           Case{"other-key", joined(other_key),
+                "campaign.csv:1: found no " + key + " column (a design key of campaign.json)"},
+           Case{"job-order", joined(swapped), "campaign.csv:2: found job '1'; allowed job 0"},
+       }) {
+    const fs::path dir = broken_copy(std::string("plan-") + c.name, &good);
+    std::ofstream(dir / "campaign.csv", std::ios::trunc) << c.text;
+    try {
+      (void)iwdsim::report::build_campaign_report(dir);
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const iwdsim::io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.said), std::string::npos)
+          << c.name << ": " << e.what();
+    }
   }
 }

@@ -1348,7 +1348,7 @@ cases:
   previous: true
   command: report out
   files: [{ path: out/summary.json, text: "{\n  \"distance_m\": 12,\n  \"x\": nope\n}\n", rehash: true }]
-  expect: ["out/summary.json:3: found malformed JSON at column", "allowed a summary.json written by iwdsim run"]
+  expect: ["out/summary.json:3:9: found malformed JSON at 'o'", "allowed a summary.json written by iwdsim run"]
 
 - name: report_summary_changed_behind_the_manifest
   class: located
