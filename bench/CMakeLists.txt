@@ -6,3 +6,6 @@ foreach(src ${_bench})
     iwdsim_driver iwdsim_road iwdsim_core benchmark::benchmark iwdsim_warnings)
   target_compile_definitions(${name} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The report benchmark builds the 100 km synthetic run of the report tests.
+target_sources(bench_report PRIVATE "${PROJECT_SOURCE_DIR}/tests/report/synthetic_run.cpp")
+target_include_directories(bench_report PRIVATE "${PROJECT_SOURCE_DIR}/tests/report")

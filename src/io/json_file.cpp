@@ -137,7 +137,7 @@ JsonDocument read_json_file(const std::filesystem::path& file, const std::string
                             const std::string& hint, std::uintmax_t max_bytes) {
   // read_input_file's messages read "a path to a KIND": the kind without its article.
   std::string kind = what;
-  for (const char* article : {"a ", "an "})
+  for (const char* article : {"a ", "an ", "the "})
     if (kind.rfind(article, 0) == 0) kind.erase(0, std::char_traits<char>::length(article));
   Diagnostics local;
   std::string text;

@@ -3,7 +3,6 @@
 // time). Built only with IWDSIM_BROWSER_TEST (it needs Chromium and Node.js).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -68,22 +67,13 @@ TEST(ReportBrowser, PaperScenarioReportDrawsEveryChart) {
 TEST(ReportBrowser, HundredKmReportIsSmallAndOpens) {
   const fs::path dir = out_root() / "run-100km";
   fs::remove_all(dir);
-  const auto t0 = std::chrono::steady_clock::now();
-  // 100 km with a 10 Hz time series; 20 ms frames keep the debug-build test short.
+  // 100 km with a 10 Hz time series; 20 ms frames keep the debug-build test short. How long
+  // the report takes to build is bench/bench_report.cpp's figure; no time is measured here.
   iwdsim::testing::write_synthetic_run(dir, {100000.0, 0.02, 10.0, 2});
-  const auto t1 = std::chrono::steady_clock::now();
   iwdsim::report::write_report(dir);
-  const auto t2 = std::chrono::steady_clock::now();
   const double mb = static_cast<double>(fs::file_size(dir / "report.html")) / 1e6;
-  const double csv_mb = static_cast<double>(fs::file_size(dir / "timeseries.csv")) / 1e6;
   const auto r = open_in_browser(dir / "report.html", out_root() / "screenshots-100km");
-  const double open_ms = r.json.value("open_ms", 1e9);
-  std::printf(
-      "100 km: run %.1f s, timeseries.csv %.1f MB, report built in %.2f s, report.html %.2f MB, "
-      "opened in %.0f ms\n",
-      std::chrono::duration<double>(t1 - t0).count(), csv_mb,
-      std::chrono::duration<double>(t2 - t1).count(), mb, open_ms);
   EXPECT_EQ(r.status, 0) << r.json.dump(2);
   EXPECT_LT(mb, 10.0);
-  EXPECT_LT(open_ms, 1e9);  // the browser reported that it opened
+  EXPECT_TRUE(r.json.contains("open_ms")) << r.json.dump(2);  // the browser reported it opened
 }

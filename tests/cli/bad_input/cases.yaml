@@ -1532,3 +1532,73 @@ cases:
   same_errors: false
   files: [{ path: vehicles/bolt-2017.yaml, replace: [["efficiency: [0.84, 0.86, ", "efficiency: [0.86, "]] }]
   expect: ["bolt-2017.yaml:39: ", "motor.loss.efficiency_map: found 10 efficiency values for 11 power fractions; allowed >= 2 power fractions and one efficiency per power fraction"]
+
+# The formats kit (io/csv.hpp, io/json_file.hpp): numbers are whole cells, quoted fields end,
+# and every JSON file read back is a regular file, parsed with its depth bounded, whose values
+# are checked by type.
+
+- name: trace_number_with_a_space_inside
+  class: nonsense
+  kind: trace_csv
+  note: blanks inside a number were dropped, so '1 0' was read as 10 m/s
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, append: "3,1 0,0\n" }]
+  expect: ["corpus/trace.csv:5: speed_mps: found '1 0'; allowed a finite number"]
+
+- name: route_number_with_a_space_inside
+  class: nonsense
+  kind: route_csv
+  note: blanks inside a number were dropped, so '0. 5' was read as 0.5
+  run: corpus/route.yaml
+  files: [{ path: corpus/route.csv, append: "1000,0,0. 5,0.02,0\n" }]
+  expect: ["corpus/route.csv:", "found '0. 5'; allowed a finite number"]
+
+- name: trace_quoted_field_that_does_not_end
+  class: located
+  kind: trace_csv
+  run: corpus/trace.yaml
+  files: [{ path: corpus/trace.csv, text: "\"t_s,speed_mps\n0,0\n1,1\n" }]
+  expect: ["corpus/trace.csv:1: found a quoted field that does not end"]
+
+- name: report_manifest_fifo
+  class: limits
+  kind: cli
+  note: a fifo in place of manifest.json blocked the command past SIGTERM; it is refused unopened
+  previous: true
+  command: report out
+  files: [{ path: out/manifest.json, fifo: true }]
+  expect: ["out/manifest.json: found a fifo (named pipe), not a regular file"]
+
+- name: report_manifest_without_files
+  class: located
+  kind: cli
+  previous: true
+  command: report out
+  files: [{ path: out/manifest.json, text: "{\"format\": \"iwdsim-result\", \"format_version\": 1}\n" }]
+  expect: ["out/manifest.json: files: found no value (missing key); allowed the manifest.json iwdsim writes"]
+
+- name: report_manifest_entry_of_another_type
+  class: messages
+  kind: cli
+  note: an entry's size as text gave the JSON library's type_error and exit 1
+  previous: true
+  command: report out
+  files: [{ path: out/manifest.json, text: "{\"format\": \"iwdsim-result\", \"files\": {\"summary.json\": {\"sha256\": \"0\", \"size_bytes\": \"big\"}}}\n" }]
+  expect: ["out/manifest.json: files.summary.json.size_bytes: found text ('big'); allowed an integer in"]
+
+- name: report_summary_nested_too_deep
+  class: limits
+  kind: cli
+  previous: true
+  command: report out
+  files: [{ path: out/summary.json, text: "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", rehash: true }]
+  expect: ["out/summary.json:1:65: found JSON nested more than 64 deep"]
+
+- name: report_summary_of_other_types
+  class: messages
+  kind: cli
+  note: a value of another type gave the JSON library's type_error and exit 1
+  previous: true
+  command: report out
+  files: [{ path: out/summary.json, text: "{\"duration_s\": \"long\"}\n", rehash: true }]
+  expect: ["out/summary.json: found a summary.json whose values are not of the types iwdsim writes"]
