@@ -22,7 +22,7 @@ sim::Scenario manoeuvre() {
   sc.solver.frame_s = 0.01;
   sc.stop.time_s = 200.0;
   sc.output.rate_hz = 0;
-  sc.driver.type = "open_loop";
+  sc.driver.type = sim::DriverKind::kOpenLoop;
   sc.driver.h = {{0, 0},      {1, 1},      {30, 1},    {31, 0.3},  {90, 0.3},
                  {91, -0.5},  {110, -0.5}, {111, 0.6}, {150, 0.6}, {151, -0.8},
                  {170, -0.8}, {171, 0.4},  {200, 0.4}};

@@ -72,7 +72,7 @@ void as_scenario(const std::string& text) {
   const io::Scenario s = io::load_scenario(path, {});
   if (s.route) sample(*s.route);
   core::Observation obs;
-  if (s.driver.type == "open_loop") {
+  if (s.driver.type == sim::DriverKind::kOpenLoop) {
     driver::OpenLoopDriver d{driver::TimeTable(s.driver.h),
                              driver::TimeTable(s.driver.steer_wheel_rad),
                              driver::TimeTable(s.driver.brake)};
@@ -80,7 +80,7 @@ void as_scenario(const std::string& text) {
       obs.t_s = t;
       (void)d.command(obs);
     }
-  } else if (s.driver.type == "replay") {
+  } else if (s.driver.type == sim::DriverKind::kReplay) {
     driver::ReplayDriver d(s.driver.replay_t_s, s.driver.replay_inputs);
     for (double t : {0.0, 0.25, 1.0, 30.0, 1e6}) {
       obs.t_s = t;

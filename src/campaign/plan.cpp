@@ -388,13 +388,13 @@ void check_plan(Plan& p, const fs::path& file, const io::MapReader& m,
       j.seed = p.seeds.front();
       try {
         const io::Scenario s = io::load_scenario(p.scenario_path, job_overrides(p, j), j.seed);
-        if (s.driver.type == "auto") {
+        if (s.driver.type == sim::DriverKind::kAuto) {
           bool known = false;
           for (const auto& v : vehicles)
             known = known || (v.first == s.vehicle && v.second == s.environment);
           if (!known) vehicles.emplace_back(s.vehicle, s.environment);
         }
-        if (s.driver.type == "human")
+        if (s.driver.type == sim::DriverKind::kHuman)
           found.add({m.file(), "scenario", m.line_of("scenario"), "a scenario driven by a person",
                      "a scenario with an automatic, open-loop or replay driver"});
       } catch (const io::InputError& e) {

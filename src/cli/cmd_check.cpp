@@ -119,7 +119,7 @@ int do_check(const CheckArgs& a) {
   // opens; io knows nothing of input maps, so check reads it here, to accept what drive accepts.
   if (what.rfind("scenario:", 0) == 0) {
     const io::Scenario s = io::load_scenario(a.file, {});
-    if (s.driver.type == "human" && !s.driver.human_input_map.empty())
+    if (s.driver.type == sim::DriverKind::kHuman && !s.driver.human_input_map.empty())
       input::load_input_map(s.driver.human_input_map);
   }
 #endif
@@ -133,10 +133,10 @@ void register_check(CLI::App& app, int& status) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* c = app.add_subcommand(
       "check", "Validate a vehicle, road or scenario file, or list the keys they may hold");
-  c->add_option("file", args->file, "YAML file");
+  c->add_option("file", args->file, "Vehicle, road or scenario YAML file");
   c->add_option("--list", args->list,
-                "List the keys of vehicle, road or driver (all when not said): key path, unit, "
-                "default, allowed range, doc")
+                "Keys to list: vehicle, road or driver (all when not given), each with its key "
+                "path, unit, default, allowed range and doc")
       ->expected(0, 1)
       ->default_str("all")
       ->check(CLI::IsMember({"vehicle", "road", "driver", "all"}));

@@ -32,7 +32,7 @@ int do_run(const RunArgs& a) {
   const io::Overrides sets = parse_sets(a.sets);
   io::check_output_folder(a.out);  // before the simulation: a run found unwritable at its end
   const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
-  if (s.driver.type == "human") {
+  if (s.driver.type == sim::DriverKind::kHuman) {
     io::Diagnostics d;
     d.add({a.scenario, "driver.type", s.driver.line, "'human'",
            "auto, open_loop or replay in a batch run; a person drives with `iwdsim drive " +
@@ -135,9 +135,9 @@ void register_run(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* c = app.add_subcommand("run", "Run a scenario in batch and write its outputs");
   c->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  c->add_option("-o,--out", args->out, "Output directory (default: out)");
-  c->add_option("--seed", args->seed, "Seed of the generated route (overrides the scenario)");
-  c->add_option("--set", args->sets, "Override a key: key.path=value (repeatable)");
+  c->add_option("-o,--out", args->out, "Output folder (default: out)");
+  c->add_option("--seed", args->seed, "Seed of the generated route (overrides the scenario's)");
+  c->add_option("--set", args->sets, "Override of a scenario key: key.path=value (repeatable)");
   c->callback([args, &status] { status = guarded([&] { return do_run(*args); }); });
 }
 

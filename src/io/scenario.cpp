@@ -446,7 +446,8 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   // A trace run needs neither a route (a straight road with the trace's grade) nor a stop (the
   // trace's end): docs/interface.md "Scenario files".
   const YAML::Node dn = doc.root["driver"];
-  const bool trace_run = dn.IsMap() && dn["type"].IsScalar() && dn["type"].Scalar() == "trace";
+  const bool trace_run = dn.IsMap() && dn["type"].IsScalar() &&
+                         sim::driver_kind_named(dn["type"].Scalar()) == sim::DriverKind::kTrace;
   {
     MapReader r = m.map("route", !trace_run);
     if (r.valid() && m.has("route")) s.route = read_route(r, doc.dir, s, seed);
@@ -454,22 +455,22 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   }
   {
     MapReader d = m.map("driver", true);
-    s.driver.type =
-        d.string("type", "open_loop", {"auto", "open_loop", "replay", "human", "trace"});
-    if (s.driver.type == "auto" || s.driver.type == "human") {
+    s.driver.type = sim::driver_kind_named(d.string("type", "open_loop", sim::driver_kind_names()))
+                        .value_or(sim::DriverKind::kOpenLoop);
+    if (s.driver.type == sim::DriverKind::kAuto || s.driver.type == sim::DriverKind::kHuman) {
       // A person's autopilot is an automatic driver of the same keys.
       const std::string q = d.string("qualification", "average", {"novice", "average", "expert"});
       driver::AutoDriverParams p = driver::auto_driver_preset(q);
       read_fields(d, driver::auto_driver_params(), p);  // absent keys keep the preset
       s.driver.auto_params = p;
-      if (s.driver.type == "human") {
+      if (s.driver.type == sim::DriverKind::kHuman) {
         s.driver.human_device = d.string("device", "keyboard", {"keyboard", "gamepad", "wheel"});
         if (d.has("input_map")) s.driver.human_input_map = resolve(doc.dir, d.string("input_map"));
         s.driver.line = d.line();
       }
-    } else if (s.driver.type == "open_loop") {
+    } else if (s.driver.type == sim::DriverKind::kOpenLoop) {
       for (const InputChannel& c : kInputChannels) s.driver.*c.table = time_table(d, c);
-    } else if (s.driver.type == "trace") {
+    } else if (s.driver.type == sim::DriverKind::kTrace) {
       // A speed trace (docs/model.md §7.1), its path relative to the scenario.
       if (!d.has("file"))
         d.problem("file", "no value (missing key)", "a path to a speed-trace CSV file");
@@ -566,7 +567,7 @@ std::string check_file(const fs::path& file) {
   if (doc.root.IsMap() && doc.root["driver"].IsDefined()) {
     const Scenario s = load_scenario(file, {});
     return fmt::format("scenario: vehicle {}, {}, driver {}", s.vehicle.name, s.route_description,
-                       s.driver.type);
+                       sim::driver_kind_name(s.driver.type));
   }
   if (doc.root.IsMap() && doc.root["axles"].IsDefined()) {
     MapReader m(doc.root, doc.name, "", diag);

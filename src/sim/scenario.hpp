@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -43,9 +44,21 @@ struct OutputSpec {
   double rate_hz = 50.0;  ///< timeseries.csv rows per second; 0 = no time series
 };
 
+/// Who drives a scenario: the scenario file's `driver.type` (docs/interface.md "Scenario
+/// files").
+enum class DriverKind { kAuto, kOpenLoop, kReplay, kHuman, kTrace };
+
+/// The file's name of a kind ("auto", "open_loop", "replay", "human", "trace"): what the scenario
+/// reader reads and what messages and summaries say.
+const char* driver_kind_name(DriverKind k);
+/// Every kind's name, in the order of DriverKind.
+const std::vector<std::string>& driver_kind_names();
+/// The kind of a name; nullopt for a name that is no kind.
+std::optional<DriverKind> driver_kind_named(std::string_view name);
+
 /// Driver description; the driver object is made by make_driver().
 struct DriverSpec {
-  std::string type = "open_loop";         ///< auto | open_loop | replay | human | trace
+  DriverKind type = DriverKind::kOpenLoop;
   driver::AutoDriverParams auto_params;   ///< auto; for human: the autopilot's
   std::string human_device = "keyboard";  ///< human: keyboard | gamepad | wheel
   std::string human_input_map;            ///< human: axis map of a wheel (a path)

@@ -16,14 +16,14 @@ namespace iwdsim::sim {
 std::unique_ptr<core::Driver> make_driver(const Scenario& s, const core::VehicleModel& model,
                                           const std::shared_ptr<const core::Route>& route,
                                           HandlingMaps& maps) {
-  if (s.driver.type == "auto")
+  if (s.driver.type == DriverKind::kAuto)
     return std::make_unique<driver::AutoDriver>(s.driver.auto_params, *route, maps.get(model));
-  if (s.driver.type == "human")
+  if (s.driver.type == DriverKind::kHuman)
     throw std::invalid_argument(
         "a human driver needs the real-time simulator: `iwdsim drive`, not a batch run");
-  if (s.driver.type == "trace")
+  if (s.driver.type == DriverKind::kTrace)
     return std::make_unique<driver::TraceDriver>(s.driver.trace_params, s.driver.trace);
-  if (s.driver.type == "replay")
+  if (s.driver.type == DriverKind::kReplay)
     return std::make_unique<driver::ReplayDriver>(s.driver.replay_t_s, s.driver.replay_inputs);
   return std::make_unique<driver::OpenLoopDriver>(driver::TimeTable(s.driver.h),
                                                   driver::TimeTable(s.driver.steer_wheel_rad),
@@ -208,8 +208,7 @@ RunResult Session::finish() {
     const ConvergenceSpec& c = *scenario_.stop.convergence;
     double at = -1.0;
     for (const auto& rule : stops_)
-      if (const auto* cs = dynamic_cast<const ConvergenceStop*>(rule.get()))
-        at = cs->settled_at_m();
+      if (const std::optional<double> settled = rule->settled_at_m()) at = *settled;
     r.convergence =
         ConvergenceOutcome{at >= 0, at >= 0 ? at : r.distance_m, c.window_m, c.tolerance_kmh};
   }
@@ -237,8 +236,8 @@ RunResult Session::finish() {
     br.soc_final = b.battery_soc();
     br.soc_lowest = br.soc_final;
     for (const auto& rule : stops_)
-      if (const auto* be = dynamic_cast<const BatteryEmptyStop*>(rule.get()))
-        br.soc_lowest = std::min(br.soc_final, be->lowest_soc());
+      if (const std::optional<double> lowest = rule->lowest_soc())
+        br.soc_lowest = std::min(br.soc_final, *lowest);
     br.drawn_j = bd.capacity_j * (br.soc_initial - br.soc_final);
     br.discharged_j = db(core::kEDischarged);
     br.charged_j = db(core::kECharged);

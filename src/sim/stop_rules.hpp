@@ -31,6 +31,11 @@ class StopRule {
   /// Share of the way to this rule's end [0, 1] (for progress reports; 0 when unknown).
   virtual double fraction(const StopContext& c) const = 0;
   virtual std::unique_ptr<StopRule> clone() const = 0;
+  /// What a rule watches and the run's result reports, from the rules that watch it: where the
+  /// running average settled [m] (< 0 while it has not; ConvergenceStop) and the lowest state of
+  /// charge seen at a frame end [-] (BatteryEmptyStop). nullopt from every other rule.
+  virtual std::optional<double> settled_at_m() const { return std::nullopt; }
+  virtual std::optional<double> lowest_soc() const { return std::nullopt; }
 };
 
 /// Stops once the distance travelled reaches `limit_m`, giving `reason`.
@@ -100,7 +105,7 @@ class BatteryEmptyStop final : public StopRule {
   std::unique_ptr<StopRule> clone() const override {
     return std::make_unique<BatteryEmptyStop>(*this);
   }
-  double lowest_soc() const { return lowest_; }
+  std::optional<double> lowest_soc() const override { return lowest_; }
   static constexpr const char* kReason = "battery empty";
 
  private:
@@ -141,7 +146,7 @@ class ConvergenceStop final : public StopRule {
     return std::make_unique<ConvergenceStop>(*this);
   }
   /// Distance where the average settled [m]; < 0 while it has not.
-  double settled_at_m() const { return settled_at_m_; }
+  std::optional<double> settled_at_m() const override { return settled_at_m_; }
 
  private:
   ConvergenceSpec spec_;

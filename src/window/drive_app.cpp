@@ -409,7 +409,7 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   controls->autopilot = opt.autopilot;
   const std::string device = opt.script ? "script" : opt.input;
   sim::Scenario auto_spec = scenario;
-  auto_spec.driver.type = "auto";
+  auto_spec.driver.type = sim::DriverKind::kAuto;
   sim::Session session(scenario, [&](const core::VehicleModel& m,
                                      const std::shared_ptr<const core::Route>& r) {
     auto a = sim::make_driver(auto_spec, m, r, sim::HandlingMaps::process());

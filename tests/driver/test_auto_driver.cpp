@@ -35,7 +35,7 @@ DriveResult drive(const std::string& preset, const std::string& qualification, s
   sim::Scenario sc;
   sc.vehicle = core::paper_8x8();
   sc.route = road::make_statistical_route(def, seed, length_m + 100.0);
-  sc.driver.type = "auto";
+  sc.driver.type = sim::DriverKind::kAuto;
   sc.driver.auto_params = driver::auto_driver_preset(qualification);
   sc.stop.distance_m = length_m;
   sc.stop.time_s = 3600.0;

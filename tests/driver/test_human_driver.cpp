@@ -33,7 +33,7 @@ Drive make_drive() {
   sc.vehicle = core::paper_8x8();
   sc.route = road::make_statistical_route(def, 1, 2000.0);
   sc.stop.open_end = true;
-  sc.driver.type = "auto";
+  sc.driver.type = sim::DriverKind::kAuto;
   sc.driver.auto_params = driver::auto_driver_preset("average");
   d.params = sc.driver.auto_params;
   auto controls = d.controls;

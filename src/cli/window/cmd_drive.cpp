@@ -47,9 +47,9 @@ int do_drive(const DriveArgs& a) {
   const io::Scenario s = io::load_scenario(a.scenario, sets, seed);
   window::DriveOptions o;
   o.out = a.out;
-  o.input = !a.input.empty()           ? a.input
-            : s.driver.type == "human" ? s.driver.human_device
-                                       : "keyboard";
+  o.input = !a.input.empty()                           ? a.input
+            : s.driver.type == sim::DriverKind::kHuman ? s.driver.human_device
+                                                       : "keyboard";
   o.input_map = !a.input_map.empty() ? a.input_map : s.driver.human_input_map;
   o.ghost = a.ghost;
   o.camera = camera_mode(a.camera, "--camera");
@@ -79,26 +79,29 @@ void register_drive(CLI::App& app, int& status) {
   auto a = std::make_shared<DriveArgs>();
   CLI::App* c = app.add_subcommand("drive", "Drive a scenario in real time in a window");
   c->add_option("scenario", a->scenario, "Scenario YAML file")->required();
-  c->add_option("-o,--out", a->out, "Output directory (default: out-drive)");
-  c->add_option("--input", a->input, "keyboard, gamepad or wheel")
+  c->add_option("-o,--out", a->out, "Output folder (default: out-drive)");
+  c->add_option("--input", a->input, "Input device: keyboard, gamepad or wheel")
       ->check(CLI::IsMember({"keyboard", "gamepad", "wheel"}));
-  c->add_option("--input-map", a->input_map, "Axis map of a steering wheel and pedals (YAML)");
-  c->add_option("--seed", a->seed, "Seed of the generated route (overrides the scenario)");
-  c->add_option("--set", a->sets, "Override a key: key.path=value (repeatable)");
+  c->add_option("--input-map", a->input_map, "Axis map of a steering wheel and pedals (YAML file)");
+  c->add_option("--seed", a->seed, "Seed of the generated route (overrides the scenario's)");
+  c->add_option("--set", a->sets, "Override of a scenario key: key.path=value (repeatable)");
   c->add_option("--ghost", a->ghost, "Run folder whose timeseries.csv is drawn as a ghost");
-  c->add_option("--camera", a->camera, "driver, chase or top (key C switches)");
+  c->add_option("--camera", a->camera, "Camera: driver, chase or top (key C switches)");
   c->add_flag("--autopilot", a->autopilot, "Start with the automatic driver at the controls");
-  c->add_flag("--fake-clock", a->fake_clock, "One frame per loop, as fast as it goes (tests)")
+  c->add_flag("--fake-clock", a->fake_clock, "Step one frame per loop, as fast as it goes (tests)")
       ->group("");
-  c->add_option("--quit-at-s", a->quit_at_s, "End at this simulated time (tests)")->group("");
-  c->add_option("--stats", a->stats, "Write pacing and drawing figures here (JSON; benchmarks)")
+  c->add_option("--quit-at-s", a->quit_at_s, "Simulated time to end at [s] (tests)")->group("");
+  c->add_option("--stats", a->stats,
+                "File of pacing and drawing figures to write (JSON; benchmarks)")
       ->group("");
-  c->add_option("--screenshot", a->screenshots, "T_S:CAMERA:FILE.png (tests)")->group("");
-  c->add_option("--width", a->width, "Window width")->group("");
-  c->add_option("--virtual", a->virtual_device, "Attach a scripted virtual wheel|gamepad (tests)")
+  c->add_option("--screenshot", a->screenshots, "Screenshot to take: T_S:CAMERA:FILE.png (tests)")
+      ->group("");
+  c->add_option("--width", a->width, "Window width [px]")->group("");
+  c->add_option("--virtual", a->virtual_device,
+                "Scripted virtual device to attach: wheel or gamepad (tests)")
       ->check(CLI::IsMember({"wheel", "gamepad"}))
       ->group("");
-  c->add_option("--height", a->height, "Window height")->group("");
+  c->add_option("--height", a->height, "Window height [px]")->group("");
   c->callback([a, &status] { status = guarded([&] { return do_drive(*a); }); });
 }
 
