@@ -45,3 +45,20 @@ target_link_libraries(iwdsim PRIVATE iwdsim_cli iwdsim_warnings)
 target_compile_definitions(iwdsim_io PRIVATE IWDSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 # The version is part of a result's run id (io::run_id).
 target_compile_definitions(iwdsim_io PRIVATE IWDSIM_VERSION="${PROJECT_VERSION}")
+
+# The build id (src/io/build_info.hpp): a hash of the sources and of the build's configuration,
+# computed at every build by cmake/build_id.cmake; build_id.cpp changes only when the id does.
+set(_build_id_cpp "${CMAKE_CURRENT_BINARY_DIR}/generated/build_id.cpp")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
+string(JOIN "|" _build_config "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  "${CMAKE_BUILD_TYPE}" "${CMAKE_CXX_FLAGS}" "${CMAKE_CXX_FLAGS_${_build_type_upper}}"
+  "sanitize=${IWDSIM_SANITIZE}" "fuzz=${IWDSIM_FUZZ}" "window=${IWDSIM_WINDOW}" "mpi=${IWDSIM_MPI}"
+  "sundials=${SUNDIALS_VERSION}")
+add_custom_target(iwdsim_build_id
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DOUT=${_build_id_cpp}"
+    "-DCONFIG=${_build_config}" -P "${PROJECT_SOURCE_DIR}/cmake/build_id.cmake"
+  BYPRODUCTS "${_build_id_cpp}"
+  COMMENT "Build id of the sources"
+  VERBATIM)
+target_sources(iwdsim_io PRIVATE "${_build_id_cpp}")
+add_dependencies(iwdsim_io iwdsim_build_id)

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "campaign/stats.hpp"
+#include "io/build_info.hpp"
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
@@ -111,7 +112,7 @@ nlohmann::ordered_json summary_json(const std::vector<double>& values) {
 }
 
 const std::string& build_id() {
-  static const std::string id = io::sha256_file("/proc/self/exe");
+  static const std::string id = io::build_id();
   return id;
 }
 

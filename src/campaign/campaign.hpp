@@ -54,8 +54,8 @@ struct CampaignOptions {
   std::function<void(const CampaignProgress&)> progress;  ///< after each job, from one thread
 };
 
-/// The build's identity: SHA-256 of the running executable (/proc/self/exe). A folder started by
-/// another build is refused: another build may give other bits.
+/// The build's identity, set at build time (io::build_id(), src/io/build_info.hpp). A folder
+/// started by another build is refused: another build may give other bits.
 const std::string& build_id();
 
 /// A campaign's folder, opened for this plan (and shard), locked while open. Refuses (io::
