@@ -149,14 +149,14 @@ void register_campaign(CLI::App& app, int& status) {
   CLI::App* c = app.add_subcommand(
       "campaign", "Run a plan's jobs (design points × routes) and aggregate their figures");
   c->add_option("plan", args->plan, "Campaign plan YAML file");
-  c->add_option("-o,--out", args->out, "The campaign's folder (resumed when it exists)");
-  c->add_option("-j,--jobs", args->threads, "Sessions at once (default: every core)")
+  c->add_option("-o,--out", args->out, "Campaign folder (resumed when it exists)");
+  c->add_option("-j,--jobs", args->threads, "Sessions run at once (default: every core)")
       ->check(CLI::Range(1, 1024));
-  c->add_option("--shard", args->shard, "Run share I of N of the jobs (I/N)");
-  c->add_flag("--keep-runs", args->keep_runs, "Also keep every job's full outputs in DIR/runs/");
+  c->add_option("--shard", args->shard, "Share of the jobs to run: I/N, the I-th of N");
+  c->add_flag("--keep-runs", args->keep_runs, "Keep every job's full outputs in DIR/runs/ as well");
   CLI::App* m = c->add_subcommand("merge", "Combine the folders of --shard runs into one");
   m->add_option("dirs", args->merge_dirs, "Shard folders")->required();
-  m->add_option("-o,--out", args->merge_out, "Folder of the merged files");
+  m->add_option("-o,--out", args->merge_out, "Output folder of the merged files");
   m->callback([args, &status] { status = guarded([&] { return do_merge(*args); }); });
   c->callback([args, c, &status] {
     if (c->got_subcommand("merge")) return;

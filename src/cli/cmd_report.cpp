@@ -16,10 +16,10 @@ namespace iwdsim::cli {
 
 void register_report(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("report",
-                                 "rebuild report.html from a run directory (summary.json, "
-                                 "timeseries.csv, route.csv) or a campaign's folder");
+                                 "Rebuild report.html from a run folder (summary.json, "
+                                 "timeseries.csv, route.csv) or a campaign folder");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dir, "run directory written by `iwdsim run`")->required();
+  cmd->add_option("DIR", *dir, "Run folder (of `iwdsim run`) or campaign folder")->required();
   cmd->callback([dir, &status] {
     status = guarded([&] {
       const std::filesystem::path d = *dir;

@@ -142,14 +142,14 @@ int run_route(const RouteOptions& o) {
 void register_route(CLI::App& app, int& status) {
   auto opts = std::make_shared<RouteOptions>();
   CLI::App* cmd = app.add_subcommand("route", "Generate a typical route from road statistics");
-  auto* road = cmd->add_option("--road", opts->road, "road preset name (see roads/)");
-  auto* file = cmd->add_option("--road-file", opts->road_file, "road description YAML file");
+  auto* road = cmd->add_option("--road", opts->road, "Road preset name (see roads/)");
+  auto* file = cmd->add_option("--road-file", opts->road_file, "Road description YAML file");
   road->excludes(file);
-  cmd->add_option("--length-m", opts->length_m, "route length [m]")->required();
-  cmd->add_option("--seed", opts->seed, "random seed (the route is reproducible from it)");
-  cmd->add_option("-o,--output", opts->out, "route CSV file to write")->required();
-  cmd->add_option("--xodr", opts->xodr, "also write the geometry as OpenDRIVE");
-  cmd->add_option("--spacing-m", opts->spacing_m, "row spacing of the CSV [m] (default 1)");
+  cmd->add_option("--length-m", opts->length_m, "Route length [m]")->required();
+  cmd->add_option("--seed", opts->seed, "Random seed (the route is reproducible from it)");
+  cmd->add_option("-o,--output", opts->out, "Route CSV file to write")->required();
+  cmd->add_option("--xodr", opts->xodr, "OpenDRIVE file of the geometry to write as well");
+  cmd->add_option("--spacing-m", opts->spacing_m, "Row spacing of the CSV [m] (default: 1)");
   cmd->callback([opts, &status] { status = guarded([&] { return run_route(*opts); }); });
 }
 

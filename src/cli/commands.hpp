@@ -52,6 +52,11 @@ void register_drive(CLI::App& app, int& status);
 void register_devices(CLI::App& app, int& status);
 #endif
 
+/// What `iwdsim --version` prints: the version, the build id and commit, and the SUNDIALS and
+/// (with IWDSIM_WINDOW) SDL versions, linked and built with (version.cpp); lines without the
+/// last newline. Needs no display.
+std::string version_text();
+
 /// The lines of a numerical failure (exit status 3) on stderr: the simulated time, the state and
 /// the last inputs, or — for a failure in a test before the run (the automatic driver's
 /// handling-map tests) — which test, told as that test's and not the run's.

@@ -11,9 +11,15 @@ int main(int argc, char** argv) {
   // SIGINT and SIGTERM end a run at its next checkpoint, removing its temporary files (before
   // SDL_Init, which keeps a handler it finds).
   iwdsim::io::install_interrupt_handlers();
+  // The checkpoints' test hooks, which tests that run this executable ask for in its environment
+  // (io/interrupt.hpp).
+  iwdsim::io::set_checkpoint_hooks(iwdsim::io::checkpoint_hooks_from_environment());
   // Started by mpirun: a campaign over MPI (docs/campaigns.md); before the arguments are read.
   if (iwdsim::campaign::mpi_launched()) iwdsim::campaign::mpi_init(argc, argv);
   CLI::App app{"iwdsim — simulator of wheeled vehicles with individual electric wheel drive"};
+  app.set_version_flag(
+      "--version", [] { return iwdsim::cli::version_text(); },
+      "Print the version, the build id and the library versions, and exit");
   app.require_subcommand(1);
   int status = iwdsim::cli::kExitOk;
   // sub-commands are registered here, one line each
@@ -29,7 +35,7 @@ int main(int argc, char** argv) {
 #else
   // A build without the window says so, instead of not knowing the commands.
   for (const char* name : {"drive", "devices"}) {
-    CLI::App* c = app.add_subcommand(name, "(not in this build: IWDSIM_WINDOW=OFF)");
+    CLI::App* c = app.add_subcommand(name, "Not in this build (IWDSIM_WINDOW=OFF)");
     c->allow_extras();
     c->callback([&status, name] {
       std::fprintf(stderr,

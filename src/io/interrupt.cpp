@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string>
 
 namespace iwdsim::io {
@@ -32,20 +34,16 @@ const char* env(const char* name) {
   return v && *v ? v : nullptr;
 }
 
-struct Hooks {
-  std::string signal_at, wait_at, fifo;
-  int signal = SIGINT;
-  long signal_count = 1, signal_seen = 0;
+/// The hooks in force and what they have seen; set by set_checkpoint_hooks().
+struct HookState {
+  CheckpointHooks hooks;
+  long signal_seen = 0;
   bool waited = false;
-  Hooks() {
-    if (const char* p = env("IWDSIM_TEST_SIGNAL_AT")) signal_at = p;
-    if (const char* p = env("IWDSIM_TEST_SIGNAL"))
-      signal = std::strcmp(p, "TERM") == 0 ? SIGTERM : SIGINT;
-    if (const char* p = env("IWDSIM_TEST_SIGNAL_COUNT")) signal_count = std::max(1L, std::atol(p));
-    if (const char* p = env("IWDSIM_TEST_WAIT_AT")) wait_at = p;
-    if (const char* p = env("IWDSIM_TEST_WAIT_FIFO")) fifo = p;
-  }
 };
+
+std::mutex g_hooks_mutex;
+HookState g_hooks;                     // under g_hooks_mutex
+std::atomic<bool> g_hooks_set{false};  // some hook is set: checkpoints look at g_hooks
 
 }  // namespace
 
@@ -70,18 +68,39 @@ void throw_if_interrupted() {
   if (g_signal != 0) throw Interrupted(static_cast<int>(g_signal));
 }
 
+void set_checkpoint_hooks(const CheckpointHooks& hooks) {
+  std::lock_guard<std::mutex> g(g_hooks_mutex);
+  g_hooks = HookState{hooks, 0, false};
+  g_hooks_set = !hooks.signal_at.empty() || !hooks.wait_at.empty();
+}
+
+CheckpointHooks checkpoint_hooks_from_environment() {
+  CheckpointHooks h;
+  if (const char* p = env("IWDSIM_TEST_SIGNAL_AT")) h.signal_at = p;
+  if (const char* p = env("IWDSIM_TEST_SIGNAL"))
+    h.signal = std::strcmp(p, "TERM") == 0 ? SIGTERM : SIGINT;
+  if (const char* p = env("IWDSIM_TEST_SIGNAL_COUNT")) h.signal_count = std::max(1L, std::atol(p));
+  if (const char* p = env("IWDSIM_TEST_WAIT_AT")) h.wait_at = p;
+  if (const char* p = env("IWDSIM_TEST_WAIT_FIFO")) h.wait_fifo = p;
+  return h;
+}
+
 void checkpoint(const char* point) {
-  static Hooks h;  // read once
-  if (!h.signal_at.empty() && h.signal_at == point && ++h.signal_seen == h.signal_count)
-    std::raise(h.signal);
-  if (!h.waited && !h.wait_at.empty() && h.wait_at == point && !h.fifo.empty()) {
-    h.waited = true;
-    const int fd = ::open(h.fifo.c_str(), O_RDONLY);
-    if (fd >= 0) {
-      char c = 0;
-      while (::read(fd, &c, 1) < 0 && errno == EINTR) {
+  if (g_hooks_set) {
+    std::lock_guard<std::mutex> g(g_hooks_mutex);
+    HookState& s = g_hooks;
+    const CheckpointHooks& h = s.hooks;
+    if (!h.signal_at.empty() && h.signal_at == point && ++s.signal_seen == h.signal_count)
+      std::raise(h.signal);
+    if (!s.waited && !h.wait_at.empty() && h.wait_at == point && !h.wait_fifo.empty()) {
+      s.waited = true;
+      const int fd = ::open(h.wait_fifo.c_str(), O_RDONLY);
+      if (fd >= 0) {
+        char c = 0;
+        while (::read(fd, &c, 1) < 0 && errno == EINTR) {
+        }
+        ::close(fd);
       }
-      ::close(fd);
     }
   }
   throw_if_interrupted();

@@ -3,7 +3,9 @@
 // unwinds through the destructors that remove temporary files and folders.
 #pragma once
 
+#include <csignal>
 #include <stdexcept>
+#include <string>
 
 namespace iwdsim::io {
 
@@ -30,15 +32,34 @@ int interrupt_signal();
 /// Throws Interrupted when a signal has arrived.
 void throw_if_interrupted();
 
-/// A named point of a run: the test hooks fire here, then throw_if_interrupted(). Hooks, for
-/// tests (no sleeps needed):
-/// - IWDSIM_TEST_SIGNAL_AT=POINT, IWDSIM_TEST_SIGNAL=INT|TERM: the process raises the signal on
-///   itself at the IWDSIM_TEST_SIGNAL_COUNT-th time (default 1) the point is reached;
-/// - IWDSIM_TEST_WAIT_AT=POINT, IWDSIM_TEST_WAIT_FIFO=PATH: the first time the point is reached,
-///   the process opens the fifo PATH for reading and waits for one byte (or its writer's close).
-/// Points: `simulation` (each frame of a run, each 1000 rows of a route), `between-files`
-/// (after the first output file is complete), `swap` (just before the result folder is swapped
-/// in).
+/// What the checkpoints do for a test (no sleeps needed). Empty: nothing.
+struct CheckpointHooks {
+  /// The process raises `signal` on itself at the `signal_count`-th time (from 1) this point
+  /// is reached; empty: never.
+  std::string signal_at;
+  int signal = SIGINT;  ///< SIGINT or SIGTERM
+  long signal_count = 1;
+  /// The first time this point is reached, the process opens the fifo `wait_fifo` for reading
+  /// and waits for one byte (or its writer's close); empty: never.
+  std::string wait_at;
+  std::string wait_fifo;
+};
+
+/// Sets the hooks of every later checkpoint, replacing any earlier ones (a test in-process; the
+/// executable once at its start, from checkpoint_hooks_from_environment()). Not while
+/// checkpoints run on other threads.
+void set_checkpoint_hooks(const CheckpointHooks& hooks);
+
+/// The hooks the environment asks for, for tests that run the executable:
+/// IWDSIM_TEST_SIGNAL_AT=POINT, IWDSIM_TEST_SIGNAL=INT|TERM, IWDSIM_TEST_SIGNAL_COUNT=N (default
+/// 1), IWDSIM_TEST_WAIT_AT=POINT, IWDSIM_TEST_WAIT_FIFO=PATH. Read when called, not kept.
+CheckpointHooks checkpoint_hooks_from_environment();
+
+/// A named point of a run: the hooks set by set_checkpoint_hooks() fire here, then
+/// throw_if_interrupted(). Safe from several threads at once. Points: `simulation` (each frame
+/// of a run, each 1000 rows of a route), `between-files` (after the first output file is
+/// complete), `swap` (just before the result folder is swapped in), `job` (after each job of a
+/// campaign has its record), `batch` (after each batch of a sizing's candidates).
 void checkpoint(const char* point);
 
 }  // namespace iwdsim::io

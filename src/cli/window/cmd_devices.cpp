@@ -151,18 +151,18 @@ int run_devices(const DevicesArgs& a) {
 
 void register_devices(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand(
-      "devices", "list the joysticks, wheels and game controllers SDL sees (to make an input map)");
+      "devices", "List the joysticks, wheels and game controllers SDL sees (to make an input map)");
   auto args = std::make_shared<DevicesArgs>();
   cmd->add_option("--watch", args->watch_s,
-                  "then show their live axis, button and hat values, for SECONDS (none or 0: "
+                  "Seconds to show their live axis, button and hat values for (none or 0: "
                   "until Ctrl-C)")
       ->expected(0, 1)
       ->default_str("0")
       ->type_name("[SECONDS]")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--virtual", args->virtual_kind,
-                  "attach a virtual device first (for tests without hardware); its axis 0 sweeps "
-                  "while watched")
+                  "Virtual device to attach first: wheel or gamepad (tests without hardware; its "
+                  "axis 0 sweeps while watched)")
       ->check(CLI::IsMember({"wheel", "gamepad"}));
   cmd->callback([args, &status] { status = guarded([&] { return run_devices(*args); }); });
 }
