@@ -55,10 +55,12 @@ struct SizingPlan {
   double base_max_torque_nm = 0.0, base_max_power_kw = 0.0;
 };
 
-/// Loads and validates a sizing plan: every key, figure and statistic, the bounds, and the
-/// scenario of every grid point of every swept value (and one point between grid points),
-/// loaded as a job would load it, a problem told at the plan's line. Throws io::InputError with
-/// every problem found, before any job runs.
+/// Loads and validates a sizing plan (sizing_plan.cpp): every key, figure and statistic, the
+/// bounds, the most jobs it can run (kMaxSizingJobs), and the scenario of every grid point of
+/// every swept value (and one point between grid points), loaded as a job would load it, a
+/// problem told at the plan's line. A free variable may not be a key that every job sets itself
+/// (output.rate_hz, route.seed). Throws io::InputError with every problem found, before any job
+/// runs.
 SizingPlan load_sizing_plan(const std::filesystem::path& file);
 
 /// The scenario overrides of the candidate with the minimised variable at `x` (and the swept
@@ -107,14 +109,18 @@ struct Sizing {
 
 /// At most this many candidates are evaluated per case; the search then ends with a warning.
 inline constexpr std::size_t kMaxEvaluations = 100;
+/// The most jobs a sizing may run, counted at its most (every case at kMaxEvaluations
+/// candidates, each on every route): a campaign's cap (src/campaign/plan.cpp, kMaxJobs). A plan
+/// above it is refused when it is read.
+inline constexpr std::size_t kMaxSizingJobs = 1000000;
 
-/// Runs the search of docs/sizing.md "Algorithm" for every case, each batch of candidates
-/// through run_jobs on `threads` threads sharing `maps`. `progress` (optional) gets a line after
-/// each batch. Deterministic: the same plan gives the same result, whatever `threads`.
+/// Runs the search of docs/sizing.md "Algorithm" (sizing_search.cpp) for every case, each batch of
+/// candidates through run_jobs on `threads` threads sharing `maps`. `progress` (optional) gets a
+/// line after each batch. Deterministic: the same plan gives the same result, whatever `threads`.
 Sizing run_sizing(const SizingPlan& plan, int threads, sim::HandlingMaps& maps,
                   const std::function<void(const std::string&)>& progress = {});
 
-/// sizing.json and sizing.csv of `s` (docs/sizing.md "Outputs"), as text.
+/// sizing.json and sizing.csv of `s` (docs/sizing.md "Outputs"; sizing_output.cpp), as text.
 std::string sizing_json(const SizingPlan& plan, const Sizing& s);
 std::string sizing_csv(const SizingPlan& plan, const Sizing& s);
 /// The short summary that `iwdsim size` prints.

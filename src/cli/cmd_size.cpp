@@ -12,6 +12,8 @@
 #include "cli/commands.hpp"
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_path.hpp"
 #include "io/result_dir.hpp"
 
 namespace iwdsim::cli {
@@ -39,7 +41,9 @@ int do_size(const SizeArgs& a) {
                           ? a.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const campaign::SizingPlan plan = campaign::load_sizing_plan(a.plan);
-  // The folder is refused before any job runs; checked again once its lock is held.
+  // The folder is refused before any job runs (one it cannot write with a located line, as a
+  // run's); checked again once its lock is held.
+  io::check_output_folder(a.out);
   campaign::check_sizing_dir(a.out);
   io::ResultDir dir(a.out);
   campaign::check_sizing_dir(a.out);
@@ -52,6 +56,7 @@ int do_size(const SizeArgs& a) {
   });
   if (tty) fmt::print(stderr, "\n");
   io::write_file_atomic(dir.path() / "sizing.json", campaign::sizing_json(plan, s));
+  io::checkpoint("between-files");
   io::write_file_atomic(dir.path() / "sizing.csv", campaign::sizing_csv(plan, s));
   dir.commit(io::sha256_hex("iwdsim size\nplan " + plan.routes.hash), "size");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -74,8 +79,8 @@ void register_size(CLI::App& app, int& status) {
   CLI::App* c = app.add_subcommand(
       "size", "Find the smallest value of a design variable that meets targets over routes");
   c->add_option("plan", args->plan, "Sizing plan YAML file");
-  c->add_option("-o,--out", args->out, "The sizing's result folder");
-  c->add_option("-j,--jobs", args->threads, "Sessions at once (default: every core)")
+  c->add_option("-o,--out", args->out, "Result folder of the sizing (required)");
+  c->add_option("-j,--jobs", args->threads, "Sessions run at once (default: every core)")
       ->check(CLI::Range(1, 1024));
   c->callback([args, &status] { status = guarded([&] { return do_size(*args); }); });
 }

@@ -6,10 +6,20 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +45,9 @@ const std::string kRoutes = "scenario: " + kScenario +
 /// A threshold inside the range of the p95 of max_motor_outlet_c over flows 10–30 l/min on
 /// those routes (52.8 °C at 10, 48.9 °C at 30: the sweep prints them).
 constexpr double kLimitC = 50.5;
+/// The distance the fault-injection plan's target asks for in its 2 s [m]: met inside its
+/// motor-scale bounds, not at the lower one.
+constexpr double kFaultDistanceM = 3.0;
 constexpr double kMinFlow = 10, kMaxFlow = 30, kTolerance = 0.5, kSweepStep = 0.5;
 
 std::size_t column(const std::string& name) {
@@ -407,6 +420,20 @@ TEST(Sizing, MalformedPlansExitTwoWithTheirFileLineAndKey) {
        "10: free[2]:", "more than two"},
       {"unknown-plan-key", kRoutes + free_ok + target_ok + "grid: 3\n",
        "11: grid:", "unknown key 'grid'"},
+      {"empty-key",
+       kRoutes + "free:\n  - key: ''\n    min: 10\n    max: 30\n    tolerance: 1\n" + target_ok,
+       "5: free[0].key:", "found '' (an empty key)"},
+      {"key-every-job-sets",
+       kRoutes + "free:\n  - key: output.rate_hz\n    min: 10\n    max: 30\n    tolerance: 1\n" +
+           target_ok,
+       "5: free[0].key:", "'output.rate_hz', which every job sets to 0"},
+      {"swept-key-every-job-sets",
+       kRoutes + free_ok + "  - { key: route.seed, values: [1, 2] }\n" + target_ok,
+       "9: free[1].key:", "'route.seed', which every job sets to its seed of seeds:"},
+      {"more-jobs-than-the-cap",
+       "scenario: " + kScenario + "\nseeds: 1..10001\n" + free_ok + target_ok, "2: seeds:",
+       "up to 1000100 jobs (1 case × 100 candidates × 1 road × 10001 seeds); allowed at most "
+       "1000000 jobs"},
   };
   for (const BadPlan& b : cases) {
     const fs::path file = write_plan(std::string("bad-") + b.name, b.text);
@@ -420,5 +447,214 @@ TEST(Sizing, MalformedPlansExitTwoWithTheirFileLineAndKey) {
     EXPECT_NE(r.err.find(b.found), std::string::npos) << b.name << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << b.name << ": the folder was made";
     EXPECT_EQ(r.out, "") << b.name;
+  }
+}
+
+// Fault injection (docs/interface.md "iwdsim size"): SIGTERM and SIGKILL at each named
+// checkpoint of a sizing, a full disk, a read-only one, and damaged files of an earlier result.
+// After each the earlier result is as it was, and a sizing run again gives the bytes of one
+// that was never interrupted. A small plan: open loop on a constant road, 2 s per job, no
+// handling map to measure.
+namespace {
+
+using Files = std::map<std::string, std::string>;  // name -> bytes
+
+Files files_of(const fs::path& dir) {
+  Files f;
+  if (!fs::is_directory(dir)) return f;
+  for (const auto& e : fs::directory_iterator(dir)) f[e.path().filename()] = test::read_text(e);
+  return f;
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> n;
+  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename());
+  return n;
+}
+
+/// The plan (and its scenario) in a fresh scratch folder; `tolerance` makes another plan.
+fs::path fault_plan(const std::string& name, const std::string& tolerance = "0.05") {
+  const fs::path d = test::scratch("sizing-fault-" + name);
+  test::write_text(d / "s.yaml", "vehicle: " + std::string(IWDSIM_SOURCE_DIR) +
+                                     "/vehicles/truck-4x4.yaml\n"
+                                     "route: { constant: { length_m: 500 } }\n"
+                                     "driver: { type: open_loop, h: [[0, 0], [0.5, 0.8]] }\n"
+                                     "stop: { time_s: 2 }\n");
+  for (const auto& [file, tol] :
+       {std::pair<std::string, std::string>{"plan.yaml", tolerance}, {"other.yaml", "0.2"}})
+    test::write_text(d / file,
+                     "scenario: s.yaml\n"
+                     "seeds: 1..2\n"
+                     "free:\n"
+                     "  - { key: motor_scale, min: 0.05, max: 1, tolerance: " +
+                         tol +
+                         " }\n"
+                         "targets:\n"
+                         "  - { figure: distance_m, statistic: mean, at_least: " +
+                         std::to_string(kFaultDistanceM) + ", monotone: increasing }\n");
+  return d;
+}
+
+std::string size_args(const fs::path& d, const fs::path& out, const char* plan = "plan.yaml") {
+  return "size '" + (d / plan).string() + "' -o '" + out.string() + "' -j 1";
+}
+
+/// The files of the uninterrupted sizing of fault_plan()'s plan.yaml.
+const Files& reference() {
+  static const Files ref = [] {
+    const fs::path d = fault_plan("reference");
+    const auto r = test::iwdsim(size_args(d, d / "out"), d);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return files_of(d / "out");
+  }();
+  return ref;
+}
+
+/// A tmpfs of `size` mounted at `dir` for one test (root only), unmounted at its end.
+struct Tmpfs {
+  fs::path dir;
+  bool mounted = false;
+  Tmpfs(fs::path d, const std::string& options) : dir(std::move(d)) {
+    fs::create_directories(dir);
+    mounted = ::mount("iwdsim-test", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
+  }
+  ~Tmpfs() {
+    if (mounted) ::umount2(dir.c_str(), MNT_DETACH);
+  }
+};
+
+}  // namespace
+
+TEST(SizingFaults, ReferenceSizingBisects) {
+  const Files& ref = reference();
+  ASSERT_EQ(ref.size(), 3u);
+  const auto j = nlohmann::json::parse(ref.at("sizing.json"));
+  EXPECT_TRUE(j["met"].get<bool>());
+  std::size_t batches = 0;
+  for (const auto& e : j["cases"][0]["evaluations"]) batches += e["stage"] == "bisection";
+  EXPECT_GE(batches, 2u) << "the plan should reach several batches:\n" << ref.at("sizing.csv");
+}
+
+TEST(SizingFaults, SigtermAtEachCheckpointLeavesTheEarlierResultAndResumesToTheSameBytes) {
+  for (const std::string point : {"batch", "between-files", "swap"}) {
+    const fs::path d = fault_plan("term");
+    const fs::path out = d / "results" / "out";
+    ASSERT_EQ(test::iwdsim(size_args(d, out, "other.yaml"), d).status, 0);
+    const Files before = files_of(out);
+    const auto r = test::iwdsim(size_args(d, out), d,
+                                "IWDSIM_TEST_SIGNAL_AT=" + point + " IWDSIM_TEST_SIGNAL=TERM" +
+                                    (point == "batch" ? " IWDSIM_TEST_SIGNAL_COUNT=2" : ""));
+    EXPECT_EQ(r.status, 143) << point << "\n" << r.err;
+    EXPECT_NE(r.err.find("interrupted by SIGTERM"), std::string::npos) << point << r.err;
+    EXPECT_TRUE(files_of(out) == before) << point;
+    EXPECT_EQ(names_in(d / "results"), std::set<std::string>{"out"}) << point;
+    const auto again = test::iwdsim(size_args(d, out), d);
+    ASSERT_EQ(again.status, 0) << point << "\n" << again.err;
+    EXPECT_TRUE(files_of(out) == reference()) << point;
+  }
+}
+
+TEST(SizingFaults, SigkillAtEachCheckpointLeavesTheEarlierResultAndResumesToTheSameBytes) {
+  for (const std::string point : {"batch", "between-files", "swap"}) {
+    const fs::path d = fault_plan("kill");
+    const fs::path out = d / "results" / "out";
+    ASSERT_EQ(test::iwdsim(size_args(d, out, "other.yaml"), d).status, 0);
+    const Files before = files_of(out);
+    const fs::path fifo = d / "wait.fifo";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const pid_t pid = test::spawn_iwdsim(
+        size_args(d, out), d,
+        "IWDSIM_TEST_WAIT_AT=" + point + " IWDSIM_TEST_WAIT_FIFO='" + fifo.string() + "'");
+    const int fd = ::open(fifo.c_str(), O_WRONLY);  // returns once it waits at the point
+    ASSERT_GE(fd, 0);
+    ::kill(pid, SIGKILL);
+    EXPECT_EQ(test::wait_iwdsim(pid), -1) << point;
+    ::close(fd);
+    EXPECT_TRUE(files_of(out) == before) << point;
+    const auto again = test::iwdsim(size_args(d, out), d);
+    ASSERT_EQ(again.status, 0) << point << "\n" << again.err;
+    EXPECT_TRUE(files_of(out) == reference()) << point;
+    // The killed sizing's temporary folder and lock are gone with the next one.
+    EXPECT_EQ(names_in(d / "results"), std::set<std::string>{"out"}) << point;
+  }
+}
+
+TEST(SizingFaults, FullDiskFailsWithoutDebrisAndTheEarlierResultStays) {
+  const fs::path d = fault_plan("full");
+  Tmpfs disk(d / "disk", "size=256k");
+  if (!disk.mounted) GTEST_SKIP() << "cannot mount a tmpfs here (needs root): " << strerror(errno);
+  const fs::path out = disk.dir / "out";
+  ASSERT_EQ(test::iwdsim(size_args(d, out, "other.yaml"), d).status, 0);
+  const Files before = files_of(out);
+  {
+    // All but a few hundred bytes taken: sizing.json does not fit.
+    struct statvfs st {};
+    ASSERT_EQ(::statvfs(disk.dir.c_str(), &st), 0);
+    const auto free_b = static_cast<std::size_t>(st.f_bavail) * st.f_frsize;
+    ASSERT_GT(free_b, 4096u);
+    test::write_text(disk.dir / "filler", std::string(free_b - 512, 'x'));
+  }
+  const auto r = test::iwdsim(size_args(d, out), d);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+  EXPECT_TRUE(files_of(out) == before);
+  EXPECT_EQ(names_in(disk.dir), (std::set<std::string>{"filler", "out"}));
+  fs::remove(disk.dir / "filler");
+  const auto again = test::iwdsim(size_args(d, out), d);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_TRUE(files_of(out) == reference());
+}
+
+TEST(SizingFaults, UnwritableFolderIsRefusedWithALocatedLineBeforeAnyJob) {
+  const fs::path d = fault_plan("read-only");
+  Tmpfs disk(d / "ro", "size=64k,mode=0755");
+  if (!disk.mounted) GTEST_SKIP() << "cannot mount a tmpfs here (needs root): " << strerror(errno);
+  ASSERT_EQ(::mount("", disk.dir.c_str(), "", MS_REMOUNT | MS_RDONLY, nullptr), 0)
+      << strerror(errno);
+  const fs::path out = disk.dir / "out";
+  const auto r = test::iwdsim(size_args(d, out), d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("error: " + out.string() + ": found a path in '" + disk.dir.string() +
+                       "', which this user cannot write"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("size  grid"), std::string::npos) << "a job ran:\n" << r.err;
+}
+
+TEST(SizingFaults, DamagedFilesOfAnEarlierResult) {
+  const fs::path d = fault_plan("damaged");
+  const fs::path out = d / "out";
+  // A damaged sizing.json: the folder is the sizing's own, replaced whole.
+  ASSERT_EQ(test::iwdsim(size_args(d, out, "other.yaml"), d).status, 0);
+  {
+    const std::string j = test::read_text(out / "sizing.json");
+    test::write_text(out / "sizing.json", j.substr(0, j.size() / 2));
+  }
+  const auto r = test::iwdsim(size_args(d, out), d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(files_of(out) == reference());
+  // A damaged manifest.json, or one that is not a regular file: the folder is not known to be
+  // a sizing's; refused at once (no hang on a fifo), nothing changed.
+  const std::string manifest = test::read_text(out / "manifest.json");
+  for (const std::string damage : {"truncated", "no-command", "fifo", "folder"}) {
+    fs::remove_all(out / "manifest.json");
+    if (damage == "truncated") test::write_text(out / "manifest.json", manifest.substr(0, 40));
+    if (damage == "no-command") test::write_text(out / "manifest.json", "{\"command\": 3}\n");
+    if (damage == "fifo") {
+      ASSERT_EQ(mkfifo((out / "manifest.json").c_str(), 0600), 0);
+    }
+    if (damage == "folder") fs::create_directory(out / "manifest.json");
+    const Files before = damage == "fifo" || damage == "folder" ? Files{} : files_of(out);
+    const auto bad = test::iwdsim(size_args(d, out), d);
+    EXPECT_EQ(bad.status, 2) << damage << "\n" << bad.err;
+    EXPECT_NE(bad.err.find("error: " + out.string() + ": found a folder whose manifest.json is"),
+              std::string::npos)
+        << damage << "\n"
+        << bad.err;
+    if (!before.empty()) {
+      EXPECT_TRUE(files_of(out) == before) << damage;
+    }
+    EXPECT_EQ(test::read_text(out / "sizing.json"), reference().at("sizing.json")) << damage;
   }
 }

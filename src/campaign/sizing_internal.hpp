@@ -1,0 +1,77 @@
+// What the three parts of sizing share (docs/sizing.md): the plan's reader (sizing_plan.cpp),
+// the search (sizing_search.cpp) and the output files (sizing_output.cpp). Not a public header:
+// only those files include it.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "campaign/sizing.hpp"
+#include "campaign/stats.hpp"
+
+namespace iwdsim::campaign::sizing_detail {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Points of the first grid, from min to max (docs/sizing.md "Algorithm").
+inline constexpr int kGridPoints = 5;
+/// Points a refined grid puts between two neighbouring candidates.
+inline constexpr int kRefinedPoints = 9;
+/// The finest tolerance, as a fraction of max − min.
+inline constexpr double kFinestTolerance = 1e-6;
+
+/// The names of Statistic and Monotone, in their order, as the plan writes them.
+const std::vector<std::string>& statistic_names();
+const std::vector<std::string>& monotone_names();
+
+inline std::string num(double x) {
+  return fmt::format("{}", x);
+}
+
+/// A number's text in outputs: shortest round-trip, empty for none.
+inline std::string csv_num(double x) {
+  return std::isfinite(x) ? num(x) : "";
+}
+
+inline nlohmann::ordered_json ojnum(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
+}
+
+inline const std::string& statistic_name(Statistic s) {
+  return statistic_names()[static_cast<std::size_t>(s)];
+}
+
+inline const std::string& monotone_name(Monotone m) {
+  return monotone_names()[static_cast<std::size_t>(m)];
+}
+
+/// The name of a target's statistic in sizing.csv: "p95", "mean_ci95_high".
+inline std::string statistic_column(const Target& t) {
+  if (t.ci95) return t.at_most ? "mean_ci95_high" : "mean_ci95_low";
+  return statistic_name(t.statistic);
+}
+
+/// A whole text as a finite number (a motor scale of the swept variable).
+inline bool parse_number(const std::string& text, double& x) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;
+  const auto r = std::from_chars(b, e, x);
+  return !text.empty() && r.ec == std::errc() && r.ptr == e && std::isfinite(x);
+}
+
+/// The points of the first grid of the minimised variable: min, min + ¼(max − min), …, max.
+inline std::vector<double> first_grid(const FreeVariable& f) {
+  std::vector<double> xs;
+  for (int i = 0; i < kGridPoints; ++i)
+    xs.push_back(i + 1 == kGridPoints ? f.max : f.min + (f.max - f.min) * i / (kGridPoints - 1.0));
+  return xs;
+}
+
+}  // namespace iwdsim::campaign::sizing_detail
