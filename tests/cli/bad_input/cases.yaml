@@ -1532,3 +1532,57 @@ cases:
   same_errors: false
   files: [{ path: vehicles/bolt-2017.yaml, replace: [["efficiency: [0.84, 0.86, ", "efficiency: [0.86, "]] }]
   expect: ["bolt-2017.yaml:39: ", "motor.loss.efficiency_map: found 10 efficiency values for 11 power fractions; allowed >= 2 power fractions and one efficiency per power fraction"]
+
+# ---------------------------------------------------------------------------------------------
+# sizing plans (docs/sizing.md, docs/interface.md "The contract of `iwdsim size`"): the truck,
+# two seeds, one free variable; refused at the plan's line before any job runs
+
+- name: sizing_key_empty
+  class: located
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: '', min: 0.5, max: 1, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].key: found '' (an empty key); allowed a dotted scenario key path"]
+
+- name: sizing_key_every_job_sets
+  class: nonsense
+  kind: sizing_plan
+  note: every job runs with output.rate_hz 0, so the variable would change nothing
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: output.rate_hz, min: 10, max: 50, tolerance: 1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].key: found 'output.rate_hz', which every job sets to 0 (no time series per job); allowed a key that sizing leaves free"]
+
+- name: sizing_swept_key_route_seed
+  class: nonsense
+  kind: sizing_plan
+  note: every job runs with its seed of seeds:, so the swept values would be labels of what did not run
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: motor_scale, min: 0.5, max: 1, tolerance: 0.1 }\n  - { key: route.seed, values: [3, 4] }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:5: free[1].key: found 'route.seed', which every job sets to its seed of seeds:"]
+
+- name: sizing_more_jobs_than_the_cap
+  class: limits
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..10001\nfree:\n  - { key: motor_scale, min: 0.5, max: 1, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:2: seeds: found up to 1000100 jobs (1 case × 100 candidates × 1 road × 10001 seeds); allowed at most 1000000 jobs"]
+
+- name: sizing_swept_values_times_seeds_over_the_cap
+  class: limits
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2001\nfree:\n  - { key: motor_scale, min: 0.5, max: 1, tolerance: 0.1 }\n  - { key: vehicle.mass_kg, values: [10000, 11000, 12000, 13000, 14000] }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:2: seeds: found up to 1000500 jobs (5 cases × 100 candidates × 1 road × 2001 seeds)"]
+
+- name: sizing_key_not_a_path
+  class: located
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle..mass_kg, min: 1, max: 2, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].key: found 'vehicle..mass_kg'; allowed a dotted scenario key path"]
