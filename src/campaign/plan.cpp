@@ -590,11 +590,11 @@ void check_plan(Plan& p, const fs::path& file, const io::MapReader& m,
         return i;
       };
       vehicle_of.back() = place(vehicles);
-      if (s.driver.type == "auto") {
+      if (s.driver.type == sim::DriverKind::kAuto) {
         any_auto = true;
         place(auto_vehicles);
       }
-      if (s.driver.type == "human")
+      if (s.driver.type == sim::DriverKind::kHuman)
         found.add({m.file(), "scenario", m.line_of("scenario"), "a scenario driven by a person",
                    "a scenario with an automatic, open-loop or replay driver"});
     } catch (const io::InputError& e) {

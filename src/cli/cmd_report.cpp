@@ -16,12 +16,10 @@ namespace iwdsim::cli {
 
 void register_report(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("report",
-                                 "rebuild report.html from a run directory (summary.json, "
-                                 "timeseries.csv, route.csv) or a campaign's folder");
+                                 "Rebuild report.html from a run folder (summary.json, "
+                                 "timeseries.csv, route.csv) or a campaign folder");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dir,
-                  "run directory written by `iwdsim run`, or a campaign's folder (also a merged "
-                  "one)")
+  cmd->add_option("DIR", *dir, "Run folder (of `iwdsim run`) or campaign folder (also a merged one)")
       ->required();
   cmd->callback([dir, &status] {
     status = guarded([&] {
