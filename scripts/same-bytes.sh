@@ -26,12 +26,12 @@ print(json.dumps(walk(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))'
     n=$((n + 1))
     if [[ ! -f "$b/$f" ]]; then echo "missing in $b: $f"; bad=1; continue; fi
     case "$f" in
-      *summary.json | *campaign.json | *sizing.json | *manifest.json | *campaign-state.json)
+      *summary.json | *campaign.json | *sizing.json | *manifest.json | *campaign-state.json | */rows/*.json)
         # The manifest holds the other files' hashes; the campaign state the build's id and the
         # folder's absolute path.
         if [[ "$f" == *manifest.json || "$f" == *campaign-state.json ]]; then continue; fi
         if ! diff -q <(strip "$a/$f") <(strip "$b/$f") > /dev/null; then
-          echo "differs: $f"; diff <(strip "$a/$f") <(strip "$b/$f") | head -5; bad=1
+          echo "differs: $f"; { diff <(strip "$a/$f") <(strip "$b/$f") | head -5 || true; }; bad=1
         fi ;;
       *timing.csv) ;;  # wall times of the jobs
       *.html) ;;  # the reports embed the summaries, wall times and all: compared below
