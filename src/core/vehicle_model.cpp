@@ -25,6 +25,322 @@ double smoothstep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
+// The stages of VehicleModel::derivatives, in the order it calls them. Each reads the state y
+// and what the stages before it left, and writes its own part of ydot.
+
+/// Per-wheel quantities of one evaluation, handed from stage to stage. Only the first n_wheels
+/// entries are used, and each is written before it is read: no zeroing, except for the loads,
+/// which solve_normal_loads reads back when the load plane has no solution, and the motor heats.
+struct WheelWork {
+  std::array<double, kMaxWheels> x_m, y_m;            ///< contact point from the centre of mass [m]
+  std::array<double, kMaxWheels> gx, gy;              ///< tyre force per unit load, body axes [-]
+  std::array<double, kMaxWheels> fx_per_n, fy_per_n;  ///< the same in wheel axes [-]
+  std::array<double, kMaxWheels> mu, f;               ///< road under the wheel [-]
+  std::array<double, kMaxWheels> v_slip_mps;          ///< slip speed of the patch [m/s]
+  std::array<double, kMaxWheels> slip_x, slip;        ///< longitudinal and combined slip [-]
+  std::array<double, kMaxWheels> u_mps, w_mps;        ///< contact-point velocity, wheel axes [m/s]
+  std::array<double, kMaxWheels> normal_n{};          ///< normal load N_i [N]
+  std::array<double, kMaxWheels> q_motor_w{}, q_copper_w{};  ///< heat per motor index [W]
+};
+
+/// What the wheels put on the body and the powers of the drive, summed over the wheels.
+struct WheelSums {
+  double fx_n = 0, fy_n = 0, mz_nm = 0;  ///< force (body axes) and yaw moment on the body
+  double motor_w = 0;                    ///< Σ T_m ω_m (signed) [W]
+  double traction_w = 0;                 ///< Σ max(T_m ω_m, 0) [W]
+  double regen_w = 0;                    ///< Σ max(−T_m ω_m, 0) [W]
+  double loss_w = 0;                     ///< Σ P_loss [W]
+  double gear_w = 0;                     ///< Σ (T_m ω_m − T_w ω) [W]
+  double roll_w = 0;                     ///< Σ M_f ω [W]
+  double slip_w = 0;                     ///< −Σ F·V_s [W]
+  double turn_w = 0;                     ///< Σ M_c r [W]
+  double brake_w = 0;                    ///< Σ M_b ω [W]
+};
+
+/// The battery's limit on the motor torques (docs/model.md §8).
+struct BatteryLimit {
+  double torque_scale = 1.0;                  ///< k ∈ [0, 1] on every motor torque
+  std::array<double, kMaxWheels> t_cmd_nm{};  ///< per wheel: the motor torque before k [N·m]
+};
+
+struct BodyAcceleration {
+  double p_w_n = 0;                 ///< aerodynamic drag P_w [N]
+  double ax_mps2 = 0, ay_mps2 = 0;  ///< acceleration of the centre of mass, body axes
+};
+
+/// The battery's flows (docs/model.md §8): terminal power (> 0 discharging) and its loss [W].
+struct BatteryFlows {
+  double terminal_w = 0.0, loss_w = 0.0;
+};
+
+// Control after the slip limiter (docs/model.md §2.2): when the motor pushes the wheel towards
+// more slip (drive with positive, braking with negative longitudinal slip) and the
+// longitudinal slip passes the threshold, h_i is cut smoothly — traction control and anti-lock.
+double limited_control(const SlipLimiterDef& sl, double h, double slip_x) {
+  if (sl.enabled && h != 0.0 && (h > 0) == (slip_x > 0)) {
+    const double excess = std::fabs(slip_x) - sl.slip_threshold;
+    return h * (1.0 - smoothstep(excess / sl.slip_band));
+  }
+  return h;
+}
+
+// Tyre forces per unit load from the slip kinematics (docs/model.md §3.1–§3.2), and the road
+// under every wheel.
+void tyre_forces(const VehicleModel& m, const FrameInputs& fi, const double* y, WheelWork& w) {
+  const TyreDef& tyre = m.def().tyre;
+  const StateLayout& layout = m.layout();
+  const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], s_cg = y[kDistance];
+  const double rd = tyre.rolling_radius_m;
+  for (int i = 0; i < layout.n_wheels; ++i) {
+    const WheelInfo& wh = m.wheels()[i];
+    w.x_m[i] = wh.x_m;
+    w.y_m[i] = wh.y_m;
+    const RoadPoint rp = fi.road->at(s_cg + wh.x_m);
+    w.mu[i] = rp.mu;
+    w.f[i] = rp.f;
+    const double vcx = vx - r * wh.y_m, vcy = vy + r * wh.x_m;  // contact point, body axes
+    const double c = fi.cos_steer[i], s = fi.sin_steer[i];
+    const double u = c * vcx + s * vcy, wv = -s * vcx + c * vcy;  // wheel axes
+    w.u_mps[i] = u;
+    w.w_mps[i] = wv;
+    const double omega = y[layout.wheels + i];
+    const TyreForcePerLoad t = tyre_force_per_load(tyre, rp.mu, u, wv, omega * rd);
+    w.fx_per_n[i] = t.fx_per_n;
+    w.fy_per_n[i] = t.fy_per_n;
+    w.gx[i] = c * t.fx_per_n - s * t.fy_per_n;
+    w.gy[i] = s * t.fx_per_n + c * t.fy_per_n;
+    w.v_slip_mps[i] = t.v_slip_mps;
+    w.slip_x[i] = t.slip_x;
+    w.slip[i] = t.slip;
+  }
+}
+
+// Normal loads by the load plane, exact (docs/model.md §1.1), into w.normal_n; returns the
+// number of wheels lifted off the road.
+int normal_loads(const VehicleModel& m, double cos_a, WheelWork& w) {
+  const VehicleDef& d = m.def();
+  return solve_normal_loads(m.layout().n_wheels, w.x_m.data(), w.y_m.data(), w.gx.data(),
+                            w.gy.data(), d.mass_kg * kGravity_mps2 * cos_a, d.cg_height_m,
+                            w.normal_n.data());
+}
+
+// Battery limit (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that
+// the terminal power, motors and auxiliary, stays within the discharge and charge limits.
+void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const double* y,
+                          const WheelWork& w, BatteryLimit& limit) {
+  const VehicleDef& d = m.def();
+  const BatteryDef& b = d.battery;
+  const int n = m.layout().n_wheels;
+  const std::vector<WheelInfo>& wheel = m.wheels();
+  std::array<double, kMaxWheels>& t_cmd = limit.t_cmd_nm;
+  std::array<double, kMaxWheels> w_motor{};
+  for (int i = 0; i < n; ++i)
+    if (wheel[i].motor >= 0) {
+      const double omega = y[m.layout().wheels + i];
+      t_cmd[i] = motor_torque_nm(d.motor, d.gear.ratio,
+                                 limited_control(d.slip_limiter, fi.driver.h, w.slip_x[i]), omega);
+      w_motor[i] = d.gear.ratio * omega;
+    }
+  auto terminal_w = [&](double k) {
+    double p = b.auxiliary_power_w;
+    for (int i = 0; i < n; ++i)
+      if (wheel[i].motor >= 0)
+        p += motor_electrical_power_w(k * t_cmd[i], w_motor[i],
+                                      motor_loss(d.motor, k * t_cmd[i], w_motor[i]).total_w);
+    return p;
+  };
+  const double p_full = terminal_w(1.0);
+  const double hi = b.max_discharge_power_w, lo = -fi.battery_charge_limit_w;
+  if (p_full > hi || p_full < lo) {
+    // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the
+    // last k inside the limit.
+    const double target = p_full > hi ? hi : lo;
+    const bool over = p_full > hi;
+    double k_in = 0.0, k_out = 1.0;
+    if (over ? terminal_w(0.0) > hi : terminal_w(0.0) < lo) k_out = 0.0;
+    for (int it = 0; it < 50 && k_out > 0.0; ++it) {
+      const double k = 0.5 * (k_in + k_out);
+      const double p = terminal_w(k);
+      ((over ? p > target : p < target) ? k_out : k_in) = k;
+    }
+    limit.torque_scale = k_in;
+  }
+}
+
+// Wheels and drive (docs/model.md §2, paper eq. (2)): motor torque through the slip limiter
+// (§2.2), the battery's factor and the gear, motor losses (§2.3), rolling resistance (§3.3),
+// friction brakes, and the patch's turning moment (§3.4); ω̇ of every wheel, the forces and
+// moment on the body, and the powers of the drive.
+void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double* y, WheelWork& w,
+                      const BatteryLimit& limit, WheelSums& sums, double* ydot, Outputs* out) {
+  const VehicleDef& d = m.def();
+  const TyreDef& tyre = d.tyre;
+  const StateLayout& layout = m.layout();
+  const double r = y[kYawRate], rd = tyre.rolling_radius_m;
+  const double h = fi.driver.h;
+  for (int i = 0; i < layout.n_wheels; ++i) {
+    const WheelInfo& wh = m.wheels()[i];
+    const double omega = y[layout.wheels + i];
+    const double nz = w.normal_n[i];
+    const double fx_w = nz * w.fx_per_n[i], fy_w = nz * w.fy_per_n[i];
+    const double fx_b = nz * w.gx[i], fy_b = nz * w.gy[i];
+    double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0;
+    MotorLoss loss;
+    if (wh.motor >= 0) {
+      h_i = limited_control(d.slip_limiter, h, w.slip_x[i]);
+      if (layout.battery >= 0) {
+        t_motor =
+            limit.torque_scale != 1.0 ? limit.t_cmd_nm[i] * limit.torque_scale : limit.t_cmd_nm[i];
+      } else {
+        t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
+      }
+      t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
+      const double w_m = d.gear.ratio * omega;
+      loss = motor_loss(d.motor, t_motor, w_m);
+      const double pm = t_motor * w_m;
+      sums.motor_w += pm;
+      sums.traction_w += std::max(pm, 0.0);
+      sums.regen_w += std::max(-pm, 0.0);
+      sums.loss_w += loss.total_w;
+      sums.gear_w += pm - t_wheel * omega;
+      w.q_motor_w[wh.motor] = loss.total_w;
+      w.q_copper_w[wh.motor] = loss.copper_w;
+    }
+    const double m_roll = w.f[i] * nz * rd * smooth_sign(omega, tyre.rolling_omega_eps_radps);
+    const double m_brake =
+        fi.driver.brake > 0.0
+            ? fi.driver.brake * wh.brake_max_nm * smooth_sign(omega, d.motor.regen_omega_eps_radps)
+            : 0.0;
+    ydot[layout.wheels + i] = (t_wheel - fx_w * rd - m_roll - m_brake) / m.wheel_inertia_kgm2();
+    const double m_turn = turning_moment_nm(tyre, w.mu[i], nz, w.v_slip_mps[i], r);
+    sums.fx_n += fx_b;
+    sums.fy_n += fy_b;
+    sums.mz_nm += wh.x_m * fy_b - wh.y_m * fx_b - m_turn;
+    sums.roll_w += m_roll * omega;
+    sums.brake_w += m_brake * omega;
+    sums.turn_w += m_turn * r;
+    // F·V_s with V_s = (u − ωr, w): dissipated power is its negative.
+    sums.slip_w -= fx_w * (w.u_mps[i] - omega * rd) + fy_w * w.w_mps[i];
+    if (out) {
+      WheelOutputs& o = out->wheel[i];
+      o.fz_n = nz;
+      o.fx_n = fx_w;
+      o.fy_n = fy_w;
+      o.slip = w.slip[i];
+      o.slip_x = w.slip_x[i];
+      o.h = h_i;
+      o.motor_torque_nm = t_motor;
+      o.wheel_torque_nm = t_wheel;
+      o.brake_torque_nm = m_brake;
+      o.motor_speed_radps = d.gear.ratio * omega;
+      o.motor_loss_w = loss.total_w;
+      o.motor_copper_loss_w = loss.copper_w;
+      o.mu = w.mu[i];
+      o.f = w.f[i];
+      o.steer_rad = fi.steer_rad[i];
+      o.turning_moment_nm = m_turn;
+    }
+  }
+}
+
+// Body, paper eq. (1) (docs/model.md §1): the wheels' forces, drag and grade on the centre of
+// mass, and the pose.
+BodyAcceleration body_motion(const VehicleModel& m, const WheelSums& sums, double sin_a,
+                             const double* y, double* ydot) {
+  const VehicleDef& d = m.def();
+  const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], yaw = y[kYaw];
+  BodyAcceleration b;
+  b.p_w_n = 0.5 * d.aero.air_density_kgpm3 * d.aero.cda_m2 * vx * std::fabs(vx);
+  b.ax_mps2 = (sums.fx_n - b.p_w_n) / d.mass_kg - kGravity_mps2 * sin_a;  // a_x = dvx/dt − r vy
+  b.ay_mps2 = sums.fy_n / d.mass_kg;
+  ydot[kVx] = b.ax_mps2 + r * vy;
+  ydot[kVy] = b.ay_mps2 - r * vx;
+  ydot[kYawRate] = sums.mz_nm / d.yaw_inertia_kgm2;
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  ydot[kX] = vx * cy - vy * sy;
+  ydot[kY] = vx * sy + vy * cy;
+  ydot[kYaw] = r;
+  return b;
+}
+
+// Signed arc length (docs/model.md §1): backwards motion takes the vehicle back along the
+// route. The sign is the frame start's (held like the inputs), so a trial stage with vx < 0
+// inside a step changes nothing, and runs whose vx >= 0 at every frame start keep their bytes.
+void arc_length(const FrameInputs& fi, const double* y, double* ydot) {
+  const double vx = y[kVx], vy = y[kVy];
+  ydot[kDistance] = fi.distance_sign * std::sqrt(vx * vx + vy * vy);
+}
+
+// Cooling loop, paper eq. (3) (docs/model.md §4), with the winding model of §4.2 when the
+// vehicle has one; returns the radiator's heat N_rad [W].
+double cooling_loop(const VehicleModel& m, const FrameInputs& fi, double t_ambient_k,
+                    const WheelWork& w, const double* y, double* ydot) {
+  const StateLayout& layout = m.layout();
+  const int nm = layout.n_motors;
+  const double* th = y + layout.thermal;
+  double* dth = ydot + layout.thermal;
+  const double t3 = th[nm + 1];
+  const double q_rad = fi.radiator_eps_cmin_wpk * (t3 - t_ambient_k);
+  std::array<double, kMaxWheels> q_coolant{};
+  if (layout.winding >= 0) {
+    const CoolingDef& cd = m.def().cooling;
+    for (int k = 0; k < nm; ++k) {
+      const double tw = y[layout.winding + 2 * k], ts = y[layout.winding + 2 * k + 1];
+      const double q_ws = (tw - ts) / cd.r_winding_stator_kpw;
+      const double q_sc = (ts - th[1 + k]) / cd.r_stator_coolant_kpw;
+      ydot[layout.winding + 2 * k] = (w.q_copper_w[k] - q_ws) / cd.winding_capacity_jpk;
+      ydot[layout.winding + 2 * k + 1] =
+          (w.q_motor_w[k] - w.q_copper_w[k] + q_ws - q_sc) / cd.stator_capacity_jpk;
+      q_coolant[k] = q_sc;
+    }
+  } else {
+    q_coolant = w.q_motor_w;
+  }
+  cooling_derivatives(m.cooling(), th[0], th + 1, t3, th[nm + 2], q_coolant.data(), q_rad, dth,
+                      dth + 1, dth + nm + 1, dth + nm + 2);
+  return q_rad;
+}
+
+// Energy integrals (docs/model.md §5; the balance of summary.json).
+void energy_integrals(const VehicleModel& m, const WheelSums& sums, const BodyAcceleration& b,
+                      double sin_a, double q_rad, const double* y, double* ydot) {
+  const double vx = y[kVx];
+  double* e = ydot + m.layout().energy;
+  e[kEMotorMech] = sums.motor_w;
+  e[kEMotorTraction] = sums.traction_w;
+  e[kEMotorRegen] = sums.regen_w;
+  e[kEMotorLoss] = sums.loss_w;
+  e[kEMotorElec] = sums.motor_w + sums.loss_w;
+  e[kEGearLoss] = sums.gear_w;
+  e[kERolling] = sums.roll_w;
+  e[kEAero] = b.p_w_n * vx;
+  e[kESlip] = sums.slip_w;
+  e[kETurning] = sums.turn_w;
+  e[kEGrade] = m.def().mass_kg * kGravity_mps2 * sin_a * vx;
+  e[kEBrake] = sums.brake_w;
+  e[kEHeatRejected] = q_rad;
+}
+
+// Battery (docs/model.md §8): state of charge and the battery's energy integrals from the
+// terminal power of the motors and the auxiliary load.
+BatteryFlows battery_state(const VehicleModel& m, const WheelSums& sums, const double* y,
+                           double* ydot) {
+  const BatteryDef& b = m.def().battery;
+  const StateLayout& layout = m.layout();
+  BatteryFlows flows;
+  flows.terminal_w = sums.motor_w + sums.loss_w + b.auxiliary_power_w;
+  const double soc = y[layout.battery + kSoc];
+  const BatteryPower bp = battery_power(b, flows.terminal_w, soc);
+  flows.loss_w = bp.loss_w;
+  double* bd = ydot + layout.battery;
+  bd[kSoc] = battery_soc_rate_per_s(b, bp.internal_w);
+  bd[kEBatteryLoss] = bp.loss_w;
+  bd[kEAuxiliary] = b.auxiliary_power_w;
+  bd[kEDischarged] = std::max(flows.terminal_w, 0.0);
+  bd[kECharged] = std::max(-flows.terminal_w, 0.0);
+  return flows;
+}
+
 }  // namespace
 
 VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), env_(env) {
@@ -159,258 +475,45 @@ void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const do
   road.cover(y[kDistance] + x_lo - 1.0 - back, y[kDistance] + x_hi + 2.0 * v * frame_s + 1.0);
 }
 
+// The right-hand side as named stages, each written once and in this order (the order of the
+// floating-point operations is the order of the bytes of every run).
 void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* ydot,
                                Outputs* out) const {
-  const VehicleDef& d = def_;
-  const TyreDef& tyre = d.tyre;
-  const int n = layout_.n_wheels;
-  const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], yaw = y[kYaw], s_cg = y[kDistance];
-  const double rd = tyre.rolling_radius_m;
-  const double m = d.mass_kg;
-
-  const RoadPoint road_cg = fi.road->at(s_cg);
+  const RoadPoint road_cg = fi.road->at(y[kDistance]);
   const double cos_a = 1.0 / std::sqrt(1.0 + road_cg.grade * road_cg.grade);
   const double sin_a = road_cg.grade * cos_a;
 
-  // 1. Tyre forces per unit load from the slip kinematics (docs/model.md §3.1–§3.2).
-  // Only the first n entries are used, and each is written before it is read: no zeroing, except
-  // for the loads, which solve_normal_loads reads back when the load plane has no solution.
-  std::array<double, kMaxWheels> x, yw, gx, gy, fxw, fyw, mu, f, vs, slip_x, slip, u_w, w_w;
-  std::array<double, kMaxWheels> normal{};
-  for (int i = 0; i < n; ++i) {
-    const WheelInfo& w = wheels_[i];
-    x[i] = w.x_m;
-    yw[i] = w.y_m;
-    const RoadPoint rp = fi.road->at(s_cg + w.x_m);
-    mu[i] = rp.mu;
-    f[i] = rp.f;
-    const double vcx = vx - r * w.y_m, vcy = vy + r * w.x_m;  // contact point, body axes
-    const double c = fi.cos_steer[i], s = fi.sin_steer[i];
-    const double u = c * vcx + s * vcy, wv = -s * vcx + c * vcy;  // wheel axes
-    u_w[i] = u;
-    w_w[i] = wv;
-    const double omega = y[layout_.wheels + i];
-    const TyreForcePerLoad t = tyre_force_per_load(tyre, rp.mu, u, wv, omega * rd);
-    fxw[i] = t.fx_per_n;
-    fyw[i] = t.fy_per_n;
-    gx[i] = c * t.fx_per_n - s * t.fy_per_n;
-    gy[i] = s * t.fx_per_n + c * t.fy_per_n;
-    vs[i] = t.v_slip_mps;
-    slip_x[i] = t.slip_x;
-    slip[i] = t.slip;
-  }
-  // 2. Normal loads by the load plane, exact (docs/model.md §1.1).
-  const int lifted = solve_normal_loads(n, x.data(), yw.data(), gx.data(), gy.data(),
-                                        m * kGravity_mps2 * cos_a, d.cg_height_m, normal.data());
-
-  // 3. Wheels, motors, forces and moments.
-  double sum_fx = 0, sum_fy = 0, sum_mz = 0;
-  double p_motor = 0, p_traction = 0, p_regen = 0, p_loss = 0, p_gear = 0, p_roll = 0, p_slip = 0,
-         p_turn = 0, p_brake = 0;
-  std::array<double, kMaxWheels> q_motor{}, q_copper{};
-  const double h = fi.driver.h;
-  // Control after the slip limiter (docs/model.md §2.2): when the motor pushes the wheel towards
-  // more slip (drive with positive, braking with negative longitudinal slip) and the
-  // longitudinal slip passes the threshold, h_i is cut smoothly — traction control and anti-lock.
-  auto limited_control = [&](int i) {
-    if (d.slip_limiter.enabled && h != 0.0 && (h > 0) == (slip_x[i] > 0)) {
-      const double excess = std::fabs(slip_x[i]) - d.slip_limiter.slip_threshold;
-      return h * (1.0 - smoothstep(excess / d.slip_limiter.slip_band));
-    }
-    return h;
-  };
-  // Battery (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that the
-  // terminal power, motors and auxiliary, stays within the discharge and charge limits.
-  double torque_scale = 1.0, p_terminal = 0.0;
-  std::array<double, kMaxWheels> t_cmd{};  // with a battery: the torques before the factor
-  if (layout_.battery >= 0) {
-    const BatteryDef& b = d.battery;
-    std::array<double, kMaxWheels> w_motor{};
-    for (int i = 0; i < n; ++i)
-      if (wheels_[i].motor >= 0) {
-        const double omega = y[layout_.wheels + i];
-        t_cmd[i] = motor_torque_nm(d.motor, d.gear.ratio, limited_control(i), omega);
-        w_motor[i] = d.gear.ratio * omega;
-      }
-    auto terminal_w = [&](double k) {
-      double p = b.auxiliary_power_w;
-      for (int i = 0; i < n; ++i)
-        if (wheels_[i].motor >= 0)
-          p += motor_electrical_power_w(k * t_cmd[i], w_motor[i],
-                                        motor_loss(d.motor, k * t_cmd[i], w_motor[i]).total_w);
-      return p;
-    };
-    const double p_full = terminal_w(1.0);
-    const double hi = b.max_discharge_power_w, lo = -fi.battery_charge_limit_w;
-    if (p_full > hi || p_full < lo) {
-      // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the
-      // last k inside the limit.
-      const double target = p_full > hi ? hi : lo;
-      const bool over = p_full > hi;
-      double k_in = 0.0, k_out = 1.0;
-      if (over ? terminal_w(0.0) > hi : terminal_w(0.0) < lo) k_out = 0.0;
-      for (int it = 0; it < 50 && k_out > 0.0; ++it) {
-        const double k = 0.5 * (k_in + k_out);
-        const double p = terminal_w(k);
-        ((over ? p > target : p < target) ? k_out : k_in) = k;
-      }
-      torque_scale = k_in;
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    const WheelInfo& w = wheels_[i];
-    const double omega = y[layout_.wheels + i];
-    const double nz = normal[i];
-    const double fx_w = nz * fxw[i], fy_w = nz * fyw[i];
-    const double fx_b = nz * gx[i], fy_b = nz * gy[i];
-    double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0;
-    MotorLoss loss;
-    if (w.motor >= 0) {
-      h_i = limited_control(i);
-      if (layout_.battery >= 0) {
-        t_motor = torque_scale != 1.0 ? t_cmd[i] * torque_scale : t_cmd[i];
-      } else {
-        t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
-      }
-      t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
-      const double w_m = d.gear.ratio * omega;
-      loss = motor_loss(d.motor, t_motor, w_m);
-      const double pm = t_motor * w_m;
-      p_motor += pm;
-      p_traction += std::max(pm, 0.0);
-      p_regen += std::max(-pm, 0.0);
-      p_loss += loss.total_w;
-      p_gear += pm - t_wheel * omega;
-      q_motor[w.motor] = loss.total_w;
-      q_copper[w.motor] = loss.copper_w;
-    }
-    const double m_roll = f[i] * nz * rd * smooth_sign(omega, tyre.rolling_omega_eps_radps);
-    const double m_brake =
-        fi.driver.brake > 0.0
-            ? fi.driver.brake * w.brake_max_nm * smooth_sign(omega, d.motor.regen_omega_eps_radps)
-            : 0.0;
-    ydot[layout_.wheels + i] = (t_wheel - fx_w * rd - m_roll - m_brake) / j_wheel_;
-    const double m_turn = turning_moment_nm(tyre, mu[i], nz, vs[i], r);
-    sum_fx += fx_b;
-    sum_fy += fy_b;
-    sum_mz += w.x_m * fy_b - w.y_m * fx_b - m_turn;
-    p_roll += m_roll * omega;
-    p_brake += m_brake * omega;
-    p_turn += m_turn * r;
-    // F·V_s with V_s = (u − ωr, w): dissipated power is its negative.
-    p_slip -= fx_w * (u_w[i] - omega * rd) + fy_w * w_w[i];
-    if (out) {
-      WheelOutputs& o = out->wheel[i];
-      o.fz_n = nz;
-      o.fx_n = fx_w;
-      o.fy_n = fy_w;
-      o.slip = slip[i];
-      o.slip_x = slip_x[i];
-      o.h = h_i;
-      o.motor_torque_nm = t_motor;
-      o.wheel_torque_nm = t_wheel;
-      o.brake_torque_nm = m_brake;
-      o.motor_speed_radps = d.gear.ratio * omega;
-      o.motor_loss_w = loss.total_w;
-      o.motor_copper_loss_w = loss.copper_w;
-      o.mu = mu[i];
-      o.f = f[i];
-      o.steer_rad = fi.steer_rad[i];
-      o.turning_moment_nm = m_turn;
-    }
-  }
-
-  // 4. Body, paper eq. (1).
-  const double p_w = 0.5 * d.aero.air_density_kgpm3 * d.aero.cda_m2 * vx * std::fabs(vx);
-  const double ax = (sum_fx - p_w) / m - kGravity_mps2 * sin_a;  // a_x = dvx/dt − r vy
-  const double ay = sum_fy / m;
-  ydot[kVx] = ax + r * vy;
-  ydot[kVy] = ay - r * vx;
-  ydot[kYawRate] = sum_mz / d.yaw_inertia_kgm2;
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
-  ydot[kX] = vx * cy - vy * sy;
-  ydot[kY] = vx * sy + vy * cy;
-  ydot[kYaw] = r;
-  // Signed arc length (docs/model.md §1): backwards motion takes the vehicle back along the
-  // route. The sign is the frame start's (held like the inputs), so a trial stage with vx < 0
-  // inside a step changes nothing, and runs whose vx >= 0 at every frame start keep their bytes.
-  ydot[kDistance] = fi.distance_sign * std::sqrt(vx * vx + vy * vy);
-
-  // 5. Cooling loop, eq. (3).
-  double q_rad = 0.0;
-  if (layout_.thermal >= 0) {
-    const int nm = layout_.n_motors;
-    const double* th = y + layout_.thermal;
-    double* dth = ydot + layout_.thermal;
-    const double t3 = th[nm + 1];
-    q_rad = fi.radiator_eps_cmin_wpk * (t3 - t_ambient_k_);
-    std::array<double, kMaxWheels> q_coolant{};
-    if (layout_.winding >= 0) {
-      const CoolingDef& cd = d.cooling;
-      for (int k = 0; k < nm; ++k) {
-        const double tw = y[layout_.winding + 2 * k], ts = y[layout_.winding + 2 * k + 1];
-        const double q_ws = (tw - ts) / cd.r_winding_stator_kpw;
-        const double q_sc = (ts - th[1 + k]) / cd.r_stator_coolant_kpw;
-        ydot[layout_.winding + 2 * k] = (q_copper[k] - q_ws) / cd.winding_capacity_jpk;
-        ydot[layout_.winding + 2 * k + 1] =
-            (q_motor[k] - q_copper[k] + q_ws - q_sc) / cd.stator_capacity_jpk;
-        q_coolant[k] = q_sc;
-      }
-    } else {
-      q_coolant = q_motor;
-    }
-    cooling_derivatives(cooling_, th[0], th + 1, t3, th[nm + 2], q_coolant.data(), q_rad, dth,
-                        dth + 1, dth + nm + 1, dth + nm + 2);
-  }
-
-  // 6. Energy integrals.
-  double* e = ydot + layout_.energy;
-  e[kEMotorMech] = p_motor;
-  e[kEMotorTraction] = p_traction;
-  e[kEMotorRegen] = p_regen;
-  e[kEMotorLoss] = p_loss;
-  e[kEMotorElec] = p_motor + p_loss;
-  e[kEGearLoss] = p_gear;
-  e[kERolling] = p_roll;
-  e[kEAero] = p_w * vx;
-  e[kESlip] = p_slip;
-  e[kETurning] = p_turn;
-  e[kEGrade] = m * kGravity_mps2 * sin_a * vx;
-  e[kEBrake] = p_brake;
-  e[kEHeatRejected] = q_rad;
-
-  // 7. Battery (docs/model.md §8).
-  double p_battery_loss = 0.0;
-  if (layout_.battery >= 0) {
-    const BatteryDef& b = d.battery;
-    p_terminal = p_motor + p_loss + b.auxiliary_power_w;
-    const double soc = y[layout_.battery + kSoc];
-    const BatteryPower bp = battery_power(b, p_terminal, soc);
-    p_battery_loss = bp.loss_w;
-    double* bd = ydot + layout_.battery;
-    bd[kSoc] = battery_soc_rate_per_s(b, bp.internal_w);
-    bd[kEBatteryLoss] = bp.loss_w;
-    bd[kEAuxiliary] = b.auxiliary_power_w;
-    bd[kEDischarged] = std::max(p_terminal, 0.0);
-    bd[kECharged] = std::max(-p_terminal, 0.0);
-  }
+  WheelWork w;
+  tyre_forces(*this, fi, y, w);                      // docs/model.md §3.1–§3.2
+  const int lifted = normal_loads(*this, cos_a, w);  // §1.1
+  BatteryLimit limit;
+  if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, limit);  // §8
+  WheelSums sums;
+  wheels_and_drive(*this, fi, y, w, limit, sums, ydot, out);                   // §2, §3.3–§3.4
+  const BodyAcceleration body_acc = body_motion(*this, sums, sin_a, y, ydot);  // §1
+  arc_length(fi, y, ydot);                                                     // §1
+  const double q_rad =
+      layout_.thermal >= 0 ? cooling_loop(*this, fi, t_ambient_k_, w, y, ydot) : 0.0;  // §4
+  energy_integrals(*this, sums, body_acc, sin_a, q_rad, y, ydot);                      // §5
+  BatteryFlows battery_flows;
+  if (layout_.battery >= 0) battery_flows = battery_state(*this, sums, y, ydot);  // §8
 
   if (out) {
     out->q_rad_w = q_rad;
-    out->ax_mps2 = ax;
-    out->ay_mps2 = ay;
+    out->ax_mps2 = body_acc.ax_mps2;
+    out->ay_mps2 = body_acc.ay_mps2;
     out->grade = road_cg.grade;
     out->lifted_wheels = lifted;
-    out->battery_power_w = p_terminal;
-    out->battery_loss_w = p_battery_loss;
-    out->battery_torque_scale = torque_scale;
+    out->battery_power_w = battery_flows.terminal_w;
+    out->battery_loss_w = battery_flows.loss_w;
+    out->battery_torque_scale = limit.torque_scale;
   }
 }
 
 void VehicleModel::wheel_stiff_terms(const FrameInputs& fi, const double* y, const double* normal,
                                      double* wdot, double* diag) const {
-  // The same formulae as derivatives() §1 and §3 for the tyre's longitudinal force and the
-  // rolling resistance, at the given loads.
+  // The same formulae as derivatives()' stages tyre_forces and wheels_and_drive for the tyre's
+  // longitudinal force and the rolling resistance, at the given loads.
   const TyreDef& tyre = def_.tyre;
   const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], s_cg = y[kDistance];
   const double rd = tyre.rolling_radius_m;
