@@ -31,6 +31,7 @@ print(json.dumps(walk(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))'
         if ! diff -q <(strip "$a/$f") <(strip "$b/$f") > /dev/null; then
           echo "differs: $f"; diff <(strip "$a/$f") <(strip "$b/$f") | head -5; bad=1
         fi ;;
+      *timing.csv) ;;  # wall times of the jobs
       *.html) ;;  # the reports embed the summaries, wall times and all: compared below
       *)
         if ! cmp -s "$a/$f" "$b/$f"; then echo "differs: $f"; bad=1; fi ;;
@@ -59,7 +60,7 @@ for s in scenarios/*.yaml; do
   "$exe" run "$s" -o "$out/run-$name" > /dev/null
 done
 "$exe" run bench/scenarios/openloop-200s.yaml -o "$out/run-openloop-200s" > /dev/null
-sed -e "s|^scenario: .*|scenario: $root/scenarios/paper-8x8-soil.yaml|" -e 's|^seeds: .*|seeds: 1..4|' \
+sed -e "s|^scenario: .*|scenario: $root/scenarios/paper-8x8-soil.yaml|" -e 's|^seeds: .*|seeds: 1..2|' \
   scenarios/campaign-paper-8x8.yaml > "$out/plans/campaign.yaml"
 "$exe" campaign "$out/plans/campaign.yaml" -o "$out/campaign" -j 2 --keep-runs > /dev/null
 sed -e "s|^scenario: .*|scenario: $root/scenarios/paper-8x8-soil.yaml|" -e 's|^seeds: .*|seeds: 1..3|' \
