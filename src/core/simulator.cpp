@@ -480,11 +480,10 @@ void Simulator::ensure_integrator() {
   ERKStepSetInterpolantDegree(ark_->mem, 1);
 }
 
+// One frame by either method: the input held over it (docs/model.md §5), the integrator
+// restarted at the frame start, evolved to the frame's end by RKF45 or by ARKStep, and the
+// frame finished.
 void Simulator::step_frame(const DriverInput& input) {
-  if (imex()) {
-    step_frame_imex(input);
-    return;
-  }
   const auto wall0 = std::chrono::steady_clock::now();
   const DriverInput& held = fi_.driver;
   if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
@@ -497,9 +496,16 @@ void Simulator::step_frame(const DriverInput& input) {
   // the method from the current state (drops the cached stage derivative) but keep the last
   // step size, so that no step-size estimation is paid for every frame.
   for (std::size_t i = 0; i < y_.size(); ++i) NV_Ith_S(ark_->y, i) = y_[i];
+  const double t_end = t_ + settings_.frame_s;
+  const FrameEnd end = imex() ? evolve_imex(t_end) : evolve_rkf45(t_end);
+  // The step cut short by the stop time is not a good guess for the next frame.
+  last_step_s_ = std::max(end.last_step_s, end.current_step_s);
+  finish_frame(end.flag, end.t_reached_s, t_end, input, wall0);
+}
+
+Simulator::FrameEnd Simulator::evolve_rkf45(double t_end) {
   ERKStepReset(ark_->mem, t_, ark_->y);
   if (const double h0 = initial_step_s(); h0 > 0) ERKStepSetInitStep(ark_->mem, h0);
-  const double t_end = t_ + settings_.frame_s;
   ERKStepSetStopTime(ark_->mem, t_end);
   frame_end_s_ = t_end;
   frame_start_y_ = frame_start_ydot_ = nullptr;
@@ -508,8 +514,9 @@ void Simulator::step_frame(const DriverInput& input) {
   ERKStepGetNumSteps(ark_->mem, &nst0);
   ERKStepGetNumErrTestFails(ark_->mem, &netf0);
   ERKStepGetNumRhsEvals(ark_->mem, &nfe0);
-  double t_reached = t_;
-  const int flag = ERKStepEvolve(ark_->mem, t_end, ark_->y, &t_reached, ARK_NORMAL);
+  FrameEnd end;
+  end.t_reached_s = t_;
+  end.flag = ERKStepEvolve(ark_->mem, t_end, ark_->y, &end.t_reached_s, ARK_NORMAL);
   long nst = 0, netf = 0, nfe = 0;
   ERKStepGetNumSteps(ark_->mem, &nst);
   ERKStepGetNumErrTestFails(ark_->mem, &netf);
@@ -517,13 +524,25 @@ void Simulator::step_frame(const DriverInput& input) {
   stats_.steps += nst - nst0;
   stats_.rejected_steps += netf - netf0;
   stats_.rhs_evals += nfe - nfe0 - (skipped_rhs_ - skipped0);
-  double h_last = 0.0;
-  ERKStepGetLastStep(ark_->mem, &h_last);
-  // The step cut short by the stop time is not a good guess for the next frame.
-  double h_cur = 0.0;
-  ERKStepGetCurrentStep(ark_->mem, &h_cur);
-  last_step_s_ = std::max(h_last, h_cur);
-  finish_frame(flag, t_reached, t_end, input, wall0);
+  ERKStepGetLastStep(ark_->mem, &end.last_step_s);
+  ERKStepGetCurrentStep(ark_->mem, &end.current_step_s);
+  return end;
+}
+
+// The same frame as evolve_rkf45's, by ARKStep (docs/performance.md §7).
+Simulator::FrameEnd Simulator::evolve_imex(double t_end) {
+  ARKStepReset(ark_->mem, t_, ark_->y);
+  if (const double h0 = initial_step_s(); h0 > 0) ARKStepSetInitStep(ark_->mem, h0);
+  ARKStepSetStopTime(ark_->mem, t_end);
+  held_normal_ready_ = false;
+  add_imex_stats(ark_->mem, stats_, -1);
+  FrameEnd end;
+  end.t_reached_s = t_;
+  end.flag = ARKStepEvolve(ark_->mem, t_end, ark_->y, &end.t_reached_s, ARK_NORMAL);
+  add_imex_stats(ark_->mem, stats_, 1);
+  ARKStepGetLastStep(ark_->mem, &end.last_step_s);
+  ARKStepGetCurrentStep(ark_->mem, &end.current_step_s);
+  return end;
 }
 
 void Simulator::finish_frame(int flag, double t_reached, double t_end, const DriverInput& input,
@@ -542,33 +561,6 @@ void Simulator::finish_frame(int flag, double t_reached, double t_end, const Dri
   stats_.sim_s = t_;
   ++stats_.frames;
   stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-}
-
-// The same frame as step_frame's, by ARKStep (docs/performance.md §7).
-void Simulator::step_frame_imex(const DriverInput& input) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const DriverInput& held = fi_.driver;
-  if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
-      held.steer_wheel_rad != input.steer_wheel_rad ||
-      held.brake != std::clamp(input.brake, 0.0, 1.0))
-    set_input(input);
-  prepared_ = false;
-  ensure_integrator();
-  for (std::size_t i = 0; i < y_.size(); ++i) NV_Ith_S(ark_->y, i) = y_[i];
-  ARKStepReset(ark_->mem, t_, ark_->y);
-  if (const double h0 = initial_step_s(); h0 > 0) ARKStepSetInitStep(ark_->mem, h0);
-  const double t_end = t_ + settings_.frame_s;
-  ARKStepSetStopTime(ark_->mem, t_end);
-  held_normal_ready_ = false;
-  add_imex_stats(ark_->mem, stats_, -1);
-  double t_reached = t_;
-  const int flag = ARKStepEvolve(ark_->mem, t_end, ark_->y, &t_reached, ARK_NORMAL);
-  add_imex_stats(ark_->mem, stats_, 1);
-  double h_last = 0.0, h_cur = 0.0;
-  ARKStepGetLastStep(ark_->mem, &h_last);
-  ARKStepGetCurrentStep(ark_->mem, &h_cur);
-  last_step_s_ = std::max(h_last, h_cur);
-  finish_frame(flag, t_reached, t_end, input, wall0);
 }
 
 }  // namespace iwdsim::core

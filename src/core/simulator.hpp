@@ -169,6 +169,16 @@ class Simulator {
 
  private:
   void ensure_integrator();
+  /// What a method's evolution of one frame left: ARKODE's flag, the time reached, the last
+  /// step taken and the step it would take next [s].
+  struct FrameEnd {
+    int flag = 0;
+    double t_reached_s = 0.0, last_step_s = 0.0, current_step_s = 0.0;
+  };
+  /// One frame to `t_end` from the state already in the integrator, by RKF45 (ERKStep) or by
+  /// the IMEX method (ARKStep); both count their steps and evaluations into stats_.
+  FrameEnd evolve_rkf45(double t_end);
+  FrameEnd evolve_imex(double t_end);
   /// The end of a frame, whichever method stepped it: refuses a failed or non-finite result
   /// (NumericalError), else takes the integrator's state at `t_end` and counts the frame.
   void finish_frame(int flag, double t_reached, double t_end, const DriverInput& input,
@@ -195,7 +205,6 @@ class Simulator {
   long skipped_rhs_ = 0;
   // IMEX: the normal loads the implicit part holds over the frame, from its first evaluation.
   bool imex() const { return settings_.method != SolverSettings::Method::kRkf45; }
-  void step_frame_imex(const DriverInput& input);
   std::array<double, kMaxWheels> held_normal_{};
   bool held_normal_ready_ = false;
   Outputs imex_out_;
