@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 namespace iwdsim::core {
 
@@ -364,26 +365,10 @@ const ParamTable<BatteryDef>& battery_params() {
 
 namespace {
 
-// Calls f(prefix, table, part) for every part of `v`, in the order a vehicle file is read;
-// the axles as `axles[i]`, or all as `axles[]` for a listing.
-template <class F>
-void for_each_part(const VehicleDef& v, F&& f, bool listing = false) {
-  f("", vehicle_params(), v);
-  for (std::size_t i = 0; i < v.axles.size(); ++i)
-    f(listing ? std::string("axles[]") : "axles[" + std::to_string(i) + "]", axle_params(),
-      v.axles[i]);
-  f("tyre", tyre_params(), v.tyre);
-  f("motor", motor_params(), v.motor);
-  f("motor.loss", motor_loss_params(), v.motor.loss);
-  f("gear", gear_params(), v.gear);
-  f("slip_limiter", slip_limiter_params(), v.slip_limiter);
-  f("steering", steering_params(), v.steering);
-  f("aero", aero_params(), v.aero);
-  f("cooling", cooling_params(), v.cooling);
-  f("steering_feel", steering_feel_params(), v.steering_feel);
-  f("cab", cab_params(), v.cab);
-  f("battery", battery_params(), v.battery);
-}
+template <class T>
+struct IsList : std::false_type {};
+template <class T>
+struct IsList<std::vector<T>> : std::true_type {};
 
 std::string count(std::size_t n, const char* what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
@@ -393,8 +378,16 @@ std::string count(std::size_t n, const char* what) {
 
 std::vector<ParamProblem> check(const VehicleDef& v) {
   std::vector<ParamProblem> p;
-  for_each_part(v, [&p](const std::string& prefix, const auto& table, const auto& part) {
-    for (auto& q : check_fields(table, part, prefix)) p.push_back(std::move(q));
+  for_each_vehicle_part(v, [&p](const VehiclePart& part, const auto& table, const auto& def) {
+    auto add = [&p](std::vector<ParamProblem> qs) {
+      for (auto& q : qs) p.push_back(std::move(q));
+    };
+    if constexpr (IsList<std::decay_t<decltype(def)>>::value) {
+      for (std::size_t i = 0; i < def.size(); ++i)
+        add(check_fields(table, def[i], std::string(part.path) + "[" + std::to_string(i) + "]"));
+    } else {
+      add(check_fields(table, def, part.path));
+    }
   });
   if (v.axles.size() < 2 || v.axles.size() > 6)
     p.push_back({"axles", count(v.axles.size(), "axle"), "a list of 2 to 6 axles, front to rear"});
@@ -545,12 +538,12 @@ std::vector<ParamInfo> vehicle_param_list() {
   VehicleDef d;
   d.axles = {AxleDef{}};
   std::vector<ParamInfo> out;
-  for_each_part(
-      d,
-      [&out](const std::string& prefix, const auto& table, const auto& part) {
-        list_fields(table, part, prefix, out);
-      },
-      true);
+  for_each_vehicle_part(d, [&out](const VehiclePart& part, const auto& table, const auto& def) {
+    if constexpr (IsList<std::decay_t<decltype(def)>>::value)
+      list_fields(table, def.front(), std::string(part.path) + "[]", out);
+    else
+      list_fields(table, def, part.path, out);
+  });
   return out;
 }
 

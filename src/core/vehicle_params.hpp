@@ -221,6 +221,44 @@ const ParamTable<CabDef>& cab_params();
 const ParamTable<CoolingDef>& cooling_params();
 const ParamTable<BatteryDef>& battery_params();
 
+/// How a part's section stands in a vehicle file.
+enum class PartSection {
+  kOptional,   ///< an absent section leaves the struct's defaults
+  kRequired,   ///< a file must have it
+  kWhenGiven,  ///< the part exists only when the file has the section (the battery's `present`)
+};
+
+/// One part of a vehicle: a definition struct and its parameter table, where a file has it.
+struct VehiclePart {
+  /// Key path of its section below the vehicle mapping ("" for the vehicle's own keys,
+  /// "motor.loss" inside "motor"); for a list, the list's key ("axles", items "axles[i]").
+  const char* path;
+  PartSection section = PartSection::kOptional;
+  bool list = false;  ///< a list of parts (the axles, front to rear)
+};
+
+/// Calls f(part, table, def) for every part of the vehicle `v` (const or not), in the order a
+/// vehicle file is read and checked (the order of its diagnostics): `def` is the part's
+/// definition struct, for a list the std::vector of them. The parts are declared here only; the
+/// vehicle file reader (io/vehicle_file.cpp), check() and vehicle_param_list() walk them.
+template <class V, class F>
+void for_each_vehicle_part(V& v, F&& f) {
+  using S = PartSection;
+  f(VehiclePart{""}, vehicle_params(), v);
+  f(VehiclePart{"axles", S::kRequired, true}, axle_params(), v.axles);
+  f(VehiclePart{"tyre", S::kRequired}, tyre_params(), v.tyre);
+  f(VehiclePart{"motor", S::kRequired}, motor_params(), v.motor);
+  f(VehiclePart{"motor.loss"}, motor_loss_params(), v.motor.loss);
+  f(VehiclePart{"gear", S::kRequired}, gear_params(), v.gear);
+  f(VehiclePart{"slip_limiter"}, slip_limiter_params(), v.slip_limiter);
+  f(VehiclePart{"steering", S::kRequired}, steering_params(), v.steering);
+  f(VehiclePart{"aero"}, aero_params(), v.aero);
+  f(VehiclePart{"cooling"}, cooling_params(), v.cooling);
+  f(VehiclePart{"steering_feel"}, steering_feel_params(), v.steering_feel);
+  f(VehiclePart{"cab"}, cab_params(), v.cab);
+  f(VehiclePart{"battery", S::kWhenGiven}, battery_params(), v.battery);
+}
+
 /// Every field against its table, then the cross-field checks (axles, steering pole, motor
 /// envelope, loss map shape); empty when the vehicle may be built. Key paths as in a file.
 std::vector<ParamProblem> check(const VehicleDef& def);
