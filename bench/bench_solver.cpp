@@ -55,7 +55,8 @@ const RhsCase kCases[] = {
 void BM_Rhs(benchmark::State& state) {
   const RhsCase& c = kCases[state.range(0)];
   state.SetLabel(c.name);
-  sim::Session session(openloop());
+  sim::HandlingMaps maps;
+  sim::Session session(openloop(), maps);
   const core::VehicleModel& model = session.model();
   std::vector<double> y = model.initial_state(c.speed_mps);
   const core::StateLayout& l = model.layout();
@@ -76,7 +77,8 @@ BENCHMARK(BM_Rhs)->DenseRange(0, 3)->MinTime(0.5);
 // One 10 ms frame at cruising speed, the pedal changing a little every frame as the automatic
 // driver's does.
 void BM_Frame(benchmark::State& state) {
-  sim::Session session(openloop());
+  sim::HandlingMaps maps;
+  sim::Session session(openloop(), maps);
   const core::VehicleModel& model = session.model();
   core::Simulator sim(model, session.route(), openloop().solver, model.initial_state(15.0));
   long k = 0;
@@ -96,8 +98,9 @@ void run(benchmark::State& state, const io::Scenario& s) {
   core::SolverStats last;
   double wall = 0.0;
   long runs = 0;
+  sim::HandlingMaps maps;  // one measurement for all the runs
   for (auto _ : state) {
-    sim::Session session(s);
+    sim::Session session(s, maps);
     while (!session.done()) session.step();
     last = session.finish().solver;
     wall += last.wall_s;

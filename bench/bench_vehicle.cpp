@@ -37,8 +37,9 @@ sim::Scenario manoeuvre() {
 void BM_Paper8x8OpenLoop200s(benchmark::State& state) {
   const sim::Scenario sc = manoeuvre();
   core::SolverStats last;
+  sim::HandlingMaps maps;
   for (auto _ : state) {
-    sim::Session session(sc);
+    sim::Session session(sc, maps);
     while (!session.done()) session.step();
     last = session.finish().solver;
     benchmark::DoNotOptimize(session.state().data());

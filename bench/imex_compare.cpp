@@ -36,10 +36,10 @@ struct Outcome {
   std::vector<double> rtf;  // run loop realtime factor of every run
 };
 
-Outcome run_once(const io::Scenario& base, Method m) {
+Outcome run_once(const io::Scenario& base, Method m, sim::HandlingMaps& maps) {
   io::Scenario s = base;
   s.solver.method = m;
-  sim::Session session(s);
+  sim::Session session(s, maps);
   while (!session.done()) session.step();
   const core::StateView v = session.state();
   Outcome o;
@@ -71,9 +71,10 @@ std::string rel(double a, double ref) {
 void compare(const char* name, const io::Scenario& s, int runs,
              const std::vector<std::string>& methods) {
   std::map<std::string, Outcome> res;
+  sim::HandlingMaps maps;  // one measurement for every run and method
   for (int k = 0; k < runs; ++k)
     for (const std::string& m : methods) {
-      Outcome o = run_once(s, kMethods.at(m));
+      Outcome o = run_once(s, kMethods.at(m), maps);
       auto it = res.find(m);
       if (it == res.end())
         res.emplace(m, o);

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   fmt::print(
       "| driver | average speed km/h: mean ± sd (min–max) | peak motor outlet °C: mean ± sd "
       "(min–max) | energy kWh/km | wall s per run |\n|---|---|---|---|---|\n");
+  sim::HandlingMaps maps;  // one measurement for every run
   for (const std::string& q : quals) {
     std::vector<double> v, t, e;
     double wall = 0;
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
       const io::Scenario s =
           io::load_scenario(file, {{"driver.qualification", q}, {"output.rate_hz", "0"}},
                             static_cast<std::uint64_t>(seed));
-      sim::Session session(s);
+      sim::Session session(s, maps);
       while (!session.done()) session.step();
       const sim::RunResult r = session.finish();
       v.push_back(core::mps_to_kmh(r.average_speed_mps()));

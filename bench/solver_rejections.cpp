@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
     if (eq != std::string::npos) set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
   const io::Scenario s = io::load_scenario(file, set, seed);
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   Probe probe(session);
   session.add_observer(probe);
   while (!session.done()) session.step();

@@ -40,6 +40,8 @@ int do_run(const RunArgs& a) {
     throw io::InputError(d);
   }
   io::BatchOptions opt;
+  sim::HandlingMaps maps;
+  opt.handling_maps = &maps;
   const bool tty = isatty(fileno(stderr));
   opt.progress = [tty](const io::Progress& p) {
     fmt::print(stderr, "{}  t = {:8.1f} s   s = {:9.1f} m   {:5.1f} %{}", tty ? "\r" : "", p.t_s,

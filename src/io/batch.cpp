@@ -34,8 +34,9 @@ nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResu
 
 BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  ResultDir dir(out_dir);  // refused before anything runs
-  sim::Session session(s, opt.handling_maps ? *opt.handling_maps : sim::HandlingMaps::process());
+  ResultDir dir(out_dir);      // refused before anything runs
+  sim::HandlingMaps own_maps;  // used only when the caller gives none
+  sim::Session session(s, opt.handling_maps ? *opt.handling_maps : own_maps);
   for (sim::FrameObserver* o : opt.observers) session.add_observer(*o);
   std::unique_ptr<TimeseriesRecorder> recorder;
   if (s.output.rate_hz > 0) {

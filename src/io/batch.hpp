@@ -20,7 +20,8 @@ struct Progress {
 
 struct BatchOptions {
   std::function<void(const Progress&)> progress;
-  sim::HandlingMaps* handling_maps = nullptr;  ///< shared maps; the process's when null
+  /// Shared maps (e.g. a campaign's); when null, the run measures a map of its own.
+  sim::HandlingMaps* handling_maps = nullptr;
   /// More observers of the session (a campaign's figures); each must outlive the run.
   std::vector<sim::FrameObserver*> observers;
   /// Called with the temporary folder once the run's files are in it, before the folder is

@@ -5,8 +5,10 @@
 
 namespace iwdsim::sim {
 
-HandlingMaps::HandlingMaps(Measure measure) : measure_(std::move(measure)) {
+HandlingMaps::HandlingMaps(Measure measure, std::size_t capacity)
+    : measure_(std::move(measure)), capacity_(capacity) {
   if (!measure_) throw std::invalid_argument("HandlingMaps: needs a way to measure a map");
+  if (capacity_ < 1) throw std::invalid_argument("HandlingMaps: needs room for one vehicle");
 }
 
 driver::HandlingMap HandlingMaps::default_measure(const core::VehicleModel& model) {
@@ -17,17 +19,22 @@ std::shared_ptr<const driver::HandlingMap> HandlingMaps::get(const core::Vehicle
   std::promise<std::shared_ptr<const driver::HandlingMap>> promise;
   std::shared_future<std::shared_ptr<const driver::HandlingMap>> map;
   bool measure = true;
+  std::uint64_t id = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const Entry& e : entries_)
-      if (e.vehicle == model.def() && e.environment == model.environment()) {
-        map = e.map;
+    for (auto e = entries_.begin(); e != entries_.end(); ++e)
+      if (e->vehicle == model.def() && e->environment == model.environment()) {
+        map = e->map;
         measure = false;
+        entries_.splice(entries_.begin(), entries_, e);  // now the most recently requested
         break;
       }
     if (measure) {
       map = promise.get_future().share();
-      entries_.push_back({model.def(), model.environment(), map});
+      id = next_id_++;
+      entries_.push_front({model.def(), model.environment(), map, id});
+      // The least recently requested go; their waiters hold the future, their sessions the map.
+      while (entries_.size() > capacity_) entries_.pop_back();
     }
   }
   if (measure) {  // outside the lock: other vehicles' maps can be measured meanwhile
@@ -35,13 +42,11 @@ std::shared_ptr<const driver::HandlingMap> HandlingMaps::get(const core::Vehicle
       promise.set_value(std::make_shared<const driver::HandlingMap>(measure_(model)));
     } catch (...) {
       // Not cached: the entry goes before the waiters hear of the failure, so a request after
-      // this one measures again instead of rethrowing it.
+      // this one measures again instead of rethrowing it. By its id: once dropped as the least
+      // recently requested, the vehicle may have an entry of a later request.
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        // The only entry of this vehicle: none is added beside it while it is there.
-        std::erase_if(entries_, [&](const Entry& e) {
-          return e.vehicle == model.def() && e.environment == model.environment();
-        });
+        std::erase_if(entries_, [id](const Entry& e) { return e.id == id; });
       }
       promise.set_exception(std::current_exception());
     }
@@ -52,11 +57,6 @@ std::shared_ptr<const driver::HandlingMap> HandlingMaps::get(const core::Vehicle
 int HandlingMaps::measured() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return static_cast<int>(entries_.size());
-}
-
-HandlingMaps& HandlingMaps::process() {
-  static HandlingMaps maps;
-  return maps;
 }
 
 }  // namespace iwdsim::sim

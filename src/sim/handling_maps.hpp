@@ -2,12 +2,14 @@
 // per distinct vehicle and shared, immutable, by every session and thread that drives it.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <future>
+#include <list>
 #include <memory>
 #include <mutex>
 #include <utility>
-#include <vector>
 
 #include "core/vehicle_model.hpp"
 #include "driver/handling_map.hpp"
@@ -21,30 +23,43 @@ namespace iwdsim::sim {
 /// vehicle's entry is dropped, so the next request measures again. A failure that the vehicle
 /// itself causes then costs one measurement per request, as it would without the cache; a
 /// passing one no longer poisons every later session of the process.
+///
+/// There is no cache of the process: whoever runs sessions makes one and hands it to them (the
+/// command line one per command, the window one per drive, a campaign one per campaign, a test
+/// its own). It holds at most `capacity` distinct vehicles, the least recently requested dropped
+/// first; a map handed out lives on with its sessions (shared ownership), and a vehicle
+/// requested again after its map was dropped is measured again, to the same bytes (the
+/// measurement is deterministic).
 class HandlingMaps {
  public:
   /// How a map is measured (driver::HandlingMap::measure; tests put in one that fails).
   using Measure = std::function<driver::HandlingMap(const core::VehicleModel&)>;
-  explicit HandlingMaps(Measure measure = default_measure);
+  /// Distinct vehicles held by default: more than a campaign's or a sizing's vehicles at once
+  /// (a map is a few kB).
+  static constexpr std::size_t kDefaultCapacity = 64;
+  explicit HandlingMaps(Measure measure = default_measure, std::size_t capacity = kDefaultCapacity);
 
-  /// The map of `model`'s vehicle, measured on first request (or first after a failure).
+  /// The map of `model`'s vehicle, measured on first request (or first after a failure, or
+  /// after the vehicle was dropped as the least recently requested).
   std::shared_ptr<const driver::HandlingMap> get(const core::VehicleModel& model);
-  /// How many maps are held or being measured (one per distinct vehicle; failed ones are not).
+  /// How many maps are held or being measured (one per distinct vehicle, at most capacity();
+  /// failed ones are not).
   int measured() const;
-
-  /// One cache for the whole process, used by sessions that are given none.
-  static HandlingMaps& process();
+  std::size_t capacity() const { return capacity_; }
 
  private:
   struct Entry {
     core::VehicleDef vehicle;
     core::Environment environment;
     std::shared_future<std::shared_ptr<const driver::HandlingMap>> map;
+    std::uint64_t id = 0;  // tells this entry from a later one of the same vehicle
   };
   static driver::HandlingMap default_measure(const core::VehicleModel& model);
   Measure measure_;
+  std::size_t capacity_;
   mutable std::mutex mutex_;
-  std::vector<Entry> entries_;
+  std::list<Entry> entries_;  // most recently requested first
+  std::uint64_t next_id_ = 0;
 };
 
 }  // namespace iwdsim::sim

@@ -38,8 +38,9 @@ class Session {
 
   /// A session of scenario `s`: builds the vehicle model (throws std::invalid_argument for an
   /// invalid vehicle), the driver and the stop rules. Model and route are held by shared
-  /// ownership, so nothing the session refers to can go away under it.
-  explicit Session(const Scenario& s, HandlingMaps& maps = HandlingMaps::process());
+  /// ownership, so nothing the session refers to can go away under it. An automatic driver gets
+  /// its map from `maps`, the caller's cache (shared by the sessions it runs).
+  Session(const Scenario& s, HandlingMaps& maps);
   /// Makes a driver for the session's model and route (a front end's own, e.g. a person's).
   using DriverFactory = std::function<std::unique_ptr<core::Driver>(
       const core::VehicleModel&, const std::shared_ptr<const core::Route>&)>;

@@ -410,9 +410,10 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
   const std::string device = opt.script ? "script" : opt.input;
   sim::Scenario auto_spec = scenario;
   auto_spec.driver.type = "auto";
+  sim::HandlingMaps maps;  // the autopilot's map, measured once for the drive
   sim::Session session(scenario, [&](const core::VehicleModel& m,
                                      const std::shared_ptr<const core::Route>& r) {
-    auto a = sim::make_driver(auto_spec, m, r, sim::HandlingMaps::process());
+    auto a = sim::make_driver(auto_spec, m, r, maps);
     std::unique_ptr<driver::AutoDriver> autopilot(dynamic_cast<driver::AutoDriver*>(a.release()));
     return std::make_unique<driver::HumanDriver>(device, controls, std::move(autopilot));
   });

@@ -134,6 +134,7 @@ TEST(AutoDriver, NoviceCannotMeetItsKmuInTheTightestBends) {
   ASSERT_TRUE(diag.empty()) << diag.to_string();
   const double k_tight = 1.0 / def.curvature.min_radius_m;
   const core::VehicleModel model(core::paper_8x8(), {});
+  sim::HandlingMaps maps;  // the sessions' drivers are the test's inputs: no map is measured
   for (const double mu : {0.3, 0.6}) {
     core::RoadPoint rp;
     rp.mu = mu;
@@ -146,7 +147,7 @@ TEST(AutoDriver, NoviceCannotMeetItsKmuInTheTightestBends) {
       sc.route = std::make_shared<const core::ConstantRoute>(rp, 1e6);
       sc.initial_speed_mps = 1.0;
       sc.stop.time_s = 2.0;  // 200 frames: steady at this speed
-      sim::Session s2(sc);
+      sim::Session s2(sc, maps);
       while (!s2.done()) {
         const double v = s2.state().vx_mps();
         s2.step({std::clamp(0.1 + 2.0 * (1.0 - v), -1.0, 1.0), sw, 0.0});

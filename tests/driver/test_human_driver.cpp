@@ -37,10 +37,11 @@ Drive make_drive() {
   sc.driver.auto_params = driver::auto_driver_preset("average");
   d.params = sc.driver.auto_params;
   auto controls = d.controls;
+  sim::HandlingMaps maps;  // the autopilot's, measured for this drive
   d.session = std::make_unique<sim::Session>(
-      sc,
-      [&sc, controls](const core::VehicleModel& m, const std::shared_ptr<const core::Route>& r) {
-        auto a = sim::make_driver(sc, m, r, sim::HandlingMaps::process());
+      sc, [&sc, &maps, controls](const core::VehicleModel& m,
+                                 const std::shared_ptr<const core::Route>& r) {
+        auto a = sim::make_driver(sc, m, r, maps);
         std::unique_ptr<driver::AutoDriver> ap(dynamic_cast<driver::AutoDriver*>(a.release()));
         return std::make_unique<driver::HumanDriver>("test", controls, std::move(ap));
       });

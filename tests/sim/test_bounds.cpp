@@ -93,7 +93,8 @@ TEST(Bounds, StandingVehicleWithADistanceStopEndsWithNoProgressAfter120s) {
   const sim::Scenario s = truck_scenario("standing", "{ constant: { length_m: 5000 } }",
                                          "{ type: open_loop, h: [[0, 0]] }", "{ distance_m: 1000 }",
                                          "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n");
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "no progress");
   // The mark stays at (0 s, 0 m): the rule fires at the first frame end at or after 120 s.
@@ -107,7 +108,8 @@ TEST(Bounds, ConvergenceStopWithoutMotionEnds) {
       "convergence", "{ constant: { length_m: 5000 } }", "{ type: open_loop, h: [[0, 0]] }",
       "{ convergence: { window_m: 100, tolerance_kmh: 0.5, min_distance_m: 0 } }",
       "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n");
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "no progress");
   EXPECT_NEAR(session.time_s(), 120.0, 1e-6);
@@ -121,7 +123,8 @@ TEST(Bounds, AutomaticDriverWithATinyPedalRateEndsWithNoProgress) {
       truck_scenario("pedal-rate", "{ constant: { length_m: 5000 } }",
                      "{ type: auto, qualification: average, pedal_rate_per_s: 1.0e-12 }",
                      "{ distance_m: 1000 }", "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n");
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "no progress");
   EXPECT_NEAR(session.time_s(), 120.0, 1e-6);
@@ -137,7 +140,8 @@ TEST(Bounds, RunWithoutTimeStopEndsAtTheDefaultLimit) {
       "crawl", "{ constant: { length_m: 5000, f: 0.015 } }",
       "{ type: open_loop, h: [[0, 0.01676]] }", "{ distance_m: 100 }",
       "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n", {{"vehicle.aero.cda_m2", "0"}});
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   const std::vector<Row> rows = run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "default time limit reached");
   EXPECT_NEAR(session.time_s(), 1000.0, 1e-6);
@@ -159,7 +163,8 @@ TEST(Bounds, TruckOnA30PercentGradeRollsBackWithNegativeDistance) {
       truck_scenario("rollback", "{ constant: { length_m: 5000, grade: 0.3, f: 0, mu: 0.8 } }",
                      "{ type: open_loop, h: [[0, 0]], brake: [[0, 0]] }", "{ distance_m: 2000 }",
                      "output: { rate_hz: 0 }\n", {{"vehicle.aero.cda_m2", "0"}});
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   const std::vector<Row> rows = run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "rolled back");
   const double sin_a = 0.3 / std::sqrt(1.0 + 0.3 * 0.3);
@@ -187,7 +192,8 @@ TEST(Bounds, TruckThatCannotHoldTheGradeEndsFiveMetresBelowItsFurthestPoint) {
       "rollback-up", "{ constant: { length_m: 5000, grade: 0.3, f: 0.015, mu: 0.8 } }",
       "{ type: open_loop, h: [[0, 0]], brake: [[0, 0]] }", "{ distance_m: 2000 }",
       "output: { rate_hz: 0 }\ninitial: { speed_kmh: 30 }\n", {{"vehicle.aero.cda_m2", "0"}});
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   const std::vector<Row> rows = run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "rolled back");
   const double cos_a = 1.0 / std::sqrt(1.09), sin_a = 0.3 * cos_a,
@@ -213,7 +219,8 @@ TEST(Bounds, AutomaticDriverOnAGradeItCannotClimbRollsBack) {
   const sim::Scenario s = truck_scenario(
       "auto-rollback", "{ constant: { length_m: 500, grade: 0.95, mu: 0.8 } }",
       "{ type: auto, qualification: average }", "{ distance_m: 200 }", "output: { rate_hz: 0 }\n");
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   run_to_end(session);
   EXPECT_EQ(session.stop_reason(), "rolled back");
   EXPECT_LT(session.state().distance_m(), 0.0);
@@ -230,7 +237,8 @@ TEST(Bounds, OpenEndedRunKeepsNoBoundOfOurs) {
   s.route = std::make_shared<core::ConstantRoute>(core::RoadPoint{},
                                                   std::numeric_limits<double>::infinity());
   EXPECT_TRUE(sim::make_stop_rules(s).empty());
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   while (session.time_s() < 130.0) session.step();
   EXPECT_FALSE(session.done()) << session.stop_reason();
 }

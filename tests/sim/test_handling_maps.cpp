@@ -1,5 +1,6 @@
-// The shared handling maps (docs/model.md §7): one measurement per vehicle, and a measurement
-// that fails is not kept, so the next request measures again.
+// The shared handling maps (docs/model.md §7): one measurement per vehicle, a measurement that
+// fails is not kept, so the next request measures again, and the cache holds a bounded number
+// of vehicles.
 #include <gtest/gtest.h>
 
 #include <new>
@@ -51,4 +52,42 @@ TEST(HandlingMaps, AFailureThatRecursIsRethrownEachTime) {
   for (int i = 0; i < 3; ++i) EXPECT_THROW(maps.get(model), std::runtime_error);
   EXPECT_EQ(calls, 3);
   EXPECT_EQ(maps.measured(), 0);
+}
+
+// The cache holds a bounded number of vehicles: the least recently requested goes first, a map
+// handed out lives on with its holder, and a dropped vehicle is measured again.
+TEST(HandlingMaps, HoldsAtMostItsCapacityDroppingTheLeastRecentlyRequested) {
+  int calls = 0;
+  driver::HandlingMapSettings quick;
+  quick.speeds_mps = {5.0};
+  sim::HandlingMaps maps(
+      [&calls, &quick](const core::VehicleModel& m) {
+        ++calls;
+        return driver::HandlingMap::measure(m, quick);
+      },
+      2);
+  EXPECT_EQ(maps.capacity(), 2u);
+  auto vehicle = [](double mass_kg) {
+    core::VehicleDef v = core::paper_8x8();
+    v.mass_kg = mass_kg;
+    return core::VehicleModel(v, {});
+  };
+  const core::VehicleModel a = vehicle(20000), b = vehicle(22000), c = vehicle(24000);
+  const auto map_a = maps.get(a);
+  const auto map_b = maps.get(b);
+  EXPECT_EQ(maps.get(a), map_a);   // a is now the most recently requested
+  const auto map_c = maps.get(c);  // drops b
+  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(maps.measured(), 2);
+  EXPECT_EQ(maps.get(a), map_a);
+  EXPECT_EQ(maps.get(c), map_c);
+  EXPECT_EQ(calls, 3);
+  EXPECT_GT(map_b->curvature_limit(5.0, 0.8, 0.8), 0.0) << "the map handed out lives on";
+  const auto map_b2 = maps.get(b);  // measured again, to the same map
+  EXPECT_EQ(calls, 4);
+  EXPECT_NE(map_b2, map_b);
+  EXPECT_EQ(map_b2->curvature_limit(5.0, 0.8, 0.8), map_b->curvature_limit(5.0, 0.8, 0.8));
+  EXPECT_EQ(maps.measured(), 2);
+  const auto measure = [](const core::VehicleModel& m) { return driver::HandlingMap::measure(m); };
+  EXPECT_THROW(sim::HandlingMaps(measure, 0), std::invalid_argument);
 }

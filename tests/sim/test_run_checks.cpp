@@ -22,7 +22,8 @@ sim::RunResult run(const std::string& name, const std::string& text,
                    const io::Overrides& sets = {}) {
   const fs::path d = test::scratch("run-checks-" + name);
   test::write_text(d / "s.yaml", text);
-  sim::Session s(io::load_scenario(d / "s.yaml", sets));
+  sim::HandlingMaps maps;
+  sim::Session s(io::load_scenario(d / "s.yaml", sets), maps);
   while (!s.done()) s.step();
   return s.finish();
 }

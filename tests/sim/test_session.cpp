@@ -123,7 +123,8 @@ TEST(Session, SnapshotRestoredMidRunContinuesBitForBit) {
   io::run_batch(s, d / "straight");
 
   fs::create_directories(d / "restored");
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   io::TimeseriesRecorder rec(d / "restored" / "timeseries.csv", session.model(), session.driver(),
                              std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s)));
   session.add_observer(rec);
@@ -232,7 +233,8 @@ TEST(Session, ConvergenceStopSaysSoWhenTheAverageDoesNotSettle) {
                                             {"stop.convergence.max_distance_m", "900"},
                                             {"output.rate_hz", "0"}},
                                            2);
-  sim::Session session(s);
+  sim::HandlingMaps maps;
+  sim::Session session(s, maps);
   while (!session.done()) session.step();
   const sim::RunResult r = session.finish();
   ASSERT_TRUE(r.convergence);
@@ -248,7 +250,8 @@ TEST(Session, CallerInputDrivesAndTheEndIsFinal) {
   sc.vehicle = core::paper_8x8();
   sc.route = std::make_shared<const core::ConstantRoute>(core::RoadPoint{}, 1e6);
   sc.stop.time_s = 5.0;
-  sim::Session session(sc);
+  sim::HandlingMaps maps;
+  sim::Session session(sc, maps);
   while (!session.done()) session.step({1.0, 0.0, 0.0});
   EXPECT_EQ(session.stop_reason(), "time reached");
   EXPECT_EQ(session.frames(), 500);

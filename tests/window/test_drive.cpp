@@ -199,7 +199,8 @@ TEST(Drive, ForceFeedbackGetsTheSteeringTorqueOfEveryPhysicsFrame) {
   // input held over each frame; the torque from the outputs at the end of the frame.
   sim::Scenario replay_spec = scenario;
   replay_spec.stop.open_end = true;
-  sim::Session replay(replay_spec);
+  sim::HandlingMaps maps;
+  sim::Session replay(replay_spec, maps);
   std::vector<double> expected, steer, speed;
   while (replay.time_s() < opt.quit_at_s - 1e-9) {
     const core::DriverInput in = script(replay.time_s());
