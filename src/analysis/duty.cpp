@@ -245,7 +245,19 @@ struct DutyAnalyzer::Impl {
     cool.max_t4_c = std::max(cool.max_t4_c, f.t4_c);
   }
 
+  // One frame (docs/report.md §1), in stages: the clock, the motors and axles, the cooling loop,
+  // the moving windows and the running average.
   void add(const FrameSample& f) {
+    const double dt = advance_clock(f);
+    add_units(f, dt);
+    add_cooling(f, dt);
+    add_windows(f, dt);
+    add_running_average(f);
+  }
+
+  // Checks the frame against the last and advances the timeline; returns the frame's weight,
+  // the time since the last frame [s].
+  double advance_clock(const FrameSample& f) {
     if (f.motors.size() != n_motors)
       throw std::invalid_argument("DutyAnalyzer: frame has " + std::to_string(f.motors.size()) +
                                   " motors, config has " + std::to_string(n_motors));
@@ -266,7 +278,13 @@ struct DutyAnalyzer::Impl {
     ++frames;
     distance = f.distance_m;
     max_speed = std::max(max_speed, std::fabs(f.speed_mps));
+    return dt;
+  }
 
+  // Peaks and RMS, regions of the envelope, the operating-point histogram and energy of every
+  // motor and axle (docs/report.md §1, "Peaks and RMS" to "Energy"), and the frame's integrands
+  // of the moving windows (scratch_val).
+  void add_units(const FrameSample& f, double dt) {
     const double corner = cfg.motor.max_power_w / cfg.motor.max_torque_nm;
     const double idle_nm = cfg.idle_torque_fraction * cfg.motor.max_torque_nm;
     std::fill(scratch_val.begin(), scratch_val.end(), 0.0);
@@ -310,8 +328,11 @@ struct DutyAnalyzer::Impl {
       scratch_val[2 * u + 1] = axle_l[a];
     }
     scratch_val[2 * n_units] = total_loss;
+  }
 
-    // Cooling
+  // Cooling and the radiator requirement (docs/report.md §1): maxima, heat rejected, and the
+  // heat and temperature excess of the run's own radiator.
+  void add_cooling(const FrameSample& f, double dt) {
     cool.max_t1_c = std::max(cool.max_t1_c, f.t1_c);
     cool.max_t3_c = std::max(cool.max_t3_c, f.t3_c);
     cool.max_t4_c = std::max(cool.max_t4_c, f.t4_c);
@@ -320,8 +341,11 @@ struct DutyAnalyzer::Impl {
       run_q_over += f.q_rad_w * dt;
       run_dt_over += (f.t3_c - cfg.ambient_c) * dt;
     }
+  }
 
-    // Prefix sums and moving windows
+  // Prefix sums and moving windows (docs/report.md §1, "Moving windows"): the largest mean of
+  // every integrand over every window length ending at this frame.
+  void add_windows(const FrameSample& f, double dt) {
     prefix[0] = f.t_s;
     for (std::size_t q = 0; q < n_q; ++q) prefix[1 + q] += scratch_val[q] * dt;
     ring.push(prefix);
@@ -351,8 +375,11 @@ struct DutyAnalyzer::Impl {
       oldest_needed = std::min(oldest_needed, w.start_row);
     }
     while (ring.first() < oldest_needed) ring.pop_front();
+  }
 
-    // Running average v̄ = s / t
+  // Running average speed v̄ = s / t (docs/report.md §1, paper Figure 7), kept as at most
+  // running_average_points buckets by merging pairs.
+  void add_running_average(const FrameSample& f) {
     const double elapsed = f.t_s - t0;
     const double avg = elapsed > 0.0 ? f.distance_m / elapsed : 0.0;
     running_avg = avg;

@@ -37,6 +37,8 @@ CoolingLoop make_cooling_loop(const CoolingDef& d, int motors) {
   return l;
 }
 
+// In the symbols of eq. (3): t1 = T1 (pipe to the motors), t2[i] = T2i (motor outlets), t3 = T3
+// (pipe to the radiator), t4 = T4 (radiator).
 void cooling_derivatives(const CoolingLoop& l, double t1, const double* t2, double t3, double t4,
                          const double* q, double q_rad, double* dt1, double* dt2, double* dt3,
                          double* dt4) {

@@ -28,10 +28,14 @@ struct CoolingLoop {
 
 CoolingLoop make_cooling_loop(const CoolingDef& d, int motors);
 
-/// Right-hand side of eq. (3): temperatures [K] T1, T2[i], T3, T4 and heat into each motor's
-/// coolant q_motor[i] [W], radiator heat N_rad = εC_min (T3 − T_amb) [W]. Writes dT/dt [K/s].
-void cooling_derivatives(const CoolingLoop& loop, double t1, const double* t2, double t3, double t4,
-                         const double* q_motor_w, double q_rad_w, double* dt1, double* dt2,
-                         double* dt3, double* dt4);
+/// Right-hand side of eq. (3): the node temperatures [K] T1 (pipe to the motors), T2[i] (each
+/// motor's outlet), T3 (pipe to the radiator), T4 (radiator), the heat into each motor's coolant
+/// q_motor[i] [W] and the radiator heat N_rad = εC_min (T3 − T_amb) [W]. Writes each dT/dt
+/// [K/s].
+void cooling_derivatives(const CoolingLoop& loop, double pipe_to_motors_k,
+                         const double* motor_outlet_k, double pipe_to_radiator_k, double radiator_k,
+                         const double* q_motor_w, double q_rad_w, double* d_pipe_to_motors_kps,
+                         double* d_motor_outlet_kps, double* d_pipe_to_radiator_kps,
+                         double* d_radiator_kps);
 
 }  // namespace iwdsim::core

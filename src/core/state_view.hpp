@@ -32,10 +32,14 @@ class StateView {
   // Cooling loop (docs/model.md §4); only when has_cooling().
   bool has_cooling() const { return l_->thermal >= 0; }
   int n_motors() const { return l_->n_motors; }
-  double t1_k() const { return y_[l_->thermal]; }  ///< pipe radiator → motors [K]
-  double t2_k(int motor) const { return y_[l_->thermal + 1 + motor]; }  ///< motor outlet [K]
-  double t3_k() const { return y_[l_->thermal + l_->n_motors + 1]; }  ///< pipe motors → radiator
-  double t4_k() const { return y_[l_->thermal + l_->n_motors + 2]; }  ///< radiator [K]
+  /// T1, node 1: the pipe from the radiator to the motors [K].
+  double pipe_to_motors_k() const { return y_[l_->thermal]; }
+  /// T2i, node 2i: the coolant in motor i, its outlet [K].
+  double motor_outlet_k(int motor) const { return y_[l_->thermal + 1 + motor]; }
+  /// T3, node 3: the pipe from the motors to the radiator, the radiator's inlet [K].
+  double pipe_to_radiator_k() const { return y_[l_->thermal + l_->n_motors + 1]; }
+  /// T4, node 4: the radiator [K].
+  double radiator_k() const { return y_[l_->thermal + l_->n_motors + 2]; }
   /// Coolant node k in the order T1, T2[0..n_motors), T3, T4 [K].
   double coolant_node_k(int k) const { return y_[l_->thermal + k]; }
   int n_coolant_nodes() const { return l_->n_motors + 3; }

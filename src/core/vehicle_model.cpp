@@ -279,8 +279,8 @@ double cooling_loop(const VehicleModel& m, const FrameInputs& fi, double t_ambie
   const int nm = layout.n_motors;
   const double* th = y + layout.thermal;
   double* dth = ydot + layout.thermal;
-  const double t3 = th[nm + 1];
-  const double q_rad = fi.radiator_eps_cmin_wpk * (t3 - t_ambient_k);
+  const double pipe_to_radiator_k = th[nm + 1];  // T3, the radiator's inlet
+  const double q_rad = fi.radiator_eps_cmin_wpk * (pipe_to_radiator_k - t_ambient_k);
   std::array<double, kMaxWheels> q_coolant{};
   if (layout.winding >= 0) {
     const CoolingDef& cd = m.def().cooling;
@@ -296,8 +296,8 @@ double cooling_loop(const VehicleModel& m, const FrameInputs& fi, double t_ambie
   } else {
     q_coolant = w.q_motor_w;
   }
-  cooling_derivatives(m.cooling(), th[0], th + 1, t3, th[nm + 2], q_coolant.data(), q_rad, dth,
-                      dth + 1, dth + nm + 1, dth + nm + 2);
+  cooling_derivatives(m.cooling(), th[0], th + 1, pipe_to_radiator_k, th[nm + 2], q_coolant.data(),
+                      q_rad, dth, dth + 1, dth + nm + 1, dth + nm + 2);
   return q_rad;
 }
 

@@ -376,8 +376,13 @@ std::string count(std::size_t n, const char* what) {
 
 }  // namespace
 
-std::vector<ParamProblem> check(const VehicleDef& v) {
-  std::vector<ParamProblem> p;
+namespace {
+
+// The stages of check(), in its order (the order of a file's diagnostics). Each appends the
+// problems it finds to `p`.
+
+// Every field of every part against its table.
+void check_parts(const VehicleDef& v, std::vector<ParamProblem>& p) {
   for_each_vehicle_part(v, [&p](const VehiclePart& part, const auto& table, const auto& def) {
     auto add = [&p](std::vector<ParamProblem> qs) {
       for (auto& q : qs) p.push_back(std::move(q));
@@ -389,13 +394,21 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
       add(check_fields(table, def, part.path));
     }
   });
+}
+
+struct AxleKinds {
+  bool any_steered = false, any_unsteered = false, any_driven = false;
+};
+
+// The axle list (docs/model.md §1): 2 to 6 axles, front to rear.
+AxleKinds check_axles(const VehicleDef& v, std::vector<ParamProblem>& p) {
   if (v.axles.size() < 2 || v.axles.size() > 6)
     p.push_back({"axles", count(v.axles.size(), "axle"), "a list of 2 to 6 axles, front to rear"});
-  bool any_steered = false, any_unsteered = false, any_driven = false;
+  AxleKinds k;
   for (std::size_t i = 0; i < v.axles.size(); ++i) {
-    any_steered = any_steered || v.axles[i].steered;
-    any_unsteered = any_unsteered || !v.axles[i].steered;
-    any_driven = any_driven || v.axles[i].driven;
+    k.any_steered = k.any_steered || v.axles[i].steered;
+    k.any_unsteered = k.any_unsteered || !v.axles[i].steered;
+    k.any_driven = k.any_driven || v.axles[i].driven;
     if (i > 0 && !(v.axles[i].x_from_rear_m < v.axles[i - 1].x_from_rear_m))
       p.push_back({"axles[" + std::to_string(i) + "].x_from_rear_m",
                    format_number(v.axles[i].x_from_rear_m) + " (not below axles[" +
@@ -403,60 +416,68 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                        "].x_from_rear_m = " + format_number(v.axles[i - 1].x_from_rear_m) + ")",
                    "axles listed front to rear, x_from_rear_m strictly decreasing"});
   }
-  // Standing, every wheel must carry load (docs/model.md §1.1): the centre of mass lies strictly
-  // between the last and the first axle. Outside, the load plane lifts the axles on the far side
-  // and the vehicle runs on the others (a centre of mass 100 m ahead ran with the rear wheels
-  // unloaded throughout).
-  if (v.axles.size() >= 2) {
-    const std::size_t last = v.axles.size() - 1;
-    const double front = v.axles.front().x_from_rear_m, rear = v.axles[last].x_from_rear_m;
-    const double cg = v.cg_x_from_rear_m;
-    if (std::isfinite(cg) && front > rear && !(cg > rear && cg < front)) {
-      const std::string rear_key = "axles[" + std::to_string(last) + "].x_from_rear_m";
-      p.push_back(
-          {"cg_x_from_rear_m",
-           format_number(cg) +
-               (cg >= front ? " (not behind the first axle, " : " (not ahead of the last axle, ") +
-               (cg >= front ? "axles[0].x_from_rear_m = " + format_number(front)
-                            : rear_key + " = " + format_number(rear)) +
-               ")",
-           "a number in (" + format_number(rear) + ", " + format_number(front) +
-               "): strictly between the last axle (" + rear_key +
-               ") and the first (axles[0].x_from_rear_m), so that every wheel carries "
-               "load standing"});
-    }
+  return k;
+}
+
+// Standing, every wheel must carry load (docs/model.md §1.1): the centre of mass lies strictly
+// between the last and the first axle. Outside, the load plane lifts the axles on the far side
+// and the vehicle runs on the others (a centre of mass 100 m ahead ran with the rear wheels
+// unloaded throughout).
+void check_centre_of_mass(const VehicleDef& v, std::vector<ParamProblem>& p) {
+  if (v.axles.size() < 2) return;
+  const std::size_t last = v.axles.size() - 1;
+  const double front = v.axles.front().x_from_rear_m, rear = v.axles[last].x_from_rear_m;
+  const double cg = v.cg_x_from_rear_m;
+  if (std::isfinite(cg) && front > rear && !(cg > rear && cg < front)) {
+    const std::string rear_key = "axles[" + std::to_string(last) + "].x_from_rear_m";
+    p.push_back(
+        {"cg_x_from_rear_m",
+         format_number(cg) +
+             (cg >= front ? " (not behind the first axle, " : " (not ahead of the last axle, ") +
+             (cg >= front ? "axles[0].x_from_rear_m = " + format_number(front)
+                          : rear_key + " = " + format_number(rear)) +
+             ")",
+         "a number in (" + format_number(rear) + ", " + format_number(front) +
+             "): strictly between the last axle (" + rear_key +
+             ") and the first (axles[0].x_from_rear_m), so that every wheel carries "
+             "load standing"});
   }
-  if (!any_steered) p.push_back({"axles", "no steered axle", "at least one axle steered: true"});
-  if (!any_unsteered && !v.steering.pole_given)
+}
+
+// Steering (docs/model.md §1.2): a steered axle, a pole, a driven axle; and the first steered
+// axle may not stand on the steering pole (its steer angles would be undefined). The pole is
+// given, or the mid-point of the non-steered axles, as VehicleModel places it.
+void check_steering(const VehicleDef& v, const AxleKinds& k, std::vector<ParamProblem>& p) {
+  if (!k.any_steered) p.push_back({"axles", "no steered axle", "at least one axle steered: true"});
+  if (!k.any_unsteered && !v.steering.pole_given)
     p.push_back({"steering.pole_x_from_rear_m", "no value while every axle is steered",
                  "the steering pole's position when every axle is steered"});
-  if (!any_driven) p.push_back({"axles", "no driven axle", "at least one axle driven: true"});
-  // The first steered axle may not stand on the steering pole (docs/model.md §1.2): its steer
-  // angles would be undefined. The pole is given, or the mid-point of the non-steered axles, as
-  // VehicleModel places it.
-  if (any_steered && (any_unsteered || v.steering.pole_given)) {
-    std::size_t first = 0;
-    while (!v.axles[first].steered) ++first;
-    double pole = v.steering.pole_x_from_rear_m;
-    if (!v.steering.pole_given) {
-      double lo = 1e300, hi = -1e300;
-      for (const AxleDef& a : v.axles)
-        if (!a.steered) lo = std::min(lo, a.x_from_rear_m), hi = std::max(hi, a.x_from_rear_m);
-      pole = 0.5 * (lo + hi);
-    }
-    if (v.axles[first].x_from_rear_m == pole) {
-      const std::string axle = "axles[" + std::to_string(first) + "]";
-      p.push_back(
-          {v.steering.pole_given ? std::string("steering.pole_x_from_rear_m") : axle + ".steered",
-           "the first steered axle, " + axle +
-               ", on the steering pole at x_from_rear_m = " + format_number(pole),
-           v.steering.pole_given
-               ? "a pole away from the first steered axle"
-               : "a steered axle away from the mid-point of the non-steered axles (or a "
-                 "steering.pole_x_from_rear_m elsewhere)"});
-    }
+  if (!k.any_driven) p.push_back({"axles", "no driven axle", "at least one axle driven: true"});
+  if (!(k.any_steered && (k.any_unsteered || v.steering.pole_given))) return;
+  std::size_t first = 0;
+  while (!v.axles[first].steered) ++first;
+  double pole = v.steering.pole_x_from_rear_m;
+  if (!v.steering.pole_given) {
+    double lo = 1e300, hi = -1e300;
+    for (const AxleDef& a : v.axles)
+      if (!a.steered) lo = std::min(lo, a.x_from_rear_m), hi = std::max(hi, a.x_from_rear_m);
+    pole = 0.5 * (lo + hi);
   }
-  const MotorDef& m = v.motor;
+  if (v.axles[first].x_from_rear_m == pole) {
+    const std::string axle = "axles[" + std::to_string(first) + "]";
+    p.push_back(
+        {v.steering.pole_given ? std::string("steering.pole_x_from_rear_m") : axle + ".steered",
+         "the first steered axle, " + axle +
+             ", on the steering pole at x_from_rear_m = " + format_number(pole),
+         v.steering.pole_given
+             ? "a pole away from the first steered axle"
+             : "a steered axle away from the mid-point of the non-steered axles (or a "
+               "steering.pole_x_from_rear_m elsewhere)"});
+  }
+}
+
+// The motor's envelope (docs/model.md §2.1): the top speed above the corner speed.
+void check_motor_envelope(const MotorDef& m, std::vector<ParamProblem>& p) {
   if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm)) {
     const std::string corner = format_number(radps_to_rpm(m.max_power_w / m.max_torque_nm));
     p.push_back({"motor.max_speed_rpm",
@@ -465,14 +486,19 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                      " rpm)",
                  "a number > " + corner});
   }
-  const auto& lm = m.loss;
-  auto increasing = [&p](const std::vector<double>& xs, const char* key) {
-    for (std::size_t i = 1; i < xs.size(); ++i)
-      if (!(xs[i] > xs[i - 1])) {
-        p.push_back({key, "values not strictly increasing", "strictly increasing values"});
-        return;
-      }
-  };
+}
+
+void check_increasing(const std::vector<double>& xs, const char* key,
+                      std::vector<ParamProblem>& p) {
+  for (std::size_t i = 1; i < xs.size(); ++i)
+    if (!(xs[i] > xs[i - 1])) {
+      p.push_back({key, "values not strictly increasing", "strictly increasing values"});
+      return;
+    }
+}
+
+// The shapes of the loss map and of the efficiency curve (docs/model.md §2.3–§2.4), one of them.
+void check_loss_maps(const MotorLossDef& lm, std::vector<ParamProblem>& p) {
   if (!lm.map_loss_w.empty() || !lm.map_speed_radps.empty() || !lm.map_torque_nm.empty()) {
     if (lm.map_torque_nm.size() < 2 || lm.map_speed_radps.size() < 2 ||
         lm.map_loss_w.size() != lm.map_torque_nm.size() * lm.map_speed_radps.size())
@@ -481,8 +507,8 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                        count(lm.map_torque_nm.size(), "torque") + " and " +
                        count(lm.map_speed_radps.size(), "speed"),
                    ">= 2 torques, >= 2 speeds and one loss per (torque, speed)"});
-    increasing(lm.map_torque_nm, "motor.loss.map.torque_nm");
-    increasing(lm.map_speed_radps, "motor.loss.map.speed_rpm");
+    check_increasing(lm.map_torque_nm, "motor.loss.map.torque_nm", p);
+    check_increasing(lm.map_speed_radps, "motor.loss.map.speed_rpm", p);
   }
   if (!lm.efficiency.empty() || !lm.efficiency_power_fraction.empty()) {
     if (lm.efficiency.size() < 2 || lm.efficiency.size() != lm.efficiency_power_fraction.size())
@@ -490,43 +516,58 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
                    count(lm.efficiency.size(), "efficiency value") + " for " +
                        count(lm.efficiency_power_fraction.size(), "power fraction"),
                    ">= 2 power fractions and one efficiency per power fraction"});
-    increasing(lm.efficiency_power_fraction, "motor.loss.efficiency_map.power_fraction");
+    check_increasing(lm.efficiency_power_fraction, "motor.loss.efficiency_map.power_fraction", p);
     if (!lm.map_loss_w.empty())
       p.push_back({"motor.loss.efficiency_map", "both a loss map and an efficiency map",
                    "one of motor.loss.map and motor.loss.efficiency_map"});
   }
-  const BatteryDef& b = v.battery;
-  if (b.present) {
-    if (!(b.soc_min < b.soc_max))
-      p.push_back(
-          {"battery.soc_max",
-           format_number(b.soc_max) + " (not above soc_min = " + format_number(b.soc_min) + ")",
-           "a number in (soc_min, 1]"});
-    else if (!(b.soc_initial > b.soc_min && b.soc_initial <= b.soc_max))
-      p.push_back({"battery.soc_initial", format_number(b.soc_initial),
-                   "a number in (" + format_number(b.soc_min) + ", " + format_number(b.soc_max) +
-                       "]: above soc_min, at most soc_max"});
-    if (b.loss_model == BatteryDef::LossModel::kInternalResistance) {
-      if (b.ocv_soc.size() < 2 || b.ocv_soc.size() != b.ocv_v.size()) {
-        p.push_back({"battery.ocv",
-                     count(b.ocv_v.size(), "voltage") + " for " + count(b.ocv_soc.size(), "state") +
-                         " of charge",
-                     ">= 2 states of charge and one voltage per state of charge"});
-      } else {
-        increasing(b.ocv_soc, "battery.ocv.soc");
-        // The terminal can give at most V²/(4 R) (matched load); the discharge limit must stay
-        // below it at the lowest voltage of the table.
-        const double v_min = *std::min_element(b.ocv_v.begin(), b.ocv_v.end());
-        const double p_max = v_min * v_min / (4.0 * b.internal_resistance_ohm);
-        if (!(b.max_discharge_power_w < p_max))
-          p.push_back({"battery.max_discharge_power_kw",
-                       format_number(b.max_discharge_power_w / 1e3) +
-                           " (not below V_min² / (4 R_int) = " + format_number(p_max / 1e3) +
-                           " kW, the most the terminal can give)",
-                       "a number < " + format_number(p_max / 1e3)});
-      }
-    }
+}
+
+// The battery (docs/model.md §8): the state-of-charge window, and for the internal-resistance
+// model the voltage table and a discharge limit the terminal can give.
+void check_battery(const BatteryDef& b, std::vector<ParamProblem>& p) {
+  if (!b.present) return;
+  if (!(b.soc_min < b.soc_max))
+    p.push_back(
+        {"battery.soc_max",
+         format_number(b.soc_max) + " (not above soc_min = " + format_number(b.soc_min) + ")",
+         "a number in (soc_min, 1]"});
+  else if (!(b.soc_initial > b.soc_min && b.soc_initial <= b.soc_max))
+    p.push_back({"battery.soc_initial", format_number(b.soc_initial),
+                 "a number in (" + format_number(b.soc_min) + ", " + format_number(b.soc_max) +
+                     "]: above soc_min, at most soc_max"});
+  if (b.loss_model != BatteryDef::LossModel::kInternalResistance) return;
+  if (b.ocv_soc.size() < 2 || b.ocv_soc.size() != b.ocv_v.size()) {
+    p.push_back({"battery.ocv",
+                 count(b.ocv_v.size(), "voltage") + " for " + count(b.ocv_soc.size(), "state") +
+                     " of charge",
+                 ">= 2 states of charge and one voltage per state of charge"});
+    return;
   }
+  check_increasing(b.ocv_soc, "battery.ocv.soc", p);
+  // The terminal can give at most V²/(4 R) (matched load); the discharge limit must stay below
+  // it at the lowest voltage of the table.
+  const double v_min = *std::min_element(b.ocv_v.begin(), b.ocv_v.end());
+  const double p_max = v_min * v_min / (4.0 * b.internal_resistance_ohm);
+  if (!(b.max_discharge_power_w < p_max))
+    p.push_back({"battery.max_discharge_power_kw",
+                 format_number(b.max_discharge_power_w / 1e3) +
+                     " (not below V_min² / (4 R_int) = " + format_number(p_max / 1e3) +
+                     " kW, the most the terminal can give)",
+                 "a number < " + format_number(p_max / 1e3)});
+}
+
+}  // namespace
+
+std::vector<ParamProblem> check(const VehicleDef& v) {
+  std::vector<ParamProblem> p;
+  check_parts(v, p);
+  const AxleKinds axles = check_axles(v, p);
+  check_centre_of_mass(v, p);
+  check_steering(v, axles, p);
+  check_motor_envelope(v.motor, p);
+  check_loss_maps(v.motor.loss, p);
+  check_battery(v.battery, p);
   return p;
 }
 

@@ -364,83 +364,115 @@ double AutoDriver::steer_command(const core::Observation& obs, double v, const G
                     steer_max);
 }
 
+// The pedals (docs/model.md §7), in stages: the speed to aim at, what the controls can do, the
+// resistance felt, the speed when the decision reaches the feet, the acceleration to ask for
+// within the friction, and the pedals that give it.
 core::DriverInput AutoDriver::pedal_command(const core::Observation& obs, double v,
                                             const GridPoint& here) {
-  const core::VehicleModel& m = *obs.model;
-  const core::VehicleDef& vd = m.def();
-  const double frame = obs.frame_s;
-  const double tau = p_.reaction_s;
-  const double s_cg = s_route_;
+  const SpeedTarget target = speed_target(v);
+  const ControlForces forces = control_forces(*obs.model, v);
   // The speed loop works on the signed forward speed: rolling back on a grade is not speed.
   const double v_long = obs.state.vx_mps();
-  // Speed: the driver aims at the lowest speed it has planned for the stretch it covers before
-  // its controls act (τ) and over an anticipation time beyond, so that the delayed,
-  // rate-limited feet reach the plan from below instead of overshooting it where it falls
-  // before a curve, and holds speed_margin below it so that tracking errors stay under it.
-  const double reach = v * (tau + p_.anticipation_s);
+  update_resistance(obs, forces, v_long);
+  const double v_pred = predicted_speed(forces, v_long, obs.frame_s);
+  // Proportional control of the predicted speed error gives the acceleration asked for. The
+  // integral action of the PI controller (docs/model.md §7) is the resistance estimate: it
+  // integrates the acceleration error at resistance_s, so a steady resistance leaves no speed
+  // error, and it cannot wind up because it follows what the vehicle does, not the error.
+  const double e = target.v_mps - v_pred;
+  const double a_dem = acceleration_demand(v, here, target.a_ff_mps2 + p_.speed_gain_per_s * e);
+  // Force asked of the wheels; what regeneration cannot give goes to the friction brakes.
+  return pedals_for(forces.m_eff_kg * (a_dem - a_res_mps2_), forces);
+}
+
+// Speed: the driver aims at the lowest speed it has planned for the stretch it covers before its
+// controls act (τ) and over an anticipation time beyond, so that the delayed, rate-limited feet
+// reach the plan from below instead of overshooting it where it falls before a curve, and holds
+// speed_margin below it so that tracking errors stay under it. Feedforward: the acceleration
+// along the target, v dv_target/ds (braking only: speeding up is left to the feedback, capped by
+// the friction).
+AutoDriver::SpeedTarget AutoDriver::speed_target(double v) const {
+  const double s_cg = s_route_;
+  const double reach = v * (p_.reaction_s + p_.anticipation_s);
   const auto below = [&](double v_plan) {
     return std::max(v_plan - std::max(p_.speed_margin * v_plan, p_.speed_margin_min_mps), 0.0);
   };
-  const double v_target = below(profile_min(s_cg, s_cg + reach));
-  // Feedforward: the acceleration along the target, v dv_target/ds (braking only: speeding up
-  // is left to the feedback, capped by the friction).
+  SpeedTarget t;
+  t.v_mps = below(profile_min(s_cg, s_cg + reach));
   const double v_target_next = below(profile_min(s_cg + 1.0, s_cg + 1.0 + reach));
-  const double a_ff = std::min(std::max(v, 1.0) * (v_target_next - v_target), 0.0);
-  // What the controls do to the speed: the motors' envelope force driving and regenerating,
-  // from the motor and gear models themselves (η driving, 1/η regenerating, the regeneration
-  // fading near standstill; docs/model.md §2, §2.1), and the friction brakes' force at full
-  // demand (f_brake_n_), on the equivalent mass of body and wheels (m_eff_kg_).
+  t.a_ff_mps2 = std::min(std::max(v, 1.0) * (v_target_next - t.v_mps), 0.0);
+  return t;
+}
+
+// What the controls do to the speed: the motors' envelope force driving and regenerating, from
+// the motor and gear models themselves (η driving, 1/η regenerating, the regeneration fading
+// near standstill; docs/model.md §2, §2.1), and the friction brakes' force at full demand
+// (f_brake_n_), on the equivalent mass of body and wheels (m_eff_kg_).
+AutoDriver::ControlForces AutoDriver::control_forces(const core::VehicleModel& m, double v) const {
+  const core::VehicleDef& vd = m.def();
   const double r_w = vd.tyre.rolling_radius_m;
   const double omega_w = std::max(v, 0.1) / r_w;
   const auto wheel_force = [&](double h) {  // all motors at h, through the gear, at the wheels
     const double t_motor = core::motor_torque_nm(vd.motor, vd.gear.ratio, h, omega_w);
     return m.layout().n_motors * core::wheel_torque_nm(vd.gear, t_motor, omega_w) / r_w;
   };
-  const double f_env = wheel_force(1.0), f_regen = -wheel_force(-1.0);
-  const double f_brake = f_brake_n_, m_eff = m_eff_kg_;
-  const auto control_accel = [&](double h, double brake) {
-    return ((h >= 0.0 ? f_env : f_regen) * h - f_brake * brake) / m_eff;
-  };
-  // The resistance the driver feels: the measured acceleration less what the controls gave,
-  // smoothed over resistance_s (rolling resistance, grade, drag). What the controls gave is the
-  // torque the wheels get from the motors (after the slip limiter) less the friction brakes'
-  // torque as the model applies it (fading on a locked wheel): neither a slip-limited nor a
-  // locked wheel is mistaken for resistance, which would have the driver press on and lock the
-  // friction-braked wheels.
+  ControlForces f;
+  f.envelope_n = wheel_force(1.0);
+  f.regen_n = -wheel_force(-1.0);
+  f.brake_n = f_brake_n_;
+  f.m_eff_kg = m_eff_kg_;
+  return f;
+}
+
+double AutoDriver::ControlForces::accel_mps2(double h, double brake) const {
+  return ((h >= 0.0 ? envelope_n : regen_n) * h - brake_n * brake) / m_eff_kg;
+}
+
+// The resistance the driver feels: the measured acceleration less what the controls gave,
+// smoothed over resistance_s (rolling resistance, grade, drag). What the controls gave is the
+// torque the wheels get from the motors (after the slip limiter) less the friction brakes'
+// torque as the model applies it (fading on a locked wheel): neither a slip-limited nor a locked
+// wheel is mistaken for resistance, which would have the driver press on and lock the
+// friction-braked wheels.
+void AutoDriver::update_resistance(const core::Observation& obs, const ControlForces& forces,
+                                   double v_long) {
   if (started_) {
+    const double r_w = obs.model->def().tyre.rolling_radius_m;
+    const double frame = obs.frame_s;
     double f_drive = 0.0, f_braked = 0.0;
-    for (int i = 0; i < m.layout().n_wheels; ++i) {
+    for (int i = 0; i < obs.model->layout().n_wheels; ++i) {
       const core::WheelOutputs& w = obs.outputs->wheel[static_cast<std::size_t>(i)];
       f_drive += w.wheel_torque_nm / r_w;
       f_braked += w.brake_torque_nm / r_w;
     }
-    const double delivered = (f_drive - f_braked) / m_eff;
+    const double delivered = (f_drive - f_braked) / forces.m_eff_kg;
     const double accel = (v_long - v_prev_) / frame;
     a_res_mps2_ += (accel - delivered - a_res_mps2_) * (1.0 - std::exp(-frame / p_.resistance_s));
   }
   v_prev_ = v_long;
-  // Speed when this decision reaches the feet, from the decisions on their way (Smith
-  // predictor): the delay then stays out of the speed loop.
+}
+
+// Speed when this decision reaches the feet, from the decisions on their way (Smith predictor):
+// the delay then stays out of the speed loop.
+double AutoDriver::predicted_speed(const ControlForces& forces, double v_long,
+                                   double frame_s) const {
   double v_pred = v_long;
-  {
-    const double dp = p_.pedal_rate_per_s * frame;
-    double h = last_.h, br = last_.brake;
-    for (const Pending& d : delay_) {
-      h = std::clamp(d.in.h, h - dp, h + dp);
-      br = std::clamp(d.in.brake, br - dp, br + dp);
-      v_pred += (control_accel(h, br) + a_res_mps2_) * frame;
-    }
+  const double dp = p_.pedal_rate_per_s * frame_s;
+  double h = last_.h, br = last_.brake;
+  for (const Pending& d : delay_) {
+    h = std::clamp(d.in.h, h - dp, h + dp);
+    br = std::clamp(d.in.brake, br - dp, br + dp);
+    v_pred += (forces.accel_mps2(h, br) + a_res_mps2_) * frame_s;
   }
-  // Proportional control of the predicted speed error gives the acceleration asked for. The
-  // integral action of the PI controller (docs/model.md §7) is the resistance estimate: it
-  // integrates the acceleration error at resistance_s, so a steady resistance leaves no speed
-  // error, and it cannot wind up because it follows what the vehicle does, not the error.
-  const double e = v_target - v_pred;
-  // The driver uses at most k_μ of the friction for driving and braking: what a curve takes
-  // laterally is not available along the path (friction circle; the plan keeps inside its
-  // per-wheel diamond, which lies within it). Braking harder would lock the friction-braked
-  // wheels on a slippery road and the vehicle would slide on straight ahead (there is no
-  // anti-lock on the friction brakes).
+  return v_pred;
+}
+
+// The acceleration asked for, `a_wanted`, within the friction. The driver uses at most k_μ of
+// the friction for driving and braking: what a curve takes laterally is not available along the
+// path (friction circle; the plan keeps inside its per-wheel diamond, which lies within it).
+// Braking harder would lock the friction-braked wheels on a slippery road and the vehicle would
+// slide on straight ahead (there is no anti-lock on the friction brakes).
+double AutoDriver::acceleration_demand(double v, const GridPoint& here, double a_wanted) const {
   const double g_mu = here.g_mu_mps2;
   const double a_lat = v * v * std::fabs(here.k_per_m);
   const double a_cap = std::sqrt(std::max(g_mu * g_mu - a_lat * a_lat, 0.0));
@@ -452,10 +484,13 @@ core::DriverInput AutoDriver::pedal_command(const core::Observation& obs, double
   const double a_brake = std::clamp(kMinDecel - here.grade_mps2, a_cap, std::max(a_cap, a_full));
   // The caps bound what the wheels do: braking of a_brake beyond what the resistance (grade,
   // rolling, drag) already gives.
-  const double a_dem = std::clamp(a_ff + p_.speed_gain_per_s * e,
-                                  std::min(a_res_mps2_ - a_brake, -kMinDecel), a_cap);
-  // Force asked of the wheels; what regeneration cannot give goes to the friction brakes.
-  const double f_need = m_eff * (a_dem - a_res_mps2_);
+  return std::clamp(a_wanted, std::min(a_res_mps2_ - a_brake, -kMinDecel), a_cap);
+}
+
+// The pedals for the force `f_need` [N] at the wheels: the motors first, driving or
+// regenerating, then the friction brakes for what regeneration cannot give.
+core::DriverInput AutoDriver::pedals_for(double f_need, const ControlForces& forces) const {
+  const double f_env = forces.envelope_n, f_regen = forces.regen_n, f_brake = forces.brake_n;
   core::DriverInput cmd;
   if (f_need >= 0.0) {
     cmd.h = f_env > 0 ? std::min(f_need / f_env, 1.0) : 0.0;

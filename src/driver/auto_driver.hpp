@@ -118,6 +118,24 @@ class AutoDriver final : public core::Driver {
   double steer_command(const core::Observation& obs, double v_mps, const GridPoint& here);
   core::DriverInput pedal_command(const core::Observation& obs, double v_mps,
                                   const GridPoint& here);
+  // The stages of pedal_command (docs/model.md §7).
+  struct SpeedTarget {
+    double v_mps = 0.0;      // the speed aimed at
+    double a_ff_mps2 = 0.0;  // feedforward along it (braking only)
+  };
+  struct ControlForces {
+    double envelope_n = 0.0, regen_n = 0.0;  // motors at h = 1 and h = −1 (as a positive force)
+    double brake_n = 0.0;                    // friction brakes at full demand
+    double m_eff_kg = 0.0;                   // equivalent mass of body and wheels
+    double accel_mps2(double h, double brake) const;  // what the controls give
+  };
+  SpeedTarget speed_target(double v_mps) const;
+  ControlForces control_forces(const core::VehicleModel& m, double v_mps) const;
+  void update_resistance(const core::Observation& obs, const ControlForces& forces,
+                         double v_long_mps);
+  double predicted_speed(const ControlForces& forces, double v_long_mps, double frame_s) const;
+  double acceleration_demand(double v_mps, const GridPoint& here, double a_wanted_mps2) const;
+  core::DriverInput pedals_for(double f_need_n, const ControlForces& forces) const;
 
   AutoDriverParams p_;
   const core::Route& route_;

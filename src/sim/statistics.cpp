@@ -16,11 +16,11 @@ void fill_state(const iwdsim::core::StateView& y, iwdsim::analysis::FrameSample&
   s.speed_mps = y.speed_mps();
   s.distance_m = y.distance_m();
   if (!y.has_cooling()) return;
-  s.t1_c = iwdsim::core::k_to_c(y.t1_k());
+  s.t1_c = iwdsim::core::k_to_c(y.pipe_to_motors_k());
   for (int k = 0; k < y.n_motors(); ++k)
-    s.t2_c[static_cast<std::size_t>(k)] = iwdsim::core::k_to_c(y.t2_k(k));
-  s.t3_c = iwdsim::core::k_to_c(y.t3_k());
-  s.t4_c = iwdsim::core::k_to_c(y.t4_k());
+    s.t2_c[static_cast<std::size_t>(k)] = iwdsim::core::k_to_c(y.motor_outlet_k(k));
+  s.t3_c = iwdsim::core::k_to_c(y.pipe_to_radiator_k());
+  s.t4_c = iwdsim::core::k_to_c(y.radiator_k());
 }
 
 }  // namespace

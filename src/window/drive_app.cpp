@@ -606,11 +606,11 @@ int run_drive(const sim::Scenario& scenario_in, const DriveOptions& opt) {
     }
     dash.cooling = y.has_cooling();
     if (dash.cooling) {
-      dash.t1_c = core::k_to_c(y.t1_k());
-      dash.t3_c = core::k_to_c(y.t3_k());
-      dash.t4_c = core::k_to_c(y.t4_k());
+      dash.t1_c = core::k_to_c(y.pipe_to_motors_k());
+      dash.t3_c = core::k_to_c(y.pipe_to_radiator_k());
+      dash.t4_c = core::k_to_c(y.radiator_k());
       dash.t2_c.clear();
-      for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.t2_k(k)));
+      for (int k = 0; k < y.n_motors(); ++k) dash.t2_c.push_back(core::k_to_c(y.motor_outlet_k(k)));
       dash.ambient_c = scenario.environment.ambient_c;
       dash.limit_c = session.statistics().config().target_outlet_c;
     }
