@@ -36,10 +36,11 @@ void add_cooling(const Session& session, LiveFigures& f) {
   const core::StateView y = session.state();
   f.cooling = y.has_cooling();
   if (!f.cooling) return;
-  f.motor_inlet_c = core::k_to_c(y.t1_k());
-  for (int k = 0; k < y.n_motors(); ++k) f.motor_outlet_c.push_back(core::k_to_c(y.t2_k(k)));
-  f.radiator_inlet_c = core::k_to_c(y.t3_k());
-  f.radiator_c = core::k_to_c(y.t4_k());
+  f.motor_inlet_c = core::k_to_c(y.pipe_to_motors_k());
+  for (int k = 0; k < y.n_motors(); ++k)
+    f.motor_outlet_c.push_back(core::k_to_c(y.motor_outlet_k(k)));
+  f.radiator_inlet_c = core::k_to_c(y.pipe_to_radiator_k());
+  f.radiator_c = core::k_to_c(y.radiator_k());
   f.ambient_c = session.scenario().environment.ambient_c;
   f.outlet_limit_c = session.statistics().config().target_outlet_c;
 }

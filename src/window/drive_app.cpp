@@ -209,6 +209,7 @@ class DriveLoop {
   const sim::Scenario scenario_;
   // The person's controls, and the automatic driver to hand them to.
   const std::shared_ptr<driver::HumanControls> controls_;
+  sim::HandlingMaps handling_maps_;  // the autopilot's map, measured once for the drive
   sim::Session session_;
   const core::VehicleModel& model_;
   const Ghost ghost_;
@@ -283,7 +284,7 @@ std::unique_ptr<core::Driver> DriveLoop::make_driver(
     const core::VehicleModel& model, const std::shared_ptr<const core::Route>& route) {
   // The autopilot: the scenario's automatic driver, with its vehicle's handling map.
   auto autopilot = std::make_unique<driver::AutoDriver>(scenario_.driver.auto_params, *route,
-                                                        sim::HandlingMaps::process().get(model));
+                                                        handling_maps_.get(model));
   return std::make_unique<driver::HumanDriver>(opt_.script ? "script" : opt_.input, controls_,
                                                std::move(autopilot));
 }
