@@ -79,7 +79,8 @@ struct Probe final : sim::FrameObserver {
     double slip = 0;
     for (int i = 0; i < sim.model().layout().n_wheels; ++i)
       slip = std::max(slip, std::fabs(out.wheel[i].slip_x));
-    const double dh = std::fabs(fs.input->h - last.h) + std::fabs(fs.input->brake - last.brake);
+    const double dh = std::fabs(fs.input->motor_command - last.motor_command) +
+                      std::fabs(fs.input->brake - last.brake);
     last = *fs.input;
     auto count = [&](std::pair<long, long>& c) {
       c.second++;

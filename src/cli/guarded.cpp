@@ -33,7 +33,7 @@ void print_numerical_failure(const core::NumericalError& e) {
   for (int i = 0; i < y.n_wheels(); ++i) w += fmt::format(" {:.6g}", y.wheel_omega_radps(i));
   fmt::print(stderr, "  {}wheel speeds [rad/s]:{}\n", whose, w);
   fmt::print(stderr, "  {}last inputs: h = {:.6g}, steer_wheel_rad = {:.6g}, brake = {:.6g}\n",
-             whose, e.input.h, e.input.steer_wheel_rad, e.input.brake);
+             whose, e.input.motor_command, e.input.steer_wheel_rad, e.input.brake);
   if (test)
     fmt::print(stderr,
                "  the run itself did not start: the vehicle fails the driver's test manoeuvres "

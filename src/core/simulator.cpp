@@ -486,7 +486,7 @@ void Simulator::ensure_integrator() {
 void Simulator::step_frame(const DriverInput& input) {
   const auto wall0 = std::chrono::steady_clock::now();
   const DriverInput& held = fi_.driver;
-  if (!prepared_ || held.h != std::clamp(input.h, -1.0, 1.0) ||
+  if (!prepared_ || held.motor_command != std::clamp(input.motor_command, -1.0, 1.0) ||
       held.steer_wheel_rad != input.steer_wheel_rad ||
       held.brake != std::clamp(input.brake, 0.0, 1.0))
     set_input(input);

@@ -137,8 +137,9 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
   for (int i = 0; i < n; ++i)
     if (wheel[i].motor >= 0) {
       const double omega = y[m.layout().wheels + i];
-      t_cmd[i] = motor_torque_nm(d.motor, d.gear.ratio,
-                                 limited_control(d.slip_limiter, fi.driver.h, w.slip_x[i]), omega);
+      t_cmd[i] = motor_torque_nm(
+          d.motor, d.gear.ratio,
+          limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega);
       w_motor[i] = d.gear.ratio * omega;
     }
   auto terminal_w = [&](double k) {
@@ -177,7 +178,7 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
   const TyreDef& tyre = d.tyre;
   const StateLayout& layout = m.layout();
   const double r = y[kYawRate], rd = tyre.rolling_radius_m;
-  const double h = fi.driver.h;
+  const double h = fi.driver.motor_command;
   for (int i = 0; i < layout.n_wheels; ++i) {
     const WheelInfo& wh = m.wheels()[i];
     const double omega = y[layout.wheels + i];
@@ -442,7 +443,7 @@ std::vector<double> VehicleModel::initial_state(double speed_mps) const {
 void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const double* y,
                                  double frame_s, FrameInputs& fi) const {
   fi.driver = in;
-  fi.driver.h = std::clamp(in.h, -1.0, 1.0);
+  fi.driver.motor_command = std::clamp(in.motor_command, -1.0, 1.0);
   fi.driver.brake = std::clamp(in.brake, 0.0, 1.0);
   fi.road = &road;
   const auto axles = steer_angles(steering_, in.steer_wheel_rad);

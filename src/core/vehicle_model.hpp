@@ -21,7 +21,8 @@ inline constexpr int kMaxWheels = 12;  ///< 6 axles × 2
 
 /// Driver commands, normalised; the same type for every driver (auto, open loop, replay, human).
 struct DriverInput {
-  double h = 0.0;                ///< motor control h ∈ [−1, 1]; < 0 brakes regeneratively
+  double motor_command =
+      0.0;  ///< motor control h ∈ [−1, 1] (paper eq. (2)); < 0 brakes regeneratively
   double steer_wheel_rad = 0.0;  ///< steering-wheel angle δ_sw [rad], positive turns left
   double brake = 0.0;            ///< friction brake demand ∈ [0, 1]
 };

@@ -273,7 +273,8 @@ core::DriverInput AutoDriver::command(const core::Observation& obs) {
   // Hands and feet move at a finite rate.
   core::DriverInput out = next.in;
   const double dp = p_.pedal_rate_per_s * frame, ds = p_.steer_rate_radps * frame;
-  out.h = std::clamp(out.h, last_.h - dp, last_.h + dp);
+  out.motor_command =
+      std::clamp(out.motor_command, last_.motor_command - dp, last_.motor_command + dp);
   out.brake = std::clamp(out.brake, last_.brake - dp, last_.brake + dp);
   out.steer_wheel_rad =
       std::clamp(out.steer_wheel_rad, last_.steer_wheel_rad - ds, last_.steer_wheel_rad + ds);
@@ -458,9 +459,9 @@ double AutoDriver::predicted_speed(const ControlForces& forces, double v_long,
                                    double frame_s) const {
   double v_pred = v_long;
   const double dp = p_.pedal_rate_per_s * frame_s;
-  double h = last_.h, br = last_.brake;
+  double h = last_.motor_command, br = last_.brake;
   for (const Pending& d : delay_) {
-    h = std::clamp(d.in.h, h - dp, h + dp);
+    h = std::clamp(d.in.motor_command, h - dp, h + dp);
     br = std::clamp(d.in.brake, br - dp, br + dp);
     v_pred += (forces.accel_mps2(h, br) + a_res_mps2_) * frame_s;
   }
@@ -493,11 +494,11 @@ core::DriverInput AutoDriver::pedals_for(double f_need, const ControlForces& for
   const double f_env = forces.envelope_n, f_regen = forces.regen_n, f_brake = forces.brake_n;
   core::DriverInput cmd;
   if (f_need >= 0.0) {
-    cmd.h = f_env > 0 ? std::min(f_need / f_env, 1.0) : 0.0;
+    cmd.motor_command = f_env > 0 ? std::min(f_need / f_env, 1.0) : 0.0;
   } else if (f_need >= -f_regen) {
-    cmd.h = std::max(f_need / f_regen, -1.0);
+    cmd.motor_command = std::max(f_need / f_regen, -1.0);
   } else {
-    cmd.h = -1.0;
+    cmd.motor_command = -1.0;
     cmd.brake =
         f_brake > 0 ? std::clamp(p_.brake_gain * (-f_need - f_regen) / f_brake, 0.0, 1.0) : 0.0;
   }

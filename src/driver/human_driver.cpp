@@ -32,7 +32,7 @@ core::DriverInput HumanDriver::command(const core::Observation& obs) {
   }
   auto_active_ = false;
   core::DriverInput in = controls_->input;
-  in.h = std::clamp(in.h, -1.0, 1.0);
+  in.motor_command = std::clamp(in.motor_command, -1.0, 1.0);
   in.brake = std::clamp(in.brake, 0.0, 1.0);
   return last_ = in;
 }

@@ -82,7 +82,8 @@ core::DriverInput TraceDriver::command(const core::Observation& obs) {
     integral_mps2_ = 0.0;
     core::DriverInput cmd{0.0, 0.0, p_.hold_brake};
     const double dp = p_.pedal_rate_per_s * dt;
-    cmd.h = std::clamp(cmd.h, last_.h - dp, last_.h + dp);
+    cmd.motor_command =
+        std::clamp(cmd.motor_command, last_.motor_command - dp, last_.motor_command + dp);
     cmd.brake = std::clamp(cmd.brake, last_.brake - dp, last_.brake + dp);
     last_ = cmd;
     return cmd;
@@ -118,20 +119,21 @@ core::DriverInput TraceDriver::command(const core::Observation& obs) {
   for (const core::WheelInfo& w : m.wheels()) f_brake += w.brake_max_nm / r_w;
   core::DriverInput cmd;
   if (f_need >= 0.0) {
-    cmd.h = f_env > 0 ? std::min(f_need / f_env, 1.0) : 1.0;  // 0 at ω_max: ask all
+    cmd.motor_command = f_env > 0 ? std::min(f_need / f_env, 1.0) : 1.0;  // 0 at ω_max: ask all
   } else if (f_need >= -f_regen) {
-    cmd.h = f_regen > 0 ? std::max(f_need / f_regen, -1.0) : 0.0;
+    cmd.motor_command = f_regen > 0 ? std::max(f_need / f_regen, -1.0) : 0.0;
   } else {
-    cmd.h = -1.0;
+    cmd.motor_command = -1.0;
     cmd.brake =
         f_brake > 0 ? std::clamp(p_.brake_gain * (-f_need - f_regen) / f_brake, 0.0, 1.0) : 0.0;
   }
   const double dp = p_.pedal_rate_per_s * dt;
-  cmd.h = std::clamp(cmd.h, last_.h - dp, last_.h + dp);
+  cmd.motor_command =
+      std::clamp(cmd.motor_command, last_.motor_command - dp, last_.motor_command + dp);
   cmd.brake = std::clamp(cmd.brake, last_.brake - dp, last_.brake + dp);
   // Integral action, not wound up: it does not grow against a control at its end (full drive
   // asked for more speed, full brake for less).
-  const bool saturated = (e > 0.0 && cmd.h >= 1.0) || (e < 0.0 && cmd.brake >= 1.0);
+  const bool saturated = (e > 0.0 && cmd.motor_command >= 1.0) || (e < 0.0 && cmd.brake >= 1.0);
   if (!saturated)
     integral_mps2_ = std::clamp(integral_mps2_ + p_.integral_gain_per_s2 * e * dt,
                                 -p_.integral_limit_mps2, p_.integral_limit_mps2);

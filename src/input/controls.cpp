@@ -56,10 +56,10 @@ core::DriverInput to_driver_input(const Controls& c, const PedalMap& pedals,
   const double a = clip(c.throttle, 0.0, 1.0), b = clip(c.brake, 0.0, 1.0);
   const double share = usable_share(pedals.regen_share);
   if (b > 0.0) {
-    in.h = -std::min(1.0, b / share);
+    in.motor_command = -std::min(1.0, b / share);
     in.brake = share < 1.0 ? std::max(0.0, (b - share) / (1.0 - share)) : 0.0;
   } else {
-    in.h = a;
+    in.motor_command = a;
     in.brake = 0.0;
   }
   const double range = usable_range(vehicle_steer_max_rad);
@@ -76,7 +76,7 @@ Controls from_driver_input(const core::DriverInput& in, const PedalMap& pedals,
                            double vehicle_steer_max_rad) {
   Controls c;
   const double share = usable_share(pedals.regen_share);
-  const double h = clip(in.h, -1.0, 1.0), brake = clip(in.brake, 0.0, 1.0);
+  const double h = clip(in.motor_command, -1.0, 1.0), brake = clip(in.brake, 0.0, 1.0);
   if (brake > 0.0)
     c.brake = share + brake * (1.0 - share);
   else if (h < 0.0)

@@ -325,7 +325,7 @@ void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
         const double t = row[ct];
         const core::DriverInput in{row[ch], row[cs], cb >= 0 ? row[cb] : 0.0};
         const auto found = check_input_sample(t, previous,
-                                              {{&kInputChannels[0], in.h},
+                                              {{&kInputChannels[0], in.motor_command},
                                                {&kInputChannels[1], in.steer_wheel_rad},
                                                {&kInputChannels[2], in.brake}});
         for (const auto& p : found) diag.add({name, p.column, line, p.found, p.allowed});

@@ -48,7 +48,8 @@ void TimeseriesRecorder::write_row(const sim::FrameStart& f) {
     add(line_, x);
   const core::DriverInput& in = *f.input;
   // Inputs in shortest round-trip form, so that a replay reproduces them bit for bit.
-  fmt::format_to(std::back_inserter(line_), ",{},{},{}", in.h, in.steer_wheel_rad, in.brake);
+  fmt::format_to(std::back_inserter(line_), ",{},{},{}", in.motor_command, in.steer_wheel_rad,
+                 in.brake);
   for (int i = 0; i < y.n_wheels(); ++i) {
     const auto& w = out.wheel[static_cast<std::size_t>(i)];
     for (double x :
@@ -92,8 +93,8 @@ InputsRecorder::InputsRecorder(const std::filesystem::path& file) : file_(file) 
 void InputsRecorder::on_frame_start(const sim::FrameStart& f) {
   line_.clear();
   add(line_, f.t_s);
-  fmt::format_to(std::back_inserter(line_), ",{},{},{}\n", f.input->h, f.input->steer_wheel_rad,
-                 f.input->brake);
+  fmt::format_to(std::back_inserter(line_), ",{},{},{}\n", f.input->motor_command,
+                 f.input->steer_wheel_rad, f.input->brake);
   file_.stream() << line_;
 }
 

@@ -68,7 +68,7 @@ LiveFigures live_figures(const Session& session) {
   f.energy_per_km_kwh =
       y.distance_m() > 1.0 ? (y.energy_j(core::kEMotorElec) / 3.6e6) / (y.distance_m() / 1e3) : 0.0;
   const core::DriverInput& in = session.last_input();
-  f.motor_command = in.h;
+  f.motor_command = in.motor_command;
   f.brake = in.brake;
   f.steer_wheel_rad = in.steer_wheel_rad;
   f.steering_torque_nm = steering_torque_nm(session);

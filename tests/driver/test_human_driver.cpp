@@ -56,11 +56,11 @@ Drive make_drive() {
 TEST(HumanDriver, AutopilotTakesOverFromThePersonsInputsWithoutAJump) {
   Drive d = make_drive();
   sim::Session& s = *d.session;
-  d.controls->input.h = 0.9;
+  d.controls->input.motor_command = 0.9;
   d.controls->input.steer_wheel_rad = 0.5;
   while (s.time_s() < 8.0 - 1e-9) s.step();
   const core::DriverInput before = s.last_input();
-  EXPECT_DOUBLE_EQ(before.h, 0.9);
+  EXPECT_DOUBLE_EQ(before.motor_command, 0.9);
   EXPECT_DOUBLE_EQ(before.steer_wheel_rad, 0.5);
   d.controls->autopilot = true;
   const double dt = s.scenario().solver.frame_s;
@@ -69,9 +69,10 @@ TEST(HumanDriver, AutopilotTakesOverFromThePersonsInputsWithoutAJump) {
   for (int k = 0; k < 300; ++k) {
     s.step();
     const core::DriverInput in = s.last_input();
-    max_dh = std::max({max_dh, std::fabs(in.h - prev.h), std::fabs(in.brake - prev.brake)});
+    max_dh = std::max({max_dh, std::fabs(in.motor_command - prev.motor_command),
+                       std::fabs(in.brake - prev.brake)});
     max_dsteer = std::max(max_dsteer, std::fabs(in.steer_wheel_rad - prev.steer_wheel_rad));
-    moved_h = std::max(moved_h, std::fabs(in.h - before.h));
+    moved_h = std::max(moved_h, std::fabs(in.motor_command - before.motor_command));
     prev = in;
   }
   std::printf(
@@ -85,10 +86,10 @@ TEST(HumanDriver, AutopilotTakesOverFromThePersonsInputsWithoutAJump) {
   EXPECT_TRUE(human.autopilot_active());
   // Handed back: the person's controls again, exactly.
   d.controls->autopilot = false;
-  d.controls->input.h = 0.2;
+  d.controls->input.motor_command = 0.2;
   d.controls->input.steer_wheel_rad = 0.0;
   s.step();
-  EXPECT_DOUBLE_EQ(s.last_input().h, 0.2);
+  EXPECT_DOUBLE_EQ(s.last_input().motor_command, 0.2);
   EXPECT_FALSE(dynamic_cast<const driver::HumanDriver&>(s.driver()).autopilot_active());
 }
 

@@ -24,7 +24,7 @@ Controls pedals(double throttle, double brake) {
 TEST(PedalLaw, AcceleratorDrivesTheMotors) {
   for (double a : {0.0, 0.25, 0.5, 1.0}) {
     const auto in = to_driver_input(pedals(a, 0.0), {}, kRange);
-    EXPECT_NEAR(in.h, a, kTol);
+    EXPECT_NEAR(in.motor_command, a, kTol);
     EXPECT_EQ(in.brake, 0.0);
   }
 }
@@ -37,34 +37,34 @@ TEST(PedalLaw, BrakePedalRegeneratesFirstThenBlendsInFriction) {
   for (const Row& r : {Row{0.0, 0.0, 0.0}, Row{0.3, -0.5, 0.0}, Row{0.6, -1.0, 0.0},
                        Row{0.7, -1.0, 0.25}, Row{0.8, -1.0, 0.5}, Row{1.0, -1.0, 1.0}}) {
     const auto in = to_driver_input(pedals(0.0, r.b), {}, kRange);
-    EXPECT_NEAR(in.h, r.h, kTol) << "b " << r.b;
+    EXPECT_NEAR(in.motor_command, r.h, kTol) << "b " << r.b;
     EXPECT_NEAR(in.brake, r.brake, kTol) << "b " << r.b;
   }
 }
 
 TEST(PedalLaw, BrakeWinsOverTheAccelerator) {
   const auto in = to_driver_input(pedals(1.0, 0.3), {}, kRange);
-  EXPECT_NEAR(in.h, -0.5, kTol);
+  EXPECT_NEAR(in.motor_command, -0.5, kTol);
   EXPECT_EQ(in.brake, 0.0);
 }
 
 TEST(PedalLaw, RegenShareIsAParameter) {
   PedalMap all_regen{1.0};
   const auto in = to_driver_input(pedals(0.0, 1.0), all_regen, kRange);
-  EXPECT_NEAR(in.h, -1.0, kTol);
+  EXPECT_NEAR(in.motor_command, -1.0, kTol);
   EXPECT_EQ(in.brake, 0.0);
   PedalMap short_regen{0.2};
   const auto in2 = to_driver_input(pedals(0.0, 0.6), short_regen, kRange);
-  EXPECT_NEAR(in2.h, -1.0, kTol);
+  EXPECT_NEAR(in2.motor_command, -1.0, kTol);
   EXPECT_NEAR(in2.brake, 0.5, kTol);
 }
 
 TEST(PedalLaw, OutOfRangeAndNaNAreClipped) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto in = to_driver_input(pedals(1.7, -0.2), {}, kRange);
-  EXPECT_NEAR(in.h, 1.0, kTol);
+  EXPECT_NEAR(in.motor_command, 1.0, kTol);
   in = to_driver_input(pedals(nan, nan), {}, kRange);
-  EXPECT_EQ(in.h, 0.0);
+  EXPECT_EQ(in.motor_command, 0.0);
   EXPECT_EQ(in.brake, 0.0);
   Controls c;
   c.steer = nan;
@@ -105,7 +105,7 @@ TEST(PedalLaw, FromDriverInputInvertsTheLaw) {
        {core::DriverInput{0.7, 0.3, 0.0}, core::DriverInput{-0.4, -1.2, 0.0},
         core::DriverInput{-1.0, kRange, 0.35}, core::DriverInput{0.0, 0.0, 0.0}}) {
     const auto back = to_driver_input(from_driver_input(in, {}, kRange), {}, kRange);
-    EXPECT_NEAR(back.h, in.h, kTol);
+    EXPECT_NEAR(back.motor_command, in.motor_command, kTol);
     EXPECT_NEAR(back.steer_wheel_rad, in.steer_wheel_rad, kTol);
     EXPECT_NEAR(back.brake, in.brake, kTol);
   }

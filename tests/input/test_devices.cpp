@@ -65,7 +65,7 @@ TEST_F(Devices, VirtualWheelReadsBackThroughTheGenericMap) {
   EXPECT_EQ(c.brake, 0.0);
   core::DriverInput in = to_driver_input(c, {}, kRange);
   EXPECT_NEAR(in.steer_wheel_rad, -core::deg_to_rad(225.0), 1e-4);  // right: negative
-  EXPECT_EQ(in.h, 1.0);
+  EXPECT_EQ(in.motor_command, 1.0);
   EXPECT_EQ(in.brake, 0.0);
 
   // Brake at 80 %: full regeneration and half the friction brake; past the vehicle's lock.
@@ -75,7 +75,7 @@ TEST_F(Devices, VirtualWheelReadsBackThroughTheGenericMap) {
   c = m.sample(kDt);
   in = to_driver_input(c, {}, kRange);
   EXPECT_NEAR(c.brake, 0.8, 1e-4);
-  EXPECT_EQ(in.h, -1.0);
+  EXPECT_EQ(in.motor_command, -1.0);
   EXPECT_NEAR(in.brake, 0.5, 1e-3);
   EXPECT_NEAR(in.steer_wheel_rad, kRange, 1e-12);  // 450° left clipped to the 8x8's 350°
 
@@ -113,7 +113,7 @@ TEST_F(Devices, VirtualGamepadReadsBackWithItsTriggers) {
   EXPECT_TRUE(c.was_pressed(Action::kPause));
   core::DriverInput in = to_driver_input(c, {}, kRange);
   EXPECT_NEAR(in.steer_wheel_rad, -stick * kRange, 1e-3);  // left: positive
-  EXPECT_NEAR(in.h, gas, 1e-4);
+  EXPECT_NEAR(in.motor_command, gas, 1e-4);
 
   // Left trigger fully in: the brake wins over the right trigger.
   pad.set_trigger(SDL_CONTROLLER_AXIS_TRIGGERLEFT, 32767);
@@ -123,7 +123,7 @@ TEST_F(Devices, VirtualGamepadReadsBackWithItsTriggers) {
   in = to_driver_input(c, {}, kRange);
   EXPECT_EQ(c.steer, 0.0);
   EXPECT_EQ(c.brake, 1.0);
-  EXPECT_EQ(in.h, -1.0);
+  EXPECT_EQ(in.motor_command, -1.0);
   EXPECT_EQ(in.brake, 1.0);
 }
 
@@ -273,7 +273,7 @@ TEST_F(Devices, SeedHandsTheAutopilotsInputToTheKeyboard) {
   m.seed(autopilot, {}, kRange);
   const core::DriverInput first = to_driver_input(m.sample(kDt), {}, kRange);
   const KeyboardParams p;
-  EXPECT_NEAR(first.h, 0.4 - kDt * p.throttle_fall_per_s, 1e-9);
+  EXPECT_NEAR(first.motor_command, 0.4 - kDt * p.throttle_fall_per_s, 1e-9);
   EXPECT_NEAR(first.steer_wheel_rad, (0.5 - kDt * p.steer_return_rate_per_s) * kRange, 1e-9);
 }
 

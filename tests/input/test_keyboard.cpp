@@ -104,7 +104,7 @@ TEST(Keyboard, SeedStartsFromAnInputWithoutAJump) {
   KeyboardModel m;
   m.seed(from_driver_input(autopilot, {}, range));
   const auto in = to_driver_input(m.controls(), {}, range);
-  EXPECT_NEAR(in.h, autopilot.h, kTol);
+  EXPECT_NEAR(in.motor_command, autopilot.motor_command, kTol);
   EXPECT_NEAR(in.steer_wheel_rad, autopilot.steer_wheel_rad, kTol);
   // The first frame after taking over moves by one frame's rate only.
   m.step({}, kDt);

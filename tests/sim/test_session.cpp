@@ -256,6 +256,6 @@ TEST(Session, CallerInputDrivesAndTheEndIsFinal) {
   EXPECT_EQ(session.stop_reason(), "time reached");
   EXPECT_EQ(session.frames(), 500);
   EXPECT_GT(session.state().vx_mps(), 2.0);  // full throttle moved it
-  EXPECT_EQ(session.last_input().h, 1.0);
+  EXPECT_EQ(session.last_input().motor_command, 1.0);
   EXPECT_THROW(session.step({1.0, 0.0, 0.0}), std::logic_error);
 }

@@ -216,7 +216,7 @@ TEST(Drive, ForceFeedbackGetsTheSteeringTorqueOfEveryPhysicsFrame) {
       in.brake = 0.3;  // standing, straight ahead
       return in;
     }
-    in.h = 0.6;
+    in.motor_command = 0.6;
     // Steering-wheel angle [rad], positive left: straight to 2 s, left by 2.5 s, held, through
     // the centre to the right by 4.5 s, held.
     const double a = 0.6;
