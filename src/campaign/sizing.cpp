@@ -16,6 +16,7 @@
 #include "campaign/job.hpp"
 #include "campaign/stats.hpp"
 #include "io/diagnostics.hpp"
+#include "io/result_dir.hpp"
 #include "io/scenario.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -869,18 +870,19 @@ std::string sizing_summary(const SizingPlan& plan, const Sizing& s) {
   return o;
 }
 
+constexpr const char* kSizingDirHint =
+    "hint: name a new folder with -o (a sizing replaces the whole folder it writes)";
+
 void check_sizing_dir(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec) || fs::is_empty(dir, ec)) return;
   std::string command;
-  std::ifstream in(dir / "manifest.json");
-  if (in) {
-    try {
-      const nlohmann::json m = nlohmann::json::parse(in);
-      if (m.is_object()) command = m.value("command", "");
-    } catch (const std::exception&) {
-      command.clear();
-    }
+  // A fifo or folder in the manifest's place is refused at once (io/result_dir.hpp); a damaged
+  // manifest is one of no command.
+  if (const auto m = io::read_manifest(dir, kSizingDirHint)) {
+    const io::JsonValue root = m->any_root();
+    const auto c = root.json().is_object() ? root.optional_member("command") : std::nullopt;
+    if (c && c->json().is_string()) command = c->string();
   }
   if (command == "size") return;
   io::Diagnostics d;
@@ -888,8 +890,8 @@ void check_sizing_dir(const fs::path& dir) {
          command.empty()
              ? std::string("a folder that iwdsim size did not write (no manifest.json of it)")
              : fmt::format("the result of `iwdsim {}`, not of iwdsim size", command),
-         "an absent or empty folder, or an earlier iwdsim size result; hint: name a new folder "
-         "with -o (a sizing replaces the whole folder it writes)"});
+         std::string("an absent or empty folder, or an earlier iwdsim size result; ") +
+             kSizingDirHint});
   throw io::InputError(d);
 }
 

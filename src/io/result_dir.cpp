@@ -13,13 +13,16 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <vector>
 
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
+#include "io/input_file.hpp"
 #include "io/interrupt.hpp"
+#include "io/json_file.hpp"
 
 #ifndef IWDSIM_VERSION
 #define IWDSIM_VERSION "unknown"
@@ -33,6 +36,7 @@ namespace {
 
 constexpr const char* kFormat = "iwdsim-result";
 constexpr const char* kManifest = "manifest.json";
+constexpr const char* kManifestKind = "manifest.json written by iwdsim";
 constexpr const char* kHint =
     "hint: name a new folder with -o (a run replaces the whole folder it writes)";
 
@@ -94,9 +98,18 @@ bool legacy_name(const std::string& n) {
   return dot != std::string::npos && dot + 4 == n.size() && names.count(n.substr(0, dot));
 }
 
+/// "'NAME'" or "'NAME' and N more": the first of `v` (sorted) and how many follow.
+std::string listing(const std::vector<std::string>& v) {
+  std::string s = "'" + v.front() + "'";
+  if (v.size() > 1) s += " and " + std::to_string(v.size() - 1) + " more";
+  return s;
+}
+
 /// Why `target` may not be replaced ("" when it may): absent, empty, or an iwdsim result that
-/// holds nothing its manifest does not list.
-std::string why_not_replaceable(const fs::path& target) {
+/// holds nothing its manifest does not list. A manifest.json that is not a regular file (a fifo,
+/// a folder, a device) is refused at once, unopened, with InputError naming it below `shown`
+/// (the folder as the user named it).
+std::string why_not_replaceable(const fs::path& target, const fs::path& shown) {
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(target, ec);
   if (!fs::exists(st)) return "";
@@ -105,27 +118,10 @@ std::string why_not_replaceable(const fs::path& target) {
   for (const auto& e : fs::directory_iterator(target)) names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
   if (names.empty()) return "";
-  const auto listing = [&](const std::vector<std::string>& v) {
-    std::string s = "'" + v.front() + "'";
-    if (v.size() > 1) s += " and " + std::to_string(v.size() - 1) + " more";
-    return s;
-  };
-  nlohmann::json m;
   if (std::find(names.begin(), names.end(), kManifest) != names.end()) {
-    try {
-      std::ifstream in(target / kManifest);
-      m = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      return "a manifest.json that is not iwdsim's (not JSON)";
-    }
-    if (!m.is_object() || m.value("format", "") != kFormat || !m["files"].is_object())
-      return "a manifest.json that is not iwdsim's";
-    std::vector<std::string> extra;
-    for (const auto& n : names)
-      if (n != kManifest && !m["files"].contains(n)) extra.push_back(n);
-    if (!extra.empty())
-      return "an iwdsim result that also holds " + listing(extra) + ", which iwdsim did not write";
-    return "";
+    const std::optional<JsonDocument> doc = read_manifest(target, kHint, shown);
+    if (!doc) return "a manifest.json that is not iwdsim's (not JSON)";
+    return manifest_refusal(*doc, names);
   }
   std::vector<std::string> extra;
   for (const auto& n : names)
@@ -152,6 +148,41 @@ nlohmann::json file_entry(const fs::path& file) {
 
 }  // namespace
 
+std::optional<JsonDocument> read_manifest(const fs::path& dir, const std::string& hint,
+                                          const fs::path& shown_dir) {
+  const fs::path file = dir / kManifest;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) return std::nullopt;
+  if (auto problem = input_file_problem(file, kManifestKind, kMaxJsonBytes)) {
+    if (!shown_dir.empty()) problem->file = (shown_dir / kManifest).string();
+    if (!hint.empty()) problem->allowed += "; " + hint;
+    Diagnostics d;
+    d.add(std::move(*problem));
+    throw InputError(d);
+  }
+  try {
+    return read_json_file(file, std::string("a ") + kManifestKind);
+  } catch (const InputError&) {
+    return std::nullopt;  // damaged, or replaced after the check: not a manifest of iwdsim's
+  }
+}
+
+std::string manifest_refusal(const JsonDocument& manifest, const std::vector<std::string>& names) {
+  const JsonValue m = manifest.any_root();
+  const bool object = m.json().is_object();
+  const auto format = object ? m.optional_member("format") : std::nullopt;
+  const auto files = object ? m.optional_member("files") : std::nullopt;
+  if (!format || !format->json().is_string() || format->string() != kFormat || !files ||
+      !files->json().is_object())
+    return "a manifest.json that is not iwdsim's";
+  std::vector<std::string> extra;
+  for (const auto& n : names)
+    if (n != kManifest && !files->has(n)) extra.push_back(n);
+  if (!extra.empty())
+    return "an iwdsim result that also holds " + listing(extra) + ", which iwdsim did not write";
+  return "";
+}
+
 fs::path temp_beside(const fs::path& file) {
   const fs::path p = fs::absolute(file);
   return p.parent_path() / (hidden(p, "tmp-") + std::to_string(::getpid()));
@@ -177,14 +208,27 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
+  // Opened without blocking and checked on the descriptor: a fifo swapped in for a file the
+  // caller saw as regular is refused, never waited on.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot read " + file.string() + " as a regular file");
+  }
   Sha256 h;
   std::vector<char> buf(1 << 16);
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    h.add(buf.data(), static_cast<std::size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ::close(fd);
+      throw std::runtime_error("cannot read " + file.string());
+    }
+    if (n == 0) break;
+    h.add(buf.data(), static_cast<std::size_t>(n));
   }
+  ::close(fd);
   return h.hex_digest();
 }
 
@@ -234,14 +278,14 @@ ResultDir::ResultDir(const fs::path& target) : shown_(target), target_(normal_ta
   const std::string shown = shown_.string();
   if (target_.parent_path() == target_ || target_.filename().empty())
     refuse(shown, "the root folder", std::string("a folder below it; ") + kHint);
-  const std::string why = why_not_replaceable(target_);
+  const std::string why = why_not_replaceable(target_, shown_);
   if (!why.empty())
     refuse(shown, why,
            std::string("an absent or empty folder, or an earlier iwdsim result; ") + kHint);
   fs::create_directories(target_.parent_path());
   lock_ = std::make_unique<ResultLock>(target_, shown);
   // Checked again under the lock: another run may have just finished into it.
-  const std::string why2 = why_not_replaceable(target_);
+  const std::string why2 = why_not_replaceable(target_, shown_);
   if (!why2.empty())
     refuse(shown, why2,
            std::string("an absent or empty folder, or an earlier iwdsim result; ") + kHint);
@@ -308,22 +352,24 @@ nlohmann::json make_manifest(const fs::path& dir, const std::string& run_id,
 
 nlohmann::json verify_manifest(const fs::path& dir, const std::string& rebuilt) {
   const std::string shown = dir.string();
-  nlohmann::json m;
-  {
-    std::ifstream in(dir / kManifest);
-    if (!in)
-      refuse((dir / kManifest).string(), "no such file",
-             "the manifest of a folder written by `iwdsim run` or `iwdsim drive`; hint: run the "
-             "scenario again to get one");
-    try {
-      m = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      m = nullptr;
-    }
+  // Read through io/json_file.hpp: a fifo or folder there is refused at once, a damaged file by
+  // line and column or key path.
+  std::error_code exists_ec;
+  if (!fs::exists(fs::symlink_status(dir / kManifest, exists_ec)))
+    refuse((dir / kManifest).string(), "no such file",
+           "the manifest of a folder written by `iwdsim run` or `iwdsim drive`; hint: run the "
+           "scenario again to get one");
+  const JsonDocument doc =
+      read_json_file(dir / kManifest, "the manifest.json iwdsim writes (docs/interface.md)");
+  const JsonValue root = doc.root();
+  if (root.member("format").string() != kFormat)
+    root.member("format").refuse(root.member("format").describe(),
+                                 std::string("\"") + kFormat + "\"");
+  for (const auto& [name, entry] : root.member("files").object()) {
+    (void)entry.member("size_bytes").size(static_cast<std::size_t>(-1));
+    (void)entry.member("sha256").string();
   }
-  if (!m.is_object() || m.value("format", "") != kFormat || !m["files"].is_object())
-    refuse((dir / kManifest).string(), "a file that is not an iwdsim manifest",
-           "the manifest.json iwdsim writes (docs/interface.md)");
+  nlohmann::json m = doc.tree();
   Diagnostics d;
   const auto& files = m["files"];
   for (const auto& e : fs::directory_iterator(dir)) {

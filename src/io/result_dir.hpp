@@ -7,9 +7,12 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "io/json_file.hpp"
 #include "sim/scenario.hpp"
 
 namespace iwdsim::io {
@@ -65,6 +68,20 @@ class ResultDir {
   std::unique_ptr<ResultLock> lock_;
   bool committed_ = false;
 };
+
+/// DIR/manifest.json parsed (io/json_file.hpp), or nullopt when there is none or it is not JSON.
+/// Anything but a regular file in its place (a fifo, a folder, a device, a dangling link) is
+/// refused at once, unopened: InputError naming the file (below `shown_dir` when given: the folder
+/// as the user named it), with `hint` appended ("" for none).
+std::optional<JsonDocument> read_manifest(const std::filesystem::path& dir, const std::string& hint,
+                                          const std::filesystem::path& shown_dir = {});
+
+/// Why a folder holding the entries `names` (file names, sorted) and the manifest.json parsed as
+/// `manifest` may not be replaced by a run ("" when it may): a manifest that is not iwdsim's
+/// (not an object, no "format": "iwdsim-result", no "files" object), or a name it does not list.
+/// What ResultDir checks of a folder's manifest, every key read with checked access (also the
+/// entry point of fuzz/fuzz_manifest.cpp).
+std::string manifest_refusal(const JsonDocument& manifest, const std::vector<std::string>& names);
 
 /// The run id: SHA-256 of the command, iwdsim's version, the seed and the resolved scenario
 /// (sim::Scenario::resolved). No clock: identical runs have identical ids.

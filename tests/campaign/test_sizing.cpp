@@ -4,6 +4,8 @@
 // falls with the coolant flow over 10–30 l/min on them (the sweep below prints it).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -341,6 +343,38 @@ TEST(Sizing, FolderNotWrittenByIwdsimSizeIsRefusedBeforeAnyJob) {
   }
   EXPECT_EQ(test::read_text(dir / "mine" / "notes.txt"), "mine\n");
   EXPECT_NE(test::read_text(dir / "run" / "manifest.json").find("\"run\""), std::string::npos);
+}
+
+// The manifest of an -o folder as `iwdsim size` reads it (io::read_manifest): a fifo in its place
+// is refused unopened, naming it (it blocked the command until SIGKILL); a damaged one or one
+// whose command is not text is a folder iwdsim size did not write.
+TEST(Sizing, TheManifestOfTheOutputFolderIsReadAsInput) {
+  const fs::path dir = test::scratch("sizing-manifest-as-input");
+  const auto message_of = [](const fs::path& d) {
+    try {
+      campaign::check_sizing_dir(d);
+    } catch (const io::InputError& e) {
+      return e.diagnostics().to_string();
+    }
+    return std::string("accepted");
+  };
+  fs::create_directories(dir / "fifo");
+  ASSERT_EQ(::mkfifo((dir / "fifo" / "manifest.json").c_str(), 0644), 0);
+  EXPECT_NE(message_of(dir / "fifo")
+                .find((dir / "fifo" / "manifest.json").string() +
+                      ": found a fifo (named pipe), not a regular file"),
+            std::string::npos)
+      << message_of(dir / "fifo");
+  test::write_text(dir / "number" / "manifest.json",
+                   R"({"format": "iwdsim-result", "command": 1})");
+  test::write_text(dir / "broken" / "manifest.json", R"({"command": "size")");
+  for (const char* name : {"number", "broken"})
+    EXPECT_NE(message_of(dir / name).find("a folder that iwdsim size did not write"),
+              std::string::npos)
+        << name << ": " << message_of(dir / name);
+  test::write_text(dir / "size" / "manifest.json",
+                   R"({"format": "iwdsim-result", "command": "size"})");
+  EXPECT_EQ(message_of(dir / "size"), "accepted");
 }
 
 namespace {

@@ -6,6 +6,8 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <map>
@@ -157,6 +159,42 @@ TEST(OutputFolder, RefusesFoldersItDidNotWrite) {
   r = test::iwdsim(run_args(d, d / "file"), d);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(test::read_text(d / "file"), "x");
+}
+
+// A fifo in place of a result's manifest.json is refused unopened, naming it, with exit 2 (it
+// blocked the run until SIGKILL); the fifo stays. A run still waiting after 60 s is killed, so
+// that a regression fails the test instead of hanging it.
+TEST(OutputFolder, AFifoAsTheManifestIsRefusedAtOnce) {
+  const fs::path d = test::scratch("outdir-manifest-fifo");
+  test::write_text(d / "s.yaml", scenario_text());
+  const fs::path out = d / "out";
+  ASSERT_EQ(test::iwdsim(run_args(d, out), d).status, 0);
+  const fs::path manifest_file = out / "manifest.json";
+  fs::remove(manifest_file);
+  ASSERT_EQ(::mkfifo(manifest_file.c_str(), 0644), 0);
+  const pid_t pid = test::spawn_iwdsim(run_args(d, out), d);
+  int status = -3;  // still running
+  for (int i = 0; i < 600 && status == -3; ++i) {
+    int rc = 0;
+    if (::waitpid(pid, &rc, WNOHANG) == pid)
+      status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    else
+      ::usleep(100000);
+  }
+  if (status == -3) {
+    ::kill(pid, SIGKILL);
+    (void)test::wait_iwdsim(pid);
+  }
+  ASSERT_EQ(status, 2) << "-3: the run still waited on the fifo after 60 s and was killed";
+  const std::string err = test::read_text(d / "stderr.txt");
+  EXPECT_NE(err.find("error: " + manifest_file.string() +
+                     ": found a fifo (named pipe), not a regular file"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("hint: name a new folder with -o"), std::string::npos) << err;
+  struct stat st {};
+  ASSERT_EQ(::lstat(manifest_file.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
 }
 
 // A second run into a folder in use is refused (exit 2); the first completes as if alone.

@@ -2,14 +2,17 @@
 // with a manifest; io::temp_beside and the SHA-256 of the manifest.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "io/csv.hpp"
 #include "io/diagnostics.hpp"
+#include "io/json_file.hpp"
 #include "io/result_dir.hpp"
 
 using namespace iwdsim;
@@ -127,4 +130,64 @@ TEST(ResultDir, AtomicFilesUseAPrivateTemporaryNameAndStaleOnesAreRemoved) {
   io::write_file_atomic(d / (".r.csv.iwdsim-tmp-" + std::to_string(getpid())), "ours");
   io::remove_stale_temps(d / "r.csv");
   EXPECT_EQ(names_in(d), std::set<std::string>{".r.csv.iwdsim-tmp-" + std::to_string(getpid())});
+}
+
+// What a run checks of a folder's manifest.json before it replaces the folder: every key read
+// with checked access, so that a manifest of other types is "not iwdsim's", never a library
+// exception (a "format" that is not text made nlohmann's value() throw type_error: exit 1).
+TEST(ResultDir, AManifestOfOtherTypesIsNotIwdsims) {
+  const std::vector<std::string> names = {"manifest.json", "summary.json"};
+  const auto refusal = [&](const std::string& text) {
+    return io::manifest_refusal(io::parse_json_text(text, {"m.json", "a manifest.json", ""}),
+                                names);
+  };
+  const std::string not_ours = "a manifest.json that is not iwdsim's";
+  for (const char* text :
+       {R"([])", R"(1)", R"(null)", R"({})", R"({"format": 1, "files": {}})",
+        R"({"format": null, "files": {}})", R"({"format": ["iwdsim-result"]})",
+        R"({"format": "iwdsim-result"})", R"({"format": "iwdsim-result", "files": []})",
+        R"({"format": "other", "files": {"summary.json": {}}})"})
+    EXPECT_EQ(refusal(text), not_ours) << text;
+  EXPECT_EQ(refusal(R"({"format": "iwdsim-result", "files": {"summary.json": 1}})"), "");
+  EXPECT_EQ(refusal(R"({"format": "iwdsim-result", "files": {}})"),
+            "an iwdsim result that also holds 'summary.json', which iwdsim did not write");
+}
+
+// A fifo, a folder or a dangling link in place of manifest.json is refused by read_manifest
+// without being opened, naming the file; an absent or damaged one is nullopt.
+TEST(ResultDir, ReadManifestRefusesWhatIsNotARegularFileUnopened) {
+  const fs::path d = scratch("resultdir-manifest-kinds");
+  const auto message_of = [](const fs::path& dir) {
+    try {
+      (void)io::read_manifest(dir, "hint: h");
+    } catch (const io::InputError& e) {
+      return e.diagnostics().to_string();
+    }
+    return std::string("not refused");
+  };
+  fs::create_directories(d / "fifo");
+  ASSERT_EQ(::mkfifo((d / "fifo" / "manifest.json").c_str(), 0644), 0);
+  EXPECT_NE(message_of(d / "fifo")
+                .find((d / "fifo" / "manifest.json").string() +
+                      ": found a fifo (named pipe), not a regular file"),
+            std::string::npos)
+      << message_of(d / "fifo");
+  EXPECT_NE(message_of(d / "fifo").find("hint: h"), std::string::npos);
+  fs::create_directories(d / "folder" / "manifest.json");
+  EXPECT_NE(message_of(d / "folder").find("found a folder, not a regular file"), std::string::npos)
+      << message_of(d / "folder");
+  fs::create_directories(d / "dangling");
+  fs::create_symlink("nowhere.json", d / "dangling" / "manifest.json");
+  EXPECT_NE(message_of(d / "dangling").find("dangling/manifest.json"), std::string::npos)
+      << message_of(d / "dangling");
+  fs::create_directories(d / "absent");
+  EXPECT_FALSE(io::read_manifest(d / "absent", ""));
+  fs::create_directories(d / "broken");
+  io::write_file_atomic(d / "broken" / "manifest.json", "{\"format\": ");
+  EXPECT_FALSE(io::read_manifest(d / "broken", ""));
+  // A run refuses such a folder, naming the file; the fifo stays.
+  EXPECT_THROW(io::ResultDir r(d / "fifo"), io::InputError);
+  struct stat st {};
+  ASSERT_EQ(::lstat((d / "fifo" / "manifest.json").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
 }

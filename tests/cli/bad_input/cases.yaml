@@ -1321,6 +1321,24 @@ cases:
   files: [{ path: out/notes.txt, text: "my notes on the run\n" }]
   expect: ["error: out: found an iwdsim result that also holds 'notes.txt', which iwdsim did not write"]
 
+- name: output_manifest_is_a_fifo
+  class: output
+  kind: cli
+  note: a fifo in place of the earlier result's manifest.json blocked `run -o` until SIGKILL; it is refused unopened, by name
+  check: ~
+  previous: true
+  files: [{ path: out/manifest.json, fifo: true }]
+  expect: ["error: out/manifest.json: found a fifo (named pipe), not a regular file", "hint: name a new folder with -o"]
+
+- name: output_manifest_format_not_text
+  class: messages
+  kind: cli
+  note: a manifest.json whose format is a number made the JSON library's value() throw (exit 1, library text)
+  check: ~
+  previous: true
+  files: [{ path: out/manifest.json, text: "{\"format\": 1, \"files\": {}}\n" }]
+  expect: ["error: out: found a manifest.json that is not iwdsim's"]
+
 - name: output_is_a_regular_file
   class: output
   kind: cli
