@@ -33,6 +33,8 @@ namespace {
 constexpr const char* kStateFile = "campaign-state.json";
 constexpr const char* kStateFormat = "iwdsim-campaign-state";
 constexpr const char* kStateIs = "a campaign-state.json written by iwdsim campaign";
+/// The largest campaign-state.json read back (it holds a few short keys).
+constexpr std::uintmax_t kMaxStateBytes = 1u << 20;
 /// The largest shard count (--shard I/N).
 constexpr std::uint64_t kMaxShards = 100000;
 /// The files a campaign (or a merge) writes into its folder, besides rows/ and runs/.
@@ -57,15 +59,9 @@ nlohmann::json state_of(const Plan& plan, std::optional<Shard> shard) {
   return s;
 }
 
-/// A campaign folder's campaign-state.json, every key checked.
-struct State {
-  std::string plan, plan_hash, build_id;
-  std::size_t jobs = 0;
-  std::optional<Shard> shard;
-};
+}  // namespace
 
-State read_state(const fs::path& dir) {
-  const io::JsonDocument doc = read_own_json(dir / kStateFile, kStateIs, "", 1u << 20);
+CampaignState state_from(const io::JsonDocument& doc) {
   const io::JsonValue j = doc.root();
   const io::JsonValue format = j.member("format");
   if (format.string() != kStateFormat)
@@ -73,7 +69,7 @@ State read_state(const fs::path& dir) {
   const io::JsonValue version = j.member("format_version");
   if (version.integer(0, 1 << 30) != 1)
     version.refuse(version.describe(), "1, the version this iwdsim reads");
-  State s;
+  CampaignState s;
   const io::JsonValue plan = j.member("plan");
   s.plan = plan.string();
   if (s.plan.empty()) plan.refuse("empty text", "the plan's path");
@@ -92,6 +88,16 @@ State read_state(const fs::path& dir) {
   }
   return s;
 }
+
+CampaignState state_from_text(const std::string& text, const std::string& shown) {
+  return state_from(io::parse_json_text(text, {shown, kStateIs, ""}));
+}
+
+CampaignState read_state(const fs::path& dir) {
+  return state_from(read_own_json(dir / kStateFile, kStateIs, "", kMaxStateBytes));
+}
+
+namespace {
 
 std::string shard_text(std::optional<Shard> s) {
   return s ? fmt::format("{}/{}", s->index, s->count) : std::string("none (the whole campaign)");
@@ -214,7 +220,7 @@ CampaignDir::CampaignDir(const Plan& plan, const fs::path& dir, std::optional<Sh
 }
 
 void CampaignDir::resume_checks() {
-  const State have = read_state(dir_);
+  const CampaignState have = read_state(dir_);
   if (have.plan_hash != plan_.hash)
     refuse(dir_,
            fmt::format("a campaign started with another plan, or with scenario files that "
@@ -526,12 +532,12 @@ std::string why_not_merge_folder(const fs::path& out, const Plan& plan) {
 }
 
 /// The shards' states: one plan, one build, one division, each shard once, all of them.
-void check_shards(const std::vector<fs::path>& shards, const std::vector<State>& states,
+void check_shards(const std::vector<fs::path>& shards, const std::vector<CampaignState>& states,
                   const Plan& plan) {
   std::vector<bool> seen;
   for (std::size_t s = 0; s < shards.size(); ++s) {
     const fs::path& d = shards[s];
-    const State& st = states[s];
+    const CampaignState& st = states[s];
     if (st.plan_hash != plan.hash)
       refuse(d, "a shard of another plan, or of a plan that has changed since",
              "shards of one plan, as it was when they ran");
@@ -563,7 +569,7 @@ void check_shards(const std::vector<fs::path>& shards, const std::vector<State>&
 
 void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
   if (shards.empty()) refuse("command line", "no shard folder", "one or more shard folders");
-  std::vector<State> states;
+  std::vector<CampaignState> states;
   for (const fs::path& d : shards) {
     if (!fs::is_directory(d))
       refuse(d, not_regular(d) == "absent" ? "no folder" : "not a folder",

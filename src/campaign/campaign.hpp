@@ -18,6 +18,7 @@
 
 #include "campaign/job.hpp"
 #include "campaign/plan.hpp"
+#include "io/json_file.hpp"
 #include "io/result_dir.hpp"
 
 namespace iwdsim::campaign {
@@ -59,6 +60,24 @@ struct CampaignOptions {
 /// The build's identity: SHA-256 of the running executable (/proc/self/exe). A folder started by
 /// another build is refused: another build may give other bits.
 const std::string& build_id();
+
+/// A campaign folder's campaign-state.json (docs/campaigns.md §3): what a resume or a merge
+/// trusts of the folder, every key checked.
+struct CampaignState {
+  std::string plan, plan_hash, build_id;
+  std::size_t jobs = 0;
+  std::optional<Shard> shard;
+};
+
+/// Reads DIR/campaign-state.json as input (campaign/own_files.hpp: a regular file of at most
+/// 1 MiB, not a link, never blocking) and checks it with state_from. Every problem is
+/// io::InputError naming the file and the key.
+CampaignState read_state(const std::filesystem::path& dir);
+/// The checks of read_state on a parsed document.
+CampaignState state_from(const io::JsonDocument& doc);
+/// read_state of a state's text as if read from the file `shown` (io::parse_json_text, then
+/// state_from): the entry point of fuzz/fuzz_state.cpp.
+CampaignState state_from_text(const std::string& text, const std::string& shown);
 
 /// A campaign's folder, opened for this plan (and shard), locked while open. Refuses (io::
 /// InputError, exit status 2) a folder that iwdsim campaign did not start, or one started with
