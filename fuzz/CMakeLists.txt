@@ -12,9 +12,19 @@ target_link_libraries(iwdsim_fuzz_input_map PUBLIC iwdsim_io iwdsim_core fmt::fm
 
 set(IWDSIM_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz target's ctest run")
 
-foreach(kind yaml csv)
+# The loaders of files people write (yaml, csv), and of the files iwdsim writes and reads back
+# (state: campaign-state.json, record: rows/NNNNNNN.json, manifest: manifest.json, summary:
+# summary.json, read by the report).
+set(_libs_yaml iwdsim_io iwdsim_fuzz_input_map)
+set(_libs_csv iwdsim_io iwdsim_fuzz_input_map)
+set(_libs_state iwdsim_campaign)
+set(_libs_record iwdsim_campaign)
+set(_libs_manifest iwdsim_campaign)
+set(_libs_summary iwdsim_report)
+set(_kinds yaml csv state record manifest summary)
+foreach(kind ${_kinds})
   add_executable(fuzz_${kind} fuzz_${kind}.cpp)
-  target_link_libraries(fuzz_${kind} PRIVATE iwdsim_io iwdsim_fuzz_input_map iwdsim_warnings)
+  target_link_libraries(fuzz_${kind} PRIVATE ${_libs_${kind}} iwdsim_warnings)
   target_link_options(fuzz_${kind} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${kind} PRIVATE IWDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
@@ -24,11 +34,17 @@ endforeach()
 set(_yaml_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/yaml" "${PROJECT_SOURCE_DIR}/vehicles"
   "${PROJECT_SOURCE_DIR}/roads" "${PROJECT_SOURCE_DIR}/scenarios" "${PROJECT_SOURCE_DIR}/inputs")
 set(_csv_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csv")
-foreach(kind yaml csv)
+foreach(kind state record manifest summary)
+  set(_${kind}_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}")
+  set(_${kind}_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
+endforeach()
+set(_yaml_dict "${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict")
+set(_csv_dict "${CMAKE_CURRENT_SOURCE_DIR}/csv.dict")
+foreach(kind ${_kinds})
   add_test(NAME fuzz.${kind}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh" "$<TARGET_FILE:fuzz_${kind}>"
       "${IWDSIM_FUZZ_SECONDS}" "${CMAKE_CURRENT_BINARY_DIR}/run-${kind}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/${kind}.dict" ${_${kind}_seeds})
+      "${_${kind}_dict}" ${_${kind}_seeds})
   math(EXPR _timeout "${IWDSIM_FUZZ_SECONDS} + 120")
   set_tests_properties(fuzz.${kind} PROPERTIES TIMEOUT ${_timeout} RUN_SERIAL TRUE)
 endforeach()
