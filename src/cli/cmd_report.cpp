@@ -19,7 +19,8 @@ void register_report(CLI::App& app, int& status) {
                                  "Rebuild report.html from a run folder (summary.json, "
                                  "timeseries.csv, route.csv) or a campaign folder");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dir, "Run folder (of `iwdsim run`) or campaign folder (also a merged one)")
+  cmd->add_option("DIR", *dir,
+                  "Run folder (of `iwdsim run`) or campaign folder (also a merged one)")
       ->required();
   cmd->callback([dir, &status] {
     status = guarded([&] {
