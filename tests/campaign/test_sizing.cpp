@@ -359,8 +359,8 @@ TEST(Sizing, FolderNotWrittenByIwdsimSizeIsRefusedBeforeAnyJob) {
 }
 
 // The manifest of an -o folder as `iwdsim size` reads it (io::read_manifest): a fifo in its place
-// is refused unopened, naming it (it blocked the command until SIGKILL); a damaged one or one
-// whose command is not text is a folder iwdsim size did not write.
+// is refused unopened (it blocked the command until SIGKILL); a damaged one or one whose command
+// is not text is refused as damaged.
 TEST(Sizing, TheManifestOfTheOutputFolderIsReadAsInput) {
   const fs::path dir = test::scratch("sizing-manifest-as-input");
   const auto message_of = [](const fs::path& d) {
@@ -373,16 +373,15 @@ TEST(Sizing, TheManifestOfTheOutputFolderIsReadAsInput) {
   };
   fs::create_directories(dir / "fifo");
   ASSERT_EQ(::mkfifo((dir / "fifo" / "manifest.json").c_str(), 0644), 0);
-  EXPECT_NE(message_of(dir / "fifo")
-                .find((dir / "fifo" / "manifest.json").string() +
-                      ": found a fifo (named pipe), not a regular file"),
-            std::string::npos)
+  EXPECT_NE(
+      message_of(dir / "fifo").find("found a folder whose manifest.json is not a regular file"),
+      std::string::npos)
       << message_of(dir / "fifo");
   test::write_text(dir / "number" / "manifest.json",
                    R"({"format": "iwdsim-result", "command": 1})");
   test::write_text(dir / "broken" / "manifest.json", R"({"command": "size")");
   for (const char* name : {"number", "broken"})
-    EXPECT_NE(message_of(dir / name).find("a folder that iwdsim size did not write"),
+    EXPECT_NE(message_of(dir / name).find("found a folder whose manifest.json is damaged"),
               std::string::npos)
         << name << ": " << message_of(dir / name);
   test::write_text(dir / "size" / "manifest.json",
