@@ -243,18 +243,23 @@ std::string requirements_csv(const analysis::Results& r, const analysis::Config&
     if (w >= 60.0 && std::fmod(w, 60.0) == 0.0) return fmt::format("{}min", w / 60.0);
     return fmt::format("{}s", w);
   };
+  const auto g6 = [](double x) {  // six significant digits; empty when not finite
+    std::string t;
+    append_csv_number(t, x, 6);
+    return t;
+  };
   const auto rows = [&](const analysis::UnitResults& u) {
     const char* kind = u.is_axle ? "axle" : "motor";
-    s += fmt::format("{},{},peak,0,1,{:.6g},{:.6g},\n", u.name, kind, u.peak_torque_nm,
-                     u.peak_loss_w);
+    s += fmt::format("{},{},peak,0,1,{},{},\n", u.name, kind, g6(u.peak_torque_nm),
+                     g6(u.peak_loss_w));
     for (std::size_t w = 0; w < u.windows.size() && w < c.windows_s.size(); ++w) {
       const auto& f = u.windows[w];
-      s += fmt::format("{},{},{},{:g},{},{:.6g},{:.6g},{:.6g}\n", u.name, kind, label(f.window_s),
-                       f.window_s, f.full ? 1 : 0, f.max_rms_torque_nm, f.max_mean_loss_w,
-                       f.t_end_rms_s);
+      s += fmt::format("{},{},{},{:g},{},{},{},{}\n", u.name, kind, label(f.window_s), f.window_s,
+                       f.full ? 1 : 0, g6(f.max_rms_torque_nm), g6(f.max_mean_loss_w),
+                       g6(f.t_end_rms_s));
     }
-    s += fmt::format("{},{},run,{:.6g},1,{:.6g},{:.6g},{:.6g}\n", u.name, kind, r.duration_s,
-                     u.rms_torque_nm, u.mean_loss_w, r.duration_s);
+    s += fmt::format("{},{},run,{},1,{},{},{}\n", u.name, kind, g6(r.duration_s),
+                     g6(u.rms_torque_nm), g6(u.mean_loss_w), g6(r.duration_s));
   };
   for (const auto& u : r.motors) rows(u);
   for (const auto& u : r.axles) rows(u);

@@ -18,6 +18,14 @@ std::string csv_number(double x) {
   return std::isfinite(x) ? fmt::format("{}", x) : std::string();
 }
 
+void append_csv_number(std::string& line, double x, int digits) {
+  if (!std::isfinite(x)) return;
+  if (digits > 0)
+    fmt::format_to(std::back_inserter(line), "{:.{}g}", x, digits);
+  else
+    fmt::format_to(std::back_inserter(line), "{}", x);
+}
+
 nlohmann::json json_number(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
 }

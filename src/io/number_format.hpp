@@ -16,6 +16,11 @@ double significant(double x, int digits = 6);
 /// NaN and ±inf.
 std::string csv_number(double x);
 
+/// Appends a CSV cell to `line`: `digits` significant digits (as "{:.Ng}") or, with digits 0,
+/// the shortest round-trip text; nothing (an empty cell) for NaN and ±inf. For the writers of
+/// long files (timeseries.csv, requirements.csv), which keep their digits.
+void append_csv_number(std::string& line, double x, int digits = 0);
+
 /// A JSON number: the value, null for NaN and ±inf.
 nlohmann::json json_number(double x);
 nlohmann::ordered_json ordered_json_number(double x);

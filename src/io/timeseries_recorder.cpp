@@ -4,15 +4,25 @@
 #include <fmt/format.h>
 
 #include "core/units.hpp"
+#include "io/number_format.hpp"
 #include "sim/schema.hpp"
 
 namespace iwdsim::io {
 
 namespace {
 
+// Ten significant digits (io/number_format.hpp: an empty cell for a number that is not finite).
 void add(std::string& line, double x) {
   if (!line.empty()) line += ',';
-  fmt::format_to(std::back_inserter(line), "{:.10g}", x);
+  append_csv_number(line, x, 10);
+}
+
+// Shortest round-trip form, so that a replay reproduces the inputs bit for bit.
+void add_input(std::string& line, const core::DriverInput& in) {
+  for (double x : {in.motor_command, in.steer_wheel_rad, in.brake}) {
+    line += ',';
+    append_csv_number(line, x);
+  }
 }
 
 }  // namespace
@@ -47,9 +57,7 @@ void TimeseriesRecorder::write_row(const sim::FrameStart& f) {
                    y.yaw_rate_radps(), core::mps_to_kmh(y.speed_mps())})
     add(line_, x);
   const core::DriverInput& in = *f.input;
-  // Inputs in shortest round-trip form, so that a replay reproduces them bit for bit.
-  fmt::format_to(std::back_inserter(line_), ",{},{},{}", in.motor_command, in.steer_wheel_rad,
-                 in.brake);
+  add_input(line_, in);
   for (int i = 0; i < y.n_wheels(); ++i) {
     const auto& w = out.wheel[static_cast<std::size_t>(i)];
     for (double x :
@@ -93,8 +101,8 @@ InputsRecorder::InputsRecorder(const std::filesystem::path& file) : file_(file) 
 void InputsRecorder::on_frame_start(const sim::FrameStart& f) {
   line_.clear();
   add(line_, f.t_s);
-  fmt::format_to(std::back_inserter(line_), ",{},{},{}\n", f.input->motor_command,
-                 f.input->steer_wheel_rad, f.input->brake);
+  add_input(line_, *f.input);
+  line_ += '\n';
   file_.stream() << line_;
 }
 
