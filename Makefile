@@ -40,7 +40,7 @@ test: deps format-check
 	@echo "Fuzz targets of the loaders (docs/fuzzing.md): clang, libFuzzer, $(FUZZ_SECONDS) s each"
 	cmake --preset fuzz -DIWDSIM_FUZZ_SECONDS=$(FUZZ_SECONDS)
 	cmake --build --preset fuzz -j $(JOBS)
-	ctest --preset fuzz
+	ctest --preset fuzz -j $(JOBS)
 
 # The whole suite in a Debug build (no sanitizers), for a debugger: make test-debug
 test-debug: deps
