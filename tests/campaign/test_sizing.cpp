@@ -490,20 +490,9 @@ TEST(Sizing, MalformedPlansExitTwoWithTheirFileLineAndKey) {
 // handling map to measure.
 namespace {
 
-using Files = std::map<std::string, std::string>;  // name -> bytes
-
-Files files_of(const fs::path& dir) {
-  Files f;
-  if (!fs::is_directory(dir)) return f;
-  for (const auto& e : fs::directory_iterator(dir)) f[e.path().filename()] = test::read_text(e);
-  return f;
-}
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> n;
-  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename());
-  return n;
-}
+using test::Files;
+using test::files_of;
+using test::names_in;
 
 /// The plan (and its scenario) in a fresh scratch folder; `tolerance` makes another plan.
 fs::path fault_plan(const std::string& name, const std::string& tolerance = "0.05") {

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -75,6 +77,23 @@ inline int wait_iwdsim(pid_t pid) {
   int rc = 0;
   if (waitpid(pid, &rc, 0) != pid) return -2;
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// The files directly in `dir` by name, with their bytes (none when `dir` is not a folder).
+using Files = std::map<std::string, std::string>;
+inline Files files_of(const std::filesystem::path& dir) {
+  Files f;
+  if (!std::filesystem::is_directory(dir)) return f;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    f[e.path().filename()] = read_text(e);
+  return f;
+}
+
+/// The names of what stands directly in `dir`.
+inline std::set<std::string> names_in(const std::filesystem::path& dir) {
+  std::set<std::string> n;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) n.insert(e.path().filename());
+  return n;
 }
 
 }  // namespace iwdsim::test

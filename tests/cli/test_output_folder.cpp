@@ -32,20 +32,9 @@ std::string scenario_text(const std::string& rate_hz = "50") {
          rate_hz + " }\n";
 }
 
-using Files = std::map<std::string, std::string>;  // name -> bytes
-
-Files files_of(const fs::path& dir) {
-  Files f;
-  if (!fs::is_directory(dir)) return f;
-  for (const auto& e : fs::directory_iterator(dir)) f[e.path().filename()] = test::read_text(e);
-  return f;
-}
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> n;
-  for (const auto& e : fs::directory_iterator(dir)) n.insert(e.path().filename());
-  return n;
-}
+using test::Files;
+using test::files_of;
+using test::names_in;
 
 std::string run_args(const fs::path& d, const fs::path& out, const std::string& extra = "") {
   return "run '" + (d / "s.yaml").string() + "' -o '" + out.string() + "' " + extra;
