@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -19,6 +20,8 @@ struct MotorSample {
   double speed_radps = 0.0;   ///< rotor speed ω_m [rad/s] (= i_g · wheel speed)
   double loss_w = 0.0;        ///< P_loss, heat passed to the coolant [W], >= 0
   double elec_power_w = 0.0;  ///< P_el = T ω + P_loss [W], negative when the motor generates
+  double winding_c = std::numeric_limits<double>::quiet_NaN();  ///< winding [°C]; NaN: no model
+  double derate_factor = 1.0;  ///< thermal derating of the torque limit, in [0, 1]; 1: none
 };
 
 /// What the batch runner hands the analyser once per simulation frame, at full rate

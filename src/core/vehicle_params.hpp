@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/motor_ratings.hpp"
 #include "core/param_table.hpp"
 #include "core/units.hpp"
 
@@ -74,6 +75,7 @@ struct MotorDef {
   double regen_omega_eps_radps =
       1.0;  ///< smoothing of regenerative torque sign near standstill (wheel speed) [rad/s]
   MotorLossDef loss;
+  MotorRatings ratings;  ///< from a datasheet (docs/motors.md); empty curves otherwise
   bool operator==(const MotorDef&) const = default;
 };
 
