@@ -75,6 +75,33 @@ BatteryLimits battery_frame_limits(const BatteryDef& b, double soc, double frame
   return l;
 }
 
+double battery_torque_factor(const VehicleDef& v, const BatteryLimits& limits, int n_motors,
+                             const double* torque_nm, const double* omega_motor_radps) {
+  auto terminal_w = [&](double k) {
+    double p = v.battery.auxiliary_power_w;
+    for (int i = 0; i < n_motors; ++i)
+      p += motor_electrical_power_w(
+          k * torque_nm[i], omega_motor_radps[i],
+          motor_loss(v.motor, k * torque_nm[i], omega_motor_radps[i]).total_w);
+    return p;
+  };
+  const double p_full = terminal_w(1.0);
+  const double hi = limits.discharge_w, lo = -limits.charge_w;
+  if (!(p_full > hi || p_full < lo)) return 1.0;
+  // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the last
+  // k inside the limit.
+  const double target = p_full > hi ? hi : lo;
+  const bool over = p_full > hi;
+  double k_in = 0.0, k_out = 1.0;
+  if (over ? terminal_w(0.0) > hi : terminal_w(0.0) < lo) k_out = 0.0;
+  for (int it = 0; it < 50 && k_out > 0.0; ++it) {
+    const double k = 0.5 * (k_in + k_out);
+    const double p = terminal_w(k);
+    ((over ? p > target : p < target) ? k_out : k_in) = k;
+  }
+  return k_in;
+}
+
 double battery_idle_demand_w(const VehicleDef& v, const StateView& y) {
   double p = v.battery.auxiliary_power_w;
   for (std::size_t a = 0; a < v.axles.size(); ++a) {

@@ -46,6 +46,16 @@ struct BatteryLimits {
 /// the state of charge in [soc_min, 1] over the frame.
 BatteryLimits battery_frame_limits(const BatteryDef& b, double soc, double frame_s);
 
+/// The battery's factor k ∈ [0, 1] on every motor torque (docs/model.md §8, "Power limits"): 1
+/// when the terminal power P_t(k) = P_aux + Σ_i (k T_i ω_i + P_loss(k T_i, ω_i)) of the motor
+/// torques `torque_nm` [N·m] at rotor speeds `omega_motor_radps` [rad/s] (`n_motors` of each) is
+/// within [−limits.charge_w, limits.discharge_w] at k = 1; else the largest k that keeps it
+/// inside (bisection, 50 halvings; 0 when even k = 0 is outside). The one rule of the model's cut
+/// (vehicle_model.cpp battery_torque_limit) and of the drivers' brake blending
+/// (driver/regen_blend.hpp).
+double battery_torque_factor(const VehicleDef& v, const BatteryLimits& limits, int n_motors,
+                             const double* torque_nm, const double* omega_motor_radps);
+
 /// Terminal power the battery must give even when every motor torque is 0 [W]: the auxiliary
 /// load and the motors' losses at zero torque at the wheel speeds of `y` (the vehicle's
 /// battery power limits cannot scale them away).

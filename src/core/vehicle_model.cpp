@@ -125,47 +125,27 @@ int normal_loads(const VehicleModel& m, double cos_a, WheelWork& w) {
 }
 
 // Battery limit (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that
-// the terminal power, motors and auxiliary, stays within the discharge and charge limits.
+// the terminal power, motors and auxiliary, stays within the discharge and charge limits
+// (battery_torque_factor, the rule the drivers' brake blending uses too).
 void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const double* y,
                           const WheelWork& w, BatteryLimit& limit) {
   const VehicleDef& d = m.def();
-  const BatteryDef& b = d.battery;
   const int n = m.layout().n_wheels;
   const std::vector<WheelInfo>& wheel = m.wheels();
   std::array<double, kMaxWheels>& t_cmd = limit.t_cmd_nm;
-  std::array<double, kMaxWheels> w_motor{};
+  std::array<double, kMaxWheels> t_motor{}, w_motor{};  // per motor, in wheel order
+  int n_motors = 0;
   for (int i = 0; i < n; ++i)
     if (wheel[i].motor >= 0) {
       const double omega = y[m.layout().wheels + i];
       t_cmd[i] = motor_torque_nm(
           d.motor, d.gear.ratio,
           limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega);
-      w_motor[i] = d.gear.ratio * omega;
+      t_motor[n_motors] = t_cmd[i];
+      w_motor[n_motors++] = d.gear.ratio * omega;
     }
-  auto terminal_w = [&](double k) {
-    double p = b.auxiliary_power_w;
-    for (int i = 0; i < n; ++i)
-      if (wheel[i].motor >= 0)
-        p += motor_electrical_power_w(k * t_cmd[i], w_motor[i],
-                                      motor_loss(d.motor, k * t_cmd[i], w_motor[i]).total_w);
-    return p;
-  };
-  const double p_full = terminal_w(1.0);
-  const double hi = fi.battery_discharge_limit_w, lo = -fi.battery_charge_limit_w;
-  if (p_full > hi || p_full < lo) {
-    // Bisection on k (the terminal power is monotonic in k on either side): 50 halvings, the
-    // last k inside the limit.
-    const double target = p_full > hi ? hi : lo;
-    const bool over = p_full > hi;
-    double k_in = 0.0, k_out = 1.0;
-    if (over ? terminal_w(0.0) > hi : terminal_w(0.0) < lo) k_out = 0.0;
-    for (int it = 0; it < 50 && k_out > 0.0; ++it) {
-      const double k = 0.5 * (k_in + k_out);
-      const double p = terminal_w(k);
-      ((over ? p > target : p < target) ? k_out : k_in) = k;
-    }
-    limit.torque_scale = k_in;
-  }
+  const BatteryLimits limits{fi.battery_discharge_limit_w, fi.battery_charge_limit_w};
+  limit.torque_scale = battery_torque_factor(d, limits, n_motors, t_motor.data(), w_motor.data());
 }
 
 // Wheels and drive (docs/model.md §2, paper eq. (2)): motor torque through the slip limiter
