@@ -9,6 +9,7 @@
 #include "core/motor.hpp"
 #include "core/simulator.hpp"
 #include "core/units.hpp"
+#include "driver/regen_blend.hpp"
 
 namespace iwdsim::driver {
 
@@ -281,8 +282,11 @@ core::DriverInput AutoDriver::command(const core::Observation& obs) {
   k_last_per_m_ = out.steer_wheel_rad == next.in.steer_wheel_rad
                       ? next.k_ss_per_m
                       : handling_->curvature_for(out.steer_wheel_rad, v, here.mu);
+  // The feet are the driver's (delayed, rate-limited, predicted from); what the battery cannot
+  // take of the regeneration they ask goes to the friction brakes in this frame, without the
+  // driver's delay (docs/model.md §8).
   last_ = out;
-  return out;
+  return blend_regeneration(obs, out);
 }
 
 double AutoDriver::steer_command(const core::Observation& obs, double v, const GridPoint& here) {

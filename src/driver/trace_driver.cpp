@@ -8,6 +8,7 @@
 
 #include "core/motor.hpp"
 #include "core/units.hpp"
+#include "driver/regen_blend.hpp"
 
 namespace iwdsim::driver {
 
@@ -137,8 +138,10 @@ core::DriverInput TraceDriver::command(const core::Observation& obs) {
   if (!saturated)
     integral_mps2_ = std::clamp(integral_mps2_ + p_.integral_gain_per_s2 * e * dt,
                                 -p_.integral_limit_mps2, p_.integral_limit_mps2);
+  // The pedals are the driver's; what the battery cannot take of the regeneration they ask goes
+  // to the friction brakes in this frame (docs/model.md §8).
   last_ = cmd;
-  return cmd;
+  return blend_regeneration(obs, cmd);
 }
 
 }  // namespace iwdsim::driver

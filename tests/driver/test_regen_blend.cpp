@@ -1,0 +1,115 @@
+// Brake blending (docs/model.md §8, "Regeneration within what the battery accepts"): the
+// regeneration the drivers ask is kept within what the battery accepts, and the friction brakes
+// get the wheel torque it gave up. Against hand computation on the paper's 8x8 with a battery:
+// its loss formula (docs/model.md §2.3) makes the terminal power a quadratic in the motor torque,
+// solved here in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/driver.hpp"
+#include "core/simulator.hpp"
+#include "core/state_view.hpp"
+#include "core/vehicle_model.hpp"
+#include "driver/regen_blend.hpp"
+
+using namespace iwdsim;
+
+namespace {
+
+constexpr double kSpeed_mps = 10.0;
+
+core::VehicleDef eight_by_eight_with_battery(double soc, double charge_limit_w) {
+  core::VehicleDef v = core::paper_8x8();
+  v.battery.present = true;
+  v.battery.round_trip_efficiency = 0.95;
+  v.battery.auxiliary_power_w = 2000.0;
+  v.battery.soc_max = 0.98;
+  v.battery.soc_initial = soc;
+  v.battery.max_charge_power_w = charge_limit_w;
+  return v;
+}
+
+struct Blended {
+  core::DriverInput in;
+  double h_hand = 0.0, brake_hand = 0.0;  // what the hand computation expects
+};
+
+// The pedals blended for `foot` at 10 m/s, and the hand values: every motor regenerates at the
+// same speed ω (10 m/s, r_d 0.63 m, i_g 10: above the corner speed N_max/M_max = 62.5 rad/s, so
+// the envelope there is N_max/ω), torque T = h (N_max/ω) s(ω_w), s the smooth sign over 1 rad/s.
+// The electrical power of a motor at −x (x > 0) is −x ω (1 − k_p) + k_c x² + k_i ω^1.5 + k_w ω³
+// + P_0, so the terminal power 8 P_el + P_aux = −P_charge is a quadratic in x, whose smaller root
+// is the torque the battery accepts. The brakes get the wheel torque given up, 8 i_g (|T| − x)/η_g
+// (the wheels drive the motors), over their torque at full demand, 8 · 20 000 N·m · s(ω_w).
+Blended blend(const core::VehicleDef& v, double charge_w, const core::DriverInput& foot) {
+  const core::VehicleModel m(v, {});
+  std::vector<double> y = m.initial_state(kSpeed_mps);
+  const core::Observation obs{0.0,     0.01, 0,      core::StateView(y.data(), m.layout()),
+                              nullptr, &m,   nullptr};
+  Blended b;
+  b.in = driver::blend_regeneration(obs, foot);
+  const double w_wheel = kSpeed_mps / 0.63, w = 10.0 * w_wheel;
+  const double s = w_wheel / std::sqrt(w_wheel * w_wheel + 1.0);
+  const double limit = 62500.0 / w;
+  const double t_abs = -foot.motor_command * limit * s;
+  const double kc = 0.012, ki = 0.15, kw = 4.0e-6, p0 = 300.0, kp = 0.02;
+  const double c = ki * std::pow(w, 1.5) + kw * w * w * w + p0 + (2000.0 + charge_w) / 8.0;
+  const double bq = (1.0 - kp) * w;
+  const double x = (bq - std::sqrt(bq * bq - 4.0 * kc * c)) / (2.0 * kc);
+  b.h_hand = -x / (limit * s);
+  b.brake_hand = foot.brake + 8.0 * 10.0 * (t_abs - x) / 0.97 / (8.0 * 20000.0 * s);
+  return b;
+}
+
+TEST(RegenBlend, AtSocMaxTheMotorsRegenerateOnlyWhatTheAuxiliaryLoadAndTheirLossesTake) {
+  const core::VehicleDef v = eight_by_eight_with_battery(0.98, 160e3);
+  const core::DriverInput foot{-0.6, 0.01, 0.1};
+  const Blended b = blend(v, 0.0, foot);  // no charge accepted at soc_max
+  std::printf("at soc_max: h %.6f -> %.6f (hand %.6f), brake 0.1 -> %.6f (hand %.6f)\n",
+              foot.motor_command, b.in.motor_command, b.h_hand, b.in.brake, b.brake_hand);
+  EXPECT_NEAR(b.in.motor_command, b.h_hand, 1e-9 * std::fabs(b.h_hand));
+  EXPECT_LT(b.in.motor_command, 0.0);  // the auxiliary load and the losses still take some
+  EXPECT_GT(b.in.motor_command, -0.02);
+  EXPECT_NEAR(b.in.brake, b.brake_hand, 1e-9);
+  EXPECT_EQ(b.in.steer_wheel_rad, foot.steer_wheel_rad);
+}
+
+TEST(RegenBlend, WithAChargeLimitTheBatteryGetsThatLimitAndTheBrakesTheRest) {
+  const core::VehicleDef v = eight_by_eight_with_battery(0.5, 50e3);
+  const core::DriverInput foot{-0.6, 0.0, 0.1};  // 8 × 37.5 kW at the shafts
+  const Blended b = blend(v, 50e3, foot);
+  std::printf("50 kW: h %.6f -> %.6f (hand %.6f), brake 0.1 -> %.6f (hand %.6f)\n",
+              foot.motor_command, b.in.motor_command, b.h_hand, b.in.brake, b.brake_hand);
+  EXPECT_NEAR(b.in.motor_command, b.h_hand, 1e-9 * std::fabs(b.h_hand));
+  EXPECT_NEAR(b.in.brake, b.brake_hand, 1e-9);
+  // The model then cuts nothing: its factor at the blended h is 1, and the terminal power is the
+  // limit.
+  const core::VehicleModel m(v, {});
+  const core::ConstantRoute road({}, 1e6);
+  core::Simulator sim(m, road, {}, m.initial_state(kSpeed_mps));
+  sim.set_input(b.in);
+  core::Outputs out;
+  sim.evaluate(out);
+  EXPECT_NEAR(out.battery_power_w, -50e3, 1e-3);
+  EXPECT_GT(out.battery_torque_scale, 1.0 - 1e-9);
+}
+
+TEST(RegenBlend, LeavesThePedalsAloneWhereTheBatteryTakesEverythingOrThereIsNone) {
+  const core::DriverInput brake_soft{-0.05, 0.0, 0.0};  // 8 × 3.1 kW: within 160 kW
+  const core::DriverInput drive{0.7, 0.0, 0.0};
+  const core::VehicleDef with = eight_by_eight_with_battery(0.5, 160e3);
+  for (const core::DriverInput& foot : {brake_soft, drive}) {
+    const core::DriverInput out = blend(with, 160e3, foot).in;
+    EXPECT_EQ(out.motor_command, foot.motor_command);
+    EXPECT_EQ(out.brake, foot.brake);
+  }
+  // No battery: regeneration is not limited, the brakes are the driver's.
+  const core::DriverInput hard{-1.0, 0.0, 0.2};
+  const core::DriverInput out = blend(core::paper_8x8(), 0.0, hard).in;
+  EXPECT_EQ(out.motor_command, hard.motor_command);
+  EXPECT_EQ(out.brake, hard.brake);
+}
+
+}  // namespace
