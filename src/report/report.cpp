@@ -447,6 +447,11 @@ std::string battery_table(const json& s) {
      num(b, {"discharged_kwh"}, 4) + " / " + num(b, {"charged_kwh"}, 4));
   kv("battery loss / auxiliary load [kWh]",
      num(b, {"loss_kwh"}, 4) + " / " + num(b, {"auxiliary_kwh"}, 4));
+  // Where the braking went: regeneration is held within what the battery accepts, the friction
+  // brakes take the rest (docs/model.md §8).
+  kv("braking: regeneration at the motor shafts / friction brakes [kWh]",
+     num(s, {sk::kEnergy, "regen_kwh"}, 4) + " / " +
+         num(s, {sk::kEnergy, "balance", "friction_brake_kwh"}, 4));
   kv("capacity [kWh]", num(b, {"capacity_kwh"}, 1));
   kv("battery balance error [-]", fmt::format("{:.2e}", b.value("balance_error", 0.0)));
   h += "</table><p class=\"note\">Energy at the battery: capacity × fall of the state of charge "

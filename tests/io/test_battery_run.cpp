@@ -7,11 +7,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "../cli/cli_fixture.hpp"
 #include "io/batch.hpp"
+#include "io/csv.hpp"
+#include "io/diagnostics.hpp"
 #include "io/scenario.hpp"
 #include "report/report.hpp"
 
@@ -69,6 +73,112 @@ TEST(BatteryRun, BoltOnHwfetAgreesWithFastsim) {
               kwh_mi, 100 * (kwh_mi / 0.2068 - 1),
               j["drive_quality"]["time_outside_band_s"].get<double>());
   EXPECT_NEAR(kwh_mi, 0.2068, 0.03 * 0.2068);  // FASTSim's labHwyKwhPerMile, within 3 %
+}
+
+// The battery's columns of a timeseries.csv written at every frame start (output.rate_hz at the
+// frame rate): state of charge, terminal power [kW], the model's factor on the motor torques.
+struct BatteryRows {
+  std::vector<double> soc, power_kw, torque_scale;
+};
+
+BatteryRows battery_rows(const fs::path& csv) {
+  io::Diagnostics diag;
+  const io::CsvTable t = io::read_csv(csv, diag);
+  EXPECT_TRUE(diag.empty()) << diag.to_string();
+  const int c_soc = t.column("battery_soc"), c_p = t.column("battery_power_kw"),
+            c_k = t.column("battery_torque_scale");
+  EXPECT_GE(std::min({c_soc, c_p, c_k}), 0);
+  BatteryRows r;
+  for (const auto& row : t.rows) {
+    r.soc.push_back(row[static_cast<std::size_t>(c_soc)]);
+    r.power_kw.push_back(row[static_cast<std::size_t>(c_p)]);
+    r.torque_scale.push_back(row[static_cast<std::size_t>(c_k)]);
+  }
+  return r;
+}
+
+TEST(BatteryRun, RegenerationWithinAFiveKilowattChargeLimitKeepsTheBoltInsideTheBand) {
+  // docs/model.md §8, "Regeneration within what the battery accepts": the trace driver asks the
+  // motors no more regeneration than 5 kW at the terminal takes, with the auxiliary load and the
+  // losses counted, and the friction brakes the rest in the same frame. Planned from the motor
+  // envelope alone and cut by the model afterwards, the Bolt left the band for 9.8 s in 2
+  // excursions.
+  const auto j = run("trace-bolt-hwfet.yaml", "battery-bolt-hwfet-5kw",
+                     {{"vehicle.battery.max_charge_power_kw", "5"}, {"output.rate_hz", "100"}});
+  const fs::path hwfet_out =
+      fs::path(IWDSIM_BINARY_DIR) / "test-scratch" / "battery-bolt-hwfet-5kw" / "out";
+  const auto& q = j["drive_quality"];
+  const auto& e = j["energy"];
+  const double brake_kwh = e["balance"]["friction_brake_kwh"].get<double>();
+  std::printf(
+      "Bolt on HWFET, 5 kW charge limit: outside %g s in %d excursions, RMSSE %.3f km/h; "
+      "regeneration %.4f kWh, friction brakes %.4f kWh, charged %.4f kWh\n",
+      q["time_outside_band_s"].get<double>(), q["band_excursions"].get<int>(),
+      q["rmsse_kmh"].get<double>(), e["regen_kwh"].get<double>(), brake_kwh,
+      j["battery"]["charged_kwh"].get<double>());
+  EXPECT_EQ(q["time_outside_band_s"].get<double>(), 0.0);
+  EXPECT_EQ(q["band_excursions"].get<int>(), 0);
+  // What the brakes took is reported (with 160 kW they take 1.8e-7 kWh).
+  EXPECT_GT(brake_kwh, 0.05);
+  // The terminal power at every frame start, under the frame's input, is within the limit, and
+  // the model's factor is 1 there: the driver asked no more than the battery accepts.
+  const BatteryRows r = battery_rows(hwfet_out / "timeseries.csv");
+  EXPECT_EQ(r.soc.size(), 76501u);  // 76 500 frame starts of 10 ms, and the final state
+  double p_min = 0.0, k_min = 1.0;
+  for (std::size_t i = 0; i < r.soc.size(); ++i) {
+    p_min = std::min(p_min, r.power_kw[i]);
+    k_min = std::min(k_min, r.torque_scale[i]);
+  }
+  std::printf("lowest terminal power %.6f kW, lowest torque factor %.9f\n", p_min, k_min);
+  EXPECT_GE(p_min, -5.0 - 1e-9);
+  EXPECT_LT(p_min, -4.99);  // the limit is used
+  EXPECT_GE(k_min, 1.0 - 1e-9);
+  // The report says where the braking went.
+  const std::string html = report::build_report(hwfet_out);
+  EXPECT_NE(html.find("regeneration at the motor shafts / friction brakes [kWh]"),
+            std::string::npos);
+}
+
+TEST(BatteryRun, AtSocMaxTheBatteryTakesNoChargeAndTheFrictionBrakesStopTheBolt) {
+  // The Bolt at soc_max (its start) brakes from 72 km/h to rest at 2 m/s²: no charge is accepted
+  // at soc_max, so the motors regenerate only what the auxiliary load and their losses take, and
+  // the friction brakes give the deceleration. The state of charge then stays at soc_max within
+  // the frame's rounding: a frame that starts a hair below it may charge (docs/model.md §8).
+  const fs::path d = test::scratch("battery-bolt-soc-max");
+  std::ofstream(d / "trace.csv") << "t_s,speed_mps\n0,20\n10,0\n13,0\n";
+  std::ofstream(d / "s.yaml")
+      << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/bolt-2017.yaml\n"
+      << "route: { constant: { length_m: 1000, mu: 0.7, f: 0.0073, grade: 0 } }\n"
+      << "driver: { type: trace, file: trace.csv }\n"
+      << "initial: { speed_kmh: 72 }\n"
+      << "solver: { rtol: 1.0e-6, atol: 1.0e-8, frame_s: 0.01 }\n"
+      << "output: { rate_hz: 100 }\n";
+  io::run_batch(io::load_scenario(d / "s.yaml", {}), d / "out");
+  const auto j = nlohmann::json::parse(test::read_text(d / "out" / "summary.json"));
+  const auto& e = j["energy"];
+  const auto& b = j["battery"];
+  const double kinetic_kwh = -e["balance"]["kinetic_change_kwh"].get<double>();
+  const double brake_kwh = e["balance"]["friction_brake_kwh"].get<double>();
+  std::printf(
+      "Bolt braking at soc_max: outside %g s; kinetic energy %.5f kWh: friction brakes %.5f, "
+      "regeneration %.6f, charged %.3g kWh, auxiliary %.6f kWh; soc %.9f\n",
+      j["drive_quality"]["time_outside_band_s"].get<double>(), kinetic_kwh, brake_kwh,
+      e["regen_kwh"].get<double>(), b["charged_kwh"].get<double>(),
+      b["auxiliary_kwh"].get<double>(), b["soc_final"].get<double>());
+  // ½ (m + 4 J_w/r²) v²: body and wheels (rotor inertia 0), 1757.8 kg, 4 × 0.815 kg·m², 0.336 m.
+  const double m_eff = 1757.8 + 4.0 * 0.815 / (0.336 * 0.336);
+  EXPECT_NEAR(kinetic_kwh, 0.5 * m_eff * 400.0 / 3.6e6, 1e-3 * kinetic_kwh);
+  EXPECT_EQ(j["drive_quality"]["time_outside_band_s"].get<double>(), 0.0);
+  EXPECT_GT(brake_kwh, 0.9 * kinetic_kwh);  // drag and rolling take the rest
+  // What the motors regenerate, at an efficiency of at least 0.84 on the Bolt's map, goes to the
+  // auxiliary load (0.25 kW for 13 s) and to what the battery took.
+  EXPECT_LE(0.84 * e["regen_kwh"].get<double>(),
+            b["auxiliary_kwh"].get<double>() + b["charged_kwh"].get<double>());
+  EXPECT_LT(e["regen_kwh"].get<double>(), 0.01 * kinetic_kwh);
+  // Charge only in frames that start below soc_max, less than one frame at 160 kW (0.44 Wh).
+  EXPECT_LT(b["charged_kwh"].get<double>(), 160.0 * 0.01 / 3600.0);
+  const BatteryRows r = battery_rows(d / "out" / "timeseries.csv");
+  for (std::size_t i = 0; i < r.soc.size(); ++i) EXPECT_GE(r.torque_scale[i], 1.0 - 1e-9) << i;
 }
 
 TEST(BatteryRun, AnEmptyBatteryStopsTheRunAndSaysSo) {
