@@ -5,14 +5,23 @@
 // solved here in closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/driver.hpp"
 #include "core/simulator.hpp"
 #include "core/state_view.hpp"
+#include "core/units.hpp"
 #include "core/vehicle_model.hpp"
+#include "driver/auto_driver.hpp"
 #include "driver/regen_blend.hpp"
+#include "io/diagnostics.hpp"
+#include "io/road_file.hpp"
+#include "road/statistical_route.hpp"
+#include "sim/handling_maps.hpp"
+#include "sim/session.hpp"
 
 using namespace iwdsim;
 
@@ -113,3 +122,67 @@ TEST(RegenBlend, LeavesThePedalsAloneWhereTheBatteryTakesEverythingOrThereIsNone
 }
 
 }  // namespace
+
+namespace {
+
+struct AutoRun {
+  double max_over_plan_mps = -1e9, avg_kmh = 0.0, brake_kwh = 0.0, charged_kwh = 0.0;
+  double min_torque_scale = 1.0;  // the model's factor at the frame starts
+};
+
+// The average driver takes the paper's 8x8, with a battery that gives 600 kW and takes
+// `charge_limit_w`, 1500 m along
+// secondary-paved (seed 3): the speed at every frame start against the plan, the friction
+// brakes' and the battery's energy, and the model's factor under each frame's input.
+AutoRun auto_run(double charge_limit_w, sim::HandlingMaps& maps) {
+  io::Diagnostics diag;
+  const road::RoadDef def = io::load_road("secondary-paved", ".", diag);
+  EXPECT_TRUE(diag.empty()) << diag.to_string();
+  sim::Scenario sc;
+  sc.vehicle = eight_by_eight_with_battery(0.9, charge_limit_w);
+  sc.vehicle.battery.max_discharge_power_w = 600e3;
+  sc.route = road::make_statistical_route(def, 3, 1600.0);
+  sc.driver.type = sim::DriverKind::kAuto;
+  sc.driver.auto_params = driver::auto_driver_preset("average");
+  sc.stop.distance_m = 1500.0;
+  sc.stop.time_s = 3600.0;
+  sim::Session session(sc, maps);
+  const auto& drv = dynamic_cast<const driver::AutoDriver&>(session.driver());
+  AutoRun r;
+  const core::StateView start = session.state();
+  const double e_brake0 = start.energy_j(core::kEBrake),
+               e_charged0 = start.battery_j(core::kECharged);
+  while (!session.done()) {
+    const double v0 = session.state().speed_mps();
+    session.step();
+    r.max_over_plan_mps = std::max(r.max_over_plan_mps, v0 - drv.planned_speed_mps());
+  }
+  const core::StateView y = session.state();
+  r.brake_kwh = (y.energy_j(core::kEBrake) - e_brake0) / 3.6e6;
+  r.charged_kwh = (y.battery_j(core::kECharged) - e_charged0) / 3.6e6;
+  const sim::RunResult res = session.finish();
+  r.avg_kmh = core::mps_to_kmh(res.average_speed_mps());
+  return r;
+}
+
+}  // namespace
+
+TEST(RegenBlend, TheAutomaticDriverBrakesAsPlannedWhenTheBatteryTakesNoCharge) {
+  // A battery that takes no charge (a charge limit of 0, as at soc_max): the automatic driver's
+  // regeneration goes to the friction brakes, without its reaction delay, and it keeps below its
+  // plan as it does with a battery that takes every charge (StaysOnThePresetRoadsBelowItsPlan).
+  sim::HandlingMaps maps;
+  const AutoRun full = auto_run(0.0, maps), room = auto_run(160e3, maps);
+  std::printf(
+      "8x8 with a battery on secondary-paved: no charge taken %.2f km/h, max v - v_plan %.3f m/s, "
+      "brakes %.4f kWh, charged %.3g kWh; with room %.2f km/h, %.3f m/s, brakes %.4f kWh, charged "
+      "%.4f kWh\n",
+      full.avg_kmh, full.max_over_plan_mps, full.brake_kwh, full.charged_kwh, room.avg_kmh,
+      room.max_over_plan_mps, room.brake_kwh, room.charged_kwh);
+  EXPECT_LE(full.max_over_plan_mps, 0.0);
+  EXPECT_LE(room.max_over_plan_mps, 0.0);
+  EXPECT_NEAR(full.avg_kmh, room.avg_kmh, 0.01 * room.avg_kmh);
+  EXPECT_GT(room.charged_kwh, 0.05);
+  EXPECT_LT(full.charged_kwh, 1e-12);
+  EXPECT_GT(full.brake_kwh, room.brake_kwh + 0.5 * room.charged_kwh);
+}
