@@ -9,59 +9,17 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "analysis/prefix_ring.hpp"
 #include "core/motor.hpp"
 #include "core/units.hpp"
 
 namespace iwdsim::analysis {
 namespace {
 
-/// Rows of prefix sums (time, then one running integral per quantity), addressed by an absolute
-/// row number; rows older than the longest window are dropped, so memory is window-bounded.
-/// Rows live in fixed-size chunks held by shared ownership and never change once written, so a
-/// copy (a session snapshot) shares every chunk with the original; the one chunk still being
-/// filled is cloned by whichever copy writes into it next while the other holds it.
-class PrefixRing {
- public:
-  explicit PrefixRing(std::size_t stride) : stride_(stride) {}
-  void push(const std::vector<double>& row) {
-    const std::uint64_t abs = end();
-    const std::size_t in_chunk = static_cast<std::size_t>(abs % kChunkRows);
-    if (in_chunk == 0) {
-      chunks_.push_back(std::make_shared<std::vector<double>>(kChunkRows * stride_));
-    } else if (chunks_.back().use_count() > 1) {
-      chunks_.back() = std::make_shared<std::vector<double>>(*chunks_.back());
-    }
-    std::copy(row.begin(), row.end(),
-              chunks_.back()->begin() + static_cast<std::ptrdiff_t>(in_chunk * stride_));
-    ++size_;
-  }
-  /// Row with absolute number `abs` (first_ <= abs < first_ + size_).
-  const double* row(std::uint64_t abs) const {
-    const std::size_t c = static_cast<std::size_t>(abs / kChunkRows - first_chunk_);
-    return chunks_[c]->data() + static_cast<std::size_t>(abs % kChunkRows) * stride_;
-  }
-  void pop_front() {
-    --size_;
-    ++first_;
-    if (first_ / kChunkRows > first_chunk_) {  // the first chunk holds no live row any more
-      chunks_.pop_front();
-      ++first_chunk_;
-    }
-  }
-  std::uint64_t first() const { return first_; }
-  std::uint64_t end() const { return first_ + size_; }
-
- private:
-  static constexpr std::uint64_t kChunkRows = 1024;
-  std::size_t stride_;
-  std::deque<std::shared_ptr<std::vector<double>>> chunks_;  ///< chunk i: rows from
-                                                             ///< (first_chunk_ + i) · kChunkRows
-  std::uint64_t first_chunk_ = 0;
-  std::size_t size_ = 0;
-  std::uint64_t first_ = 0;
-};
+using detail::PrefixRing;
 
 /// Per-window state: where its start falls in the ring, and the maxima found so far.
 struct WindowState {
@@ -110,6 +68,7 @@ Config make_config(const core::VehicleDef& vehicle, double ambient_c, double tar
                          vehicle.cooling.coolant_density_kgpm3 * vehicle.cooling.coolant_cp_jpkgk;
   c.ambient_c = ambient_c;
   c.target_outlet_c = target_outlet_c;
+  c.winding_limit_c = vehicle.cooling.winding_limit_c;
   return c;
 }
 
@@ -154,6 +113,7 @@ struct DutyAnalyzer::Impl {
   std::vector<Bucket> buckets;
   Bucket open;
   int frames_per_bucket = 1;
+  std::optional<DutyVerdict> verdict;  // a motor with ratings only (docs/motors.md)
 
   explicit Impl(const Config& c) : cfg(c) {
     if (cfg.wheel_names.empty()) throw std::invalid_argument("DutyAnalyzer: no wheel names");
@@ -201,6 +161,8 @@ struct DutyAnalyzer::Impl {
     cool.max_t1_c = cool.max_t3_c = cool.max_t4_c = -std::numeric_limits<double>::infinity();
     const int cap = std::max(16, cfg.running_average_points);
     buckets.reserve(static_cast<std::size_t>(cap));
+    if (has_ratings(cfg.motor.ratings))
+      verdict.emplace(cfg.motor.ratings, cfg.wheel_names, cfg.winding_limit_c, cfg.ambient_c);
   }
 
   void add_to_histogram(Histogram& h, double w_abs, double t_signed, double dt,
@@ -253,6 +215,7 @@ struct DutyAnalyzer::Impl {
     add_cooling(f, dt);
     add_windows(f, dt);
     add_running_average(f);
+    if (verdict) verdict->add(f, dt);
   }
 
   // Checks the frame against the last and advances the timeline; returns the frame's weight,
@@ -497,6 +460,7 @@ struct DutyAnalyzer::Impl {
     }
     ra.settled = ra.settled_distance_m >= 0.0 && ra.settled_distance_m <= 0.75 * distance;
     res.running_average = std::move(ra);
+    if (verdict) res.verdict = verdict->finish();
     return res;
   }
 

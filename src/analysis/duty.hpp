@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/duty_verdict.hpp"
 #include "core/vehicle_params.hpp"
 
 namespace iwdsim::analysis {
@@ -56,6 +57,7 @@ struct Config {
   int hist_speed_bins = 40;           ///< histogram bins over |ω_m| ∈ [0, ω_max]
   int hist_torque_bins = 40;          ///< histogram bins over T ∈ [−M_max, M_max]
   int running_average_points = 2048;  ///< bounded history of the running average (>= 16)
+  double winding_limit_c = 155.0;     ///< the duty verdict's winding limit [°C]
 };
 
 /// Config from a vehicle definition: motor, gear, cooling ṁ·c, names of the driven wheels
@@ -158,6 +160,7 @@ struct Results {
   RunningAverage running_average;
   CoolingResults cooling;
   double elec_net_j = 0.0;  ///< Σ motors ∫ P_el dt [J]
+  VerdictResults verdict;   ///< against the motor's ratings; inactive without ratings
 };
 
 /// Streaming analyser: memory is bounded by the longest window (one prefix-sum ring per

@@ -12,6 +12,8 @@
 #include <system_error>
 
 #include "core/units.hpp"
+#include "io/verdict_output.hpp"
+#include "sim/schema.hpp"
 
 namespace iwdsim::io {
 
@@ -235,6 +237,8 @@ void add_analysis(json& summary, const analysis::Results& r, const analysis::Con
   req["radiator_eps_cmin_wpk"] = maybe(k.required_eps_cmin_wpk);
   req["note"] = "max over motors; windows are S2-style short-term ratings (docs/report.md)";
   summary["requirements"] = std::move(req);
+  if (r.verdict.active)
+    summary[sim::schema::summary::kVerdict] = verdict_json(r, c);  // a motor with ratings only
 }
 
 std::string requirements_csv(const analysis::Results& r, const analysis::Config& c) {

@@ -98,6 +98,8 @@ inline constexpr const char* kWarnings = "warnings";
 inline constexpr const char* kDriveQuality = "drive_quality";
 /// The battery (docs/model.md §8); only for a vehicle with one.
 inline constexpr const char* kBattery = "battery";
+/// The duty verdict against the motor's ratings (docs/motors.md); only for a motor with ratings.
+inline constexpr const char* kVerdict = "verdict";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

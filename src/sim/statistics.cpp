@@ -79,6 +79,8 @@ void RunStatistics::add(const FrameEnd& f) {
     sample_.motors[static_cast<std::size_t>(k)] = {
         w.motor_torque_nm, w.motor_speed_radps, w.motor_loss_w,
         w.motor_torque_nm * w.motor_speed_radps + w.motor_loss_w};
+    if (y.has_windings())  // the winding node of docs/model.md §4.2, for the duty verdict
+      sample_.motors[static_cast<std::size_t>(k)].winding_c = iwdsim::core::k_to_c(y.winding_k(k));
   }
   if (y.has_cooling()) sample_.q_rad_w = f.outputs->q_rad_w;
   duty_.add(sample_);
