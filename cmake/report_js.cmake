@@ -16,12 +16,13 @@ set(_gen "${PROJECT_BINARY_DIR}/generated/report_assets.cpp")
 set(_app_js "${PROJECT_SOURCE_DIR}/src/report/report.js")
 set(_app_css "${PROJECT_SOURCE_DIR}/src/report/report.css")
 set(_campaign_js "${PROJECT_SOURCE_DIR}/src/report/campaign_report.js")
+set(_verdict_js "${PROJECT_SOURCE_DIR}/src/report/report_verdict.js")
 add_custom_command(OUTPUT "${_gen}"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${PROJECT_BINARY_DIR}/generated"
   COMMAND node "${PROJECT_SOURCE_DIR}/scripts/embed-assets.cjs" "${_gen}"
           "echarts_js=${_echarts}" "report_js=${_app_js}" "report_css=${_app_css}"
-          "campaign_report_js=${_campaign_js}"
-  DEPENDS "${_echarts}" "${_app_js}" "${_app_css}" "${_campaign_js}"
+          "campaign_report_js=${_campaign_js}" "report_verdict_js=${_verdict_js}"
+  DEPENDS "${_echarts}" "${_app_js}" "${_app_css}" "${_campaign_js}" "${_verdict_js}"
           "${PROJECT_SOURCE_DIR}/scripts/embed-assets.cjs"
   COMMENT "Embedding report assets" VERBATIM)
 target_sources(iwdsim_report PRIVATE "${_gen}")

@@ -269,7 +269,7 @@ VerdictResults DutyVerdict::finish() const {
   if (thermal) {
     dc.value = derated_s_;
     dc.meets = derated_s_ == 0.0;
-    dc.margin_pct = run_s > 0.0 ? -100.0 * derated_s_ / run_s : 0.0;
+    dc.margin_pct = run_s > 0.0 && derated_s_ > 0.0 ? -100.0 * derated_s_ / run_s : 0.0;
     dc.t_s = derated_first_t_s_;
   }
   v.criteria.push_back(dc);

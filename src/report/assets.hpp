@@ -11,5 +11,6 @@ std::string_view echarts_js();          ///< echarts/dist/echarts.min.js
 std::string_view report_js();           ///< src/report/report.js
 std::string_view report_css();          ///< src/report/report.css
 std::string_view campaign_report_js();  ///< src/report/campaign_report.js
+std::string_view report_verdict_js();   ///< src/report/report_verdict.js (runs with a verdict)
 
 }  // namespace iwdsim::report::assets

@@ -485,6 +485,64 @@ std::string drive_quality_table(const json& s) {
   return h;
 }
 
+/// What a verdict criterion is held against, for the table (docs/motors.md).
+std::string criterion_label(const std::string& key, const json& c) {
+  if (key == "peak_torque") return "peak torque |T| / T<sub>peak</sub>(ω), worst operating point";
+  if (key == "peak_power") return "peak power |T ω| / the peak curve's largest power";
+  if (key == "s1_rms") return "RMS over the run of T / T<sub>S1</sub>(ω) (continuous, S1)";
+  if (key == "winding_temperature") return "peak winding temperature [°C] / limit";
+  if (key == "derating") return "time derated [s]";
+  const bool s2 = c.value("kind", std::string()) == "s2";
+  return fmt::format("worst {:g} s window: RMS of T / T<sub>{}</sub>(ω) ({})",
+                     c.value("duration_s", 0.0), s2 ? "S2" : "peak",
+                     s2 ? "IEC 60034-1 S2, from cold" : "manufacturer's peak rating");
+}
+
+/// The duty verdict (summary.json verdict; docs/motors.md "The duty verdict"): "" without.
+std::string verdict_table(const json& s) {
+  if (!s.contains(sk::kVerdict)) return "";
+  const json& v = s[sk::kVerdict];
+  const json& crit = v["criteria"];
+  std::string h = "<h3>Duty verdict against the motor's ratings: " +
+                  std::string(v.value("meets", false) ? "meets" : "fails") +
+                  "</h3><table id=\"table-verdict\"><tr><th>criterion</th><th>value</th>"
+                  "<th>limit</th><th>verdict</th><th>margin [%]</th><th>where</th></tr>";
+  for (const auto& key_j : v["order"]) {
+    const std::string key = key_j.get<std::string>();
+    const json& c = crit[key];
+    h += "<tr><td>" + criterion_label(key, c) + "</td>";
+    if (!c.value("judged", false)) {
+      h += "<td>–</td><td>–</td><td>not judged</td><td>–</td><td>" +
+           esc(c.value("why", std::string())) + "</td></tr>";
+      continue;
+    }
+    const bool temp = key == "winding_temperature", time = key == "derating";
+    const int dec = temp || time ? 1 : 3;
+    const bool meets = c.value("meets", false);
+    h += "<td>" + num(c, {"value"}, dec) + "</td><td>" + num(c, {"limit"}, dec) + "</td>";
+    h += meets ? "<td style=\"color:#1a7f37\">meets</td>" : "<td style=\"color:#c00\">fails</td>";
+    h += "<td>" + num(c, {"margin_pct"}, 1) + "</td><td>";
+    std::string where;
+    if (c.contains("motor") && !c["motor"].get<std::string>().empty())
+      where = "motor " + esc(c["motor"].get<std::string>()) + ", ";
+    if (c.contains("speed_rpm"))
+      where += num(c, {"speed_rpm"}, 0) + " rpm, " + num(c, {"torque_nm"}, 0) + " N·m, ";
+    const char* when = c.contains("duration_s") ? "window ending at t = "
+                       : time                   ? "first at t = "
+                                                : "t = ";
+    if (!time || c.value("value", 0.0) > 0.0) where += when + num(c, {"t_s"}, 2) + " s";
+    if (c.contains("full") && !c["full"].get<bool>()) where += " (run shorter: whole-run figure)";
+    h += where + "</td></tr>";
+  }
+  h += "</table><p class=\"note\">Ratios of the duty to the datasheet curves at the speed the "
+       "motor ran, at the data voltage " +
+       num(v, {"ratings", "data_voltage_v"}, 0) +
+       " V; margin > 0 meets by, < 0 fails by; the winding margin is of the rise from ambient "
+       "to the limit; a window is moving, so a short-time rating from cold (S2) is read "
+       "conservatively (docs/motors.md, \"The duty verdict\").</p>";
+  return h;
+}
+
 }  // namespace
 
 namespace {
@@ -527,10 +585,18 @@ std::string build_html(const std::filesystem::path& run_dir, const json& summary
       "zoom.</p>");
   fig("rotor", "Rotor speeds", "paper Figure 9");
   fig("coolant", "Coolant temperatures of the loop nodes", "paper Figure 10");
+  const bool verdict = summary.contains(sk::kVerdict);
+  std::string heat_note;
+  if (verdict)  // a motor with ratings: its curves and, with a loss map, efficiency contours
+    heat_note = summary[sk::kVerdict].value("efficiency_map", json()).is_null()
+                    ? "<p class=\"note\">With the datasheet's peak, S1 and short-time curves; "
+                      "no efficiency contours: the motor has no loss map.</p>"
+                    : "<p class=\"note\">With the datasheet's peak, S1 and short-time curves "
+                      "over the motor's efficiency contours (from its loss map).</p>";
   fig("heatmap", "Operating points over the torque envelope (time per cell)", "eq. (2)",
-      "<label>motor <select id=\"heatmap-unit\"></select></label>");
-  html +=
-      "<section id=\"tables\"><h2>Requirements</h2>" + tables(summary) + "</section>\n</main>\n";
+      "<label>motor <select id=\"heatmap-unit\"></select></label>" + heat_note);
+  html += "<section id=\"tables\"><h2>Requirements</h2>" + verdict_table(summary) +
+          tables(summary) + "</section>\n</main>\n";
   // Text that is not UTF-8 (a foreign CSV header) is replaced, not thrown about.
   html += "<script type=\"application/json\" id=\"iwdsim-data\">" +
           script_safe(data.dump(-1, ' ', false, json::error_handler_t::replace)) + "</script>\n";
@@ -538,6 +604,10 @@ std::string build_html(const std::filesystem::path& run_dir, const json& summary
   html += assets::echarts_js();
   html += "</script>\n<script>";
   html += assets::report_js();
+  if (verdict) {
+    html += "</script>\n<script>";
+    html += assets::report_verdict_js();
+  }
   html += "</script>\n</body></html>\n";
   return html;
 }

@@ -14,6 +14,7 @@
 
 #include "../cli/cli_fixture.hpp"
 #include "analysis/duty.hpp"
+#include "core/motor_loss.hpp"
 #include "core/units.hpp"
 #include "io/batch.hpp"
 #include "io/csv.hpp"
@@ -57,6 +58,13 @@ TEST(VerdictRun, PaperEightByEightOpenLoopAgainstItsTimeseries) {
   m.ratings.short_time = {{core::ShortTimeKind::kPeakSeconds, 10.0, {st_w, st_t}}};
   m.ratings.data_voltage_v = 600.0;
   s.vehicle.cooling.winding_model = true;
+  // The paper's loss formula tabulated as a loss map (for the report's efficiency contours).
+  const core::MotorDef formula = m;
+  for (int i = 0; i <= 10; ++i) m.loss.map_torque_nm.push_back(100.0 * i);
+  for (int i = 0; i <= 10; ++i) m.loss.map_speed_radps.push_back(m.max_speed_radps * i / 10.0);
+  for (double t : m.loss.map_torque_nm)
+    for (double w : m.loss.map_speed_radps)
+      m.loss.map_loss_w.push_back(core::motor_loss(formula, t, w).total_w);
   io::run_batch(s, d / "out");
 
   const auto j = nlohmann::json::parse(test::read_text(d / "out" / "summary.json"));
@@ -121,7 +129,19 @@ TEST(VerdictRun, PaperEightByEightOpenLoopAgainstItsTimeseries) {
   EXPECT_EQ(v["s1_rms"]["meets"].get<bool>(), s1 <= 1.0);
   EXPECT_NEAR(v["s1_rms"]["margin_pct"].get<double>(), 100.0 * (1.0 - s1), 0.01);
   EXPECT_TRUE(v["derating"]["judged"].get<bool>());
-  EXPECT_EQ(j["verdict"]["efficiency_map"], nullptr);  // the paper motor has no loss map
+  // Efficiency from the loss map at 2000 rpm and 500 N·m motoring: P / (P + loss) by the
+  // formula's terms (docs/model.md §2.3), the map bilinear between its points.
+  const auto& em = j["verdict"]["efficiency_map"];
+  ASSERT_FALSE(em.is_null());
+  double eta_max = 0.0;
+  for (const auto& row : em["efficiency"])
+    for (const auto& e : row)
+      if (!e.is_null()) {
+        EXPECT_GT(e.get<double>(), 0.0);
+        EXPECT_LE(e.get<double>(), 1.0);
+        eta_max = std::max(eta_max, e.get<double>());
+      }
+  EXPECT_GT(eta_max, 0.9);
 }
 
 }  // namespace
