@@ -44,6 +44,24 @@ MotorLoss motor_loss(const MotorDef& m, double torque_nm, double omega_radps) {
     out.copper_w = std::min(out.copper_w, out.total_w);
     return out;
   }
+  if (!d.grid_loss_w.empty()) {
+    // Rows: speed >= 0; a negative speed turns the torque's sign with it (same quadrant).
+    const double ts = omega_radps < 0.0 ? -torque_nm : torque_nm;
+    std::size_t i = 0, j = 0;
+    double ws = 0.0, wt = 0.0;
+    bracket(d.grid_speed_radps, w, i, ws);
+    bracket(d.grid_torque_nm, ts, j, wt);
+    const std::size_t nt = d.grid_torque_nm.size();
+    auto lerp2 = [&](const std::vector<double>& g) {
+      const double* r0 = &g[i * nt + j];
+      const double* r1 = r0 + nt;
+      return (1 - ws) * ((1 - wt) * r0[0] + wt * r0[1]) + ws * ((1 - wt) * r1[0] + wt * r1[1]);
+    };
+    out.total_w = lerp2(d.grid_loss_w);
+    if (!d.grid_copper_w.empty()) out.copper_w = lerp2(d.grid_copper_w);
+    out.copper_w = std::min(out.copper_w, out.total_w);
+    return out;
+  }
   if (!d.efficiency.empty()) {
     const double p_mech = torque_nm * omega_radps;
     const double p_abs = std::fabs(p_mech);
@@ -59,6 +77,42 @@ MotorLoss motor_loss(const MotorDef& m, double torque_nm, double omega_radps) {
   out.total_w = out.copper_w + d.k_i * w * std::sqrt(w) + d.k_w * w * w * w + activity * d.p0_w +
                 d.k_p * t * w;
   return out;
+}
+
+void efficiency_grid_to_losses(const std::vector<double>& speed_radps,
+                               std::vector<double>& torque_nm, std::vector<double>& cells,
+                               std::vector<double>& copper) {
+  const std::size_t ns = speed_radps.size(), nt = torque_nm.size();
+  std::vector<double> loss(ns * nt, 0.0);
+  for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t j = 0; j < nt; ++j) {
+      const double p = std::fabs(torque_nm[j] * speed_radps[i]), eta = cells[i * nt + j];
+      loss[i * nt + j] = torque_nm[j] > 0.0 ? p * (1.0 / eta - 1.0) : p * (1.0 - eta);
+    }
+  // Output column k reads input column src[k]; the copper cells always their own column.
+  std::vector<std::size_t> src, own;
+  std::vector<double> axis;
+  for (std::size_t j = 0; j < nt; ++j) {
+    if (torque_nm[j] != 0.0 || nt < 2) {
+      src.push_back(j), own.push_back(j), axis.push_back(torque_nm[j]);
+      continue;
+    }
+    if (j > 0) src.push_back(j - 1), own.push_back(j), axis.push_back(0.0);
+    if (j + 1 < nt) src.push_back(j + 1), own.push_back(j), axis.push_back(0.0);
+  }
+  const std::size_t nk = axis.size();
+  std::vector<double> out(ns * nk), cu(copper.empty() ? 0 : ns * nk);
+  for (std::size_t i = 0; i < ns; ++i) {
+    // A 0 rpm row (the first, speeds increasing) reads the next: the lowest nonzero speed.
+    const std::size_t r = speed_radps[i] == 0.0 && i + 1 < ns ? i + 1 : i;
+    for (std::size_t k = 0; k < nk; ++k) {
+      out[i * nk + k] = loss[r * nt + src[k]];
+      if (!cu.empty()) cu[i * nk + k] = copper[i * nt + own[k]];
+    }
+  }
+  torque_nm = axis;
+  cells = std::move(out);
+  copper = std::move(cu);
 }
 
 }  // namespace iwdsim::core

@@ -124,10 +124,22 @@ int normal_loads(const VehicleModel& m, double cos_a, WheelWork& w) {
                             w.normal_n.data());
 }
 
+// The bus voltage over the data voltage of a datasheet motor's curves (docs/motors.md,
+// "Voltage"): with an internal-resistance battery, its open-circuit voltage at the state of
+// charge (the terminal voltage at no load) over data_voltage_v; 1 otherwise (no battery, a
+// round-trip battery, which has no voltage, or a motor described by parameters).
+double bus_voltage_ratio(const VehicleModel& m, const double* y) {
+  const VehicleDef& d = m.def();
+  if (!has_datasheet_envelope(d.motor) || m.layout().battery < 0 ||
+      d.battery.loss_model != BatteryDef::LossModel::kInternalResistance)
+    return 1.0;
+  return battery_ocv_v(d.battery, y[m.layout().battery + kSoc]) / d.motor.ratings.data_voltage_v;
+}
+
 // Battery limit (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that
 // the terminal power, motors and auxiliary, stays within the discharge and charge limits.
 void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const double* y,
-                          const WheelWork& w, BatteryLimit& limit) {
+                          const WheelWork& w, double v_ratio, BatteryLimit& limit) {
   const VehicleDef& d = m.def();
   const BatteryDef& b = d.battery;
   const int n = m.layout().n_wheels;
@@ -139,7 +151,7 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
       const double omega = y[m.layout().wheels + i];
       t_cmd[i] = motor_torque_nm(
           d.motor, d.gear.ratio,
-          limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega);
+          limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega, v_ratio);
       w_motor[i] = d.gear.ratio * omega;
     }
   auto terminal_w = [&](double k) {
@@ -173,7 +185,8 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
 // friction brakes, and the patch's turning moment (§3.4); ω̇ of every wheel, the forces and
 // moment on the body, and the powers of the drive.
 void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double* y, WheelWork& w,
-                      const BatteryLimit& limit, WheelSums& sums, double* ydot, Outputs* out) {
+                      const BatteryLimit& limit, double v_ratio, WheelSums& sums, double* ydot,
+                      Outputs* out) {
   const VehicleDef& d = m.def();
   const TyreDef& tyre = d.tyre;
   const StateLayout& layout = m.layout();
@@ -193,7 +206,7 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
         t_motor =
             limit.torque_scale != 1.0 ? limit.t_cmd_nm[i] * limit.torque_scale : limit.t_cmd_nm[i];
       } else {
-        t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
+        t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega, v_ratio);
       }
       t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
       const double w_m = d.gear.ratio * omega;
@@ -487,12 +500,13 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const double sin_a = road_cg.grade * cos_a;
 
   WheelWork w;
-  tyre_forces(*this, fi, y, w);                      // docs/model.md §3.1–§3.2
-  const int lifted = normal_loads(*this, cos_a, w);  // §1.1
+  tyre_forces(*this, fi, y, w);                        // docs/model.md §3.1–§3.2
+  const int lifted = normal_loads(*this, cos_a, w);    // §1.1
+  const double v_ratio = bus_voltage_ratio(*this, y);  // docs/motors.md "Voltage"
   BatteryLimit limit;
-  if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, limit);  // §8
+  if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, v_ratio, limit);  // §8
   WheelSums sums;
-  wheels_and_drive(*this, fi, y, w, limit, sums, ydot, out);                   // §2, §3.3–§3.4
+  wheels_and_drive(*this, fi, y, w, limit, v_ratio, sums, ydot, out);          // §2, §3.3–§3.4
   const BodyAcceleration body_acc = body_motion(*this, sums, sin_a, y, ydot);  // §1
   arc_length(fi, y, ydot);                                                     // §1
   const double q_rad =

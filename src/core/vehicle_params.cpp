@@ -482,8 +482,23 @@ void check_steering(const VehicleDef& v, const AxleKinds& k, std::vector<ParamPr
   }
 }
 
-// The motor's envelope (docs/model.md §2.1): the top speed above the corner speed.
+// The motor's envelope (docs/model.md §2.1): the top speed above the corner speed; a datasheet
+// motor's (docs/motors.md): both peak curves, from 0 to its top speed, and the data voltage.
 void check_motor_envelope(const MotorDef& m, std::vector<ParamProblem>& p) {
+  const MotorRatings& r = m.ratings;
+  if (!r.peak_motoring.empty() || !r.peak_generating.empty()) {
+    for (const TorqueCurve* c : {&r.peak_motoring, &r.peak_generating})
+      if (c->speed_radps.size() < 2 || c->speed_radps.size() != c->torque_nm.size() ||
+          c->speed_radps.front() != 0.0 || c->speed_radps.back() != m.max_speed_radps)
+        p.push_back(
+            {"motor.datasheet.peak_torque",
+             count(c->speed_radps.size(), "speed") + " for " + count(c->torque_nm.size(), "torque"),
+             ">= 2 points of both peak curves, from 0 to the top speed"});
+    if (!(r.data_voltage_v > 0.0))
+      p.push_back(
+          {"motor.datasheet.data_voltage_v", format_number(r.data_voltage_v), "a number > 0"});
+    return;
+  }
   if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm)) {
     const std::string corner = format_number(radps_to_rpm(m.max_power_w / m.max_torque_nm));
     p.push_back({"motor.max_speed_rpm",
@@ -526,6 +541,21 @@ void check_loss_maps(const MotorLossDef& lm, std::vector<ParamProblem>& p) {
     if (!lm.map_loss_w.empty())
       p.push_back({"motor.loss.efficiency_map", "both a loss map and an efficiency map",
                    "one of motor.loss.map and motor.loss.efficiency_map"});
+  }
+  if (!lm.grid_loss_w.empty() || !lm.grid_speed_radps.empty() || !lm.grid_torque_nm.empty()) {
+    const std::size_t cells = lm.grid_speed_radps.size() * lm.grid_torque_nm.size();
+    if (lm.grid_speed_radps.size() < 2 || lm.grid_torque_nm.size() < 2 ||
+        lm.grid_loss_w.size() != cells ||
+        (!lm.grid_copper_w.empty() && lm.grid_copper_w.size() != cells))
+      p.push_back({"motor.datasheet.map",
+                   count(lm.grid_loss_w.size(), "loss") + " for " +
+                       count(lm.grid_speed_radps.size(), "speed") + " and " +
+                       count(lm.grid_torque_nm.size(), "torque"),
+                   ">= 2 speeds, >= 2 torques and one loss per (speed, torque)"});
+    check_increasing(lm.grid_speed_radps, "motor.datasheet.map.speed_rpm", p);
+    if (!lm.map_loss_w.empty() || !lm.efficiency.empty())
+      p.push_back({"motor.loss", "a datasheet map and a loss map or efficiency curve",
+                   "the datasheet's map alone"});
   }
 }
 

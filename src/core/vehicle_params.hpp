@@ -62,6 +62,24 @@ struct MotorLossDef {
   /// ends. Used instead of the formula when non-empty (not together with a loss map).
   std::vector<double> efficiency_power_fraction;  ///< increasing, from 0, in [0, 1]
   std::vector<double> efficiency;                 ///< η at each fraction, (0, 1]
+  /// Optional loss grid of a datasheet (docs/motors.md, "The map"): losses [W] over rotor speed
+  /// (>= 0, rows) × signed shaft torque (columns; motoring where T·ω > 0), row-major
+  /// [speed][torque]; bilinear, clamped at the edges; a negative speed is read as (−T, −ω). An
+  /// efficiency map is turned into these losses once, at load, with its stall rule applied (the
+  /// zero-torque column may then stand twice, once for each sign). Exclusive with the map above
+  /// and the efficiency curve; set only by the datasheet reader, never a vehicle-file key.
+  std::vector<double> grid_speed_radps;  ///< increasing, first >= 0
+  std::vector<double> grid_torque_nm;    ///< non-decreasing; a value at most twice (0 only)
+  std::vector<double> grid_loss_w;       ///< [speed][torque], >= 0
+  /// Copper share of the grid's losses at copper_reference_c [W], same shape; empty: k_c T².
+  std::vector<double> grid_copper_w;
+  bool grid_includes_inverter = false;  ///< the grid holds motor + inverter losses (combined map)
+  /// Temperature at which the copper share (k_c T², or grid_copper_w) holds [°C].
+  double copper_reference_c = 20.0;
+  /// The datasheet's phase resistance [Ω] and torque constant [N·m/A] (RMS phase current), 0 when
+  /// not given; with both, k_c = 3 R / k_t² (P_cu = 3 R (T/k_t)²).
+  double phase_resistance_ohm = 0.0;
+  double torque_constant_nmpa = 0.0;
   bool operator==(const MotorLossDef&) const = default;
 };
 

@@ -468,7 +468,7 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     s.resolved = YAML::Dump(doc.root) + "\n--- # vehicle\n" + YAML::Dump(vdoc.file.root) + "\n";
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
-    if (v.valid()) s.vehicle = read_vehicle(v);
+    if (v.valid()) s.vehicle = read_vehicle(v, vdoc.file.dir);
   }
   // A trace run needs neither a route (a straight road with the trace's grade) nor a stop (the
   // trace's end): docs/interface.md "Scenario files".
@@ -603,7 +603,7 @@ std::string check_file(const fs::path& file) {
   }
   if (doc.root.IsMap() && doc.root["axles"].IsDefined()) {
     MapReader m(doc.root, doc.name, "", diag);
-    const core::VehicleDef v = read_vehicle(m);
+    const core::VehicleDef v = read_vehicle(m, doc.dir);
     diag.throw_if_any();
     check_buildable(m, v, core::Environment{});
     diag.throw_if_any();

@@ -4,9 +4,14 @@
 // what a table does not hold: the model choices (text), the lists and their shapes.
 #include "io/vehicle_file.hpp"
 
+#include <optional>
 #include <type_traits>
 
+#include "io/motor_file.hpp"
+
 namespace iwdsim::io {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -112,14 +117,88 @@ bool within(const std::string& open, const std::string& path) {
          path[open.size()] == '.';
 }
 
+// The motor keys a datasheet replaces (docs/motors.md, "In a vehicle"): a vehicle naming one may
+// not give them too (rotor_inertia_kgm2 only when the datasheet has none).
+bool replaced_by_datasheet(const std::string& key, const MotorDatasheet& ds) {
+  return key == "max_torque_nm" || key == "max_power_kw" || key == "max_speed_rpm" ||
+         (key == "rotor_inertia_kgm2" && ds.has_rotor_inertia);
+}
+
+// The cooling keys a datasheet's `thermal:` replaces.
+bool replaced_by_thermal(const std::string& key) {
+  return key == "winding_capacity_jpk" || key == "stator_capacity_jpk" ||
+         key == "r_winding_stator_kpw" || key == "r_stator_coolant_kpw" || key == "winding_limit_c";
+}
+
+// `motor: { datasheet: PATH, ... }`: the datasheet (path relative to the vehicle file) sets the
+// motor; of the vehicle's motor keys only those it does not replace are read. Returns the
+// datasheet's thermal network, if any.
+std::optional<core::CoolingDef> read_datasheet_motor(MapReader& motor, const fs::path& dir,
+                                                     core::MotorDef& def) {
+  const std::string f = motor.string("datasheet");
+  if (f.empty()) {
+    if (motor.has("datasheet"))
+      motor.problem("datasheet", "'' (an empty path)", "a path to a motor datasheet file");
+    return std::nullopt;
+  }
+  const fs::path path = fs::path(f).is_absolute() ? fs::path(f) : dir / f;
+  const std::size_t before = motor.diagnostics().items().size();
+  MotorDatasheet ds = read_motor_datasheet(path, motor.diagnostics());
+  const bool read = motor.diagnostics().items().size() == before;
+  core::ParamTable<core::MotorDef> rest;
+  for (auto p : core::motor_params()) {
+    if (replaced_by_datasheet(p.key, ds)) {
+      if (motor.has(p.key))
+        motor.problem(p.key, "a key the datasheet " + f + " replaces",
+                      "the datasheet's value (or a motor without datasheet)");
+      motor.accept(p.key);
+      continue;
+    }
+    p.required = false;
+    rest.push_back(p);
+  }
+  if (motor.has("loss"))
+    motor.problem("loss", "motor.loss beside a datasheet",
+                  "the datasheet's map alone (or a motor without datasheet)");
+  motor.accept("loss");
+  read_fields(motor, rest, def);
+  if (!read) return std::nullopt;
+  const core::MotorDef vehicle_keys = def;
+  def = ds.motor;
+  def.cutoff_ramp_fraction = vehicle_keys.cutoff_ramp_fraction;
+  def.regen_omega_eps_radps = vehicle_keys.regen_omega_eps_radps;
+  if (!ds.has_rotor_inertia) def.rotor_inertia_kgm2 = vehicle_keys.rotor_inertia_kgm2;
+  return ds.thermal;
+}
+
+// The datasheet's thermal network into the vehicle's cooling (winding model on unless the
+// vehicle sets winding_model itself); a vehicle that gives the keys it replaces is refused.
+void apply_thermal(MapReader& m, const core::CoolingDef& thermal, core::CoolingDef& cooling) {
+  const YAML::Node c = m.yaml()["cooling"];
+  for (const auto& p : core::cooling_params())
+    if (replaced_by_thermal(p.key) && c.IsMap() && c[p.key].IsDefined())
+      m.diagnostics().add({m.file(), m.key_path(std::string("cooling.") + p.key),
+                           m.line_of_path(std::string("cooling.") + p.key),
+                           "a key the motor datasheet's thermal: replaces",
+                           "the datasheet's value (or a motor datasheet without thermal:)"});
+  if (!(c.IsMap() && c["winding_model"].IsDefined())) cooling.winding_model = true;
+  cooling.winding_capacity_jpk = thermal.winding_capacity_jpk;
+  cooling.stator_capacity_jpk = thermal.stator_capacity_jpk;
+  cooling.r_winding_stator_kpw = thermal.r_winding_stator_kpw;
+  cooling.r_stator_coolant_kpw = thermal.r_stator_coolant_kpw;
+  cooling.winding_limit_c = thermal.winding_limit_c;
+}
+
 }  // namespace
 
-core::VehicleDef read_vehicle(MapReader& m) {
+core::VehicleDef read_vehicle(MapReader& m, const fs::path& dir) {
   core::VehicleDef v;  // every absent key keeps the struct's default
   v.name = m.string("name", v.name);
   // The sections open along the path of the part being read: a part's section is read from its
   // parent's, and each is finished (its unknown keys reported) when the walk leaves it.
   std::vector<std::pair<std::string, MapReader>> open;
+  bool datasheet = false;  // the motor names a datasheet (docs/motors.md)
+  std::optional<core::CoolingDef> thermal;
   auto leave_until = [&open](const std::string& path) {
     while (!open.empty() && !within(open.back().first, path)) {
       open.back().second.finish();
@@ -138,9 +217,19 @@ core::VehicleDef read_vehicle(MapReader& m) {
       read_list(parent, part, table, def);
     } else {
       if (part.section == core::PartSection::kWhenGiven && !parent.has(key)) return;
+      if constexpr (std::is_same_v<Def, core::MotorLossDef>)
+        if (datasheet) return;  // refused beside the datasheet (read_datasheet_motor)
       MapReader r = parent.map(key, part.section == core::PartSection::kRequired);
       open.emplace_back(path, std::move(r));
       MapReader& section = open.back().second;
+      if constexpr (std::is_same_v<Def, core::MotorDef>) {
+        if (section.has("datasheet")) {
+          datasheet = true;
+          thermal = read_datasheet_motor(section, dir, def);
+          return;
+        }
+        section.accept("datasheet");
+      }
       read_choices(section, def);
       read_fields(section, table, def);
       read_lists(section, def);
@@ -148,6 +237,7 @@ core::VehicleDef read_vehicle(MapReader& m) {
   });
   leave_until("");
   m.finish();
+  if (thermal) apply_thermal(m, *thermal, v.cooling);
   // The checks across fields (the fields themselves passed above), with the line of their key.
   if (m.diagnostics().empty())
     for (const auto& p : core::check(v))

@@ -2,12 +2,16 @@
 // core::VehicleDef through its parameter tables.
 #pragma once
 
+#include <filesystem>
+
 #include "core/vehicle_params.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace iwdsim::io {
 
-/// Reads a vehicle mapping; every problem is recorded in m's diagnostics.
-core::VehicleDef read_vehicle(MapReader& m);
+/// Reads a vehicle mapping; every problem is recorded in m's diagnostics. `dir`: the folder a
+/// motor datasheet's path (`motor: { datasheet: PATH }`, docs/motors.md) is relative to, the
+/// vehicle file's.
+core::VehicleDef read_vehicle(MapReader& m, const std::filesystem::path& dir = {});
 
 }  // namespace iwdsim::io

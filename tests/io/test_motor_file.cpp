@@ -1,0 +1,226 @@
+// Motor datasheets (docs/motors.md): the paper's motor tabulated matches the formula on the
+// paper's run and at stall, an efficiency map's stall and zero-torque losses come from its own
+// nearest data, the peak curve scales with the bus voltage, and a vehicle naming a datasheet
+// may not give the keys the datasheet replaces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../cli/cli_fixture.hpp"
+#include "core/motor.hpp"
+#include "core/motor_loss.hpp"
+#include "core/units.hpp"
+#include "io/batch.hpp"
+#include "io/motor_file.hpp"
+#include "io/scenario.hpp"
+#include "io/vehicle_file.hpp"
+
+namespace iwdsim::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = IWDSIM_SOURCE_DIR;
+
+MotorDatasheet read_ok(const fs::path& file) {
+  Diagnostics diag;
+  MotorDatasheet d = read_motor_datasheet(file, diag);
+  EXPECT_TRUE(diag.empty()) << diag.to_string();
+  return d;
+}
+
+// A small efficiency map, inline: 0 rpm and 0 N·m hold the placeholder 0.7 (as ADVISOR's do).
+const char* kSmallMap = R"(format: iwdsim-motor-1
+name: small test motor
+source: tests/io/test_motor_file.cpp
+data_voltage_v: 300
+max_speed_rpm: 3000
+peak_torque:
+  speed_rpm: [0, 1000, 3000]
+  motoring_nm: [200, 200, 60]
+  generating_nm: [150, 150, 50]
+map:
+  values: efficiency
+  includes_inverter: true
+  speed_rpm: [0, 500, 1500, 3000]
+  torque_nm: [-150, -50, 0, 50, 100, 200]
+  rows:
+    - [0.7, 0.7, 0.7, 0.7, 0.7, 0.7]
+    - [0.80, 0.78, 0.7, 0.75, 0.82, 0.79]
+    - [0.90, 0.88, 0.7, 0.86, 0.91, 0.90]
+    - [0.92, 0.91, 0.7, 0.89, 0.93, 0.92]
+)";
+
+fs::path small_map_file(const std::string& name, const std::string& text = kSmallMap) {
+  const fs::path d = test::scratch(name);
+  test::write_text(d / "m.yaml", text);
+  return d / "m.yaml";
+}
+
+// The paper's scenario with its motor tabulated (motors/paper-62kw.yaml) against the formula:
+// average speed within 0.1 %, peak coolant temperature within 0.2 K (docs/motors.md).
+TEST(MotorFile, PaperDatasheetMatchesTheFormula) {
+  auto run = [](const std::string& scenario, const std::string& name) {
+    const fs::path d = test::scratch(name);
+    run_batch(load_scenario(kSource / "scenarios" / scenario, {{"output.rate_hz", "0"}}, 1),
+              d / "out");
+    return nlohmann::json::parse(test::read_text(d / "out" / "summary.json"));
+  };
+  const auto f = run("paper-8x8-soil.yaml", "motor-paper-formula");
+  const auto t = run("paper-datasheet.yaml", "motor-paper-table");
+  const double v_f = f["average_speed_kmh"].get<double>(),
+               v_t = t["average_speed_kmh"].get<double>();
+  const double c_f = f["coolant"]["max_motor_outlet_c"].get<double>();
+  const double c_t = t["coolant"]["max_motor_outlet_c"].get<double>();
+  const double dv = 100.0 * (v_t / v_f - 1.0), dc = c_t - c_f;
+  std::printf(
+      "paper run, formula vs tabulated motor: average speed %.6f vs %.6f km/h (%+.5f %%), peak "
+      "coolant %.5f vs %.5f °C (%+.5f K)\n",
+      v_f, v_t, dv, c_f, c_t, dc);
+  EXPECT_LT(std::fabs(dv), 0.1);  // the issue's bound
+  EXPECT_LT(std::fabs(dc), 0.2);
+  EXPECT_LT(std::fabs(dv), 0.01);  // ~10x tighter than the bound (measured in the test's output)
+  EXPECT_LT(std::fabs(dc), 0.02);
+}
+
+// At 1000 N·m and 0 rpm the formula gives k_c T² = 12.0 kW of copper loss plus P_0 = 0.3 kW; the
+// tabulated map is a loss map, whose 0 rpm row is data.
+TEST(MotorFile, PaperMapGivesItsStallLoss) {
+  const MotorDatasheet d = read_ok(kSource / "motors" / "paper-62kw.yaml");
+  const core::MotorLoss l = core::motor_loss(d.motor, 1000.0, 0.0);
+  EXPECT_NEAR(l.total_w, 0.012 * 1000 * 1000 + 300.0, 1e-6);
+  EXPECT_NEAR(l.copper_w, 12000.0, 1e-6);
+  EXPECT_NEAR(core::motor_loss(d.motor, -1000.0, 0.0).total_w, 12300.0, 1e-6);
+  // The envelope: eq. (2)'s figures, the rotor inertia, a combined map.
+  EXPECT_NEAR(d.motor.max_torque_nm, 1000.0, 1e-9);
+  // The largest T·ω of the tabulated curve: between its points (25 rpm apart) the chord of
+  // 62.5 kW/ω lies a little above the hyperbola (62.53 kW next to the corner).
+  EXPECT_NEAR(d.motor.max_power_w, 62500.0, 1e-3 * 62500.0);
+  EXPECT_NEAR(d.motor.max_speed_radps, core::rpm_to_radps(4000.0), 1e-12);
+  EXPECT_EQ(d.motor.rotor_inertia_kgm2, 0.08);
+  EXPECT_TRUE(d.motor.loss.grid_includes_inverter);
+  EXPECT_EQ(d.motor.loss.copper_reference_c, 20.0);
+  // Between the grid's points the formula is met closely (100 rpm × 25 N·m cells): the chord of
+  // k_c T² is off by at most k_c (ΔT/2)² = 1.9 W, those of the speed terms by less than 1 W.
+  for (double t : {-730.0, -260.0, 15.0, 333.0, 980.0})
+    for (double rpm : {37.0, 455.0, 1234.0, 3333.0}) {
+      const double w = core::rpm_to_radps(rpm);
+      core::MotorDef f;  // the formula (the struct's defaults are the paper's)
+      EXPECT_NEAR(core::motor_loss(d.motor, t, w).total_w, core::motor_loss(f, t, w).total_w, 3.0)
+          << t << " N·m, " << rpm << " rpm";
+    }
+}
+
+// An efficiency map's 0 rpm row and 0 N·m column are placeholders: the stall loss is the lowest
+// nonzero-speed row's loss at the same torque, and the zero-torque loss is the lowest
+// nonzero-torque column's of the same sign, computed here from the map's own numbers.
+TEST(MotorFile, EfficiencyMapStallLossIsTheLowestNonzeroSpeedRows) {
+  const MotorDatasheet d = read_ok(small_map_file("motor-small-map"));
+  const double w1 = core::rpm_to_radps(500.0);
+  auto motoring = [](double t, double w, double eta) { return std::fabs(t * w) * (1 / eta - 1); };
+  auto generating = [](double t, double w, double eta) { return std::fabs(t * w) * (1 - eta); };
+  // Row 500 rpm, from the table above.
+  const double l_m50 = generating(-50, w1, 0.78), l_p50 = motoring(50, w1, 0.75);
+  const double l_p100 = motoring(100, w1, 0.82), l_p200 = motoring(200, w1, 0.79);
+  const double l_m150 = generating(-150, w1, 0.80);
+  EXPECT_NEAR(core::motor_loss(d.motor, 100, 0).total_w, l_p100, 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, 200, 0).total_w, l_p200, 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, -150, 0).total_w, l_m150, 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, 150, 0).total_w, 0.5 * (l_p100 + l_p200), 1e-9);
+  EXPECT_GT(core::motor_loss(d.motor, 150, 0).total_w, 1000.0);  // never zero at stall
+  // Zero torque, at 500 rpm and at stall: the lowest nonzero-torque column of each sign.
+  EXPECT_NEAR(core::motor_loss(d.motor, 0.0, w1).total_w, l_p50, 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, -1e-9, w1).total_w, l_m50, 1e-6);
+  EXPECT_NEAR(core::motor_loss(d.motor, 0.0, 0.0).total_w, l_p50, 1e-9);
+  // A data cell: motoring and generating each by its own rule; a negative speed turns the
+  // quadrant with it.
+  const double w2 = core::rpm_to_radps(1500.0);
+  EXPECT_NEAR(core::motor_loss(d.motor, 100, w2).total_w, motoring(100, w2, 0.91), 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, -150, w2).total_w, generating(-150, w2, 0.90), 1e-9);
+  EXPECT_NEAR(core::motor_loss(d.motor, 150, -w2).total_w, generating(-150, w2, 0.90), 1e-9);
+  // Outside the map: clamped (above the top speed, the 3000 rpm row).
+  const double w3 = core::rpm_to_radps(3000.0);
+  EXPECT_NEAR(core::motor_loss(d.motor, 100, 1.2 * w3).total_w, motoring(100, w3, 0.93), 1e-9);
+  // No copper: section: the copper share is the stall row's loss at the same torque.
+  EXPECT_NEAR(core::motor_loss(d.motor, 100, w2).copper_w,
+              std::min(l_p100, motoring(100, w2, 0.91)), 1e-9);
+}
+
+// The peak curve, with the bus voltage: at 0.9·V_data the corner speed is 10 % lower and above
+// it the torque is the data's at ω/0.9 (docs/motors.md, "Voltage").
+TEST(MotorFile, PeakCurveScalesWithTheBusVoltage) {
+  const MotorDatasheet d = read_ok(kSource / "motors" / "paper-62kw.yaml");
+  const core::MotorDef& m = d.motor;
+  const double corner = 62.5;  // N_max / M_max [rad/s]
+  EXPECT_NEAR(core::motor_torque_limit_nm(m, 0.99 * corner), 1000.0, 1e-9);
+  EXPECT_NEAR(core::motor_torque_limit_nm(m, 2000 / 30.0 * core::kPi),
+              62500.0 / (2000 / 30.0 * core::kPi), 0.1);  // a point of the curve: 25 rpm steps
+  EXPECT_NEAR(core::motor_torque_limit_nm(m, 0.899 * corner, false, 0.9), 1000.0, 1e-9);
+  EXPECT_LT(core::motor_torque_limit_nm(m, 0.95 * corner, false, 0.9), 1000.0 - 40.0);
+  for (double w : {100.0, 200.0, 350.0})
+    EXPECT_NEAR(core::motor_torque_limit_nm(m, w, false, 0.9),
+                core::motor_torque_limit_nm(m, w / 0.9, false, 1.0), 1e-9)
+        << w;
+  // Never above the data's top speed, and the §2.1 ramp before it.
+  const double top = m.max_speed_radps;
+  EXPECT_EQ(core::motor_torque_limit_nm(m, top, false, 1.2), 0.0);
+  EXPECT_NEAR(core::motor_torque_limit_nm(m, 0.99 * top), 0.5 * 62500.0 / (0.99 * top),
+              0.5);  // half-way down the 2 % ramp
+  // Regeneration reads the generating curve: the small map's.
+  const MotorDatasheet s = read_ok(small_map_file("motor-small-curve"));
+  EXPECT_NEAR(core::motor_torque_nm(s.motor, 1.0, -1.0, 50.0), -150.0 * 50 / std::sqrt(2501.0),
+              1e-9);
+  EXPECT_NEAR(core::motor_torque_nm(s.motor, 1.0, 1.0, 50.0), 200.0, 1e-9);
+}
+
+// A vehicle naming a datasheet: the datasheet's values replace the motor's; the keys it
+// replaces may not be given beside it.
+TEST(MotorFile, VehicleNamingADatasheetTakesItsValuesAndRefusesReplacedKeys) {
+  const std::string head = test::read_text(kSource / "vehicles" / "paper-8x8-datasheet.yaml");
+  {
+    Diagnostics diag;
+    YamlFile y = load_yaml_string(head, "v.yaml", diag, kSource / "vehicles");
+    MapReader m(y.root, y.name, "", diag);
+    const core::VehicleDef v = read_vehicle(m, y.dir);
+    EXPECT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_FALSE(v.motor.ratings.peak_motoring.empty());
+    EXPECT_EQ(v.motor.rotor_inertia_kgm2, 0.08);
+    EXPECT_FALSE(v.cooling.winding_model);  // the paper's datasheet has no thermal:
+  }
+  std::string mixed = head;
+  const std::string at = "  datasheet: ../motors/paper-62kw.yaml\n";
+  mixed.replace(mixed.find(at), at.size(), at + "  max_torque_nm: 900\n  loss: { k_c: 0.01 }\n");
+  Diagnostics diag;
+  YamlFile y = load_yaml_string(mixed, "v.yaml", diag, kSource / "vehicles");
+  MapReader m(y.root, y.name, "", diag);
+  read_vehicle(m, y.dir);
+  ASSERT_EQ(diag.items().size(), 2u) << diag.to_string();
+  EXPECT_EQ(diag.items()[0].key_path, "motor.max_torque_nm");
+  EXPECT_EQ(diag.items()[1].key_path, "motor.loss");
+}
+
+// `thermal:` sets the vehicle's winding model through the cooling table's entries.
+TEST(MotorFile, ThermalSectionTurnsTheWindingModelOn) {
+  const std::string text = std::string(kSmallMap) +
+                           "thermal:\n  winding_capacity_jpk: 4600\n  stator_capacity_jpk: 38500\n"
+                           "  r_winding_stator_kpw: 0.02\n  r_stator_coolant_kpw: 0.003\n";
+  const fs::path f = small_map_file("motor-thermal", text);
+  std::string v = test::read_text(kSource / "vehicles" / "paper-8x8-datasheet.yaml");
+  const std::string at = "../motors/paper-62kw.yaml";
+  v.replace(v.find(at), at.size(), f.string());
+  Diagnostics diag;
+  YamlFile y = load_yaml_string(v, "v.yaml", diag, kSource / "vehicles");
+  MapReader m(y.root, y.name, "", diag);
+  const core::VehicleDef def = read_vehicle(m, y.dir);
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  EXPECT_TRUE(def.cooling.winding_model);
+  EXPECT_EQ(def.cooling.r_stator_coolant_kpw, 0.003);
+  EXPECT_EQ(def.motor.max_torque_nm, 200.0);
+}
+
+}  // namespace
+}  // namespace iwdsim::io
