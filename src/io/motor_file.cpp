@@ -43,17 +43,11 @@ std::size_t not_increasing_at(const std::vector<double>& v) {
   return v.size();
 }
 
-// A torque curve: `speed_rpm` from 0, strictly increasing, ending at `last_rpm` (when > 0: the
-// top speed) or at most at it (when `up_to`), and `torque_key` of as many torques >= 0.
-core::TorqueCurve read_curve(MapReader& c, const std::string& torque_key, double top_rpm,
-                             bool ends_at_top) {
-  core::TorqueCurve out;
+// A curve's `speed_rpm`: from 0, strictly increasing, ending at `top_rpm` (`ends_at_top`: the
+// peak curves) or at most at it. Empty when refused (told).
+std::vector<double> read_speeds(MapReader& c, double top_rpm, bool ends_at_top) {
   const std::vector<double> rpm = c.numbers("speed_rpm", Range::non_negative(), 2, kMaxPoints);
-  const std::vector<double> nm = c.numbers(torque_key, Range::non_negative(), 2, kMaxPoints);
-  if (rpm.empty() || !all_finite(rpm)) return out;
-  if (!nm.empty() && nm.size() != rpm.size())
-    add(c, torque_key, std::to_string(nm.size()) + " torques",
-        std::to_string(rpm.size()) + " torques, one per speed_rpm entry");
+  if (rpm.empty() || !all_finite(rpm)) return {};
   const std::size_t bad = not_increasing_at(rpm);
   const std::string top = core::format_number(top_rpm);
   if (rpm.front() != 0.0)
@@ -68,7 +62,20 @@ core::TorqueCurve read_curve(MapReader& c, const std::string& torque_key, double
     add(c, "speed_rpm", "a last speed of " + core::format_number(rpm.back()),
         ends_at_top ? "a last speed of max_speed_rpm = " + top
                     : "speeds up to max_speed_rpm = " + top);
-  else if (nm.size() == rpm.size() && all_finite(nm)) {
+  else
+    return rpm;
+  return {};
+}
+
+// A torque curve over the speeds `rpm` (read_speeds): `torque_key`, as many torques >= 0.
+core::TorqueCurve read_curve(MapReader& c, const std::string& torque_key,
+                             const std::vector<double>& rpm) {
+  core::TorqueCurve out;
+  const std::vector<double> nm = c.numbers(torque_key, Range::non_negative(), 2, kMaxPoints);
+  if (!nm.empty() && !rpm.empty() && nm.size() != rpm.size())
+    add(c, torque_key, std::to_string(nm.size()) + " torques",
+        std::to_string(rpm.size()) + " torques, one per speed_rpm entry");
+  else if (!rpm.empty() && nm.size() == rpm.size() && all_finite(nm)) {
     for (double r : rpm) out.speed_radps.push_back(core::kFromRpm.to_si(r));
     out.torque_nm = nm;
   }
@@ -247,8 +254,9 @@ RawMap read_map(MapReader& ds, const fs::path& dir, core::MotorDef& motor, bool&
 
 // `copper:` (docs/motors.md, "Copper share"): phase resistance and torque constant, or a copper
 // loss CSV on the map's grid; absent: the stall row's losses (at the same torque).
-void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::MotorLossDef& loss,
+void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::MotorDef& motor,
                  std::vector<double>& copper) {
+  core::MotorLossDef& loss = motor.loss;
   if (!ds.has("copper")) {
     copper.clear();
     return;
@@ -275,7 +283,7 @@ void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::Mo
       if (cu.speed_rpm != map.speed_rpm || cu.torque_nm != map.torque_nm)
         c.diagnostics().add({cu.file, c.key_path("loss_file"), 1, "axes other than the map's",
                              "the speeds and torques of the map, in the same order"});
-      else if (check_map(cu, false, core::MotorDef{}, c.diagnostics(), c.key_path("loss_file")))
+      else if (check_map(cu, false, motor, c.diagnostics(), c.key_path("loss_file")))
         copper = cu.cells;
     }
   }
@@ -355,17 +363,21 @@ MotorDatasheet read_motor_datasheet(const fs::path& file, Diagnostics& diag) {
   {
     MapReader p = ds.map("peak_torque", true);
     if (p.valid() && ds.has("peak_torque") && top_ok) {
-      m.ratings.peak_motoring = read_curve(p, "motoring_nm", top_rpm, true);
+      const std::vector<double> rpm = read_speeds(p, top_rpm, true);
       const std::size_t n = p.diagnostics().items().size();
-      core::TorqueCurve gen = read_curve(p, "generating_nm", top_rpm, true);
-      if (p.diagnostics().items().size() == n) m.ratings.peak_generating = gen;
+      core::TorqueCurve mot = read_curve(p, "motoring_nm", rpm);
+      core::TorqueCurve gen = read_curve(p, "generating_nm", rpm);
+      if (p.diagnostics().items().size() == n) {
+        m.ratings.peak_motoring = mot;
+        m.ratings.peak_generating = gen;
+      }
     }
     p.finish();
   }
   {
     MapReader c = ds.map("continuous_torque");  // optional: absent = no S1 rating
     if (c.valid() && ds.has("continuous_torque") && top_ok)
-      m.ratings.continuous = read_curve(c, "torque_nm", top_rpm, false);
+      m.ratings.continuous = read_curve(c, "torque_nm", read_speeds(c, top_rpm, false));
     c.finish();
   }
   const YAML::Node st = ds.node("short_time");
@@ -378,7 +390,7 @@ MotorDatasheet read_motor_datasheet(const fs::path& file, Diagnostics& diag) {
                    ? core::ShortTimeKind::kS2
                    : core::ShortTimeKind::kPeakSeconds;
       c.duration_s = s.number("duration_s", Range::open_closed(0.0, 86400.0));
-      if (s.valid() && top_ok) c.curve = read_curve(s, "torque_nm", top_rpm, false);
+      if (s.valid() && top_ok) c.curve = read_curve(s, "torque_nm", read_speeds(s, top_rpm, false));
       s.finish();
       m.ratings.short_time.push_back(c);
     }
@@ -386,7 +398,7 @@ MotorDatasheet read_motor_datasheet(const fs::path& file, Diagnostics& diag) {
   bool efficiency = false;
   RawMap map = read_map(ds, doc.dir, m, efficiency);
   std::vector<double> copper;
-  read_copper(ds, doc.dir, map, m.loss, copper);
+  read_copper(ds, doc.dir, map, m, copper);
   d.thermal = read_thermal(ds);
   ds.finish();
   if (diag.items().size() != before || !map.ok) return d;

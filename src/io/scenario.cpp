@@ -12,6 +12,7 @@
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
+#include "io/motor_file.hpp"
 #include "io/road_file.hpp"
 #include "io/route_csv.hpp"
 #include "io/trace_csv.hpp"
@@ -609,6 +610,14 @@ std::string check_file(const fs::path& file) {
     diag.throw_if_any();
     return fmt::format("vehicle {}: {} axles, {:g} kg", v.name, v.axles.size(), v.mass_kg);
   }
+  if (doc.root.IsMap() && doc.root["format"].IsScalar() &&
+      doc.root["format"].Scalar().rfind("iwdsim-motor", 0) == 0) {
+    const MotorDatasheet d = read_motor_datasheet(file, diag);
+    diag.throw_if_any();
+    return fmt::format("motor datasheet {}: {:g} N·m, {:g} kW, {:g} rpm", d.name,
+                       d.motor.max_torque_nm, d.motor.max_power_w / 1e3,
+                       core::radps_to_rpm(d.motor.max_speed_radps));
+  }
   if (doc.root.IsMap() && (doc.root["curvature"].IsDefined() || doc.root["friction"].IsDefined())) {
     MapReader m(doc.root, doc.name, "", diag);
     const road::RoadDef r = read_road(m);
@@ -616,8 +625,9 @@ std::string check_file(const fs::path& file) {
     return fmt::format("road {}", r.name);
   }
   diag.add({doc.name, "", 1,
-            "neither a scenario (driver:), a vehicle (axles:) nor a road (curvature:)",
-            "a scenario, vehicle or road file"});
+            "neither a scenario (driver:), a vehicle (axles:), a road (curvature:) nor a motor "
+            "datasheet (format: iwdsim-motor-1)",
+            "a scenario, vehicle, road or motor datasheet file"});
   throw InputError(diag);
 }
 

@@ -2229,3 +2229,143 @@ cases:
   check: corpus/size.yaml
   files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle..mass_kg, min: 1, max: 2, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
   expect: ["size.yaml:4: free[0].key: found 'vehicle..mass_kg'; allowed a dotted scenario key path"]
+
+# ---------------------------------------------------------------------------------------------
+# motor datasheets (docs/motors.md): corpus/motor.yaml and its map corpus/motor-map.csv, named
+# by the truck's corpus/truck-datasheet.yaml, run through corpus/datasheet.yaml
+
+- name: datasheet_efficiency_above_one
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["1000,0.80,0.85", "1000,1.2,0.85"]] }]
+  expect: ["corpus/motor-map.csv:4: map: found 1.2 at 1000 rpm, -800 N·m; allowed an efficiency in (0, 1]"]
+
+- name: datasheet_efficiency_zero
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["1000,0.80,0.85", "1000,0,0.85"]] }]
+  expect: ["corpus/motor-map.csv:4: map: found 0 at 1000 rpm, -800 N·m; allowed an efficiency in (0, 1]"]
+
+- name: datasheet_speed_axis_not_increasing
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["2500,0.88", "900,0.88"]] }]
+  expect: ["corpus/motor-map.csv:5: map: found speed 900 rpm (not above the one before); allowed speeds strictly increasing"]
+
+- name: datasheet_torque_axis_not_increasing
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["-400,0,400", "-400,400,0"]] }]
+  expect: ["corpus/motor-map.csv:1: map: found torque 0 N·m (not above the one before); allowed torques strictly increasing"]
+
+- name: datasheet_map_hole
+  class: located
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["1000,0.80,0.85", "1000,,0.85"]] }]
+  expect: ["corpus/motor-map.csv:4: -800: found ''; allowed a finite number"]
+
+- name: datasheet_map_ragged_row
+  class: located
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["1000,0.80,0.85", "1000,0.85"]] }]
+  expect: ["corpus/motor-map.csv:4: found 5 values; allowed 6 values, one per header column"]
+
+- name: datasheet_map_cell_not_finite
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["1000,0.80,0.85", "1000,inf,0.85"]] }]
+  expect: ["corpus/motor-map.csv:4: -800: found 'inf'; allowed a finite number"]
+
+- name: datasheet_map_does_not_cover_the_peak_curve
+  class: range
+  kind: motor_datasheet
+  note: the generating peak is 700 N·m; a map to -600 N·m would be clamped where the motor runs
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor-map.csv, replace: [["torque_nm,-800", "torque_nm,-600"]] }]
+  expect: ["corpus/motor-map.csv:1: map: found torques from -600 to 800 N·m; allowed torques from at most -700 (the generating peak) to at least 800 N·m (the motoring peak)"]
+
+- name: datasheet_unknown_key
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["data_voltage_v: 400\n", "data_voltage_v: 400\nvoltage_v: 400\n"]] }]
+  expect: ["corpus/motor.yaml:7: voltage_v: found unknown key 'voltage_v'"]
+
+- name: datasheet_missing_required_key
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["data_voltage_v: 400\n", ""]] }]
+  expect: ["corpus/motor.yaml:3: data_voltage_v: found no value (missing key); allowed a number in (0, 5000]"]
+
+- name: datasheet_curve_lengths_disagree
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["motoring_nm: [800, 800, 400, 229, 115]", "motoring_nm: [800, 800, 400, 229]"]] }]
+  expect: ["corpus/motor.yaml:11: peak_torque.motoring_nm: found 4 torques; allowed 5 torques, one per speed_rpm entry"]
+
+- name: datasheet_peak_curve_short_of_the_top_speed
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["  speed_rpm: [0, 700, 1400, 2500, 5000]", "  speed_rpm: [0, 700, 1400, 2500, 4500]"]] }]
+  expect: ["corpus/motor.yaml:10: peak_torque.speed_rpm: found a last speed of 4500; allowed a last speed of max_speed_rpm = 5000"]
+
+- name: datasheet_negative_short_time_torque
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["[0, 5000], torque_nm: [600, 90]", "[0, 5000], torque_nm: [600, -90]"]] }]
+  expect: ["corpus/motor.yaml:17: short_time[0].torque_nm[1]: found '-90'; allowed a number >= 0"]
+
+- name: datasheet_wrong_format
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["format: iwdsim-motor-1", "format: iwdsim-motor-2"]] }]
+  expect: ["corpus/motor.yaml:3: format: found 'iwdsim-motor-2'; allowed one of iwdsim-motor-1"]
+
+- name: datasheet_thermal_key_out_of_range
+  class: range
+  kind: motor_datasheet
+  note: read through the vehicle's cooling table, so the words are the cooling keys' words
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["  file: motor-map.csv\n", "  file: motor-map.csv\nthermal: { winding_capacity_jpk: 4600, stator_capacity_jpk: 38500, r_winding_stator_kpw: -0.02, r_stator_coolant_kpw: 0.003 }\n"]] }]
+  expect: ["corpus/motor.yaml:22: thermal.r_winding_stator_kpw: found -0.02; allowed a number > 0"]
+
+- name: datasheet_copper_half_given
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["  file: motor-map.csv\n", "  file: motor-map.csv\ncopper: { reference_c: 20, phase_resistance_ohm: 0.01 }\n"]] }]
+  expect: ["corpus/motor.yaml:22: copper.torque_constant_nmpa: found no value (missing key); allowed a number > 0"]
+
+- name: datasheet_mixed_with_the_motor_key_it_replaces
+  class: nonsense
+  kind: motor_datasheet
+  note: the datasheet's peak curve sets the max torque; a second value would say two things of one quantity
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/truck-datasheet.yaml, replace: [["  datasheet: motor.yaml\n", "  datasheet: motor.yaml\n  max_torque_nm: 800\n"]] }]
+  expect: ["corpus/truck-datasheet.yaml:16: vehicle.motor.max_torque_nm: found a key the datasheet motor.yaml replaces"]
+
+- name: datasheet_mixed_with_a_loss_section
+  class: nonsense
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/truck-datasheet.yaml, replace: [["  datasheet: motor.yaml\n", "  datasheet: motor.yaml\n  loss: { k_c: 0.01 }\n"]] }]
+  expect: ["corpus/truck-datasheet.yaml:16: vehicle.motor.loss: found motor.loss beside a datasheet"]
+
+- name: datasheet_file_missing
+  class: located
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/truck-datasheet.yaml, replace: [["  datasheet: motor.yaml\n", "  datasheet: motors.yaml\n"]] }]
+  expect: ["corpus/motors.yaml: found no readable file"]
