@@ -81,7 +81,7 @@ TEST(MotorFile, PaperDatasheetMatchesTheFormula) {
       "paper run, formula vs tabulated motor: average speed %.6f vs %.6f km/h (%+.5f %%), peak "
       "coolant %.5f vs %.5f °C (%+.5f K)\n",
       v_f, v_t, dv, c_f, c_t, dc);
-  EXPECT_LT(std::fabs(dv), 0.1);  // the bound
+  EXPECT_LT(std::fabs(dv), 0.1);  // the bound docs/motors.md states
   EXPECT_LT(std::fabs(dc), 0.2);
   EXPECT_LT(std::fabs(dv), 0.01);  // ~10x tighter than the bound (measured in the test's output)
   EXPECT_LT(std::fabs(dc), 0.02);
