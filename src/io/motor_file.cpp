@@ -178,6 +178,12 @@ bool check_map(const RawMap& m, bool efficiency, const core::MotorDef& motor, Di
   auto tell = [&](int line, const std::string& found, const std::string& allowed) {
     diag.add({m.file, key, line, found, allowed});
   };
+  if (m.speed_rpm.size() < 2 || m.torque_nm.size() < 2) {
+    tell(m.axis_line,
+         fmt::format("{} speeds and {} torques", m.speed_rpm.size(), m.torque_nm.size()),
+         "at least 2 speeds and 2 torques");
+    return false;
+  }
   const std::size_t bs = not_increasing_at(m.speed_rpm), bt = not_increasing_at(m.torque_nm);
   if (bs < m.speed_rpm.size())
     tell(m.row_lines.size() > bs ? m.row_lines[bs] : m.axis_line,
