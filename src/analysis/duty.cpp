@@ -110,6 +110,7 @@ Config make_config(const core::VehicleDef& vehicle, double ambient_c, double tar
                          vehicle.cooling.coolant_density_kgpm3 * vehicle.cooling.coolant_cp_jpkgk;
   c.ambient_c = ambient_c;
   c.target_outlet_c = target_outlet_c;
+  c.derating = vehicle.cooling.enabled && vehicle.cooling.winding_model && vehicle.cooling.derating;
   return c;
 }
 
@@ -148,6 +149,7 @@ struct DutyAnalyzer::Impl {
   std::vector<UnitResults> units;
   Histogram hist_all;
   double elec_net = 0.0;
+  double derated_any = 0.0;
   CoolingResults cool;
   double run_q_over = 0.0, run_dt_over = 0.0;
   // Running average buckets
@@ -290,6 +292,7 @@ struct DutyAnalyzer::Impl {
     std::fill(scratch_val.begin(), scratch_val.end(), 0.0);
     for (auto* v : {&axle_t, &axle_p, &axle_w, &axle_l, &axle_e}) v->assign(axle_names.size(), 0.0);
     double total_loss = 0.0;
+    bool derated = false;
     for (std::size_t m = 0; m < n_motors; ++m) {
       const MotorSample& s = f.motors[m];
       const double power = s.torque_nm * s.speed_radps;
@@ -319,6 +322,13 @@ struct DutyAnalyzer::Impl {
       axle_l[a] += s.loss_w;
       axle_e[a] += s.elec_power_w;
       total_loss += s.loss_w;
+      if (s.derate_factor < 1.0) {  // docs/model.md §4.3
+        const double cut = (1.0 - s.derate_factor) * core::motor_torque_limit_nm(cfg.motor, w_abs);
+        r.derated_s += dt;
+        r.max_torque_cut_nm = std::max(r.max_torque_cut_nm, cut);
+        r.torque_cut_nms += cut * dt;
+        derated = true;
+      }
       if (m < f.t2_c.size()) cool.max_t2_c[m] = std::max(cool.max_t2_c[m], f.t2_c[m]);
     }
     for (std::size_t a = 0; a < axle_names.size(); ++a) {
@@ -328,6 +338,7 @@ struct DutyAnalyzer::Impl {
       scratch_val[2 * u + 1] = axle_l[a];
     }
     scratch_val[2 * n_units] = total_loss;
+    if (derated) derated_any += dt;
   }
 
   // Cooling and the radiator requirement (docs/report.md §1): maxima, heat rejected, and the
@@ -413,6 +424,7 @@ struct DutyAnalyzer::Impl {
     res.max_speed_mps = max_speed;
     res.frames = frames;
     res.elec_net_j = elec_net;
+    res.derated_any_s = derated_any;
     const double T = res.duration_s;
     const double* pk = started ? ring.row(ring.end() - 1) : nullptr;
     std::vector<UnitResults> out = units;

@@ -49,12 +49,13 @@ struct Config {
   double sustained_window_s = 1800.0;  ///< window of the sustained heat Q_sust [s]
   double at_limit_fraction = 0.98;     ///< "at the envelope limit": |T| >= this · limit(ω) [-]
   double idle_torque_fraction = 0.01;  ///< |T| below this · M_max counts as idle [-]
-  double coolant_mdot_c_wpk = 0.0;    ///< ṁ·c of the whole loop [W/K], > 0 for the radiator need
-  double ambient_c = 40.0;            ///< ambient air [°C]
-  double target_outlet_c = 65.0;      ///< required maximum motor outlet temperature [°C]
-  double settle_tolerance = 0.02;     ///< running average "settled" within ± this of the final [-]
-  int hist_speed_bins = 40;           ///< histogram bins over |ω_m| ∈ [0, ω_max]
-  int hist_torque_bins = 40;          ///< histogram bins over T ∈ [−M_max, M_max]
+  double coolant_mdot_c_wpk = 0.0;  ///< ṁ·c of the whole loop [W/K], > 0 for the radiator need
+  double ambient_c = 40.0;          ///< ambient air [°C]
+  double target_outlet_c = 65.0;    ///< required maximum motor outlet temperature [°C]
+  bool derating = false;            ///< the vehicle derates its torque with the winding temperature
+  double settle_tolerance = 0.02;   ///< running average "settled" within ± this of the final [-]
+  int hist_speed_bins = 40;         ///< histogram bins over |ω_m| ∈ [0, ω_max]
+  int hist_torque_bins = 40;        ///< histogram bins over T ∈ [−M_max, M_max]
   int running_average_points = 2048;  ///< bounded history of the running average (>= 16)
 };
 
@@ -113,7 +114,12 @@ struct UnitResults {
   double loss_j = 0.0;           ///< ∫ P_loss dt
   double elec_drawn_j = 0.0;     ///< ∫ max(P_el, 0) dt
   double elec_returned_j = 0.0;  ///< ∫ max(−P_el, 0) dt
-  Histogram histogram;           ///< motors only
+  // Thermal derating (docs/model.md §4.3; motors only): the cut of the torque limit is
+  // (1 − f)·T_max(|ω_m|), f the sample's derate_factor.
+  double derated_s = 0.0;          ///< time with f < 1 [s]
+  double max_torque_cut_nm = 0.0;  ///< largest cut of the torque limit [N·m]
+  double torque_cut_nms = 0.0;     ///< ∫ cut dt [N·m·s]
+  Histogram histogram;             ///< motors only
 };
 
 /// Running average speed v̄(t) = s(t)/t (paper Figure 7), kept as a bounded history of buckets.
@@ -157,7 +163,8 @@ struct Results {
   Histogram histogram_all;  ///< sum over motors divided by their number (sums to the run time)
   RunningAverage running_average;
   CoolingResults cooling;
-  double elec_net_j = 0.0;  ///< Σ motors ∫ P_el dt [J]
+  double elec_net_j = 0.0;     ///< Σ motors ∫ P_el dt [J]
+  double derated_any_s = 0.0;  ///< time during which at least one motor was derated [s]
 };
 
 /// Streaming analyser: memory is bounded by the longest window (one prefix-sum ring per

@@ -53,4 +53,22 @@ void cooling_derivatives(const CoolingLoop& l, double t1, const double* t2, doub
   *dt4 = (l.mdot_c_wpk * (t3 - t4) - q_rad) / l.cap_radiator_jpk;
 }
 
+void cooling_derivatives_inverters(const CoolingLoop& l, double t1, const double* t2,
+                                   const double* tic, double t3, double t4, const double* q,
+                                   const double* q_ic, double q_rad, double* dt1, double* dt2,
+                                   double* dtic, double* dt3, double* dt4) {
+  const double ci = l.mdot_c_wpk / l.motors;  // ṁ_i c
+  double mix = 0.0;
+  for (int i = 0; i < l.motors; ++i) {
+    const double in_motor = l.inverter_first ? tic[i] : t1;
+    const double in_inverter = l.inverter_first ? t1 : t2[i];
+    dt2[i] = (ci * (in_motor - t2[i]) + q[i]) / l.cap_motor_jpk;
+    dtic[i] = (ci * (in_inverter - tic[i]) + q_ic[i]) / l.cap_inverter_coolant_jpk;
+    mix += ci * (l.inverter_first ? t2[i] : tic[i]);
+  }
+  *dt1 = l.mdot_c_wpk * (t4 - t1) / l.cap_pipe41_jpk;
+  *dt3 = (mix - l.mdot_c_wpk * t3) / l.cap_pipe23_jpk;
+  *dt4 = (l.mdot_c_wpk * (t3 - t4) - q_rad) / l.cap_radiator_jpk;
+}
+
 }  // namespace iwdsim::core

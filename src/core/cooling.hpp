@@ -24,6 +24,10 @@ struct CoolingLoop {
   double cap_motor_jpk = 0.0;     ///< c ρ V_DM [J/K], per motor
   double cap_pipe23_jpk = 0.0;    ///< c ρ V_23 [J/K]
   double cap_radiator_jpk = 0.0;  ///< c ρ V_rad [J/K]
+  /// With the inverter model (docs/model.md §4.3): c ρ V_inv of each inverter's coolant node
+  /// [J/K], and whether it comes before the motor's node 2i in the motor's flow.
+  double cap_inverter_coolant_jpk = 0.0;
+  bool inverter_first = true;
 };
 
 CoolingLoop make_cooling_loop(const CoolingDef& d, int motors);
@@ -37,5 +41,17 @@ void cooling_derivatives(const CoolingLoop& loop, double pipe_to_motors_k,
                          const double* q_motor_w, double q_rad_w, double* d_pipe_to_motors_kps,
                          double* d_motor_outlet_kps, double* d_pipe_to_radiator_kps,
                          double* d_radiator_kps);
+
+/// Eq. (3) with a coolant node per inverter in series with each motor's node 2i
+/// (docs/model.md §4.3): the motor's flow ṁ_i goes T1 → inverter node → 2i → T3 when
+/// loop.inverter_first, else T1 → 2i → inverter node → T3. inverter_coolant_k[i] [K] and the heat
+/// its cold plate passes it, q_inverter_w[i] [W]; the rest as cooling_derivatives.
+void cooling_derivatives_inverters(const CoolingLoop& loop, double pipe_to_motors_k,
+                                   const double* motor_outlet_k, const double* inverter_coolant_k,
+                                   double pipe_to_radiator_k, double radiator_k,
+                                   const double* q_motor_w, const double* q_inverter_w,
+                                   double q_rad_w, double* d_pipe_to_motors_kps,
+                                   double* d_motor_outlet_kps, double* d_inverter_coolant_kps,
+                                   double* d_pipe_to_radiator_kps, double* d_radiator_kps);
 
 }  // namespace iwdsim::core

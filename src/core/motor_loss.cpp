@@ -58,6 +58,7 @@ MotorLoss motor_loss(const MotorDef& m, double torque_nm, double omega_radps) {
   const double activity = std::min(1.0, w / 1.0 + t / 1.0);
   out.total_w = out.copper_w + d.k_i * w * std::sqrt(w) + d.k_w * w * w * w + activity * d.p0_w +
                 d.k_p * t * w;
+  out.inverter_w = activity * d.p0_w + d.k_p * t * w;
   return out;
 }
 

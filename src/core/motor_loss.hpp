@@ -11,6 +11,9 @@ namespace iwdsim::core {
 struct MotorLoss {
   double total_w = 0.0;
   double copper_w = 0.0;
+  /// The share of total_w the five-term formula calls inverter loss, a·P_0 + k_p |T ω| [W]; 0
+  /// for a map. With the separate inverter model (docs/model.md §4.3) the drive drops it.
+  double inverter_w = 0.0;
 };
 
 /// Losses of motor `m` at shaft torque T [N·m] and rotor speed ω [rad/s]:

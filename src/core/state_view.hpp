@@ -49,6 +49,13 @@ class StateView {
   double winding_k(int motor) const { return y_[l_->winding + 2 * motor]; }     ///< [K]
   double stator_k(int motor) const { return y_[l_->winding + 2 * motor + 1]; }  ///< [K]
 
+  // Inverters (docs/model.md §4.3); only when has_inverters().
+  bool has_inverters() const { return l_->inverter >= 0; }
+  /// Cold plate of motor i's inverter [K].
+  double inverter_plate_k(int motor) const { return y_[l_->inverter + motor]; }
+  /// Coolant node of motor i's inverter [K].
+  double inverter_coolant_k(int motor) const { return y_[l_->inverter + l_->n_motors + motor]; }
+
   // Battery (docs/model.md §8); only when has_battery().
   bool has_battery() const { return l_->battery >= 0; }
   double battery_soc() const { return y_[l_->battery + kSoc]; }  ///< state of charge [-]

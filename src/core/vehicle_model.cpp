@@ -11,6 +11,7 @@
 #include "core/loads.hpp"
 #include "core/motor.hpp"
 #include "core/motor_loss.hpp"
+#include "core/thermal.hpp"
 #include "core/tyre.hpp"
 #include "core/units.hpp"
 
@@ -41,6 +42,7 @@ struct WheelWork {
   std::array<double, kMaxWheels> u_mps, w_mps;        ///< contact-point velocity, wheel axes [m/s]
   std::array<double, kMaxWheels> normal_n{};          ///< normal load N_i [N]
   std::array<double, kMaxWheels> q_motor_w{}, q_copper_w{};  ///< heat per motor index [W]
+  std::array<double, kMaxWheels> q_inverter_w{};             ///< inverter heat per motor index [W]
 };
 
 /// What the wheels put on the body and the powers of the drive, summed over the wheels.
@@ -82,6 +84,43 @@ double limited_control(const SlipLimiterDef& sl, double h, double slip_x) {
     return h * (1.0 - smoothstep(excess / sl.slip_band));
   }
   return h;
+}
+
+// The drive's loss for motor `k` at torque t [N·m] and rotor speed w_m [rad/s] (docs/model.md
+// §2.3, §4.3): the motor's loss model, its copper share at the winding temperature (winding
+// model), and the separate inverter model's loss, which replaces the formula's own inverter terms
+// (a·P_0 + k_p |T ω|). Without winding model and inverter model: motor_loss itself.
+struct DriveLoss {
+  MotorLoss motor;          ///< the motor's part (total_w without the inverter)
+  double inverter_w = 0.0;  ///< the inverter model's loss [W]
+  double total_w = 0.0;     ///< motor + inverter [W]
+};
+
+DriveLoss drive_loss(const VehicleModel& m, const double* y, int k, double t, double w_m) {
+  const VehicleDef& d = m.def();
+  DriveLoss out;
+  out.motor = motor_loss(d.motor, t, w_m);
+  const int winding = m.layout().winding;
+  if (winding >= 0) {
+    const double f = copper_resistance_factor(d.motor.loss, k_to_c(y[winding + 2 * k]));
+    out.motor.total_w += out.motor.copper_w * (f - 1.0);
+    out.motor.copper_w *= f;
+  }
+  if (m.inverter_model()) {
+    out.motor.total_w = std::max(0.0, out.motor.total_w - out.motor.inverter_w);
+    out.inverter_w = inverter_loss_w(d.inverter, t);
+  }
+  out.total_w = out.motor.total_w + out.inverter_w;
+  return out;
+}
+
+// Thermal derating of motor k's torque limit (docs/model.md §4.3), 1 without the winding model
+// or with derating off.
+double motor_derate(const VehicleModel& m, const double* y, int k) {
+  const CoolingDef& c = m.def().cooling;
+  const int winding = m.layout().winding;
+  if (winding < 0 || !c.derating) return 1.0;
+  return derate_factor(c, k_to_c(y[winding + 2 * k]));
 }
 
 // Tyre forces per unit load from the slip kinematics (docs/model.md §3.1–§3.2), and the road
@@ -140,14 +179,17 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
       t_cmd[i] = motor_torque_nm(
           d.motor, d.gear.ratio,
           limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega);
+      const double derate = motor_derate(m, y, wheel[i].motor);
+      if (derate != 1.0) t_cmd[i] *= derate;
       w_motor[i] = d.gear.ratio * omega;
     }
   auto terminal_w = [&](double k) {
     double p = b.auxiliary_power_w;
     for (int i = 0; i < n; ++i)
       if (wheel[i].motor >= 0)
-        p += motor_electrical_power_w(k * t_cmd[i], w_motor[i],
-                                      motor_loss(d.motor, k * t_cmd[i], w_motor[i]).total_w);
+        p += motor_electrical_power_w(
+            k * t_cmd[i], w_motor[i],
+            drive_loss(m, y, wheel[i].motor, k * t_cmd[i], w_motor[i]).total_w);
     return p;
   };
   const double p_full = terminal_w(1.0);
@@ -185,27 +227,30 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
     const double nz = w.normal_n[i];
     const double fx_w = nz * w.fx_per_n[i], fy_w = nz * w.fy_per_n[i];
     const double fx_b = nz * w.gx[i], fy_b = nz * w.gy[i];
-    double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0;
-    MotorLoss loss;
+    double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0, derate = 1.0;
+    DriveLoss loss;
     if (wh.motor >= 0) {
       h_i = limited_control(d.slip_limiter, h, w.slip_x[i]);
+      derate = motor_derate(m, y, wh.motor);  // §4.3
       if (layout.battery >= 0) {
         t_motor =
             limit.torque_scale != 1.0 ? limit.t_cmd_nm[i] * limit.torque_scale : limit.t_cmd_nm[i];
       } else {
         t_motor = motor_torque_nm(d.motor, d.gear.ratio, h_i, omega);
+        if (derate != 1.0) t_motor *= derate;
       }
       t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
       const double w_m = d.gear.ratio * omega;
-      loss = motor_loss(d.motor, t_motor, w_m);
+      loss = drive_loss(m, y, wh.motor, t_motor, w_m);
       const double pm = t_motor * w_m;
       sums.motor_w += pm;
       sums.traction_w += std::max(pm, 0.0);
       sums.regen_w += std::max(-pm, 0.0);
       sums.loss_w += loss.total_w;
       sums.gear_w += pm - t_wheel * omega;
-      w.q_motor_w[wh.motor] = loss.total_w;
-      w.q_copper_w[wh.motor] = loss.copper_w;
+      w.q_motor_w[wh.motor] = loss.motor.total_w;
+      w.q_copper_w[wh.motor] = loss.motor.copper_w;
+      w.q_inverter_w[wh.motor] = loss.inverter_w;
     }
     const double m_roll = w.f[i] * nz * rd * smooth_sign(omega, tyre.rolling_omega_eps_radps);
     const double m_brake =
@@ -235,7 +280,9 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
       o.brake_torque_nm = m_brake;
       o.motor_speed_radps = d.gear.ratio * omega;
       o.motor_loss_w = loss.total_w;
-      o.motor_copper_loss_w = loss.copper_w;
+      o.motor_copper_loss_w = loss.motor.copper_w;
+      o.inverter_loss_w = loss.inverter_w;
+      o.derate_factor = derate;
       o.mu = w.mu[i];
       o.f = w.f[i];
       o.steer_rad = fi.steer_rad[i];
@@ -296,6 +343,21 @@ double cooling_loop(const VehicleModel& m, const FrameInputs& fi, double t_ambie
     }
   } else {
     q_coolant = w.q_motor_w;
+  }
+  if (layout.inverter >= 0) {
+    // The cold plates (docs/model.md §4.3): C_inv dT_p/dt = P_inv − (T_p − T_ic)/R_ic.
+    const InverterDef& inv = m.def().inverter;
+    const double* tp = y + layout.inverter;
+    const double* tic = tp + nm;
+    std::array<double, kMaxWheels> q_ic{};
+    for (int k = 0; k < nm; ++k) {
+      q_ic[k] = (tp[k] - tic[k]) / inv.r_coolant_kpw;
+      ydot[layout.inverter + k] = (w.q_inverter_w[k] - q_ic[k]) / inv.capacity_jpk;
+    }
+    cooling_derivatives_inverters(m.cooling(), th[0], th + 1, tic, pipe_to_radiator_k, th[nm + 2],
+                                  q_coolant.data(), q_ic.data(), q_rad, dth, dth + 1,
+                                  ydot + layout.inverter + nm, dth + nm + 1, dth + nm + 2);
+    return q_rad;
   }
   cooling_derivatives(m.cooling(), th[0], th + 1, pipe_to_radiator_k, th[nm + 2], q_coolant.data(),
                       q_rad, dth, dth + 1, dth + nm + 1, dth + nm + 2);
@@ -403,6 +465,7 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
   j_wheel_ =
       def_.wheel_inertia_kgm2 + def_.gear.ratio * def_.gear.ratio * def_.motor.rotor_inertia_kgm2;
   t_ambient_k_ = c_to_k(env_.ambient_c);
+  inverter_model_ = inverter_model_on(def_);
 
   layout_.n_wheels = static_cast<int>(wheels_.size());
   layout_.n_motors = motors;
@@ -415,6 +478,14 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
     if (def_.cooling.winding_model) {
       layout_.winding = next;
       next += 2 * motors;
+    }
+    if (inverter_model_) {
+      layout_.inverter = next;
+      next += 2 * motors;
+      cooling_.cap_inverter_coolant_jpk = def_.cooling.coolant_density_kgpm3 *
+                                          def_.cooling.coolant_cp_jpkgk *
+                                          def_.inverter.coolant_volume_l * 1e-3;
+      cooling_.inverter_first = def_.inverter.coolant_order == InverterDef::Order::kBeforeMotor;
     }
   }
   layout_.energy = next;
@@ -436,6 +507,8 @@ std::vector<double> VehicleModel::initial_state(double speed_mps) const {
     for (int i = 0; i < layout_.n_motors + 3; ++i) y[layout_.thermal + i] = t0;
   if (layout_.winding >= 0)
     for (int i = 0; i < 2 * layout_.n_motors; ++i) y[layout_.winding + i] = t0;
+  if (layout_.inverter >= 0)
+    for (int i = 0; i < 2 * layout_.n_motors; ++i) y[layout_.inverter + i] = t0;
   if (layout_.battery >= 0) y[layout_.battery + kSoc] = def_.battery.soc_initial;
   return y;
 }
@@ -563,6 +636,10 @@ double VehicleModel::thermal_energy_j(const double* y) const {
     for (int k = 0; k < nm; ++k)
       e += def_.cooling.winding_capacity_jpk * y[layout_.winding + 2 * k] +
            def_.cooling.stator_capacity_jpk * y[layout_.winding + 2 * k + 1];
+  if (layout_.inverter >= 0)
+    for (int k = 0; k < nm; ++k)
+      e += def_.inverter.capacity_jpk * y[layout_.inverter + k] +
+           cooling_.cap_inverter_coolant_jpk * y[layout_.inverter + nm + k];
   return e;
 }
 

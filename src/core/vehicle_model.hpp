@@ -71,6 +71,9 @@ struct StateLayout {
   int n_motors = 0;
   int thermal = -1;  ///< T1, T2[0..n_motors), T3, T4 [K]; −1 without cooling
   int winding = -1;  ///< T_winding[i], T_stator[i] pairs [K]; −1 without winding model
+  /// T_plate[0..n_motors), then T_inverter_coolant[0..n_motors) [K] (docs/model.md §4.3); −1
+  /// without an inverter model or without cooling
+  int inverter = -1;
   int energy = 0;    ///< first EnergyState
   int battery = -1;  ///< first BatteryState; −1 without a battery
   int size = 0;
@@ -112,7 +115,10 @@ struct WheelOutputs {
   double fz_n = 0, fx_n = 0, fy_n = 0;  ///< load and tyre forces in wheel axes [N]
   double slip = 0, slip_x = 0;          ///< combined and longitudinal slip [-]
   double h = 0;                         ///< control after the slip limiter
+  /// motor_loss_w: the drive's loss, motor and inverter (what the electrical side pays) [W]
   double motor_torque_nm = 0, motor_speed_radps = 0, motor_loss_w = 0, motor_copper_loss_w = 0;
+  double inverter_loss_w = 0;  ///< the separate inverter model's share of motor_loss_w [W]
+  double derate_factor = 1;    ///< thermal derating of the torque limit (docs/model.md §4.3) [-]
   double wheel_torque_nm = 0;  ///< motor torque at the wheel through the gear [N·m]
   double brake_torque_nm = 0;  ///< friction brake torque against the rotation [N·m]
   double mu = 0, f = 0;        ///< road under the wheel
@@ -148,6 +154,8 @@ class VehicleModel {
   const SteeringGeometry& steering() const { return steering_; }
   const CoolingLoop& cooling() const { return cooling_; }
   double wheel_inertia_kgm2() const { return j_wheel_; }  ///< J_w = J_wheel + i_g² J_rotor
+  /// The separate inverter model is on (core::inverter_model_on, docs/model.md §4.3).
+  bool inverter_model() const { return inverter_model_; }
 
   /// State at rest at the start of the route moving straight at `speed_mps` with free-rolling
   /// wheels, coolant (and windings) at the initial temperature.
@@ -183,6 +191,7 @@ class VehicleModel {
   std::vector<int> wheel_of_motor_;
   double j_wheel_ = 0.0;
   double t_ambient_k_ = 0.0;
+  bool inverter_model_ = false;
 };
 
 }  // namespace iwdsim::core

@@ -160,6 +160,16 @@ const ParamTable<MotorLossDef>& motor_loss_params() {
       {.key = "efficiency_map.efficiency", .unit = "-", .member = &D::efficiency,
        .range = Range::open_closed(0.0, 1.0), .doc = "efficiency curve: η at each power fraction",
        .absent = "none (the formula)"},
+      {.key = "copper_reference_c", .unit = "°C", .member = &D::copper_reference_c,
+       .range = Range::closed(-50.0, 250.0),
+       .doc = "T_ref, winding temperature the copper loss k_c T² (or the map's copper share) holds "
+              "at (docs/model.md §4.3)"},
+      {.key = "copper_temperature_coefficient", .unit = "-",
+       .member = &D::copper_temperature_coefficient,
+       .doc = "copper loss × (234.5 + T_w)/(234.5 + T_ref) with the winding model (docs/model.md "
+              "§4.3)"},
+      {.key = "map_includes_inverter", .unit = "-", .member = &D::map_includes_inverter,
+       .doc = "the loss map is of motor and inverter together: no separate inverter model"},
   };
   // clang-format on
   return t;
@@ -310,6 +320,12 @@ const ParamTable<CoolingDef>& cooling_params() {
        .range = Range::positive(), .doc = "R_sc, stator to coolant"},
       {.key = "winding_limit_c", .unit = "°C", .member = &D::winding_limit_c,
        .range = Range::closed(50.0, 300.0), .doc = "insulation class limit (F: 155)"},
+      {.key = "derating", .unit = "-", .member = &D::derating,
+       .doc = "torque limit falls with the winding temperature, with the winding model "
+              "(docs/model.md §4.3)"},
+      {.key = "derate_start_c", .unit = "°C", .member = &D::derate_start_c,
+       .range = Range::closed(20.0, 300.0),
+       .doc = "winding temperature where derating begins, below winding_limit_c"},
   };
   // clang-format on
   return t;
@@ -364,6 +380,45 @@ const ParamTable<BatteryDef>& battery_params() {
        .range = Range::closed(0, 1e5),
        .doc = "constant auxiliary load on the battery, below max_discharge_power_kw",
        .scale = kFromKilo, .when = battery_present},
+  };
+  // clang-format on
+  return t;
+}
+
+namespace {
+bool inverter_present(const InverterDef& d) {
+  return d.present;
+}
+}  // namespace
+
+const ParamTable<InverterDef>& inverter_params() {
+  using D = InverterDef;
+  // clang-format off
+  static const ParamTable<D> t = {
+      {.key = "torque_constant_nmpa", .unit = "N·m/A", .member = &D::torque_constant_nmpa,
+       .range = Range::open_closed(0.0, 100.0), .doc = "k_t: phase current I = |T| / k_t",
+       .when = inverter_present},
+      {.key = "dc_voltage_v", .unit = "V", .member = &D::dc_voltage_v,
+       .range = Range::open_closed(0.0, 2000.0), .doc = "V_dc, DC bus voltage",
+       .when = inverter_present},
+      {.key = "conduction_v", .unit = "W/A", .member = &D::conduction_v,
+       .range = Range::closed(0.0, 10.0), .doc = "a in the conduction loss a·I + b·I²",
+       .when = inverter_present},
+      {.key = "conduction_ohm", .unit = "Ω", .member = &D::conduction_ohm,
+       .range = Range::closed(0.0, 1.0), .doc = "b in the conduction loss a·I + b·I²",
+       .when = inverter_present},
+      {.key = "switching_factor", .unit = "-", .member = &D::switching_factor,
+       .range = Range::closed(0.0, 0.1), .doc = "k_sw in the switching loss k_sw·V_dc·I",
+       .when = inverter_present},
+      {.key = "capacity_jpk", .unit = "J/K", .member = &D::capacity_jpk,
+       .range = Range::open_closed(0.0, 1e6), .doc = "C_inv, heat capacity of module and cold plate",
+       .when = inverter_present},
+      {.key = "r_coolant_kpw", .unit = "K/W", .member = &D::r_coolant_kpw,
+       .range = Range::open_closed(0.0, 10.0), .doc = "R_ic, cold plate to its coolant",
+       .when = inverter_present},
+      {.key = "coolant_volume_l", .unit = "l", .member = &D::coolant_volume_l,
+       .range = Range::open_closed(0.0, 100.0), .doc = "V_inv, coolant in the cold plate",
+       .when = inverter_present},
   };
   // clang-format on
   return t;
@@ -572,6 +627,17 @@ void check_battery(const BatteryDef& b, std::vector<ParamProblem>& p) {
                  "a number < " + format_number(p_max / 1e3)});
 }
 
+// Thermal derating (docs/model.md §4.3): it begins below the limit it falls to zero at.
+void check_derating(const CoolingDef& c, std::vector<ParamProblem>& p) {
+  if (!(c.enabled && c.winding_model && c.derating)) return;
+  if (!(c.derate_start_c < c.winding_limit_c))
+    p.push_back({"cooling.derate_start_c",
+                 format_number(c.derate_start_c) + " (not below cooling.winding_limit_c = " +
+                     format_number(c.winding_limit_c) + ")",
+                 "a number < " + format_number(c.winding_limit_c) +
+                     ": derating begins below the limit where the torque reaches 0"});
+}
+
 }  // namespace
 
 std::vector<ParamProblem> check(const VehicleDef& v) {
@@ -583,6 +649,7 @@ std::vector<ParamProblem> check(const VehicleDef& v) {
   check_motor_envelope(v.motor, p);
   check_loss_maps(v.motor.loss, p);
   check_battery(v.battery, p);
+  check_derating(v.cooling, p);
   return p;
 }
 

@@ -62,6 +62,15 @@ struct MotorLossDef {
   /// ends. Used instead of the formula when non-empty (not together with a loss map).
   std::vector<double> efficiency_power_fraction;  ///< increasing, from 0, in [0, 1]
   std::vector<double> efficiency;                 ///< η at each fraction, (0, 1]
+  /// T_ref [°C]: the winding temperature at which the copper loss the model returns holds
+  /// (docs/model.md §4.3). Default 20 °C, the temperature winding resistances are quoted at.
+  double copper_reference_c = 20.0;
+  /// Scale the copper share with the winding temperature, R(T_w) = R(T_ref)·(234.5 + T_w)/(234.5
+  /// + T_ref) (docs/model.md §4.3); only with the winding model, which gives T_w.
+  bool copper_temperature_coefficient = true;
+  /// The loss map (or efficiency curve) is of motor and inverter together (every ADVISOR `mc_`
+  /// map is one): the separate inverter model (InverterDef) is then off.
+  bool map_includes_inverter = false;
   bool operator==(const MotorLossDef&) const = default;
 };
 
@@ -133,6 +142,10 @@ struct CoolingDef {
   double r_winding_stator_kpw = 0.02;    ///< R_ws [K/W]
   double r_stator_coolant_kpw = 0.003;   ///< R_sc [K/W]
   double winding_limit_c = 155.0;        ///< insulation class limit [°C] (F: 155)
+  /// Thermal derating (docs/model.md §4.3): the torque limit falls linearly from derate_start_c
+  /// to 0 at winding_limit_c; only with the winding model.
+  bool derating = true;
+  double derate_start_c = 140.0;  ///< winding temperature where derating begins [°C]
   bool operator==(const CoolingDef&) const = default;
 };
 
@@ -180,6 +193,25 @@ struct BatteryDef {
   bool operator==(const BatteryDef&) const = default;
 };
 
+/// Inverter per motor (docs/model.md §4.3): its losses from the phase current I = |T|/k_t, and
+/// a cold plate in the coolant loop. Optional: without the file's `inverter` section (`present`
+/// false) the motor's loss model is the whole drive's, as before. Defaults: engineering
+/// estimates for a 600 V inverter of a 1000 N·m hub motor (docs/model.md §4.3).
+struct InverterDef {
+  enum class Order { kBeforeMotor, kAfterMotor };
+  bool present = false;                       ///< the vehicle file has an `inverter` section
+  Order coolant_order = Order::kBeforeMotor;  ///< where its coolant node sits in the motor's flow
+  double torque_constant_nmpa = 2.5;          ///< k_t, motor torque per phase current [N·m/A]
+  double dc_voltage_v = 600.0;                ///< V_dc, DC bus voltage [V]
+  double conduction_v = 1.2;                  ///< a, conduction loss per ampere [W/A]
+  double conduction_ohm = 0.003;              ///< b, conduction loss per ampere squared [W/A²]
+  double switching_factor = 0.003;            ///< k_sw, switching loss / (V_dc·|I|) [-]
+  double capacity_jpk = 2000.0;               ///< C_inv, module and cold plate [J/K]
+  double r_coolant_kpw = 0.01;                ///< R_ic, cold plate to its coolant node [K/W]
+  double coolant_volume_l = 0.3;              ///< V_inv, coolant in the cold plate [l]
+  bool operator==(const InverterDef&) const = default;
+};
+
 /// A whole vehicle. Any number of axles from 2 to 6 (docs/model.md §1).
 struct VehicleDef {
   std::string name = "vehicle";
@@ -198,7 +230,8 @@ struct VehicleDef {
   CoolingDef cooling;
   SteeringFeelDef steering_feel;  ///< steering torque for force feedback (an output only)
   CabDef cab;
-  BatteryDef battery;  ///< optional (battery.present)
+  BatteryDef battery;    ///< optional (battery.present)
+  InverterDef inverter;  ///< optional (inverter.present)
   bool operator==(const VehicleDef&) const = default;
 };
 
@@ -222,6 +255,7 @@ std::vector<std::string> validate(const SteeringFeelDef& def);
 const ParamTable<CabDef>& cab_params();
 const ParamTable<CoolingDef>& cooling_params();
 const ParamTable<BatteryDef>& battery_params();
+const ParamTable<InverterDef>& inverter_params();
 
 /// How a part's section stands in a vehicle file.
 enum class PartSection {
@@ -259,6 +293,7 @@ void for_each_vehicle_part(V& v, F&& f) {
   f(VehiclePart{"steering_feel"}, steering_feel_params(), v.steering_feel);
   f(VehiclePart{"cab"}, cab_params(), v.cab);
   f(VehiclePart{"battery", S::kWhenGiven}, battery_params(), v.battery);
+  f(VehiclePart{"inverter", S::kWhenGiven}, inverter_params(), v.inverter);
 }
 
 /// Every field against its table, then the cross-field checks (axles, steering pole, motor

@@ -69,6 +69,16 @@ nlohmann::json summary_json(const sim::RunResult& r) {
                       {"kwh_per_km", r.battery_kwh_per_km()},
                       {"balance_error", b.relative_error}};
   }
+  if (r.duty_config.derating) {  // vehicles that derate only: other summaries stay as they were
+    json per = json::object();
+    for (const analysis::UnitResults& u : r.duty.motors)
+      per[u.name] = {{"time_derated_s", u.derated_s},
+                     {"max_torque_cut_nm", u.max_torque_cut_nm},
+                     {"torque_cut_nms", u.torque_cut_nms}};
+    j[k::kDerating] = {{"time_derated_s", r.duty.derated_any_s},
+                       {"torque_cut", "(1 - derate factor) * envelope limit at the motor's speed"},
+                       {"motors", std::move(per)}};
+  }
   const core::SolverStats& st = r.solver;
   j[k::kSolver] = {{"steps", st.steps},
                    {"rejected_steps", st.rejected_steps},

@@ -34,6 +34,14 @@ void read_choices(MapReader& b, core::BatteryDef& battery) {
                            : core::BatteryDef::LossModel::kRoundTrip;
 }
 
+void read_choices(MapReader& i, core::InverterDef& inverter) {
+  inverter.present = true;
+  const std::string order =
+      i.string("coolant_order", "before_motor", {"before_motor", "after_motor"});
+  inverter.coolant_order = order == "after_motor" ? core::InverterDef::Order::kAfterMotor
+                                                  : core::InverterDef::Order::kBeforeMotor;
+}
+
 // The lists of a part, read after its fields: shapes here, each item's range from the table.
 template <class Def>
 void read_lists(MapReader&, Def&) {}

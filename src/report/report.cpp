@@ -390,6 +390,20 @@ std::string tables(const json& s) {
   kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]",
      num(s, {sk::kCoolant, "run_eps_cmin_wpk"}, 0));
   h += "</table>";
+  if (s.contains(sk::kDerating)) {  // docs/model.md §4.3: torque cut = (1 − f)·envelope limit
+    const json& d = s[sk::kDerating];
+    h += "<h3>Thermal derating</h3><table id=\"table-derating\"><tr><th>motor</th><th>time "
+         "derated [s]</th><th>largest torque cut [N·m]</th><th>∫ torque cut dt [N·m·s]</th></tr>";
+    h += "<tr><td>any motor</td><td>" + num(d, {"time_derated_s"}, 1) +
+         "</td><td>–</td><td>–</td></tr>";
+    const json per = d.value("motors", json::object());
+    for (const auto& n : names)
+      if (per.contains(n))
+        h += "<tr><td>" + esc(n) + "</td><td>" + num(per[n], {"time_derated_s"}, 1) + "</td><td>" +
+             num(per[n], {"max_torque_cut_nm"}, 0) + "</td><td>" +
+             num(per[n], {"torque_cut_nms"}, 0) + "</td></tr>";
+    h += "</table>";
+  }
   return h;
 }
 

@@ -98,6 +98,8 @@ inline constexpr const char* kWarnings = "warnings";
 inline constexpr const char* kDriveQuality = "drive_quality";
 /// The battery (docs/model.md §8); only for a vehicle with one.
 inline constexpr const char* kBattery = "battery";
+/// Thermal derating (docs/model.md §4.3); only for a vehicle whose winding model derates.
+inline constexpr const char* kDerating = "derating";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

@@ -79,6 +79,7 @@ void RunStatistics::add(const FrameEnd& f) {
     sample_.motors[static_cast<std::size_t>(k)] = {
         w.motor_torque_nm, w.motor_speed_radps, w.motor_loss_w,
         w.motor_torque_nm * w.motor_speed_radps + w.motor_loss_w};
+    sample_.motors[static_cast<std::size_t>(k)].derate_factor = w.derate_factor;
   }
   if (y.has_cooling()) sample_.q_rad_w = f.outputs->q_rad_w;
   duty_.add(sample_);
