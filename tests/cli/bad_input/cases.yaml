@@ -2229,3 +2229,110 @@ cases:
   check: corpus/size.yaml
   files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle..mass_kg, min: 1, max: 2, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
   expect: ["size.yaml:4: free[0].key: found 'vehicle..mass_kg'; allowed a dotted scenario key path"]
+
+# ---------------------------------------------------------------------------------------------
+# the motor's thermal network (docs/model.md §4.3): copper coefficient, derating, inverter
+
+- name: vehicle_copper_reference_out_of_range
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_speed_rpm: 5000\n", "max_speed_rpm: 5000\n  loss: { copper_reference_c: 400 }\n"]] }]
+  expect: ["truck-4x4.yaml:19: vehicle.motor.loss.copper_reference_c: found 400; allowed a number in [-50, 250]"]
+
+- name: vehicle_copper_coefficient_not_a_boolean
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_speed_rpm: 5000\n", "max_speed_rpm: 5000\n  loss: { copper_temperature_coefficient: maybe }\n"]] }]
+  expect: ["truck-4x4.yaml:19: vehicle.motor.loss.copper_temperature_coefficient: found 'maybe'; allowed true or false"]
+
+- name: vehicle_map_includes_inverter_not_a_boolean
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_speed_rpm: 5000\n", "max_speed_rpm: 5000\n  loss: { map_includes_inverter: 3 }\n"]] }]
+  expect: ["truck-4x4.yaml:19: vehicle.motor.loss.map_includes_inverter: found '3'; allowed true or false"]
+
+- name: vehicle_derate_start_above_the_winding_limit
+  class: range
+  kind: vehicle
+  note: "derating falls linearly from derate_start_c to zero at winding_limit_c (docs/model.md §4.3); a start at or above the limit has no slope"
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ncooling: { winding_model: true, derate_start_c: 160 }"]] }]
+  expect: ["truck-4x4.yaml:25: vehicle.cooling.derate_start_c: found 160 (not below cooling.winding_limit_c = 155); allowed a number < 155"]
+
+- name: vehicle_derating_not_a_boolean
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ncooling: { winding_model: true, derating: often }"]] }]
+  expect: ["truck-4x4.yaml:25: vehicle.cooling.derating: found 'often'; allowed true or false"]
+
+- name: vehicle_derate_start_out_of_range
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ncooling: { derate_start_c: 10 }"]] }]
+  expect: ["truck-4x4.yaml:25: vehicle.cooling.derate_start_c: found 10; allowed a number in [20, 300]"]
+
+- name: vehicle_inverter_coolant_order_unknown
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  coolant_order: sideways\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.coolant_order: found 'sideways'; allowed one of before_motor, after_motor"]
+
+- name: vehicle_inverter_torque_constant_zero
+  class: range
+  kind: vehicle
+  note: the phase current is |T| / k_t
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  torque_constant_nmpa: 0\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.torque_constant_nmpa: found 0; allowed a number in (0, 100]"]
+
+- name: vehicle_inverter_dc_voltage_negative
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  dc_voltage_v: -600\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.dc_voltage_v: found -600; allowed a number in (0, 2000]"]
+
+- name: vehicle_inverter_conduction_v_too_large
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  conduction_v: 20\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.conduction_v: found 20; allowed a number in [0, 10]"]
+
+- name: vehicle_inverter_conduction_ohm_negative
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  conduction_ohm: -1\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.conduction_ohm: found -1; allowed a number in [0, 1]"]
+
+- name: vehicle_inverter_switching_factor_too_large
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  switching_factor: 0.5\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.switching_factor: found 0.5; allowed a number in [0, 0.1]"]
+
+- name: vehicle_inverter_capacity_zero
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  capacity_jpk: 0\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.capacity_jpk: found 0; allowed a number in (0, 1e+06]"]
+
+- name: vehicle_inverter_resistance_zero
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  r_coolant_kpw: 0\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.r_coolant_kpw: found 0; allowed a number in (0, 10]"]
+
+- name: vehicle_inverter_coolant_volume_text
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  coolant_volume_l: lots\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.coolant_volume_l: found 'lots'; allowed a number in (0, 100]"]
+
+- name: vehicle_inverter_unknown_key
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  dc_volts: 600\n"]] }]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.dc_volts: found unknown key 'dc_volts'"]
+
+- name: vehicle_inverter_not_a_mapping
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter: 600\n"]] }]
+  expect: ["truck-4x4.yaml:25: vehicle.inverter: found '600'; allowed a mapping of keys"]
