@@ -36,6 +36,18 @@ const io::Scenario& paper() {
   return s;
 }
 
+// The paper scenario with the motor's thermal network (docs/model.md §4.2–§4.3): winding and
+// stator nodes, copper loss rising with temperature, derating, and the inverter model with its
+// cold plate and coolant node; against BM_PaperSeed1 for the cost per frame.
+const io::Scenario& paper_thermal() {
+  static const io::Scenario s = io::load_scenario(source("scenarios/paper-8x8-soil.yaml"),
+                                                  {{"output.rate_hz", "0"},
+                                                   {"vehicle.cooling.winding_model", "true"},
+                                                   {"vehicle.inverter.dc_voltage_v", "600"}},
+                                                  1);
+  return s;
+}
+
 struct RhsCase {
   const char* name;
   double speed_mps;   // forward speed
@@ -114,6 +126,7 @@ void run(benchmark::State& state, const io::Scenario& s) {
       static_cast<double>(last.rejected_steps) / static_cast<double>(last.steps);
   state.counters["ns_per_rhs_in_loop"] =
       1e9 * wall / static_cast<double>(runs) / static_cast<double>(last.rhs_evals);
+  state.counters["us_per_frame"] = 1e6 * wall / static_cast<double>(runs) / frames;
 }
 
 void BM_OpenLoop200s(benchmark::State& state) {
@@ -125,6 +138,11 @@ void BM_PaperSeed1(benchmark::State& state) {
   run(state, paper());
 }
 BENCHMARK(BM_PaperSeed1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_PaperThermalSeed1(benchmark::State& state) {
+  run(state, paper_thermal());
+}
+BENCHMARK(BM_PaperThermalSeed1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
