@@ -238,7 +238,7 @@ RawMap read_map(MapReader& ds, const fs::path& dir, core::MotorDef& motor, bool&
   MapReader mp = ds.map("map", true);
   const std::string values = mp.string("values", std::nullopt, {"efficiency", "loss_w"});
   efficiency = values == "efficiency";
-  motor.loss.grid_includes_inverter = mp.boolean("includes_inverter");
+  motor.loss.map_includes_inverter = mp.boolean("includes_inverter");
   RawMap raw;
   if (mp.has("file")) {
     for (const char* k : {"speed_rpm", "torque_nm", "rows"})

@@ -100,6 +100,8 @@ inline constexpr const char* kDriveQuality = "drive_quality";
 inline constexpr const char* kBattery = "battery";
 /// The duty verdict against the motor's ratings (docs/motors.md); only for a motor with ratings.
 inline constexpr const char* kVerdict = "verdict";
+/// Thermal derating (docs/model.md §4.3); only for a vehicle whose winding model derates.
+inline constexpr const char* kDerating = "derating";
 }  // namespace summary
 
 }  // namespace iwdsim::sim::schema

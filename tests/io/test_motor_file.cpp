@@ -102,7 +102,7 @@ TEST(MotorFile, PaperMapGivesItsStallLoss) {
   EXPECT_NEAR(d.motor.max_power_w, 62500.0, 1e-3 * 62500.0);
   EXPECT_NEAR(d.motor.max_speed_radps, core::rpm_to_radps(4000.0), 1e-12);
   EXPECT_EQ(d.motor.rotor_inertia_kgm2, 0.08);
-  EXPECT_TRUE(d.motor.loss.grid_includes_inverter);
+  EXPECT_TRUE(d.motor.loss.map_includes_inverter);
   EXPECT_EQ(d.motor.loss.copper_reference_c, 20.0);
   // Between the grid's points the formula is met closely (100 rpm × 25 N·m cells): the chord of
   // k_c T² is off by at most k_c (ΔT/2)² = 1.9 W, those of the speed terms by less than 1 W.
