@@ -29,19 +29,26 @@ const ParamTable<VehicleDef>& vehicle_params() {
   using D = VehicleDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "mass_kg", .unit = "kg", .member = &D::mass_kg, .range = Range::positive(),
+      // Physical ranges, wide enough for any real car, bus and 4x4 to 10x10 truck, narrow enough
+      // to refuse a slip of unit (g for kg, mm for m) and absurd numbers: 100 kg to 1000 t (below a
+      // quadricycle with its driver, above the heaviest wheeled vehicles, mining haul trucks of
+      // about 600 t gross); yaw inertia about m L² / 12 over those masses and lengths; the centre
+      // of mass's height from a racing car's (0.25 m) to a haul truck's (about 4 m), with room.
+      {.key = "mass_kg", .unit = "kg", .member = &D::mass_kg, .range = Range::closed(100.0, 1e6),
        .doc = "m, total mass", .required = true},
       {.key = "yaw_inertia_kgm2", .unit = "kg·m²", .member = &D::yaw_inertia_kgm2,
-       .range = Range::positive(), .doc = "J_z, moment of inertia about the vertical axis",
+       .range = Range::closed(10.0, 1e8), .doc = "J_z, moment of inertia about the vertical axis",
        .required = true},
       {.key = "cg_x_from_rear_m", .unit = "m", .member = &D::cg_x_from_rear_m,
+       // Its range is the axles' (check_centre_of_mass), narrower than any fixed one.
        .range = Range::any(),
        .doc = "centre of mass ahead of the rear axle, strictly between the last and the first axle",
        .required = true},
-      {.key = "cg_height_m", .unit = "m", .member = &D::cg_height_m, .range = Range::positive(),
+      {.key = "cg_height_m", .unit = "m", .member = &D::cg_height_m,
+       .range = Range::closed(0.1, 10.0),
        .doc = "h, centre of mass above the road", .required = true},
       {.key = "wheel_inertia_kgm2", .unit = "kg·m²", .member = &D::wheel_inertia_kgm2,
-       .range = Range::positive(), .doc = "J_wheel, wheel and hub, about the wheel axis"},
+       .range = Range::closed(0.1, 1e4), .doc = "J_wheel, wheel and hub, about the wheel axis"},
   };
   // clang-format on
   return t;
@@ -51,19 +58,22 @@ const ParamTable<AxleDef>& axle_params() {
   using D = AxleDef;
   // clang-format off
   static const ParamTable<D> t = {
+      // Positions within 30 m (a rigid vehicle is at most about 15 m long), tracks from 0.5 m (a
+      // quadricycle's) to 5 m (a haul truck's, twice a road truck's).
       {.key = "x_from_rear_m", .unit = "m", .member = &D::x_from_rear_m,
-       .range = Range::non_negative(), .doc = "axle position ahead of the rearmost axle",
+       .range = Range::closed(0.0, 30.0), .doc = "axle position ahead of the rearmost axle",
        .required = true},
-      {.key = "track_m", .unit = "m", .member = &D::track_m, .range = Range::positive(),
+      {.key = "track_m", .unit = "m", .member = &D::track_m,
+       .range = Range::closed(0.5, 5.0),
        .doc = "distance between the left and right contact points", .required = true},
       {.key = "steered", .unit = "-", .member = &D::steered,
        .doc = "turned by the steering law (docs/model.md §1.2)"},
       {.key = "max_steer_deg", .unit = "deg", .member = &D::max_steer_rad,
-       .range = Range::open_closed(0.0, 70.0), .doc = "limit of the mean road-wheel angle",
+       .range = Range::closed(1.0, 70.0), .doc = "limit of the mean road-wheel angle",
        .scale = kFromDeg},
       {.key = "driven", .unit = "-", .member = &D::driven, .doc = "one motor per wheel"},
       {.key = "brake_max_torque_nm", .unit = "N·m", .member = &D::brake_max_torque_nm,
-       .range = Range::non_negative(), .doc = "friction brake torque per wheel at brake = 1"},
+       .range = Range::closed(0.0, 1e6), .doc = "friction brake torque per wheel at brake = 1"},
   };
   // clang-format on
   return t;
@@ -73,34 +83,40 @@ const ParamTable<TyreDef>& tyre_params() {
   using D = TyreDef;
   // clang-format off
   static const ParamTable<D> t = {
+      // From a 10-inch wheel (0.2 m) to a haul truck's 4 m tyre; slip curves of passenger-car to
+      // off-road tyres with room: σ0 = μ / (C_x / F_z) is about 0.02 to 0.1, B of the magic formula
+      // about 5 to 20. The smoothing terms are small speeds, at most 10 m/s or rad/s.
       {.key = "rolling_radius_m", .unit = "m", .member = &D::rolling_radius_m,
-       .range = Range::positive(), .doc = "r_d, rolling radius", .required = true},
-      {.key = "width_m", .unit = "m", .member = &D::width_m, .range = Range::positive(),
+       .range = Range::closed(0.1, 2.0), .doc = "r_d, rolling radius", .required = true},
+      {.key = "width_m", .unit = "m", .member = &D::width_m,
+       .range = Range::closed(0.05, 2.0),
        .doc = "tyre width (informative)"},
       {.key = "patch_length_m", .unit = "m", .member = &D::patch_length_m,
-       .range = Range::positive(), .doc = "L, contact patch length"},
-      {.key = "sigma0", .unit = "-", .member = &D::sigma0, .range = Range::open_closed(0.0, 1.0),
+       .range = Range::closed(0.01, 1.0), .doc = "L, contact patch length"},
+      {.key = "sigma0", .unit = "-", .member = &D::sigma0, .range = Range::closed(1e-3, 1.0),
        .doc = "exponential slip curve φ = 1 − exp(−σ/σ0)"},
-      {.key = "mf_b", .unit = "-", .member = &D::mf_b, .range = Range::positive(),
+      {.key = "mf_b", .unit = "-", .member = &D::mf_b, .range = Range::closed(0.1, 100.0),
        .doc = "magic formula φ = sin(C atan(Bσ)): stiffness B"},
-      {.key = "mf_c", .unit = "-", .member = &D::mf_c, .range = Range::open(0.0, 2.0),
+      {.key = "mf_c", .unit = "-", .member = &D::mf_c, .range = {0.5, 2.0, false, true},
        .doc = "magic formula: shape C"},
-      {.key = "v_min_mps", .unit = "m/s", .member = &D::v_min_mps, .range = Range::positive(),
+      {.key = "v_min_mps", .unit = "m/s", .member = &D::v_min_mps,
+       .range = Range::closed(0.01, 10.0),
        .doc = "slip regularisation at standstill"},
       {.key = "ellipse_ax", .unit = "-", .member = &D::ellipse_ax,
-       .range = Range::open_closed(0.0, 1.5),
+       .range = Range::closed(0.1, 1.5),
        .doc = "relative longitudinal semi-axis of the friction ellipse"},
       {.key = "ellipse_ay", .unit = "-", .member = &D::ellipse_ay,
-       .range = Range::open_closed(0.0, 1.5),
+       .range = Range::closed(0.1, 1.5),
        .doc = "relative lateral semi-axis of the friction ellipse"},
       {.key = "turning_moment", .unit = "-", .member = &D::turning_moment,
        .doc = "include the patch turning-resistance moment M_c (docs/model.md §3.4)"},
       {.key = "turning_m0_factor", .unit = "-", .member = &D::turning_m0_factor,
-       .range = Range::non_negative(), .doc = "M0 = factor · μ_max · N · L"},
-      {.key = "turning_c", .unit = "-", .member = &D::turning_c, .range = Range::positive(),
+       .range = Range::closed(0.0, 10.0), .doc = "M0 = factor · μ_max · N · L"},
+      {.key = "turning_c", .unit = "-", .member = &D::turning_c,
+       .range = Range::closed(0.01, 10.0),
        .doc = "c in M_c"},
       {.key = "rolling_omega_eps_radps", .unit = "rad/s", .member = &D::rolling_omega_eps_radps,
-       .range = Range::positive(), .doc = "sign smoothing of the rolling resistance near ω = 0"},
+       .range = Range::closed(1e-3, 10.0), .doc = "sign smoothing of the rolling resistance near ω = 0"},
   };
   // clang-format on
   return t;
@@ -110,20 +126,23 @@ const ParamTable<MotorDef>& motor_params() {
   using D = MotorDef;
   // clang-format off
   static const ParamTable<D> t = {
+      // Per motor: 1 N·m to 100 kN·m and 1 W to 10 MW (a haul truck's wheel motor gives about
+      // 1.5 MW); top speeds 10 to 100 000 rpm (high-speed machines turn at about 20 000 rpm).
       {.key = "max_torque_nm", .unit = "N·m", .member = &D::max_torque_nm,
-       .range = Range::positive(), .doc = "M_max, torque below the corner speed", .required = true},
-      {.key = "max_power_kw", .unit = "kW", .member = &D::max_power_w, .range = Range::positive(),
+       .range = Range::closed(1.0, 1e5), .doc = "M_max, torque below the corner speed", .required = true},
+      {.key = "max_power_kw", .unit = "kW", .member = &D::max_power_w,
+       .range = Range::closed(1e-3, 1e4),
        .doc = "N_max, power above the corner speed", .required = true, .scale = kFromKilo},
       {.key = "max_speed_rpm", .unit = "rpm", .member = &D::max_speed_radps,
-       .range = Range::positive(), .doc = "ω_max, above the corner speed max_power / max_torque",
+       .range = Range::closed(10.0, 1e5), .doc = "ω_max, above the corner speed max_power / max_torque",
        .required = true, .scale = kFromRpm},
       {.key = "cutoff_ramp_fraction", .unit = "-", .member = &D::cutoff_ramp_fraction,
-       .range = Range::open_closed(0.0, 0.5),
+       .range = Range::closed(1e-3, 0.5),
        .doc = "torque ramps to 0 over this last fraction of ω_max"},
       {.key = "rotor_inertia_kgm2", .unit = "kg·m²", .member = &D::rotor_inertia_kgm2,
-       .range = Range::non_negative(), .doc = "J_rotor"},
+       .range = Range::closed(0.0, 100.0), .doc = "J_rotor"},
       {.key = "regen_omega_eps_radps", .unit = "rad/s", .member = &D::regen_omega_eps_radps,
-       .range = Range::positive(),
+       .range = Range::closed(1e-3, 10.0),
        .doc = "smoothing of the regenerative torque's sign near standstill (wheel speed)"},
   };
   // clang-format on
@@ -134,23 +153,26 @@ const ParamTable<MotorLossDef>& motor_loss_params() {
   using D = MotorLossDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "k_c", .unit = "W/(N·m)²", .member = &D::k_c, .range = Range::non_negative(),
+      // Bounds a real machine cannot reach: k_c 1000 W/(N·m)² loses 1 kW at 1 N·m; k_i 1000 and
+      // k_w 1 lose 31 MW and 1 GW at 1000 rad/s; an inverter loss k_p of 1 halves the power.
+      {.key = "k_c", .unit = "W/(N·m)²", .member = &D::k_c, .range = Range::closed(0.0, 1e3),
        .doc = "copper loss coefficient"},
-      {.key = "k_i", .unit = "W/(rad/s)^1.5", .member = &D::k_i, .range = Range::non_negative(),
+      {.key = "k_i", .unit = "W/(rad/s)^1.5", .member = &D::k_i, .range = Range::closed(0.0, 1e3),
        .doc = "iron loss coefficient"},
-      {.key = "k_w", .unit = "W/(rad/s)³", .member = &D::k_w, .range = Range::non_negative(),
+      {.key = "k_w", .unit = "W/(rad/s)³", .member = &D::k_w, .range = Range::closed(0.0, 1.0),
        .doc = "windage coefficient"},
-      {.key = "p0_w", .unit = "W", .member = &D::p0_w, .range = Range::non_negative(),
+      {.key = "p0_w", .unit = "W", .member = &D::p0_w, .range = Range::closed(0.0, 1e6),
        .doc = "fixed loss while the drive is active"},
-      {.key = "k_p", .unit = "-", .member = &D::k_p, .range = Range::non_negative(),
+      {.key = "k_p", .unit = "-", .member = &D::k_p, .range = Range::closed(0.0, 1.0),
        .doc = "inverter loss per unit of mechanical power"},
       {.key = "map.torque_nm", .unit = "N·m", .member = &D::map_torque_nm,
-       .range = Range::non_negative(), .doc = "loss map: torques, strictly increasing",
+       .range = Range::closed(0.0, 1e5), .doc = "loss map: torques, strictly increasing",
        .absent = "none (the formula)"},
       {.key = "map.speed_rpm", .unit = "rpm", .member = &D::map_speed_radps,
-       .range = Range::non_negative(), .doc = "loss map: speeds, strictly increasing",
+       .range = Range::closed(0.0, 1e5), .doc = "loss map: speeds, strictly increasing",
        .scale = kFromRpm, .absent = "none (the formula)"},
-      {.key = "map.loss_w", .unit = "W", .member = &D::map_loss_w, .range = Range::non_negative(),
+      {.key = "map.loss_w", .unit = "W", .member = &D::map_loss_w,
+       .range = Range::closed(0.0, 1e7),
        .doc = "loss map: rows [loss at each speed], one per torque",
        .absent = "none (the formula)"},
       {.key = "efficiency_map.power_fraction", .unit = "-", .member = &D::efficiency_power_fraction,
@@ -158,7 +180,7 @@ const ParamTable<MotorLossDef>& motor_loss_params() {
        .doc = "efficiency curve: output power / max_power_kw, strictly increasing",
        .absent = "none (the formula)"},
       {.key = "efficiency_map.efficiency", .unit = "-", .member = &D::efficiency,
-       .range = Range::open_closed(0.0, 1.0), .doc = "efficiency curve: η at each power fraction",
+       .range = Range::closed(0.05, 1.0), .doc = "efficiency curve: η at each power fraction",
        .absent = "none (the formula)"},
   };
   // clang-format on
@@ -171,10 +193,10 @@ const ParamTable<GearDef>& gear_params() {
   static const ParamTable<D> t = {
       // At most 100 (hub reductions are 1 to about 40): at 1e300 the rotor's inertia through the
       // gear, i_g² J_rotor, was infinite and the run's kinetic energy null, with exit status 0.
-      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::open_closed(0.0, 100.0),
+      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::closed(0.1, 100.0),
        .doc = "i_g = ω_motor / ω_wheel", .required = true},
       {.key = "efficiency", .unit = "-", .member = &D::efficiency,
-       .range = Range::open_closed(0.0, 1.0), .doc = "η_g, applied in the direction of power flow"},
+       .range = Range::closed(0.5, 1.0), .doc = "η_g, applied in the direction of power flow"},
   };
   // clang-format on
   return t;
@@ -187,9 +209,9 @@ const ParamTable<SlipLimiterDef>& slip_limiter_params() {
       {.key = "enabled", .unit = "-", .member = &D::enabled,
        .doc = "traction control and anti-lock per wheel (docs/model.md §2.2)"},
       {.key = "slip_threshold", .unit = "-", .member = &D::slip_threshold,
-       .range = Range::open(0.0, 1.0), .doc = "longitudinal slip where the cut begins"},
+       .range = {0.01, 1.0, false, true}, .doc = "longitudinal slip where the cut begins"},
       {.key = "slip_band", .unit = "-", .member = &D::slip_band,
-       .range = Range::open_closed(0.0, 1.0), .doc = "slip over which h_i falls smoothly to 0"},
+       .range = Range::closed(0.01, 1.0), .doc = "slip over which h_i falls smoothly to 0"},
   };
   // clang-format on
   return t;
@@ -199,10 +221,12 @@ const ParamTable<SteeringDef>& steering_params() {
   using D = SteeringDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::positive(),
+      // A car's ratio is about 15, a truck's 20 to 25; the pole lies among the axles (within 30 m
+      // of the rearmost), or behind or ahead of them by as much.
+      {.key = "ratio", .unit = "-", .member = &D::ratio, .range = Range::closed(1.0, 100.0),
        .doc = "steering-wheel angle / mean angle of the first steered axle", .required = true},
       {.key = "pole_x_from_rear_m", .unit = "m", .member = &D::pole_x_from_rear_m,
-       .range = Range::any(), .doc = "steering pole ahead of the rearmost axle",
+       .range = Range::closed(-30.0, 30.0), .doc = "steering pole ahead of the rearmost axle",
        .absent = "mid-point of the non-steered axles"},
   };
   // clang-format on
@@ -213,10 +237,12 @@ const ParamTable<AeroDef>& aero_params() {
   using D = AeroDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "cda_m2", .unit = "m²", .member = &D::cda_m2, .range = Range::non_negative(),
+      // Drag areas up to 50 m² (a truck's is about 6 to 10 m²); air from 5 000 m altitude in the
+      // heat (about 0.7 kg/m³) to −50 °C at sea level (1.6 kg/m³), with room.
+      {.key = "cda_m2", .unit = "m²", .member = &D::cda_m2, .range = Range::closed(0.0, 50.0),
        .doc = "C_d·A, drag area"},
       {.key = "air_density_kgpm3", .unit = "kg/m³", .member = &D::air_density_kgpm3,
-       .range = Range::positive(), .doc = "ρ_air"},
+       .range = Range::closed(0.3, 2.0), .doc = "ρ_air"},
   };
   // clang-format on
   return t;
@@ -231,7 +257,7 @@ const ParamTable<SteeringFeelDef>& steering_feel_params() {
       {.key = "pneumatic_trail_m", .unit = "m", .member = &D::pneumatic_trail_m,
        .range = Range::closed(0, 0.3), .doc = "t_p0, pneumatic trail at zero slip"},
       {.key = "saturation_slip", .unit = "-", .member = &D::saturation_slip,
-       .range = Range::open_closed(0, 2), .doc = "σ_sat, slip where the pneumatic trail is gone",
+       .range = Range::closed(0.01, 2.0), .doc = "σ_sat, slip where the pneumatic trail is gone",
        .absent = "3/φ'(0) of the slip curve"},
       {.key = "assist", .unit = "-", .member = &D::assist, .range = {0.0, 1.0, false, true},
        .doc = "share of the steering load the power assist carries"},
@@ -252,12 +278,12 @@ const ParamTable<CabDef>& cab_params() {
   // clang-format off
   static const ParamTable<D> t = {
       {.key = "eye_x_from_rear_m", .unit = "m", .member = &D::eye_x_from_rear_m,
-       .range = Range::non_negative(), .doc = "driver's eyes ahead of the rear axle",
+       .range = Range::closed(0.0, 40.0), .doc = "driver's eyes ahead of the rear axle",
        .absent = "0.8 m ahead of the front axle"},
       {.key = "eye_y_m", .unit = "m", .member = &D::eye_y_m, .range = Range::closed(-5, 5),
        .doc = "driver's eyes left of the centre line"},
       {.key = "eye_height_m", .unit = "m", .member = &D::eye_height_m,
-       .range = Range::open_closed(0, 10), .doc = "driver's eyes above the ground"},
+       .range = Range::closed(0.3, 10.0), .doc = "driver's eyes above the ground"},
   };
   // clang-format on
   return t;
@@ -269,45 +295,49 @@ const ParamTable<CoolingDef>& cooling_params() {
   static const ParamTable<D> t = {
       {.key = "enabled", .unit = "-", .member = &D::enabled,
        .doc = "simulate the cooling loop (paper eq. (3), docs/model.md §4)"},
-      {.key = "flow_lpm", .unit = "l/min", .member = &D::flow_lpm, .range = Range::positive(),
+      // Coolant loops from a car's to a haul truck's with room; coolants from oils (about 800
+      // kg/m³, 2000 J/(kg·K)) to water–glycol (about 1100 kg/m³) and water (4186 J/(kg·K)); the
+      // ram air at most the vehicle's speed; air's c_p is 1005 J/(kg·K), more when humid.
+      {.key = "flow_lpm", .unit = "l/min", .member = &D::flow_lpm, .range = Range::closed(0.1, 1e4),
        .doc = "V̇, coolant flow"},
       {.key = "volume_motor_l", .unit = "l", .member = &D::volume_motor_l,
-       .range = Range::positive(), .doc = "V_DM, coolant volume per motor"},
+       .range = Range::closed(1e-3, 1e3), .doc = "V_DM, coolant volume per motor"},
       {.key = "volume_pipe_41_l", .unit = "l", .member = &D::volume_pipe_41_l,
-       .range = Range::positive(), .doc = "V_41, pipe from the radiator to the motors"},
+       .range = Range::closed(1e-3, 1e3), .doc = "V_41, pipe from the radiator to the motors"},
       {.key = "volume_pipe_23_l", .unit = "l", .member = &D::volume_pipe_23_l,
-       .range = Range::positive(), .doc = "V_23, pipe from the motors to the radiator"},
+       .range = Range::closed(1e-3, 1e3), .doc = "V_23, pipe from the motors to the radiator"},
       {.key = "volume_radiator_l", .unit = "l", .member = &D::volume_radiator_l,
-       .range = Range::positive(), .doc = "V_rad"},
+       .range = Range::closed(1e-3, 1e3), .doc = "V_rad"},
       {.key = "coolant_density_kgpm3", .unit = "kg/m³", .member = &D::coolant_density_kgpm3,
-       .range = Range::positive(), .doc = "ρ, coolant density (50/50 glycol–water)"},
+       .range = Range::closed(500.0, 2000.0), .doc = "ρ, coolant density (50/50 glycol–water)"},
       {.key = "coolant_cp_jpkgk", .unit = "J/(kg·K)", .member = &D::coolant_cp_jpkgk,
-       .range = Range::positive(), .doc = "c, coolant heat capacity"},
-      {.key = "ua_ref_wpk", .unit = "W/K", .member = &D::ua_ref_wpk, .range = Range::positive(),
+       .range = Range::closed(500.0, 5000.0), .doc = "c, coolant heat capacity"},
+      {.key = "ua_ref_wpk", .unit = "W/K", .member = &D::ua_ref_wpk, .range = Range::closed(1.0, 1e6),
        .doc = "radiator UA at the reference air flow"},
       {.key = "air_flow_ref_kgps", .unit = "kg/s", .member = &D::air_flow_ref_kgps,
-       .range = Range::positive(), .doc = "reference air mass flow of ua_ref_wpk"},
+       .range = Range::closed(1e-3, 1e3), .doc = "reference air mass flow of ua_ref_wpk"},
       {.key = "fan_air_flow_kgps", .unit = "kg/s", .member = &D::fan_air_flow_kgps,
-       .range = Range::non_negative(), .doc = "fan air mass flow"},
-      {.key = "face_area_m2", .unit = "m²", .member = &D::face_area_m2, .range = Range::positive(),
+       .range = Range::closed(0.0, 1e3), .doc = "fan air mass flow"},
+      {.key = "face_area_m2", .unit = "m²", .member = &D::face_area_m2,
+       .range = Range::closed(1e-3, 50.0),
        .doc = "radiator face area"},
-      {.key = "ram_factor", .unit = "-", .member = &D::ram_factor, .range = Range::non_negative(),
+      {.key = "ram_factor", .unit = "-", .member = &D::ram_factor, .range = Range::closed(0.0, 1.0),
        .doc = "fraction of the vehicle speed reaching the core"},
       {.key = "air_cp_jpkgk", .unit = "J/(kg·K)", .member = &D::air_cp_jpkgk,
-       .range = Range::positive(), .doc = "c_air"},
+       .range = Range::closed(900.0, 1200.0), .doc = "c_air"},
       {.key = "initial_c", .unit = "°C", .member = &D::initial_c,
        .range = Range::closed(-60.0, 150.0), .doc = "initial coolant temperature",
        .absent = "ambient"},
       {.key = "winding_model", .unit = "-", .member = &D::winding_model,
        .doc = "two-node winding model (docs/model.md §4.2)"},
       {.key = "winding_capacity_jpk", .unit = "J/K", .member = &D::winding_capacity_jpk,
-       .range = Range::positive(), .doc = "C_w, winding heat capacity"},
+       .range = Range::closed(1.0, 1e7), .doc = "C_w, winding heat capacity"},
       {.key = "stator_capacity_jpk", .unit = "J/K", .member = &D::stator_capacity_jpk,
-       .range = Range::positive(), .doc = "C_s, stator heat capacity"},
+       .range = Range::closed(1.0, 1e7), .doc = "C_s, stator heat capacity"},
       {.key = "r_winding_stator_kpw", .unit = "K/W", .member = &D::r_winding_stator_kpw,
-       .range = Range::positive(), .doc = "R_ws, winding to stator"},
+       .range = Range::closed(1e-6, 10.0), .doc = "R_ws, winding to stator"},
       {.key = "r_stator_coolant_kpw", .unit = "K/W", .member = &D::r_stator_coolant_kpw,
-       .range = Range::positive(), .doc = "R_sc, stator to coolant"},
+       .range = Range::closed(1e-6, 10.0), .doc = "R_sc, stator to coolant"},
       {.key = "winding_limit_c", .unit = "°C", .member = &D::winding_limit_c,
        .range = Range::closed(50.0, 300.0), .doc = "insulation class limit (F: 155)"},
   };
@@ -341,23 +371,23 @@ const ParamTable<BatteryDef>& battery_params() {
       {.key = "soc_max", .unit = "-", .member = &D::soc_max, .range = Range::closed(0, 1),
        .doc = "no charging (regeneration) at or above it", .when = battery_present},
       {.key = "max_discharge_power_kw", .unit = "kW", .member = &D::max_discharge_power_w,
-       .range = Range::open_closed(0, 1e5),
+       .range = Range::closed(1e-3, 1e5),
        .doc = "limit of the terminal power drawn (motors + auxiliary)",
        .required = true, .scale = kFromKilo, .when = battery_present},
       {.key = "max_charge_power_kw", .unit = "kW", .member = &D::max_charge_power_w,
        .range = Range::closed(0, 1e5), .doc = "limit of the terminal power fed back (regeneration)",
        .required = true, .scale = kFromKilo, .when = battery_present},
       {.key = "round_trip_efficiency", .unit = "-", .member = &D::round_trip_efficiency,
-       .range = Range::open_closed(0, 1), .doc = "η_rt, applied as √η_rt each way",
+       .range = Range::closed(0.5, 1.0), .doc = "η_rt, applied as √η_rt each way",
        .when = battery_round_trip},
       {.key = "internal_resistance_ohm", .unit = "Ω", .member = &D::internal_resistance_ohm,
-       .range = Range::open_closed(0, 10), .doc = "R_int", .required = true,
+       .range = Range::closed(1e-5, 10.0), .doc = "R_int", .required = true,
        .when = battery_resistance},
       {.key = "ocv.soc", .unit = "-", .member = &D::ocv_soc, .range = Range::closed(0, 1),
        .doc = "open-circuit voltage table: states of charge, strictly increasing",
        .required = true, .when = battery_resistance},
       {.key = "ocv.voltage_v", .unit = "V", .member = &D::ocv_v,
-       .range = Range::open_closed(0, 2000),
+       .range = Range::closed(1.0, 2000.0),
        .doc = "open-circuit voltage at each state of charge", .required = true,
        .when = battery_resistance},
       {.key = "auxiliary_power_kw", .unit = "kW", .member = &D::auxiliary_power_w,

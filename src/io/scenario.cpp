@@ -151,9 +151,10 @@ const core::ParamTable<core::SolverSettings>& solver_params() {
       // group: at 1e-3 velocities to 1 mm/s, positions to 0.1 m, temperatures to 0.1 K, energy
       // integrals to 1 kJ. At least 1e-14, far below any velocity that matters: at 1e-300 the
       // standing start (every velocity exactly 0) fails the error test at once (exit 3).
+      // rtol at least 1e-10, a million times double precision's rounding.
       // Longer frames need tighter tolerances still; the run's own check warns when the balance
       // does not close (sim/run_checks.hpp).
-      {.key = "rtol", .unit = "-", .member = &D::rtol, .range = Range::open_closed(0.0, 1e-3),
+      {.key = "rtol", .unit = "-", .member = &D::rtol, .range = Range::closed(1e-10, 1e-3),
        .doc = "relative tolerance"},
       {.key = "atol", .unit = "-", .member = &D::atol, .range = Range::closed(1e-14, 1e-3),
        .doc = "absolute tolerance of velocities [m/s, rad/s]; positions, temperatures ×100, "

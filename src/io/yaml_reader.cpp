@@ -57,7 +57,8 @@ std::string allowed_for(const Range& r, double x) {
   std::string d = r.describe();
   if (std::isfinite(x) && std::fabs(x) <= 1e300) return d;
   if (d.rfind("a number", 0) == 0) d = "a finite number" + d.substr(8);
-  if (std::isfinite(x)) d += " (at most 1e300 in magnitude)";
+  // Only an open end stops at 1e300; a bounded range says its own bounds.
+  if (std::isfinite(x) && (r.min < -1e299 || r.max > 1e299)) d += " (at most 1e300 in magnitude)";
   return d;
 }
 

@@ -36,8 +36,9 @@ const ParamTable<CurvatureDef>& curvature_params() {
   using D = CurvatureDef;
   // clang-format off
   static const ParamTable<D> t = {
+      // At most 1 1/m, the most any curvature may be (min_radius_m >= 1 m).
       {.key = "sigma_k_per_m", .unit = "1/m", .member = &D::sigma_k_per_m,
-       .range = Range::non_negative(),
+       .range = Range::closed(0.0, 1.0),
        .doc = "σ_k, standard deviation of the curvature before the radius limit", .required = true},
       // At least 1 m: the centre line is integrated on 1 m nodes (RouteGeometry::kStep_m),
       // which turn by at most 1 rad each then, and route files and constant roads allow
@@ -54,7 +55,8 @@ const ParamTable<GradeDef>& grade_params() {
   using D = GradeDef;
   // clang-format off
   static const ParamTable<D> t = {
-      {.key = "sigma_grade", .unit = "-", .member = &D::sigma_grade, .range = Range::non_negative(),
+      // At most 1, the most |tan α| may be.
+      {.key = "sigma_grade", .unit = "-", .member = &D::sigma_grade, .range = Range::closed(0.0, 1.0),
        .doc = "standard deviation of tan α before the limit; without grade: a flat road",
        .required = true},
       {.key = "max_abs_grade", .unit = "-", .member = &D::max_abs_grade,
