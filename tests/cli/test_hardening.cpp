@@ -245,7 +245,7 @@ TEST(Hardening, BadFilesExit2WithALocatedLine) {
            {{"v.yaml", with(v, "cda_m2: 5.0", "cda_m2: 1e306")}},
            check,
            2,
-           {"v.yaml:24: aero.cda_m2: found 1e306; allowed a finite number"}},
+           {"v.yaml:24: aero.cda_m2: found 1e306; allowed a finite number in [0, 50]"}},
       });
 }
 

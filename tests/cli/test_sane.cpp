@@ -87,7 +87,8 @@ TEST(Sane, FailureInAHandlingMapTestIsToldAsTheTests) {
                                      "\nroute: { constant: { length_m: 100 } }\n"
                                      "driver: { type: auto }\nstop: { time_s: 1 }\n");
   const auto r = test::iwdsim("run " + (d / "s.yaml").string() +
-                                  " --set vehicle.wheel_inertia_kgm2=1e-6"
+                                  " --set vehicle.tyre.sigma0=1e-3"
+                                  " --set vehicle.wheel_inertia_kgm2=0.1"
                                   " --set vehicle.motor.rotor_inertia_kgm2=0 -o " +
                                   (d / "out").string(),
                               d);

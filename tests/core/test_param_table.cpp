@@ -35,9 +35,9 @@ TEST(ParamTable, VehicleInCodeWithZeroMassIsRefusedNamingKeyAndRange) {
   core::VehicleDef v = core::paper_8x8();
   v.mass_kg = 0.0;
   const std::string msg = refusal(v);
-  EXPECT_TRUE(contains(msg, "mass_kg: found 0; allowed a number > 0")) << msg;
+  EXPECT_TRUE(contains(msg, "mass_kg: found 0; allowed a number in [100, 1e+06]")) << msg;
   ASSERT_EQ(core::validate(v).size(), 1u);
-  EXPECT_EQ(core::validate(v)[0], "mass_kg: found 0; allowed a number > 0");
+  EXPECT_EQ(core::validate(v)[0], "mass_kg: found 0; allowed a number in [100, 1e+06]");
 }
 
 TEST(ParamTable, ScaledFieldsAreCheckedAndShownInFileUnits) {
@@ -46,8 +46,8 @@ TEST(ParamTable, ScaledFieldsAreCheckedAndShownInFileUnits) {
   v.axles[1].max_steer_rad = core::deg_to_rad(80.0);
   const auto p = core::validate(v);
   ASSERT_GE(p.size(), 2u);
-  EXPECT_EQ(p[0], "axles[1].max_steer_deg: found 80; allowed a number in (0, 70]");
-  EXPECT_EQ(p[1], "motor.max_power_kw: found -1; allowed a number > 0");
+  EXPECT_EQ(p[0], "axles[1].max_steer_deg: found 80; allowed a number in [1, 70]");
+  EXPECT_EQ(p[1], "motor.max_power_kw: found -1; allowed a number in [0.001, 10000]");
 }
 
 TEST(ParamTable, AClosedBoundInFileUnitsStaysInsideAfterTheScaleToSi) {
@@ -105,6 +105,27 @@ TEST(ParamTable, EveryVehicleDefaultIsInsideItsRange) {
   EXPECT_TRUE(core::validate(core::paper_8x8()).empty());
 }
 
+// Every number a vehicle file gives has a physical range (vehicle_params.cpp): both ends
+// bounded, so that 1e300 is refused, and no open end at 0, which would let 1e-300 through. The
+// centre of mass's range is the axles' (check_centre_of_mass).
+template <class Def>
+void expect_bounded(const core::ParamTable<Def>& table, const std::string& part) {
+  for (const auto& p : table) {
+    const std::string key = core::join_key(part, p.key);
+    if (std::holds_alternative<bool Def::*>(p.member) || key == "cg_x_from_rear_m") continue;
+    EXPECT_GT(p.range.min, -1e299) << key << ": " << p.range.describe();
+    EXPECT_LT(p.range.max, 1e299) << key << ": " << p.range.describe();
+    EXPECT_FALSE(p.range.min == 0.0 && p.range.min_open) << key << ": " << p.range.describe();
+  }
+}
+
+TEST(ParamTable, EveryVehicleNumberHasABoundedRange) {
+  core::VehicleDef v = core::paper_8x8();
+  core::for_each_vehicle_part(v, [](const core::VehiclePart& part, const auto& table, const auto&) {
+    expect_bounded(table, part.path);
+  });
+}
+
 TEST(ParamTable, RangesSpeakAsTheErrorLinesDo) {
   EXPECT_EQ(core::Range::positive().describe(), "a number > 0");
   EXPECT_EQ(core::Range::non_negative().describe(), "a number >= 0");
@@ -126,11 +147,11 @@ TEST(ParamTable, ListingHasEveryNumberWithUnitDefaultAndRange) {
   const auto mass = row("mass_kg");
   EXPECT_EQ(mass.unit, "kg");
   EXPECT_EQ(mass.default_value, "required");
-  EXPECT_EQ(mass.allowed, "a number > 0");
+  EXPECT_EQ(mass.allowed, "a number in [100, 1e+06]");
   const auto steer = row("axles[].max_steer_deg");
   EXPECT_EQ(steer.unit, "deg");
   EXPECT_EQ(steer.default_value, "35");
-  EXPECT_EQ(steer.allowed, "a number in (0, 70]");
+  EXPECT_EQ(steer.allowed, "a number in [1, 70]");
   EXPECT_EQ(row("motor.max_speed_rpm").unit, "rpm");
   EXPECT_EQ(row("cooling.initial_c").default_value, "ambient");
   EXPECT_EQ(row("slip_limiter.enabled").default_value, "true");

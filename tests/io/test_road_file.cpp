@@ -115,8 +115,9 @@ TEST_P(BadRoadFile, GivesTheSpecErrorLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadRoadFile,
     ::testing::Values(
-        BadCase{"negative_sigma", "sigma_k_per_m: 0.02", "sigma_k_per_m: -0.01",
-                "error: bad.yaml:4: curvature.sigma_k_per_m: found -0.01; allowed a number >= 0"},
+        BadCase{
+            "negative_sigma", "sigma_k_per_m: 0.02", "sigma_k_per_m: -0.01",
+            "error: bad.yaml:4: curvature.sigma_k_per_m: found -0.01; allowed a number in [0, 1]"},
         BadCase{"min_above_max", "mu_max: 0.85", "mu_max: 0.2",
                 "error: bad.yaml:9: friction.mu_max: found 0.2 (not above mu_min = 0.31); "
                 "allowed a number > mu_min"},

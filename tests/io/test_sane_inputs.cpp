@@ -73,7 +73,8 @@ TEST(SaneInputs, SolverTolerancesAreBoundedWhereTheBalanceStillCloses) {
             std::string::npos)
       << s;
   s = problems(d, kVehicle + kRoute + "solver: { rtol: 0.01 }\n" + stop);
-  EXPECT_NE(s.find("solver.rtol: found 0.01; allowed a number in (0, 0.001]"), std::string::npos)
+  EXPECT_NE(s.find("solver.rtol: found 0.01; allowed a number in [1e-10, 0.001]"),
+            std::string::npos)
       << s;
   EXPECT_EQ(problems(d, kVehicle + kRoute + "solver: { rtol: 1.0e-3, atol: 1.0e-3 }\n" + stop), "");
 }
@@ -117,7 +118,7 @@ TEST(SaneInputs, CentreOfMassOutsideTheAxlesIsRefusedAtItsLine) {
             std::string::npos);
   std::ofstream(d / "v.yaml") << with(v, "cg_height_m: 1.4", "cg_height_m: 0");
   s = problems(d, scenario);
-  EXPECT_NE(s.find("v.yaml:7: vehicle.cg_height_m: found 0; allowed a number > 0"),
+  EXPECT_NE(s.find("v.yaml:7: vehicle.cg_height_m: found 0; allowed a number in [0.1, 10]"),
             std::string::npos)
       << s;
   std::ofstream(d / "v.yaml") << v;

@@ -26,7 +26,7 @@ TEST(Scenario, DriverKeysComeFromTheDriverTable) {
   } catch (const InputError& e) {
     ASSERT_EQ(e.diagnostics().items().size(), 1u) << e.what();
     EXPECT_NE(std::string(e.what()).find("s.yaml:3: driver.k_mu: found 0; allowed a number in "
-                                         "(0, 1]"),
+                                         "[0.05, 1]"),
               std::string::npos)
         << e.what();
   }
