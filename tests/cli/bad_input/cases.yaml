@@ -17,13 +17,13 @@ cases:
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: -5"]] }]
-  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found -5; allowed a number > 0"]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found -5; allowed a number in [100, 1e+06]"]
 
 - name: vehicle_mass_text
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: heavy"]] }]
-  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 'heavy'; allowed a number > 0"]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 'heavy'; allowed a number in [100, 1e+06]"]
 
 - name: vehicle_gear_ratio_negative
   class: range
@@ -181,7 +181,7 @@ cases:
   kind: road
   run: corpus/road.yaml
   files: [{ path: roads/soil-compacted.yaml, replace: [["sigma_k_per_m: 0.0115", "sigma_k_per_m: -1"]] }]
-  expect: ["roads/soil-compacted.yaml:21: curvature.sigma_k_per_m: found -1; allowed a number >= 0"]
+  expect: ["roads/soil-compacted.yaml:21: curvature.sigma_k_per_m: found -1; allowed a number in [0, 1]"]
 
 - name: road_mu_text
   class: range
@@ -286,7 +286,7 @@ cases:
   note: iwdsim route reads a road file as a scenario does, and writes no CSV when it is refused
   command: route --road-file roads/gravel.yaml --length-m 100 -o r.csv
   files: [{ path: roads/gravel.yaml, replace: [["sigma_grade: 0.03", "sigma_grade: -0.03"]] }]
-  expect: ["roads/gravel.yaml:18: grade.sigma_grade: found -0.03; allowed a number >= 0"]
+  expect: ["roads/gravel.yaml:18: grade.sigma_grade: found -0.03; allowed a number in [0, 1]"]
 
 # ---------------------------------------------------------------------------------------------
 # scenario files (scenarios/*.yaml, corpus/*.yaml)
@@ -307,7 +307,7 @@ cases:
   class: range
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 2 }\n" }]
-  expect: ["corpus/truck.yaml:6: solver.rtol: found 2; allowed a number in (0, 0.001]"]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 2; allowed a number in [1e-10, 0.001]"]
 
 - name: scenario_max_steps_zero
   class: range
@@ -867,7 +867,7 @@ cases:
   kind: loss_map
   run: corpus/loss-map.yaml
   files: [{ path: corpus/truck-loss-map.yaml, replace: [["[[300, 600, 900]", "[[300, -600, 900]"]] }]
-  expect: ["corpus/truck-loss-map.yaml:23: vehicle.motor.loss.map.loss_w: found -600; allowed a number >= 0"]
+  expect: ["corpus/truck-loss-map.yaml:23: vehicle.motor.loss.map.loss_w: found -600; allowed a number in [0, 1e+07]"]
 
 - name: loss_map_speed_text
   class: range
@@ -1219,7 +1219,7 @@ cases:
   kind: cli
   run: corpus/truck.yaml --set vehicle.mass_kg=abc
   check: ~
-  expect: ["error: --set vehicle.mass_kg=abc: found 'abc'; allowed a number > 0"]
+  expect: ["error: --set vehicle.mass_kg=abc: found 'abc'; allowed a number in [100, 1e+06]"]
 
 - name: set_index_past_the_end
   class: set
@@ -1282,7 +1282,7 @@ cases:
   kind: cli
   run: "corpus/truck.yaml --set 'vehicle.mass_kg=[1, 2]'"
   check: ~
-  expect: ["error: --set vehicle.mass_kg=[1, 2]: found a list of 2 items; allowed a number > 0"]
+  expect: ["error: --set vehicle.mass_kg=[1, 2]: found a list of 2 items; allowed a number in [100, 1e+06]"]
 
 - name: set_through_a_value
   class: set
@@ -1504,7 +1504,7 @@ cases:
   class: nonsense
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 0.05 }\n" }]
-  expect: ["corpus/truck.yaml:6: solver.rtol: found 0.05; allowed a number in (0, 0.001]"]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 0.05; allowed a number in [1e-10, 0.001]"]
 
 - name: nonsense_centre_of_mass_ahead_of_the_front_axle
   class: nonsense
@@ -1523,7 +1523,7 @@ cases:
   class: nonsense
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_height_m: 1.2", "cg_height_m: 0"]] }]
-  expect: ["truck-4x4.yaml:7: vehicle.cg_height_m: found 0; allowed a number > 0"]
+  expect: ["truck-4x4.yaml:7: vehicle.cg_height_m: found 0; allowed a number in [0.1, 10]"]
 
 - name: nonsense_road_correlation_length_tiny
   class: nonsense
@@ -1554,13 +1554,13 @@ cases:
   kind: vehicle
   note: used to say "allowed a number > 0", which .inf is
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: .inf"]] }]
-  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found .inf; allowed a finite number > 0"]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found .inf; allowed a finite number in [100, 1e+06]"]
 
 - name: messages_vehicle_mass_beyond_1e300
   class: messages
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["mass_kg: 12000", "mass_kg: 1e306"]] }]
-  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 1e306; allowed a finite number > 0 (at most 1e300 in magnitude)"]
+  expect: ["truck-4x4.yaml:4: vehicle.mass_kg: found 1e306; allowed a finite number in [100, 1e+06]"]
 
 - name: messages_solver_atol_inf
   class: messages
@@ -2107,7 +2107,7 @@ cases:
   kind: vehicle
   note: ran with exit 0 and a null kinetic energy in summary.json (i_g² J_rotor infinite)
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["ratio: 12", "ratio: 1e300"]] }]
-  expect: ["truck-4x4.yaml:20: vehicle.gear.ratio: found 1e300; allowed a number in (0, 100]"]
+  expect: ["truck-4x4.yaml:20: vehicle.gear.ratio: found 1e300; allowed a number in [0.1, 100]"]
 # The formats kit (io/csv.hpp, io/json_file.hpp): numbers are whole cells, quoted fields end,
 # and every JSON file read back is a regular file, parsed with its depth bounded, whose values
 # are checked by type.
@@ -2229,3 +2229,109 @@ cases:
   check: corpus/size.yaml
   files: [{ path: corpus/size.yaml, text: "scenario: truck.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle..mass_kg, min: 1, max: 2, tolerance: 0.1 }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
   expect: ["size.yaml:4: free[0].key: found 'vehicle..mass_kg'; allowed a dotted scenario key path"]
+
+# ---------------------------------------------------------------------------------------------
+# Physical ranges: every number of every table has bounds a real vehicle, driver, road or run
+# cannot leave (core/vehicle_params.cpp, driver/auto_driver_params.cpp); one absurd value each.
+
+- name: range_vehicle_wheel_inertia_tiny
+  class: range
+  kind: vehicle
+  note: a wheel of 1e-6 kg·m² made the handling map's integration stall for minutes
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["wheel_inertia_kgm2: 20", "wheel_inertia_kgm2: 1e-300"]] }]
+  expect: ["truck-4x4.yaml:8: vehicle.wheel_inertia_kgm2: found 1e-300; allowed a number in [0.1, 10000]"]
+
+- name: range_axle_track_huge
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["x_from_rear_m: 4.0, track_m: 2.0", "x_from_rear_m: 4.0, track_m: 1e300"]] }]
+  expect: ["truck-4x4.yaml:10: vehicle.axles[0].track_m: found 1e300; allowed a number in [0.5, 5]"]
+
+- name: range_tyre_radius_tiny
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["rolling_radius_m: 0.5", "rolling_radius_m: 1e-300"]] }]
+  expect: ["truck-4x4.yaml:13: vehicle.tyre.rolling_radius_m: found 1e-300; allowed a number in [0.1, 2]"]
+
+- name: range_motor_torque_huge
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["max_torque_nm: 800", "max_torque_nm: 1e300"]] }]
+  expect: ["truck-4x4.yaml:16: vehicle.motor.max_torque_nm: found 1e300; allowed a number in [1, 100000]"]
+
+- name: range_motor_loss_windage_huge
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["  max_speed_rpm: 5000\n", "  max_speed_rpm: 5000\n  loss: { k_w: 1e300 }\n"]] }]
+  expect: ["truck-4x4.yaml:19: vehicle.motor.loss.k_w: found 1e300; allowed a number in [0, 1]"]
+
+- name: range_gear_efficiency_tiny
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["efficiency: 0.97", "efficiency: 1e-300"]] }]
+  expect: ["truck-4x4.yaml:21: vehicle.gear.efficiency: found 1e-300; allowed a number in [0.5, 1]"]
+
+- name: range_slip_limiter_band_tiny
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "slip_limiter: { slip_band: 1e-300 }\n" }]
+  expect: ["truck-4x4.yaml:25: vehicle.slip_limiter.slip_band: found 1e-300; allowed a number in [0.01, 1]"]
+
+- name: range_steering_ratio_huge
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["ratio: 18", "ratio: 1e300"]] }]
+  expect: ["truck-4x4.yaml:23: vehicle.steering.ratio: found 1e300; allowed a number in [1, 100]"]
+
+- name: range_aero_air_density_tiny
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0, air_density_kgpm3: 1e-300 }"]] }]
+  expect: ["truck-4x4.yaml:24: vehicle.aero.air_density_kgpm3: found 1e-300; allowed a number in [0.3, 2]"]
+
+- name: range_cooling_flow_huge
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "cooling: { flow_lpm: 1e300 }\n" }]
+  expect: ["truck-4x4.yaml:25: vehicle.cooling.flow_lpm: found 1e300; allowed a number in [0.1, 10000]"]
+
+- name: range_cab_eye_height_tiny
+  class: range
+  kind: vehicle
+  files: [{ path: vehicles/truck-4x4.yaml, append: "cab: { eye_height_m: 1e-300 }\n" }]
+  expect: ["truck-4x4.yaml:25: vehicle.cab.eye_height_m: found 1e-300; allowed a number in [0.3, 10]"]
+
+- name: range_centre_of_mass_beyond_1e300
+  class: range
+  kind: vehicle
+  note: its range is the axles'; beyond 1e300 the reader refuses it before, saying why
+  files: [{ path: vehicles/truck-4x4.yaml, replace: [["cg_x_from_rear_m: 1.8", "cg_x_from_rear_m: 1e306"]] }]
+  expect: ["truck-4x4.yaml:6: vehicle.cg_x_from_rear_m: found 1e306; allowed a finite number (at most 1e300 in magnitude)"]
+
+- name: range_battery_efficiency_tiny
+  class: range
+  kind: vehicle
+  run: scenarios/trace-bolt-udds.yaml
+  files: [{ path: vehicles/bolt-2017.yaml, replace: [["round_trip_efficiency: 0.97", "round_trip_efficiency: 1e-300"]] }]
+  expect: ["bolt-2017.yaml:60: vehicle.battery.round_trip_efficiency: found 1e-300; allowed a number in [0.5, 1]"]
+
+- name: range_driver_yaw_lag_huge
+  class: range
+  kind: scenario
+  note: the driver's prediction takes yaw_lag_s / frame_s steps each frame; 1e300 s overflowed the count
+  run: scenarios/paper-8x8-soil.yaml
+  files: [{ path: scenarios/paper-8x8-soil.yaml, replace: [["driver: { type: auto, qualification: average }", "driver: { type: auto, qualification: average, yaw_lag_s: 1e300 }"]] }]
+  expect: ["paper-8x8-soil.yaml:5: driver.yaw_lag_s: found 1e300; allowed a number in [0.01, 10]"]
+
+- name: range_road_sigma_curvature_huge
+  class: range
+  kind: road
+  run: corpus/road.yaml
+  files: [{ path: roads/soil-compacted.yaml, replace: [["sigma_k_per_m: 0.0115", "sigma_k_per_m: 1e300"]] }]
+  expect: ["roads/soil-compacted.yaml:21: curvature.sigma_k_per_m: found 1e300; allowed a number in [0, 1]"]
+
+- name: range_scenario_rtol_tiny
+  class: range
+  kind: scenario
+  files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 1e-300 }\n" }]
+  expect: ["corpus/truck.yaml:6: solver.rtol: found 1e-300; allowed a number in [1e-10, 0.001]"]
