@@ -13,8 +13,10 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "io/analysis_output.hpp"
@@ -48,9 +50,12 @@ constexpr const char* kTimeseriesKind = "timeseries.csv written by iwdsim run (d
 constexpr const char* kRouteKind = "route.csv written by iwdsim run (docs/interface.md)";
 
 /// summary.json parsed (io/json_file.hpp): a file that is not there, not a regular file, too
-/// large or not a JSON object is bad input on one located line.
-json read_summary(const std::filesystem::path& file) {
-  return io::read_json_file(file, kSummaryKind, "run the scenario again").root().json();
+/// large or not a JSON object is bad input on one located line. Its values are read through
+/// io::JsonValue: a value of another type than iwdsim writes is refused naming its key path.
+io::JsonDocument read_summary(const std::filesystem::path& file) {
+  io::JsonDocument doc = io::read_json_file(file, kSummaryKind, "run the scenario again");
+  doc.root();  // refused unless an object
+  return doc;
 }
 
 /// A CSV file of the run folder, nullopt-like (false) when it is absent: the report draws
@@ -274,36 +279,56 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
           {"length_m", s_end}};
 }
 
-/// A number from the summary for a table cell ("–" when absent or null).
-std::string num(const json& j, const std::vector<std::string>& path, int decimals) {
-  const json* p = &j;
+/// The value at `path` below `j`, nullopt when a key on the way is absent; a value on the way
+/// that is not an object is refused naming its key path.
+std::optional<io::JsonValue> at_path(const io::JsonValue& j, const std::vector<std::string>& path) {
+  std::optional<io::JsonValue> p = j;
   for (const auto& k : path) {
-    if (!p->is_object() || !p->contains(k)) return "–";
-    p = &(*p)[k];
+    p = p->optional_member(k);
+    if (!p) return std::nullopt;
   }
-  if (p->is_boolean()) return p->get<bool>() ? "yes" : "no";
-  if (!p->is_number()) return "–";
-  return fmt::format("{:.{}f}", p->get<double>(), decimals);
+  return p;
 }
 
-std::string tables(const json& s) {
+/// A number of the summary at `path` (NaN when absent or null; another type is refused).
+double number_at(const io::JsonValue& j, const std::vector<std::string>& path) {
+  const auto p = at_path(j, path);
+  return p ? p->number_or_null() : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// A figure from the summary for a table cell ("–" when absent or null; a flag as yes or no;
+/// another type is refused naming its key path).
+std::string num(const io::JsonValue& j, const std::vector<std::string>& path, int decimals) {
+  const auto p = at_path(j, path);
+  if (!p) return "–";
+  if (p->json().is_boolean()) return p->boolean() ? "yes" : "no";
+  const double x = p->number_or_null();
+  return std::isnan(x) ? "–" : fmt::format("{:.{}f}", x, decimals);
+}
+
+std::string tables(const io::JsonValue& s) {
   std::string h;
-  const json motors = s.value(sk::kMotors, json::object());
+  // The units by name: motors (in the order of vehicle.wheels where it is given) and axles.
+  std::map<std::string, io::JsonValue> motors;
   std::vector<std::string> names;
-  for (auto it = motors.begin(); it != motors.end(); ++it) names.push_back(it.key());
-  if (s.contains(sk::kVehicle) && s[sk::kVehicle].contains("wheels")) {
+  if (const auto m = s.optional_member(sk::kMotors))
+    for (const auto& [name, u] : m->object()) {
+      motors.emplace(name, u);
+      names.push_back(name);
+    }
+  if (const auto wheels = at_path(s, {sk::kVehicle, "wheels"})) {
     names.clear();
-    for (const auto& w : s[sk::kVehicle]["wheels"]) names.push_back(w.get<std::string>());
+    for (const io::JsonValue& w : wheels->array()) names.push_back(w.string());
   }
-  const json axles =
-      s.contains(sk::kAnalysis) ? s[sk::kAnalysis].value("axles", json::object()) : json::object();
+  std::vector<std::pair<std::string, io::JsonValue>> axles;
+  if (const auto a = at_path(s, {sk::kAnalysis, "axles"})) axles = a->object();
 
   h += "<h3>Key figures</h3><table class=\"kv\" id=\"table-key\">";
   const auto kv = [&](const std::string& label, const std::string& value) {
     h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
   };
-  kv("distance [km]",
-     s.contains(sk::kDistance) ? fmt::format("{:.3f}", s[sk::kDistance].get<double>() / 1e3) : "–");
+  const double distance_m = number_at(s, {sk::kDistance});
+  kv("distance [km]", std::isnan(distance_m) ? "–" : fmt::format("{:.3f}", distance_m / 1e3));
   kv("duration [s]", num(s, {sk::kDuration}, 1));
   kv("average speed [km/h]", num(s, {sk::kAverageSpeed}, 2));
   kv("max speed [km/h]", num(s, {sk::kMaxSpeed}, 2));
@@ -324,7 +349,7 @@ std::string tables(const json& s) {
        "<th>peak regen P [kW]</th><th>max speed [rpm]</th><th>mean loss [kW]</th>"
        "<th>sustained loss [kW]</th><th>const. torque</th><th>const. power</th><th>regen</th>"
        "<th>at limit</th><th>idle</th></tr>";
-  const auto unit_row = [&](const std::string& name, const json& u) {
+  const auto unit_row = [&](const std::string& name, const io::JsonValue& u) {
     h += "<tr><td>" + esc(name) + "</td>";
     for (const char* k : {"peak_torque_nm", "max_torque_nm", "min_torque_nm", "rms_torque_nm"})
       h += "<td>" + num(u, {k}, 0) + "</td>";
@@ -338,8 +363,8 @@ std::string tables(const json& s) {
     h += "</tr>";
   };
   for (const auto& n : names)
-    if (motors.contains(n)) unit_row(n, motors[n]);
-  for (auto it = axles.begin(); it != axles.end(); ++it) unit_row(it.key(), it.value());
+    if (motors.count(n)) unit_row(n, motors.at(n));
+  for (const auto& [name, u] : axles) unit_row(name, u);
   h += "</table>";
 
   // Short-term ratings: rows = windows, columns = units
@@ -347,23 +372,29 @@ std::string tables(const json& s) {
                                 int decimals) {
     h += "<h3>" + title + "</h3><table id=\"" + id + "\"><tr><th>window</th>";
     for (const auto& n : names) h += "<th>" + esc(n) + "</th>";
-    for (auto it = axles.begin(); it != axles.end(); ++it) h += "<th>" + esc(it.key()) + "</th>";
+    for (const auto& a : axles) h += "<th>" + esc(a.first) + "</th>";
     h += "</tr>";
-    const json first =
-        names.empty() || !motors.contains(names[0]) ? json::object() : motors[names[0]];
-    const json wins = first.value("windows", json::array());
+    const auto windows = [](const io::JsonValue& u) {
+      const auto w = u.optional_member("windows");
+      return w ? w->array() : std::vector<io::JsonValue>{};
+    };
+    const std::vector<io::JsonValue> wins = names.empty() || !motors.count(names[0])
+                                                ? std::vector<io::JsonValue>{}
+                                                : windows(motors.at(names[0]));
     for (std::size_t w = 0; w < wins.size(); ++w) {
-      const double ws = wins[w].value("window_s", 0.0);
-      const bool full = wins[w].value("full", false);
+      const double window_s = number_at(wins[w], {"window_s"});
+      const double ws = std::isnan(window_s) ? 0.0 : window_s;
+      const auto full_v = wins[w].optional_member("full");
+      const bool full = full_v && full_v->boolean();
       h += "<tr><th>" + (ws >= 60 ? fmt::format("{:g} min", ws / 60) : fmt::format("{:g} s", ws)) +
            (full ? "" : " *") + "</th>";
-      const auto cell = [&](const json& u) {
-        const json uw = u.value("windows", json::array());
+      const auto cell = [&](const io::JsonValue& u) {
+        const std::vector<io::JsonValue> uw = windows(u);
         h += "<td>" + (w < uw.size() ? num(uw[w], {key}, decimals) : std::string("–")) + "</td>";
       };
       for (const auto& n : names)
-        if (motors.contains(n)) cell(motors[n]);
-      for (auto it = axles.begin(); it != axles.end(); ++it) cell(it.value());
+        if (motors.count(n)) cell(motors.at(n));
+      for (const auto& a : axles) cell(a.second);
       h += "</tr>";
     }
     h += "</table>";
@@ -426,17 +457,20 @@ json schema_json() {
 }
 
 /// The battery's figures (summary.json battery; docs/model.md §8): "" without a battery.
-std::string battery_table(const json& s) {
-  if (!s.contains(sk::kBattery)) return "";
-  const json& b = s[sk::kBattery];
+std::string battery_table(const io::JsonValue& s) {
+  const auto battery = s.optional_member(sk::kBattery);
+  if (!battery) return "";
+  const io::JsonValue& b = *battery;
   std::string h = "<table class=\"kv\" id=\"table-battery\">";
   const auto kv = [&](const std::string& label, const std::string& value) {
     h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
   };
-  const double km = s.value(sk::kDistance, 0.0) / 1e3;
-  const double per_km = b.value("kwh_per_km", 0.0);
+  const double distance_m = number_at(s, {sk::kDistance});
+  const double km = std::isnan(distance_m) ? 0.0 : distance_m / 1e3;
+  const double per_km = number_at(b, {"kwh_per_km"});
   kv("energy at the battery [kWh/km] / [kWh/mi]",
-     num(b, {"kwh_per_km"}, 4) + " / " + fmt::format("{:.4f}", per_km * 1.609344));
+     num(b, {"kwh_per_km"}, 4) + " / " +
+         (std::isnan(per_km) ? std::string("–") : fmt::format("{:.4f}", per_km * 1.609344)));
   kv("the motors' net electrical energy [kWh/km]", num(s, {sk::kEnergy, "kwh_per_km"}, 4));
   kv("stored energy used [kWh] over [km]",
      num(b, {"drawn_kwh"}, 4) + fmt::format(" over {:.3f}", km));
@@ -448,7 +482,9 @@ std::string battery_table(const json& s) {
   kv("battery loss / auxiliary load [kWh]",
      num(b, {"loss_kwh"}, 4) + " / " + num(b, {"auxiliary_kwh"}, 4));
   kv("capacity [kWh]", num(b, {"capacity_kwh"}, 1));
-  kv("battery balance error [-]", fmt::format("{:.2e}", b.value("balance_error", 0.0)));
+  const double balance = number_at(b, {"balance_error"});
+  kv("battery balance error [-]",
+     std::isnan(balance) ? std::string("–") : fmt::format("{:.2e}", balance));
   h += "</table><p class=\"note\">Energy at the battery: capacity × fall of the state of charge "
        "over the distance driven (docs/model.md §8).</p>";
   return h;
@@ -456,9 +492,10 @@ std::string battery_table(const json& s) {
 
 /// A trace run's drive quality (summary.json drive_quality; docs/model.md §7.2, docs/report.md §3):
 /// "" for other runs.
-std::string drive_quality_table(const json& s) {
-  if (!s.contains(sk::kDriveQuality)) return "";
-  const json& q = s[sk::kDriveQuality];
+std::string drive_quality_table(const io::JsonValue& s) {
+  const auto quality = s.optional_member(sk::kDriveQuality);
+  if (!quality) return "";
+  const io::JsonValue& q = *quality;
   std::string h = "<table class=\"kv\" id=\"table-drive-quality\">";
   const auto kv = [&](const std::string& label, const std::string& value) {
     h += "<tr><th>" + label + "</th><td>" + value + "</td></tr>";
@@ -489,11 +526,13 @@ std::string drive_quality_table(const json& s) {
 
 namespace {
 
-std::string build_html(const std::filesystem::path& run_dir, const json& summary,
+std::string build_html(const std::filesystem::path& run_dir, const io::JsonDocument& doc,
                        const ReportOptions& opt) {
-  const double duration = summary.value(sk::kDuration, 0.0);
+  const io::JsonValue summary = doc.root();
+  const double duration_s = number_at(summary, {sk::kDuration});
+  const double duration = std::isnan(duration_s) ? 0.0 : duration_s;
   json data;
-  data["summary"] = summary;
+  data["summary"] = doc.tree();
   data["route"] = read_route(run_dir / "route.csv", opt);
   data["timeseries"] = read_timeseries(run_dir / "timeseries.csv", duration, opt.time_buckets);
   data["schema"] = schema_json();
@@ -516,10 +555,10 @@ std::string build_html(const std::filesystem::path& run_dir, const json& summary
   fig("route-f", "Route plan view coloured by rolling resistance f", "paper Figure 5");
   fig("curvature", "Curvature, μ and f along the route", "paper Figure 5");
   fig("speed", "Speed and running average speed", "paper Figure 7");
-  if (summary.contains(sk::kDriveQuality))  // a trace run: how well it followed its trace
+  if (summary.has(sk::kDriveQuality))  // a trace run: how well it followed its trace
     fig("trace", "Trace, EPA speed-tolerance band and driven speed", "SAE J2951",
         drive_quality_table(summary));
-  if (summary.contains(sk::kBattery))  // a vehicle with a battery
+  if (summary.has(sk::kBattery))  // a vehicle with a battery
     fig("battery", "Battery state of charge and terminal power", "docs/model.md §8",
         battery_table(summary));
   fig("torque", "Motor torques", "paper Figure 8",
@@ -545,16 +584,7 @@ std::string build_html(const std::filesystem::path& run_dir, const json& summary
 }  // namespace
 
 std::string build_report(const std::filesystem::path& run_dir, const ReportOptions& opt) {
-  const auto summary_path = run_dir / "summary.json";
-  const json summary = read_summary(summary_path);
-  try {
-    return build_html(run_dir, summary, opt);
-  } catch (const json::exception&) {
-    // A value of summary.json of another type than iwdsim writes (the tables read them with
-    // defaults, which the library refuses by type): told without the library's text.
-    bad_input(summary_path, "a summary.json whose values are not of the types iwdsim writes",
-              std::string(kSummaryKind) + "; hint: run the scenario again");
-  }
+  return build_html(run_dir, read_summary(run_dir / "summary.json"), opt);
 }
 
 void write_report(const std::filesystem::path& run_dir, const ReportOptions& options) {
