@@ -88,16 +88,44 @@ double default_time_limit_s(const Scenario& s) {
   return std::min(std::max(600.0, 10.0 * stop_distance_m(s)), kMaxRunTime_s);
 }
 
+std::optional<std::string> BatteryEmptyStop::frame_overload(const StopContext& c) const {
+  if (!(frame_limit_w_ >= 0.0)) return std::nullopt;  // before the first frame
+  const core::BatteryDef& b = vehicle_->battery;
+  const double dt = c.t_s - frame_start_s_;
+  const double drawn_j = c.state.battery_j(core::kEDischarged) - discharged_j_;
+  const double allowed_j = frame_limit_w_ * dt;
+  if (!(dt > 0.0) || drawn_j <= allowed_j * (1.0 + kEnergyTolerance) + kEnergyTolerance_j)
+    return std::nullopt;
+  const bool charge_left = frame_limit_w_ < b.max_discharge_power_w;
+  return fmt::format(
+      "{}: from t = {:g} s to {:g} s the terminal gave {:.4g} kW on average, beyond the {:.4g} kW "
+      "that frame allowed ({}): the auxiliary load and the motors' losses at zero torque rose "
+      "within the frame beyond what the torque factor can remove (state of charge now {:.4f}); a "
+      "shorter solver.frame_s follows them",
+      kOverloaded, frame_start_s_, c.t_s, drawn_j / dt / 1e3, frame_limit_w_ / 1e3,
+      charge_left
+          ? fmt::format("the charge left above battery.soc_min = {:g}", b.soc_min)
+          : fmt::format("battery.max_discharge_power_kw = {:g}", b.max_discharge_power_w / 1e3),
+      c.state.battery_soc());
+}
+
 std::optional<std::string> BatteryEmptyStop::check(const StopContext& c) {
   const core::BatteryDef& b = vehicle_->battery;
   const double soc = c.state.battery_soc();
   lowest_ = std::min(lowest_, soc);
+  // The frame just ended first: its overload is the reason, whatever the state of charge.
+  if (auto overload = frame_overload(c)) return overload;
   if (soc <= b.soc_min + kSocTolerance)
     return fmt::format("{}: state of charge {:.4f} at or below battery.soc_min = {:g}", kReason,
                        soc, b.soc_min);
   const core::BatteryLimits next = core::battery_frame_limits(b, soc, frame_s_);
   const double idle_w = core::battery_idle_demand_w(*vehicle_, c.state);
-  if (idle_w <= next.discharge_w) return std::nullopt;
+  if (idle_w <= next.discharge_w) {
+    frame_limit_w_ = next.discharge_w;  // the limit VehicleModel::prepare_frame gives the frame
+    frame_start_s_ = c.t_s;
+    discharged_j_ = c.state.battery_j(core::kEDischarged);
+    return std::nullopt;
+  }
   if (next.discharge_w < b.max_discharge_power_w)
     return fmt::format(
         "{}: state of charge {:.6f}: the charge left above battery.soc_min = {:g} gives at most "

@@ -99,7 +99,13 @@ class NoProgressStop final : public StopRule {
 /// battery is empty; or, before a frame, when the terminal power the battery must give even at
 /// a torque factor of 0 (the auxiliary load and the motors' losses at zero torque) is beyond what
 /// the next frame allows (core::battery_frame_limits): the charge left above soc_min (empty), or
-/// the discharge limit (overloaded). Keeps the lowest state of charge seen at a frame end.
+/// the discharge limit (overloaded). After each frame it also checks the terminal energy the
+/// frame drew against that frame's limit: the torque factor holds the limit at every evaluation
+/// while the power at zero torque stays below it, but those losses grow with the wheel speeds
+/// within a frame (a long frame downhill), and a frame whose average went beyond its limit stops
+/// the run as overloaded (before its state of charge, which may then be below soc_min, is told
+/// as empty). Charging needs no such check: the power at zero torque is never negative. Keeps the
+/// lowest state of charge seen at a frame end.
 class BatteryEmptyStop final : public StopRule {
  public:
   BatteryEmptyStop(std::shared_ptr<const core::VehicleDef> vehicle, double frame_s)
@@ -115,11 +121,21 @@ class BatteryEmptyStop final : public StopRule {
   /// A state of charge this close above soc_min is at it (the frame that the charge left limits
   /// ends there up to rounding) [-].
   static constexpr double kSocTolerance = 1e-9;
+  /// A frame's terminal energy may pass its limit × its length by this share and this much
+  /// (the integrator's error on the limit's own power, far below any overload) [-], [J].
+  static constexpr double kEnergyTolerance = 1e-6;
+  static constexpr double kEnergyTolerance_j = 1e-3;
 
  private:
+  /// The overload of the frame that ended at `c`, nothing when it kept its limit.
+  std::optional<std::string> frame_overload(const StopContext& c) const;
+
   std::shared_ptr<const core::VehicleDef> vehicle_;
   double frame_s_;
   double lowest_ = 1e300;
+  double frame_limit_w_ = -1.0;  ///< discharge limit of the frame after the last check [W]
+  double frame_start_s_ = 0.0;   ///< its start [s]
+  double discharged_j_ = 0.0;    ///< terminal energy drawn until its start [J]
 };
 
 /// Stops with "rolled back" when the vehicle has gone backwards along the route (signed s,

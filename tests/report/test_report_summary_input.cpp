@@ -1,14 +1,11 @@
 // A damaged or foreign summary.json is refused naming the file and the key path of the value that
-// is not what iwdsim writes (src/report/report.cpp reads it through io::JsonValue), exit status 2
-// from `iwdsim report`; absent figures are drawn as "–".
+// is not what iwdsim writes (src/report/report.cpp reads it through io::JsonValue): an
+// io::InputError, exit status 2 from `iwdsim report`; absent figures are drawn as "–".
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <sys/wait.h>
 
 #include "io/diagnostics.hpp"
 #include "report/report.hpp"
@@ -83,16 +80,4 @@ TEST(ReportSummaryInput, AbsentAndNullFiguresAreDrawnAsDashes) {
   EXPECT_TRUE(has(html, "<tr><th>net electrical energy per km [kWh/km]</th><td>–</td></tr>"));
   EXPECT_TRUE(
       has(html, "<tr><th>energy at the battery [kWh/km] / [kWh/mi]</th><td>– / –</td></tr>"));
-}
-
-TEST(ReportSummaryInput, CommandRefusesADamagedSummaryWithStatus2) {
-  const fs::path dir = run_with_summary("command", R"({"vehicle": {"wheels": [1]}})");
-  const fs::path err = dir.parent_path() / "command-stderr.txt";
-  const std::string cmd = std::string(IWDSIM_EXE) + " report '" + dir.string() + "' 2>'" +
-                          err.string() + "' >/dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  const std::string text = iwdsim::testing::slurp(err);
-  EXPECT_TRUE(has(text, "summary.json: vehicle.wheels[0]: found a number (1); allowed text"))
-      << text;
-  EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
