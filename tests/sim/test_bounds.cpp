@@ -118,11 +118,13 @@ TEST(Bounds, ConvergenceStopWithoutMotionEnds) {
   EXPECT_FALSE(r.convergence->converged);
 }
 
-TEST(Bounds, AutomaticDriverWithATinyPedalRateEndsWithNoProgress) {
+// (A pedal rate of 1e-12 per second held the truck still once; the driver's ranges refuse it
+// now, so the road gives no grip instead: μ = 1e-6 moves the truck less than 1 mm in 120 s.)
+TEST(Bounds, AutomaticDriverWithoutGripEndsWithNoProgress) {
   const sim::Scenario s =
-      truck_scenario("pedal-rate", "{ constant: { length_m: 5000 } }",
-                     "{ type: auto, qualification: average, pedal_rate_per_s: 1.0e-12 }",
-                     "{ distance_m: 1000 }", "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n");
+      truck_scenario("no-grip", "{ constant: { length_m: 5000, mu: 1.0e-6 } }",
+                     "{ type: auto, qualification: average }", "{ distance_m: 1000 }",
+                     "solver: { frame_s: 0.1 }\noutput: { rate_hz: 0 }\n");
   sim::HandlingMaps maps;
   sim::Session session(s, maps);
   run_to_end(session);
