@@ -4,7 +4,7 @@ set_tests_properties(
   Bounds.DefaultTimeLimitIsTenSecondsPerMetreAndAtLeast600
   Bounds.StandingVehicleWithADistanceStopEndsWithNoProgressAfter120s
   Bounds.ConvergenceStopWithoutMotionEnds
-  Bounds.AutomaticDriverWithATinyPedalRateEndsWithNoProgress
+  Bounds.AutomaticDriverWithoutGripEndsWithNoProgress
   Bounds.RunWithoutTimeStopEndsAtTheDefaultLimit
   Bounds.TruckOnA30PercentGradeRollsBackWithNegativeDistance
   Bounds.TruckThatCannotHoldTheGradeEndsFiveMetresBelowItsFurthestPoint

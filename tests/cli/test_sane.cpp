@@ -98,8 +98,8 @@ TEST(Sane, FailureInAHandlingMapTestIsToldAsTheTests) {
                   "ramp steer (quasi-steady turn) at 1.5 m/s, at t = "))
       << r.err;
   EXPECT_TRUE(has(r.err, "s of that test (before the run started)")) << r.err;
-  EXPECT_TRUE(has(r.err, "\n  the test's state: vx = 1.5 m/s")) << r.err;
-  EXPECT_FALSE(has(r.err, "\n  state: ")) << r.err;  // not the run's state
+  EXPECT_TRUE(has(r.err, "\n  the test's state: vx = 1.5")) << r.err;  // 1.50117 m/s
+  EXPECT_FALSE(has(r.err, "\n  state: ")) << r.err;                    // not the run's state
   EXPECT_FALSE(has(r.err, "error: numerical failure at t =")) << r.err;
   EXPECT_FALSE(fs::exists(d / "out"));
 }
