@@ -51,7 +51,7 @@ struct MotorRatings {
   TorqueCurve peak_generating;             ///< peak torque magnitude generating
   TorqueCurve continuous;                  ///< S1 continuous torque
   std::vector<ShortTimeCurve> short_time;  ///< optional, in the datasheet's order
-  double data_voltage_v = 0.0;             ///< DC bus voltage the curves hold at [V]
+  double data_voltage_v = 0.0;             ///< DC bus voltage the curves hold at [V]; 0: unknown
   bool operator==(const MotorRatings&) const = default;
 };
 

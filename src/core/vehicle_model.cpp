@@ -127,11 +127,12 @@ int normal_loads(const VehicleModel& m, double cos_a, WheelWork& w) {
 // The bus voltage over the data voltage of a datasheet motor's curves (docs/motors.md,
 // "Voltage"): with an internal-resistance battery, its open-circuit voltage at the state of
 // charge (the terminal voltage at no load) over data_voltage_v; 1 otherwise (no battery, a
-// round-trip battery, which has no voltage, or a motor described by parameters).
+// round-trip battery, which has no voltage, a datasheet that states no voltage, or a motor
+// described by parameters).
 double bus_voltage_ratio(const VehicleModel& m, const double* y) {
   const VehicleDef& d = m.def();
-  if (!has_datasheet_envelope(d.motor) || m.layout().battery < 0 ||
-      d.battery.loss_model != BatteryDef::LossModel::kInternalResistance)
+  if (!has_datasheet_envelope(d.motor) || d.motor.ratings.data_voltage_v == 0.0 ||
+      m.layout().battery < 0 || d.battery.loss_model != BatteryDef::LossModel::kInternalResistance)
     return 1.0;
   return battery_ocv_v(d.battery, y[m.layout().battery + kSoc]) / d.motor.ratings.data_voltage_v;
 }

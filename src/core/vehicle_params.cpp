@@ -494,9 +494,9 @@ void check_motor_envelope(const MotorDef& m, std::vector<ParamProblem>& p) {
             {"motor.datasheet.peak_torque",
              count(c->speed_radps.size(), "speed") + " for " + count(c->torque_nm.size(), "torque"),
              ">= 2 points of both peak curves, from 0 to the top speed"});
-    if (!(r.data_voltage_v > 0.0))
-      p.push_back(
-          {"motor.datasheet.data_voltage_v", format_number(r.data_voltage_v), "a number > 0"});
+    if (!(r.data_voltage_v == 0.0 || r.data_voltage_v > 0.0))  // 0: unknown (not scaled)
+      p.push_back({"motor.datasheet.data_voltage_v", format_number(r.data_voltage_v),
+                   "a number > 0, or 0 (unknown)"});
     return;
   }
   if (!(m.max_speed_radps > m.max_power_w / m.max_torque_nm)) {

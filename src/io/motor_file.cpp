@@ -343,7 +343,8 @@ MotorDatasheet read_motor_datasheet(const fs::path& file, Diagnostics& diag) {
   d.name = ds.string("name");
   d.source = ds.string("source");
   core::MotorDef& m = d.motor;
-  m.ratings.data_voltage_v = ds.number("data_voltage_v", Range::open_closed(0.0, 5000.0));
+  // Absent: the source states no voltage; 0 = unknown, the curves are not voltage-scaled.
+  m.ratings.data_voltage_v = ds.number("data_voltage_v", Range::open_closed(0.0, 5000.0), 0.0);
   const double top_rpm = ds.number("max_speed_rpm", Range::open_closed(0.0, 100000.0));
   m.max_speed_radps = core::kFromRpm.to_si(top_rpm);
   d.has_rotor_inertia = ds.has("rotor_inertia_kgm2");
