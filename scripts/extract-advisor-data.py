@@ -361,8 +361,6 @@ def assignment_comment(raw, name, index):
     own, depth, k = [], 0, i
     while k < len(lines):
         code, _, comment = lines[k].partition("%")
-        if "'" in code.split("=", 1)[-1] and name == "mc_description":
-            break
         if comment.strip():
             own.append(comment.strip())
         depth += code.count("[") - code.count("]")
@@ -388,7 +386,7 @@ def stated_voltage(fields):
     return None
 
 
-def extract(key, spec, raw):
+def extract(spec, raw):
     found, skipped = read_assignments(raw)
     fields = header_fields(header_text(raw))
     variables = []
@@ -449,7 +447,7 @@ def main():
         if args.verbose:
             for s in read_assignments(raw)[1]:
                 print(f"{spec['file']}: not read: {s}", file=sys.stderr)
-        body = dump(extract(key, spec, raw))
+        body = dump(extract(spec, raw))
         target = os.path.join(args.motors, "sources", f"{key}-advisor.json")
         if args.check:
             try:
