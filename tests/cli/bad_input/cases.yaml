@@ -2302,8 +2302,17 @@ cases:
   class: range
   kind: motor_datasheet
   run: corpus/datasheet.yaml
-  files: [{ path: corpus/motor.yaml, replace: [["data_voltage_v: 400\n", ""]] }]
-  expect: ["corpus/motor.yaml:3: data_voltage_v: found no value (missing key); allowed a number in (0, 5000]"]
+  files: [{ path: corpus/motor.yaml, replace: [["source: tests/cli/bad_input/files/motor.yaml (made up for the corpus)\n", ""]] }]
+  expect: ["corpus/motor.yaml:3: source: found no value (missing key); allowed text"]
+
+# data_voltage_v may be left out (unknown: no voltage scaling, docs/motors.md "Voltage"), but 0
+# is not a way to say so
+- name: datasheet_data_voltage_zero
+  class: range
+  kind: motor_datasheet
+  run: corpus/datasheet.yaml
+  files: [{ path: corpus/motor.yaml, replace: [["data_voltage_v: 400\n", "data_voltage_v: 0\n"]] }]
+  expect: ["corpus/motor.yaml:6: data_voltage_v: found 0; allowed a number in (0, 5000]"]
 
 - name: datasheet_curve_lengths_disagree
   class: range
