@@ -421,18 +421,18 @@ std::string tables(const io::JsonValue& s) {
   kv("ε·C<sub>min</sub> the run's radiator achieved [W/K]",
      num(s, {sk::kCoolant, "run_eps_cmin_wpk"}, 0));
   h += "</table>";
-  if (s.contains(sk::kDerating)) {  // docs/model.md §4.3: torque cut = (1 − f)·envelope limit
-    const json& d = s[sk::kDerating];
+  if (const auto d = s.optional_member(sk::kDerating)) {  // docs/model.md §4.3: torque cut =
+                                                          // (1 − f)·envelope limit
     h += "<h3>Thermal derating</h3><table id=\"table-derating\"><tr><th>motor</th><th>time "
          "derated [s]</th><th>largest torque cut [N·m]</th><th>∫ torque cut dt [N·m·s]</th></tr>";
-    h += "<tr><td>any motor</td><td>" + num(d, {"time_derated_s"}, 1) +
+    h += "<tr><td>any motor</td><td>" + num(*d, {"time_derated_s"}, 1) +
          "</td><td>–</td><td>–</td></tr>";
-    const json per = d.value("motors", json::object());
-    for (const auto& n : names)
-      if (per.contains(n))
-        h += "<tr><td>" + esc(n) + "</td><td>" + num(per[n], {"time_derated_s"}, 1) + "</td><td>" +
-             num(per[n], {"max_torque_cut_nm"}, 0) + "</td><td>" +
-             num(per[n], {"torque_cut_nms"}, 0) + "</td></tr>";
+    if (const auto per = d->optional_member("motors"))
+      for (const auto& n : names)
+        if (const auto u = per->optional_member(n))
+          h += "<tr><td>" + esc(n) + "</td><td>" + num(*u, {"time_derated_s"}, 1) + "</td><td>" +
+               num(*u, {"max_torque_cut_nm"}, 0) + "</td><td>" + num(*u, {"torque_cut_nms"}, 0) +
+               "</td></tr>";
     h += "</table>";
   }
   return h;
@@ -541,53 +541,65 @@ std::string drive_quality_table(const io::JsonValue& s) {
   return h;
 }
 
+/// A boolean member of `c`, `otherwise` when absent.
+bool flag(const io::JsonValue& c, std::string_view key, bool otherwise) {
+  const auto x = c.optional_member(key);
+  return x ? x->boolean() : otherwise;
+}
+
 /// What a verdict criterion is held against, for the table (docs/motors.md).
-std::string criterion_label(const std::string& key, const json& c) {
+std::string criterion_label(const std::string& key, const io::JsonValue& c) {
   if (key == "peak_torque") return "peak torque |T| / T<sub>peak</sub>(ω), worst operating point";
   if (key == "peak_power") return "peak power |T ω| / the peak curve's largest power";
   if (key == "s1_rms") return "RMS over the run of T / T<sub>S1</sub>(ω) (continuous, S1)";
   if (key == "winding_temperature") return "peak winding temperature [°C] / limit";
   if (key == "derating") return "time derated [s]";
-  const bool s2 = c.value("kind", std::string()) == "s2";
+  const auto kind = c.optional_member("kind");
+  const bool s2 = kind && kind->string() == "s2";
+  const auto duration = c.optional_member("duration_s");
   return fmt::format("worst {:g} s window: RMS of T / T<sub>{}</sub>(ω) ({})",
-                     c.value("duration_s", 0.0), s2 ? "S2" : "peak",
+                     duration ? duration->number() : 0.0, s2 ? "S2" : "peak",
                      s2 ? "IEC 60034-1 S2, from cold" : "manufacturer's peak rating");
 }
 
 /// The duty verdict (summary.json verdict; docs/motors.md "The duty verdict"): "" without.
-std::string verdict_table(const json& s) {
-  if (!s.contains(sk::kVerdict)) return "";
-  const json& v = s[sk::kVerdict];
-  const json& crit = v["criteria"];
+std::string verdict_table(const io::JsonValue& s) {
+  const auto verdict = s.optional_member(sk::kVerdict);
+  if (!verdict) return "";
+  const io::JsonValue& v = *verdict;
+  const io::JsonValue crit = v.member("criteria");
   std::string h = "<h3>Duty verdict against the motor's ratings: " +
-                  std::string(v.value("meets", false) ? "meets" : "fails") +
+                  std::string(flag(v, "meets", false) ? "meets" : "fails") +
                   "</h3><table id=\"table-verdict\"><tr><th>criterion</th><th>value</th>"
                   "<th>limit</th><th>verdict</th><th>margin [%]</th><th>where</th></tr>";
-  for (const auto& key_j : v["order"]) {
-    const std::string key = key_j.get<std::string>();
-    const json& c = crit[key];
+  for (const io::JsonValue& key_j : v.member("order").array()) {
+    const std::string key = key_j.string();
+    const io::JsonValue c = crit.member(key);
     h += "<tr><td>" + criterion_label(key, c) + "</td>";
-    if (!c.value("judged", false)) {
+    if (!flag(c, "judged", false)) {
+      const auto why = c.optional_member("why");
       h += "<td>–</td><td>–</td><td>not judged</td><td>–</td><td>" +
-           esc(c.value("why", std::string())) + "</td></tr>";
+           esc(why ? why->string() : std::string()) + "</td></tr>";
       continue;
     }
     const bool temp = key == "winding_temperature", time = key == "derating";
     const int dec = temp || time ? 1 : 3;
-    const bool meets = c.value("meets", false);
+    const bool meets = flag(c, "meets", false);
     h += "<td>" + num(c, {"value"}, dec) + "</td><td>" + num(c, {"limit"}, dec) + "</td>";
     h += meets ? "<td style=\"color:#1a7f37\">meets</td>" : "<td style=\"color:#c00\">fails</td>";
     h += "<td>" + num(c, {"margin_pct"}, 1) + "</td><td>";
     std::string where;
-    if (c.contains("motor") && !c["motor"].get<std::string>().empty())
-      where = "motor " + esc(c["motor"].get<std::string>()) + ", ";
-    if (c.contains("speed_rpm"))
+    if (const auto motor = c.optional_member("motor"); motor && !motor->string().empty())
+      where = "motor " + esc(motor->string()) + ", ";
+    if (c.has("speed_rpm"))
       where += num(c, {"speed_rpm"}, 0) + " rpm, " + num(c, {"torque_nm"}, 0) + " N·m, ";
-    const char* when = c.contains("duration_s") ? "window ending at t = "
-                       : time                   ? "first at t = "
-                                                : "t = ";
-    if (!time || c.value("value", 0.0) > 0.0) where += when + num(c, {"t_s"}, 2) + " s";
-    if (c.contains("full") && !c["full"].get<bool>()) where += " (run shorter: whole-run figure)";
+    const char* when = c.has("duration_s") ? "window ending at t = "
+                       : time              ? "first at t = "
+                                           : "t = ";
+    const auto value = c.optional_member("value");
+    if (!time || (value && value->number_or_null() > 0.0))
+      where += when + num(c, {"t_s"}, 2) + " s";
+    if (!flag(c, "full", true)) where += " (run shorter: whole-run figure)";
     h += where + "</td></tr>";
   }
   h += "</table><p class=\"note\">Ratios of the duty to the datasheet curves at the speed the "
@@ -643,14 +655,16 @@ std::string build_html(const std::filesystem::path& run_dir, const io::JsonDocum
       "zoom.</p>");
   fig("rotor", "Rotor speeds", "paper Figure 9");
   fig("coolant", "Coolant temperatures of the loop nodes", "paper Figure 10");
-  const bool verdict = summary.contains(sk::kVerdict);
+  const bool verdict = summary.has(sk::kVerdict);
   std::string heat_note;
-  if (verdict)  // a motor with ratings: its curves and, with a loss map, efficiency contours
-    heat_note = summary[sk::kVerdict].value("efficiency_map", json()).is_null()
+  if (verdict) {  // a motor with ratings: its curves and, with a loss map, efficiency contours
+    const auto map = summary.member(sk::kVerdict).optional_member("efficiency_map");
+    heat_note = !map || map->json().is_null()
                     ? "<p class=\"note\">With the datasheet's peak, S1 and short-time curves; "
                       "no efficiency contours: the motor has no loss map.</p>"
                     : "<p class=\"note\">With the datasheet's peak, S1 and short-time curves "
                       "over the motor's efficiency contours (from its loss map).</p>";
+  }
   fig("heatmap", "Operating points over the torque envelope (time per cell)", "eq. (2)",
       "<label>motor <select id=\"heatmap-unit\"></select></label>" + heat_note);
   html += "<section id=\"tables\"><h2>Requirements</h2>" + verdict_table(summary) +

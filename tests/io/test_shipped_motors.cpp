@@ -151,7 +151,7 @@ TEST(ShippedMotors, EveryAdvisorSourceDataFileHasItsDatasheet) {
     SCOPED_TRACE(k);
     const MotorDatasheet d = load(k + ".yaml");
     EXPECT_FALSE(d.motor.ratings.continuous.empty());
-    EXPECT_TRUE(d.motor.loss.grid_includes_inverter);  // every ADVISOR mc_ map is combined
+    EXPECT_TRUE(d.motor.loss.map_includes_inverter);  // every ADVISOR mc_ map is combined
     EXPECT_TRUE(d.mass_includes_inverter);
     EXPECT_EQ(source_data(k).at("found_at").at("repository"), "sateesh12/impact-of-uc-on-li-ion");
   }
