@@ -426,10 +426,10 @@ const ParamTable<InverterDef>& inverter_params() {
   // clang-format off
   static const ParamTable<D> t = {
       {.key = "torque_constant_nmpa", .unit = "N·m/A", .member = &D::torque_constant_nmpa,
-       .range = Range::open_closed(0.0, 100.0), .doc = "k_t: phase current I = |T| / k_t",
+       .range = Range::closed(0.01, 100.0), .doc = "k_t: phase current I = |T| / k_t",
        .when = inverter_present},
       {.key = "dc_voltage_v", .unit = "V", .member = &D::dc_voltage_v,
-       .range = Range::open_closed(0.0, 2000.0), .doc = "V_dc, DC bus voltage",
+       .range = Range::closed(12.0, 2000.0), .doc = "V_dc, DC bus voltage",
        .when = inverter_present},
       {.key = "conduction_v", .unit = "W/A", .member = &D::conduction_v,
        .range = Range::closed(0.0, 10.0), .doc = "a in the conduction loss a·I + b·I²",
@@ -441,13 +441,13 @@ const ParamTable<InverterDef>& inverter_params() {
        .range = Range::closed(0.0, 0.1), .doc = "k_sw in the switching loss k_sw·V_dc·I",
        .when = inverter_present},
       {.key = "capacity_jpk", .unit = "J/K", .member = &D::capacity_jpk,
-       .range = Range::open_closed(0.0, 1e6), .doc = "C_inv, heat capacity of module and cold plate",
+       .range = Range::closed(10.0, 1e6), .doc = "C_inv, heat capacity of module and cold plate",
        .when = inverter_present},
       {.key = "r_coolant_kpw", .unit = "K/W", .member = &D::r_coolant_kpw,
-       .range = Range::open_closed(0.0, 10.0), .doc = "R_ic, cold plate to its coolant",
+       .range = Range::closed(1e-5, 10.0), .doc = "R_ic, cold plate to its coolant",
        .when = inverter_present},
       {.key = "coolant_volume_l", .unit = "l", .member = &D::coolant_volume_l,
-       .range = Range::open_closed(0.0, 100.0), .doc = "V_inv, coolant in the cold plate",
+       .range = Range::closed(0.001, 100.0), .doc = "V_inv, coolant in the cold plate",
        .when = inverter_present},
   };
   // clang-format on

@@ -30,9 +30,10 @@ TEST(CmdCheck, ListVehicleShowsMassWithUnitAndRange) {
   const auto r = test::iwdsim("check --list vehicle", d);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::string mass = line_of(r.out, "mass_kg");
-  EXPECT_TRUE(has(mass, " kg ") && has(mass, "required") && has(mass, "a number > 0")) << mass;
+  EXPECT_TRUE(has(mass, " kg ") && has(mass, "required") && has(mass, "a number in [100, 1e+06]"))
+      << mass;
   const std::string steer = line_of(r.out, "axles[].max_steer_deg");
-  EXPECT_TRUE(has(steer, " deg ") && has(steer, " 35 ") && has(steer, "a number in (0, 70]"))
+  EXPECT_TRUE(has(steer, " deg ") && has(steer, " 35 ") && has(steer, "a number in [1, 70]"))
       << steer;
   EXPECT_TRUE(has(line_of(r.out, "motor.max_power_kw"), " kW ")) << r.out;
   EXPECT_EQ(line_of(r.out, "curvature.min_radius_m"), "") << "road keys in the vehicle list";
@@ -50,7 +51,7 @@ TEST(CmdCheck, ListRoadAndDriver) {
   r = test::iwdsim("check --list driver", d);
   EXPECT_EQ(r.status, 0) << r.err;
   const std::string k_mu = line_of(r.out, "driver.k_mu");
-  EXPECT_TRUE(has(k_mu, "0.4 / 0.55 / 0.7") && has(k_mu, "a number in (0, 1]")) << r.out;
+  EXPECT_TRUE(has(k_mu, "0.4 / 0.55 / 0.7") && has(k_mu, "a number in [0.05, 1]")) << r.out;
   EXPECT_TRUE(has(line_of(r.out, "driver.v_max_kmh"), " km/h ")) << r.out;
 }
 

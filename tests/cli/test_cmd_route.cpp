@@ -87,7 +87,7 @@ TEST(CmdRoute, BadRoadFileExitsTwoWithSpecErrorLines) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: " + bad +
                        ":3: curvature.sigma_k_per_m: found -0.01; allowed a "
-                       "number >= 0"),
+                       "number in [0, 1]"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("curvature.correlation.model: found 'spline'"), std::string::npos) << r.err;

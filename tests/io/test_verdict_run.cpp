@@ -48,6 +48,13 @@ TEST(VerdictRun, PaperEightByEightOpenLoopAgainstItsTimeseries) {
       peak.speed_radps.push_back(w);
       peak.torque_nm.push_back(t);
     }
+  // A datasheet's peak curve runs from 0 to the top speed, where eq. (2)'s ramp ends at 0.
+  while (!peak.speed_radps.empty() && peak.speed_radps.back() >= m.max_speed_radps) {
+    peak.speed_radps.pop_back();
+    peak.torque_nm.pop_back();
+  }
+  peak.speed_radps.push_back(m.max_speed_radps);
+  peak.torque_nm.push_back(0.0);
   m.ratings.peak_motoring = peak;
   m.ratings.peak_generating = peak;
   const std::vector<double> s1_w = {0.0, 200.0, m.max_speed_radps};

@@ -2176,7 +2176,7 @@ cases:
   previous: true
   command: report out
   files: [{ path: out/summary.json, text: "{\"duration_s\": \"long\"}\n", rehash: true }]
-  expect: ["out/summary.json: found a summary.json whose values are not of the types iwdsim writes"]
+  expect: ["out/summary.json: duration_s: found text ('long'); allowed a number or null"]
 # sizing plans (docs/sizing.md, docs/interface.md "The contract of `iwdsim size`"): the truck,
 # two seeds, one free variable; refused at the plan's line before any job runs
 
@@ -2348,7 +2348,7 @@ cases:
   note: read through the vehicle's cooling table, so the words are the cooling keys' words
   run: corpus/datasheet.yaml
   files: [{ path: corpus/motor.yaml, replace: [["  file: motor-map.csv\n", "  file: motor-map.csv\nthermal: { winding_capacity_jpk: 4600, stator_capacity_jpk: 38500, r_winding_stator_kpw: -0.02, r_stator_coolant_kpw: 0.003 }\n"]] }]
-  expect: ["corpus/motor.yaml:22: thermal.r_winding_stator_kpw: found -0.02; allowed a number > 0"]
+  expect: ["corpus/motor.yaml:22: thermal.r_winding_stator_kpw: found -0.02; allowed a number in [1e-06, 10]"]
 
 - name: datasheet_copper_half_given
   class: range
