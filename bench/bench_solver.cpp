@@ -48,6 +48,17 @@ const io::Scenario& paper_thermal() {
   return s;
 }
 
+// The paper scenario with the motor read from its datasheet (motors/paper-62kw.yaml: the peak
+// curves and the loss map, docs/motors.md) and the winding network of docs/model.md §4.2–§4.3
+// (copper loss rising with temperature, derating; the map holds the inverter, so no inverter
+// node): against BM_PaperSeed1 for what a datasheet motor with its thermal network costs.
+const io::Scenario& paper_datasheet_thermal() {
+  static const io::Scenario s =
+      io::load_scenario(source("scenarios/paper-datasheet.yaml"),
+                        {{"output.rate_hz", "0"}, {"vehicle.cooling.winding_model", "true"}}, 1);
+  return s;
+}
+
 struct RhsCase {
   const char* name;
   double speed_mps;   // forward speed
@@ -143,6 +154,11 @@ void BM_PaperThermalSeed1(benchmark::State& state) {
   run(state, paper_thermal());
 }
 BENCHMARK(BM_PaperThermalSeed1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_PaperDatasheetThermalSeed1(benchmark::State& state) {
+  run(state, paper_datasheet_thermal());
+}
+BENCHMARK(BM_PaperDatasheetThermalSeed1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
