@@ -71,7 +71,7 @@ std::pair<double, double> rated_range(const core::MotorDef& m) {
 }  // namespace
 
 json efficiency_map_json(const core::MotorDef& m, int n_speed, int n_torque) {
-  if (m.loss.map_loss_w.empty()) return nullptr;
+  if (m.loss.map_loss_w.empty() && m.loss.grid_loss_w.empty()) return nullptr;  // no loss map
   const auto [t_max, w_max] = rated_range(m);
   json speeds = json::array(), torques = json::array(), rows = json::array();
   for (int j = 0; j < n_torque; ++j)

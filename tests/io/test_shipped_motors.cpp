@@ -21,6 +21,7 @@
 #include "io/batch.hpp"
 #include "io/motor_file.hpp"
 #include "io/scenario.hpp"
+#include "io/verdict_output.hpp"
 
 namespace iwdsim::io {
 namespace {
@@ -135,6 +136,19 @@ TEST(ShippedMotors, EveryDatasheetInMotorsLoadsWithoutAProblem) {
     EXPECT_FALSE(d.motor.ratings.peak_generating.empty());
     EXPECT_FALSE(d.motor.loss.grid_loss_w.empty());
     EXPECT_TRUE(std::filesystem::is_regular_file(kMotors / (n + ".source.md")));
+    // The report's efficiency contours come from the datasheet's loss map: every efficiency
+    // drawn lies in (0, 1), at least one point per speed row off standstill.
+    const nlohmann::json map = efficiency_map_json(d.motor);
+    ASSERT_TRUE(map.is_object()) << "no efficiency contours for a datasheet with a map";
+    int points = 0;
+    for (const auto& row : map.at("efficiency"))
+      for (const auto& eta : row)
+        if (!eta.is_null()) {
+          EXPECT_GT(eta.get<double>(), 0.0);
+          EXPECT_LT(eta.get<double>(), 1.0);
+          ++points;
+        }
+    EXPECT_GT(points, 40 * 10);
   }
 }
 
