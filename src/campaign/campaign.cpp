@@ -384,6 +384,35 @@ JobResult read_record(const std::vector<fs::path>& dirs, std::size_t k) {
          "every job of the plan done (resume the campaign, or merge every shard)");
 }
 
+/// The verdict's criteria of the jobs (docs/motors.md "The duty verdict"), each once, in the
+/// order they first appear in job order: the verdict columns of campaign.csv. Empty when no job
+/// has a verdict (a motor without ratings). One pass over the records before the rows are
+/// written.
+std::vector<std::string> verdict_criteria(const Plan& plan, const std::vector<fs::path>& dirs) {
+  std::vector<std::string> keys;
+  for (std::size_t k = 0; k < plan.jobs(); ++k) {
+    if (k % 256 == 0) io::throw_if_interrupted();
+    for (const auto& c : read_record(dirs, k).verdict)
+      if (std::find(keys.begin(), keys.end(), c.first) == keys.end()) keys.push_back(c.first);
+  }
+  return keys;
+}
+
+/// campaign.json's `verdict` of one design point: per criterion the routes judged, the routes
+/// on which it meets and their share (null when no route was judged).
+nlohmann::ordered_json verdict_shares(const std::vector<std::string>& criteria,
+                                      const std::vector<std::size_t>& judged,
+                                      const std::vector<std::size_t>& meeting) {
+  nlohmann::ordered_json v = nlohmann::ordered_json::object();
+  for (std::size_t c = 0; c < criteria.size(); ++c)
+    v[criteria[c]] = {{"routes_judged", judged[c]},
+                      {"routes_meeting", meeting[c]},
+                      {"share", judged[c] ? ojnum(static_cast<double>(meeting[c]) /
+                                                  static_cast<double>(judged[c]))
+                                          : nlohmann::ordered_json()}};
+  return v;
+}
+
 }  // namespace
 
 void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
@@ -392,7 +421,8 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
   const std::size_t per_point = plan.routes_per_point();
   io::AtomicFile csv(out / "campaign.csv");
   io::AtomicFile timing(out / "timing.csv");
-  csv.stream() << csv_header(plan);
+  const std::vector<std::string> criteria = verdict_criteria(plan, record_dirs);
+  csv.stream() << csv_header(plan, criteria);
   timing.stream() << "job,wall_s\n";
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   std::size_t failed_all = 0;
@@ -403,11 +433,19 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
     std::map<std::string, int> stops;
     analysis::Histogram hist;
     std::size_t failed = 0;
+    std::vector<std::size_t> judged(criteria.size()), meeting(criteria.size());
     for (std::size_t r = 0; r < per_point; ++r) {
       const std::size_t k = p * per_point + r;
       if (k % 256 == 0) io::throw_if_interrupted();
       const JobResult jr = read_record(record_dirs, k);
-      csv.stream() << csv_row(plan, jr);
+      csv.stream() << csv_row(plan, jr, criteria);
+      for (const auto& [key, meets] : jr.verdict) {
+        if (meets == kNotJudged) continue;
+        const auto c = static_cast<std::size_t>(std::find(criteria.begin(), criteria.end(), key) -
+                                                criteria.begin());
+        ++judged[c];
+        if (meets == kMeets) ++meeting[c];
+      }
       timing.stream() << k << "," << io::csv_number(jr.wall_s) << "\n";
       for (std::size_t f = 0; f < defs.size(); ++f) fig[f].push_back(jr.figures[f]);
       ++stops[jr.stop_reason];
@@ -454,30 +492,30 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
            {"torque_bins", hist.torque_bins},
            {"seconds", hist.seconds},
            {"out_of_frame_s", hist.out_of_frame_s}};
-    points.push_back({{"point", p},
-                      {"design", design},
-                      {"jobs", per_point},
-                      {"failed", failed},
-                      {"stop_reasons", stops},
-                      {"figures", figures},
-                      {"ci95_half_width_by_routes", by_routes},
-                      {"operating_points_s", h}});
+    nlohmann::ordered_json point = {
+        {"point", p},       {"design", design},      {"jobs", per_point},
+        {"failed", failed}, {"stop_reasons", stops}, {"figures", figures}};
+    if (!criteria.empty()) point["verdict"] = verdict_shares(criteria, judged, meeting);
+    point["ci95_half_width_by_routes"] = by_routes;
+    point["operating_points_s"] = h;
+    points.push_back(std::move(point));
   }
   nlohmann::ordered_json labels = nlohmann::ordered_json::object();
   for (const auto& d : defs) labels[d.column] = d.label;
-  const nlohmann::ordered_json j = {{"format", "iwdsim-campaign"},
-                                    {"format_version", 1},
-                                    {"plan", fs::path(plan.file).filename().string()},
-                                    {"plan_hash", plan.hash},
-                                    {"scenario", plan.scenario_path.filename().string()},
-                                    {"jobs", plan.jobs()},
-                                    {"failed_jobs", failed_all},
-                                    {"design_keys", plan.design_keys},
-                                    {"roads", plan.roads},
-                                    {"seeds", plan.seeds},
-                                    {"handling_maps", plan.handling_maps},
-                                    {"figures", labels},
-                                    {"design_points", points}};
+  nlohmann::ordered_json j = {{"format", "iwdsim-campaign"},
+                              {"format_version", 1},
+                              {"plan", fs::path(plan.file).filename().string()},
+                              {"plan_hash", plan.hash},
+                              {"scenario", plan.scenario_path.filename().string()},
+                              {"jobs", plan.jobs()},
+                              {"failed_jobs", failed_all},
+                              {"design_keys", plan.design_keys},
+                              {"roads", plan.roads},
+                              {"seeds", plan.seeds},
+                              {"handling_maps", plan.handling_maps},
+                              {"figures", labels}};
+  if (!criteria.empty()) j["verdict_criteria"] = criteria;  // only a rated motor's campaign
+  j["design_points"] = std::move(points);
   io::AtomicFile js(out / "campaign.json");
   js.stream() << j.dump(1) << "\n";
   io::checkpoint("outputs");  // every file written aside, none renamed yet

@@ -137,6 +137,9 @@ JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
     out.figures = figures_of(r, winding.max_k);
     out.stop_reason = r.stop_reason;
     out.histogram = r.duty.histogram_all;
+    if (r.duty.verdict.active)
+      for (const auto& c : r.duty.verdict.criteria)
+        out.verdict.emplace_back(c.key, !c.judged ? kNotJudged : (c.meets ? kMeets : kFails));
   } catch (const core::NumericalError& e) {
     out.figures.assign(figure_defs().size(), kNaN);
     out.stop_reason = "numerical_failure";
@@ -146,16 +149,18 @@ JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
   return out;
 }
 
-std::string csv_header(const Plan& plan) {
+std::string csv_header(const Plan& plan, const std::vector<std::string>& criteria) {
   std::string h = "job,point";
   for (const auto& k : plan.design_keys) h += "," + csv_field(k);
   h += ",road,seed";
   for (const auto& f : figure_defs()) h += std::string(",") + f.column;
-  h += ",stop_reason\n";
-  return h;
+  h += ",stop_reason";
+  for (const auto& c : criteria) h += "," + csv_field("verdict_" + c);
+  return h + "\n";
 }
 
-std::string csv_row(const Plan& plan, const JobResult& r) {
+std::string csv_row(const Plan& plan, const JobResult& r,
+                    const std::vector<std::string>& criteria) {
   const Job j = job_at(plan, r.index);
   std::string row = fmt::format("{},{}", j.index, j.point);
   for (const auto& k : plan.design_keys) {
@@ -167,25 +172,39 @@ std::string csv_row(const Plan& plan, const JobResult& r) {
   row += "," + csv_field(plan.roads.empty() ? std::string() : plan.roads[j.road]);
   row += fmt::format(",{}", j.seed);
   for (double x : r.figures) row += "," + io::csv_number(x);
-  row += "," + csv_field(r.stop_reason) + "\n";
-  return row;
+  row += "," + csv_field(r.stop_reason);
+  for (const auto& c : criteria) {
+    const auto it = std::find_if(r.verdict.begin(), r.verdict.end(),
+                                 [&](const auto& v) { return v.first == c; });
+    row += it == r.verdict.end() || it->second == kNotJudged ? std::string(",")
+                                                             : fmt::format(",{}", it->second);
+  }
+  return row + "\n";
 }
 
 nlohmann::json to_record(const JobResult& r) {
   nlohmann::json fig = nlohmann::json::array();
   for (double x : r.figures) fig.push_back(io::json_number(x));
   const auto& h = r.histogram;
-  return {{"job", r.index},
-          {"figures", fig},
-          {"stop_reason", r.stop_reason},
-          {"failure", r.failure},
-          {"wall_s", r.wall_s},
-          {"histogram",
-           {{"speed_max_radps", h.speed_max_radps},
-            {"torque_max_nm", h.torque_max_nm},
-            {"speed_bins", h.speed_bins},
-            {"torque_bins", h.torque_bins},
-            {"seconds", h.seconds}}}};
+  nlohmann::json rec = {{"job", r.index},
+                        {"figures", fig},
+                        {"stop_reason", r.stop_reason},
+                        {"failure", r.failure},
+                        {"wall_s", r.wall_s},
+                        {"histogram",
+                         {{"speed_max_radps", h.speed_max_radps},
+                          {"torque_max_nm", h.torque_max_nm},
+                          {"speed_bins", h.speed_bins},
+                          {"torque_bins", h.torque_bins},
+                          {"seconds", h.seconds}}}};
+  if (!r.verdict.empty()) {  // only a rated motor's: other records keep their bytes
+    nlohmann::json v = nlohmann::json::array();
+    for (const auto& [key, meets] : r.verdict)
+      v.push_back({{"criterion", key},
+                   {"meets", meets == kNotJudged ? nlohmann::json() : nlohmann::json(meets)}});
+    rec["verdict"] = std::move(v);
+  }
+  return rec;
 }
 
 JobResult from_record(const io::JsonValue& j) {
@@ -212,6 +231,19 @@ JobResult from_record(const io::JsonValue& j) {
   if (r.histogram.seconds.size() != cells)
     sec.refuse(sec.describe(),
                fmt::format("a list of speed_bins × torque_bins = {} numbers", cells));
+  if (const auto v = j.optional_member("verdict"))
+    for (const io::JsonValue& c : v->array(1, kMaxRecordCriteria)) {
+      const io::JsonValue key = c.member("criterion");
+      std::string k = key.string();
+      if (!is_key_path(k) || k.find('.') != std::string::npos || k.size() > 64)
+        key.refuse(key.describe(),
+                   "a criterion's summary.json key (letters, digits, '_'; at most 64)");
+      for (const auto& seen : r.verdict)
+        if (seen.first == k) key.refuse(key.describe(), "each criterion once");
+      const io::JsonValue m = c.member("meets");
+      const int meets = m.json().is_null() ? kNotJudged : static_cast<int>(m.integer(0, 1));
+      r.verdict.emplace_back(std::move(k), meets);
+    }
   return r;
 }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/duty.hpp"
@@ -33,7 +34,16 @@ struct JobResult {
   double wall_s = 0.0;          ///< wall time of the job [s] (timing.csv only)
   /// Time-weighted operating points of the motors (analysis::Results::histogram_all).
   analysis::Histogram histogram;
+  /// The duty verdict of the run (docs/motors.md "The duty verdict"), criterion by criterion in
+  /// the verdict's order: (summary.json key, kMeets / kFails / kNotJudged). Empty when the
+  /// motor has no ratings, or the job failed.
+  std::vector<std::pair<std::string, int>> verdict;
 };
+
+/// A criterion's verdict in JobResult::verdict.
+inline constexpr int kMeets = 1, kFails = 0, kNotJudged = -1;
+/// The most criteria a record may hold (a datasheet has at most a few short-time curves).
+inline constexpr std::size_t kMaxRecordCriteria = 64;
 
 /// Runs job `j` of `plan`: one session on the calling thread, with the vehicle's handling map
 /// from `maps`. With `keep_dir` non-empty, also writes the run's full outputs there (as
@@ -42,10 +52,13 @@ struct JobResult {
 JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
                   const std::filesystem::path& keep_dir = {});
 
-/// The header of campaign.csv for `plan`.
-std::string csv_header(const Plan& plan);
-/// The row of campaign.csv of `r` (numbers as the shortest text that reads back the same).
-std::string csv_row(const Plan& plan, const JobResult& r);
+/// The header of campaign.csv for `plan`; after stop_reason one column verdict_KEY per criterion
+/// of `criteria` (none for a motor without ratings).
+std::string csv_header(const Plan& plan, const std::vector<std::string>& criteria = {});
+/// The row of campaign.csv of `r` (numbers as the shortest text that reads back the same); per
+/// criterion of `criteria` 1 (meets), 0 (fails) or empty (not judged, or not in r's verdict).
+std::string csv_row(const Plan& plan, const JobResult& r,
+                    const std::vector<std::string>& criteria = {});
 
 /// A job's record in the campaign folder (rows/NNNNNNN.json) and back. from_record checks every
 /// key (io::InputError naming the file and key of a damaged or foreign record).
