@@ -73,6 +73,19 @@ json read_campaign_json(const fs::path& file) {
     for (const auto& [k, f] : p["figures"].items())
       want(f.is_object(), "a design point's figure \"" + k + "\" that is not an object");
   }
+  if (j.contains("verdict_criteria")) {  // a rated motor's campaign (docs/campaigns.md)
+    want(j["verdict_criteria"].is_array(), "\"verdict_criteria\" that is not a list");
+    for (const json& k : j["verdict_criteria"])
+      want(k.is_string(), "a verdict criterion that is not text");
+    for (const json& p : j["design_points"]) {
+      want(p.contains("verdict") && p["verdict"].is_object(),
+           "a design point without a \"verdict\" object (campaign.json has verdict_criteria)");
+      for (const auto& [k, v] : p["verdict"].items())
+        want(v.is_object() && v.value("routes_judged", json()).is_number_unsigned() &&
+                 v.value("routes_meeting", json()).is_number_unsigned(),
+             "a verdict criterion \"" + k + "\" without routes_judged and routes_meeting counts");
+    }
+  }
   return j;
 }
 
@@ -460,8 +473,44 @@ class Builder {
     }
     h += point_table("table-points-cooling", "Cooling",
                      {"max_motor_outlet_c", "max_winding_c", "required_eps_cmin_wpk"}, false);
+    h += verdict_table();
     h += "</section>\n";
     return h;
+  }
+
+  /// The duty verdict per design point (a rated motor's campaign only): per criterion the share
+  /// of the routes judged on which it meets, and how many of how many.
+  std::string verdict_table() const {
+    if (!c_.contains("verdict_criteria") || c_["verdict_criteria"].empty()) return "";
+    std::string h =
+        "<h3>Duty verdict: share of routes on which each criterion meets the datasheet</h3>"
+        "<p class=\"hint\">Criteria as in each run's report (docs/motors.md, “The duty "
+        "verdict”); a cell is the share of the routes judged (meets / judged). “–”: no route "
+        "judged (no winding model, or every route failed).</p><div class=\"scroll\"><table "
+        "class=\"points\" id=\"table-points-verdict\"><tr><th>point</th>";
+    for (const auto& k : keys_) h += "<th>" + esc(k) + "</th>";
+    for (const json& k : c_["verdict_criteria"]) h += "<th>" + esc(k.get<std::string>()) + "</th>";
+    h += "</tr>";
+    for (std::size_t p = 0; p < points_.size(); ++p) {
+      const json& pt = *points_[p].summary;
+      h += "<tr><th>" + points_[p].name + "</th>";
+      for (const auto& k : keys_)
+        h += "<td>" + esc(pt["design"].contains(k) ? pt["design"][k].get<std::string>() : "–") +
+             "</td>";
+      for (const json& k : c_["verdict_criteria"]) {
+        const json v = pt["verdict"].value(k.get<std::string>(), json::object());
+        const std::size_t judged = v.value("routes_judged", std::size_t{0});
+        const std::size_t meeting = v.value("routes_meeting", std::size_t{0});
+        h += judged == 0 ? std::string("<td>–</td>")
+                         : fmt::format(
+                               "<td><span class=\"mean\">{:.0f} %</span><br><span "
+                               "class=\"pct\">{} / {}</span></td>",
+                               100.0 * static_cast<double>(meeting) / static_cast<double>(judged),
+                               meeting, judged);
+      }
+      h += "</tr>";
+    }
+    return h + "</table></div>";
   }
 
   std::string figures_html() const {
