@@ -2428,13 +2428,13 @@ cases:
   kind: vehicle
   note: the phase current is |T| / k_t
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  torque_constant_nmpa: 0\n"]] }]
-  expect: ["truck-4x4.yaml:26: vehicle.inverter.torque_constant_nmpa: found 0; allowed a number in (0, 100]"]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.torque_constant_nmpa: found 0; allowed a number in [0.01, 100]"]
 
 - name: vehicle_inverter_dc_voltage_negative
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  dc_voltage_v: -600\n"]] }]
-  expect: ["truck-4x4.yaml:26: vehicle.inverter.dc_voltage_v: found -600; allowed a number in (0, 2000]"]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.dc_voltage_v: found -600; allowed a number in [12, 2000]"]
 
 - name: vehicle_inverter_conduction_v_too_large
   class: range
@@ -2458,19 +2458,19 @@ cases:
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  capacity_jpk: 0\n"]] }]
-  expect: ["truck-4x4.yaml:26: vehicle.inverter.capacity_jpk: found 0; allowed a number in (0, 1e+06]"]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.capacity_jpk: found 0; allowed a number in [10, 1e+06]"]
 
 - name: vehicle_inverter_resistance_zero
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  r_coolant_kpw: 0\n"]] }]
-  expect: ["truck-4x4.yaml:26: vehicle.inverter.r_coolant_kpw: found 0; allowed a number in (0, 10]"]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.r_coolant_kpw: found 0; allowed a number in [1e-05, 10]"]
 
 - name: vehicle_inverter_coolant_volume_text
   class: range
   kind: vehicle
   files: [{ path: vehicles/truck-4x4.yaml, replace: [["aero: { cda_m2: 5.0 }", "aero: { cda_m2: 5.0 }\ninverter:\n  coolant_volume_l: lots\n"]] }]
-  expect: ["truck-4x4.yaml:26: vehicle.inverter.coolant_volume_l: found 'lots'; allowed a number in (0, 100]"]
+  expect: ["truck-4x4.yaml:26: vehicle.inverter.coolant_volume_l: found 'lots'; allowed a number in [0.001, 100]"]
 
 - name: vehicle_inverter_unknown_key
   class: range
