@@ -192,6 +192,15 @@ struct Point {
 };
 
 class Builder {
+  /// A design point's row head in the point tables: its name and its value of each design key.
+  std::string point_row_head(std::size_t p) const {
+    const json& design = (*points_[p].summary)["design"];
+    std::string h = "<tr><th>" + points_[p].name + "</th>";
+    for (const auto& k : keys_)
+      h += "<td>" + esc(design.contains(k) ? design[k].get<std::string>() : "–") + "</td>";
+    return h;
+  }
+
  public:
   explicit Builder(const fs::path& dir)
       : json_file_(dir / "campaign.json"), csv_file_(dir / "campaign.csv") {
@@ -404,10 +413,7 @@ class Builder {
     h += "</tr>";
     for (std::size_t p = 0; p < points_.size(); ++p) {
       const json& pt = *points_[p].summary;
-      h += "<tr><th>" + points_[p].name + "</th>";
-      for (const auto& k : keys_)
-        h += "<td>" + esc(pt["design"].contains(k) ? pt["design"][k].get<std::string>() : "–") +
-             "</td>";
+      h += point_row_head(p);
       if (with_runs) {
         const std::size_t failed = pt.value("failed", std::size_t{0});
         h += fmt::format("<td>{}{}</td><td class=\"text\">", pt.value("jobs", std::size_t{0}),
@@ -493,10 +499,7 @@ class Builder {
     h += "</tr>";
     for (std::size_t p = 0; p < points_.size(); ++p) {
       const json& pt = *points_[p].summary;
-      h += "<tr><th>" + points_[p].name + "</th>";
-      for (const auto& k : keys_)
-        h += "<td>" + esc(pt["design"].contains(k) ? pt["design"][k].get<std::string>() : "–") +
-             "</td>";
+      h += point_row_head(p);
       for (const json& k : c_["verdict_criteria"]) {
         const json v = pt["verdict"].value(k.get<std::string>(), json::object());
         const std::size_t judged = v.value("routes_judged", std::size_t{0});
