@@ -521,10 +521,13 @@ std::string size_args(const fs::path& d, const fs::path& out, const char* plan =
   return "size '" + (d / plan).string() + "' -o '" + out.string() + "' -j 1";
 }
 
-/// The files of the uninterrupted sizing of fault_plan()'s plan.yaml.
+/// The files of the uninterrupted sizing of fault_plan()'s plan.yaml. Its folder is named
+/// after the test that first asks, since ctest runs each test in its own process, in parallel.
 const Files& reference() {
   static const Files ref = [] {
-    const fs::path d = fault_plan("reference");
+    const fs::path d =
+        fault_plan(std::string("reference-") +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const auto r = test::iwdsim(size_args(d, d / "out"), d);
     EXPECT_EQ(r.status, 0) << r.err;
     return files_of(d / "out");
