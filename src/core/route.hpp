@@ -15,6 +15,9 @@ struct RoadPoint {
   double grade = 0.0;            ///< tan α [-], positive uphill in the direction of travel
   double mu = 0.8;               ///< maximum tyre–road friction coefficient μ_max [-]
   double f = 0.015;              ///< rolling-resistance coefficient [-]
+  /// Bank (superelevation) angle φ [rad]: roll of the road's cross-section about the direction
+  /// of travel, positive with the left side higher (OpenDRIVE's sign). docs/model.md §1.
+  double bank_rad = 0.0;
 };
 
 /// A route is an immutable set of functions of arc length s [m] (docs/model.md §6).
