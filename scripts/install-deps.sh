@@ -8,6 +8,9 @@ packages=(
   libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libpugixml-dev libssl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev openmpi-bin libopenmpi-dev
+  libproj-dev libcerf-dev
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-scipy
+  python3-matplotlib
 )
 # Extra packages for the report's browser test, added by later capabilities.
 if [[ -f "$(dirname "$0")/extra-packages.txt" ]]; then
