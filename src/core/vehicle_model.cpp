@@ -63,6 +63,10 @@ struct WheelSums {
 struct BatteryLimit {
   double torque_scale = 1.0;                  ///< k ∈ [0, 1] on every motor torque
   std::array<double, kMaxWheels> t_cmd_nm{};  ///< per wheel: the motor torque before k [N·m]
+  /// Set when even k = 0 draws beyond the discharge limit: the drives then hold the limit by
+  /// generating just enough to pay the excess of their own losses (docs/model.md §8).
+  bool hold = false;
+  std::array<double, kMaxWheels> t_hold_nm{};  ///< per wheel: the holding motor torque [N·m]
 };
 
 struct BodyAcceleration {
@@ -176,6 +180,54 @@ double bus_voltage_ratio(const VehicleModel& m, const double* y) {
   return battery_ocv_v(d.battery, y[m.layout().battery + kSoc]) / d.motor.ratings.data_voltage_v;
 }
 
+// Holding the discharge limit when even zero torque passes it (docs/model.md §8, "Power
+// limits"): the drives' losses at zero torque (iron, windage, fixed, inverter) grow with the wheel
+// speeds. Their excess x = P_aux + Σ L_i(0, ω_i) − P_limit is shared over the motors in
+// proportion to L_i(0, ω_i), and each motor generates the torque whose electrical power
+// T ω + L(T, ω) is its share L_i(0, ω_i) − x_i (bisection, 50 halvings, bracketed by its peak
+// generating torque): the terminal power stays at the limit and the wheels pay the rest. A
+// continuous extension of the factor k: at x = 0 it is k = 0.
+void battery_hold(const VehicleModel& m, const double* y, double limit_w, double v_ratio,
+                  BatteryLimit& limit) {
+  const VehicleDef& d = m.def();
+  const int n = m.layout().n_wheels;
+  const std::vector<WheelInfo>& wheel = m.wheels();
+  std::array<double, kMaxWheels> idle_w{};
+  double p0 = d.battery.auxiliary_power_w, idle_sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    if (wheel[i].motor >= 0) {
+      idle_w[i] =
+          drive_loss(m, y, wheel[i].motor, 0.0, d.gear.ratio * y[m.layout().wheels + i]).total_w;
+      idle_sum += idle_w[i];
+    }
+  p0 += idle_sum;
+  if (!(p0 > limit_w) || !(idle_sum > 0.0)) return;
+  const double share = std::min((p0 - limit_w) / idle_sum, 1.0);
+  limit.hold = true;
+  for (int i = 0; i < n; ++i) {
+    if (wheel[i].motor < 0) continue;
+    const double w_m = d.gear.ratio * y[m.layout().wheels + i];
+    const double target_w = idle_w[i] * (1.0 - share);
+    const double sign = w_m >= 0.0 ? -1.0 : 1.0;  // generating: torque against the rotation
+    // Bracketed by the peak torque, not the envelope at ω: a machine spinning past its maximum
+    // speed (envelope 0) still drags by its iron and windage losses.
+    const double t_max = motor_torque_limit_nm(d.motor, 0.0, true, v_ratio);
+    auto electrical_w = [&](double tau) {
+      const double t = sign * tau;
+      return t * w_m + drive_loss(m, y, wheel[i].motor, t, w_m).total_w;
+    };
+    // above: electrical_w >= target_w; below: electrical_w < target_w (or the envelope's end).
+    // The result is `below`, so that the terminal power stays within the limit.
+    double above = 0.0, below = t_max;
+    if (electrical_w(below) < target_w)
+      for (int it = 0; it < 50; ++it) {
+        const double tau = 0.5 * (above + below);
+        (electrical_w(tau) >= target_w ? above : below) = tau;
+      }
+    limit.t_hold_nm[i] = sign * below;
+  }
+}
+
 // Battery limit (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that
 // the terminal power, motors and auxiliary, stays within the discharge and charge limits
 // (battery_torque_factor, the rule the drivers' brake blending uses too).
@@ -204,6 +256,7 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
   limit.torque_scale = battery_torque_factor(
       d, limits, n_motors, t_motor.data(), w_motor.data(),
       [&](int j, double t, double w_m) { return drive_loss(m, y, motor_of[j], t, w_m).total_w; });
+  if (limit.torque_scale == 0.0) battery_hold(m, y, limits.discharge_w, v_ratio, limit);
 }
 
 // Wheels and drive (docs/model.md §2, paper eq. (2)): motor torque through the slip limiter
@@ -229,7 +282,9 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
     if (wh.motor >= 0) {
       h_i = limited_control(d.slip_limiter, h, w.slip_x[i]);
       derate = motor_derate(m, y, wh.motor);  // §4.3
-      if (layout.battery >= 0) {
+      if (limit.hold) {
+        t_motor = limit.t_hold_nm[i];
+      } else if (layout.battery >= 0) {
         t_motor =
             limit.torque_scale != 1.0 ? limit.t_cmd_nm[i] * limit.torque_scale : limit.t_cmd_nm[i];
       } else {
@@ -291,13 +346,14 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
 // Body, paper eq. (1) (docs/model.md §1): the wheels' forces, drag and grade on the centre of
 // mass, and the pose.
 BodyAcceleration body_motion(const VehicleModel& m, const WheelSums& sums, double sin_a,
-                             const double* y, double* ydot) {
+                             double bank_ay_mps2, const double* y, double* ydot) {
   const VehicleDef& d = m.def();
   const double vx = y[kVx], vy = y[kVy], r = y[kYawRate], yaw = y[kYaw];
   BodyAcceleration b;
   b.p_w_n = 0.5 * d.aero.air_density_kgpm3 * d.aero.cda_m2 * vx * std::fabs(vx);
   b.ax_mps2 = (sums.fx_n - b.p_w_n) / d.mass_kg - kGravity_mps2 * sin_a;  // a_x = dvx/dt − r vy
   b.ay_mps2 = sums.fy_n / d.mass_kg;
+  if (bank_ay_mps2 != 0.0) b.ay_mps2 -= bank_ay_mps2;  // g cos α sin φ, a banked road (§1)
   ydot[kVx] = b.ax_mps2 + r * vy;
   ydot[kVy] = b.ay_mps2 - r * vx;
   ydot[kYawRate] = sums.mz_nm / d.yaw_inertia_kgm2;
@@ -363,7 +419,8 @@ double cooling_loop(const VehicleModel& m, const FrameInputs& fi, double t_ambie
 
 // Energy integrals (docs/model.md §5; the balance of summary.json).
 void energy_integrals(const VehicleModel& m, const WheelSums& sums, const BodyAcceleration& b,
-                      double sin_a, double q_rad, const double* y, double* ydot) {
+                      double sin_a, double bank_ay_mps2, double q_rad, const double* y,
+                      double* ydot) {
   const double vx = y[kVx];
   double* e = ydot + m.layout().energy;
   e[kEMotorMech] = sums.motor_w;
@@ -377,6 +434,7 @@ void energy_integrals(const VehicleModel& m, const WheelSums& sums, const BodyAc
   e[kESlip] = sums.slip_w;
   e[kETurning] = sums.turn_w;
   e[kEGrade] = m.def().mass_kg * kGravity_mps2 * sin_a * vx;
+  if (bank_ay_mps2 != 0.0) e[kEGrade] += m.def().mass_kg * bank_ay_mps2 * y[kVy];
   e[kEBrake] = sums.brake_w;
   e[kEHeatRejected] = q_rad;
 }
@@ -555,20 +613,25 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const RoadPoint road_cg = fi.road->at(y[kDistance]);
   const double cos_a = 1.0 / std::sqrt(1.0 + road_cg.grade * road_cg.grade);
   const double sin_a = road_cg.grade * cos_a;
+  // A banked road (§1): the weight's share normal to the road is m g cos α cos φ, and its
+  // lateral share m g cos α sin φ pulls towards the lower (right, for φ > 0) side.
+  const double bank = road_cg.bank_rad;
+  const double cos_a_normal = bank != 0.0 ? cos_a * std::cos(bank) : cos_a;
+  const double bank_ay_mps2 = bank != 0.0 ? kGravity_mps2 * cos_a * std::sin(bank) : 0.0;
 
   WheelWork w;
-  tyre_forces(*this, fi, y, w);                        // docs/model.md §3.1–§3.2
-  const int lifted = normal_loads(*this, cos_a, w);    // §1.1
-  const double v_ratio = bus_voltage_ratio(*this, y);  // docs/motors.md "Voltage"
+  tyre_forces(*this, fi, y, w);                             // docs/model.md §3.1–§3.2
+  const int lifted = normal_loads(*this, cos_a_normal, w);  // §1.1
+  const double v_ratio = bus_voltage_ratio(*this, y);       // docs/motors.md "Voltage"
   BatteryLimit limit;
   if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, v_ratio, limit);  // §8
   WheelSums sums;
-  wheels_and_drive(*this, fi, y, w, limit, v_ratio, sums, ydot, out);          // §2, §3.3–§3.4
-  const BodyAcceleration body_acc = body_motion(*this, sums, sin_a, y, ydot);  // §1
-  arc_length(fi, y, ydot);                                                     // §1
+  wheels_and_drive(*this, fi, y, w, limit, v_ratio, sums, ydot, out);  // §2, §3.3–§3.4
+  const BodyAcceleration body_acc = body_motion(*this, sums, sin_a, bank_ay_mps2, y, ydot);  // §1
+  arc_length(fi, y, ydot);                                                                   // §1
   const double q_rad =
       layout_.thermal >= 0 ? cooling_loop(*this, fi, t_ambient_k_, w, y, ydot) : 0.0;  // §4
-  energy_integrals(*this, sums, body_acc, sin_a, q_rad, y, ydot);                      // §5
+  energy_integrals(*this, sums, body_acc, sin_a, bank_ay_mps2, q_rad, y, ydot);        // §5
   BatteryFlows battery_flows;
   if (layout_.battery >= 0) battery_flows = battery_state(*this, sums, y, ydot);  // §8
 

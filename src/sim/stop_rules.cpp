@@ -100,8 +100,8 @@ std::optional<std::string> BatteryEmptyStop::frame_overload(const StopContext& c
   return fmt::format(
       "{}: from t = {:g} s to {:g} s the terminal gave {:.4g} kW on average, beyond the {:.4g} kW "
       "that frame allowed ({}): the auxiliary load and the motors' losses at zero torque rose "
-      "within the frame beyond what the torque factor can remove (state of charge now {:.4f}); a "
-      "shorter solver.frame_s follows them",
+      "within the frame beyond what the drives could pay by generating (state of charge now "
+      "{:.4f}); a shorter solver.frame_s follows them",
       kOverloaded, frame_start_s_, c.t_s, drawn_j / dt / 1e3, frame_limit_w_ / 1e3,
       charge_left
           ? fmt::format("the charge left above battery.soc_min = {:g}", b.soc_min)

@@ -525,9 +525,8 @@ std::string size_args(const fs::path& d, const fs::path& out, const char* plan =
 /// after the test that first asks, since ctest runs each test in its own process, in parallel.
 const Files& reference() {
   static const Files ref = [] {
-    const fs::path d =
-        fault_plan(std::string("reference-") +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const fs::path d = fault_plan(std::string("reference-") +
+                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const auto r = test::iwdsim(size_args(d, d / "out"), d);
     EXPECT_EQ(r.status, 0) << r.err;
     return files_of(d / "out");

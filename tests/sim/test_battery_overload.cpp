@@ -1,8 +1,8 @@
-// A frame that draws more than its battery limit stops the run as overloaded
-// (sim/stop_rules.hpp BatteryEmptyStop): the torque factor holds the limit at every evaluation,
-// but the motors' losses at zero torque grow with the wheel speeds within a frame. The 4x4 truck
-// coasts (h = 0) down a grade of tan α = 0.99 from 108 km/h in frames of 1 s: its four idle
-// motors lose 18.8 kW at the start and about 28 kW a second later. Limits by hand from
+// A drive whose losses at zero torque pass the frame's discharge limit holds it by generating
+// (docs/model.md §8, "Holding the limit when even zero torque passes it"): the torque factor is
+// 0, and the motors' iron, windage and fixed losses grow with the wheel speeds within a frame.
+// The 4x4 truck coasts (h = 0) down a grade of tan α = 0.99 from 108 km/h in frames of 1 s: its
+// four idle motors lose 18.8 kW at the start and about 28 kW a second later. Limits by hand from
 // docs/model.md §8: the charge above soc_min over the frame, times √η_rt.
 #include <gtest/gtest.h>
 
@@ -52,28 +52,30 @@ bool has(const std::string& s, const std::string& part) {
 
 }  // namespace
 
-TEST(BatteryOverload, AFrameBeyondTheChargeLeftStopsAsOverloaded) {
+TEST(BatteryOverload, AFrameBeyondTheChargeLeftIsHeldAndEndsAtSocMin) {
   sim::HandlingMaps maps;
   sim::Session session(coasting_truck("charge-left", kSmallBattery, "1.0"), maps);
   run_to_end(session);
   // The first frame's limit: 20 001.6 J above soc_min over 1 s, at √0.97 to the terminal.
   const double limit_w = std::sqrt(0.97) * kCapacity_j * (kSocInitial - kSocMin);  // 19 699.5 W
   const double drawn_j = session.state().battery_j(core::kEDischarged);
-  std::printf("frame limit %.1f W, drawn %.1f J in 1 s, state of charge %.4f\n", limit_w, drawn_j,
-              session.state().battery_soc());
+  const double soc = session.state().battery_soc();
+  std::printf("frame limit %.1f W, drawn %.4f J in %g s, state of charge %.12f (soc_min %.2f)\n",
+              limit_w, drawn_j, session.time_s(), soc, kSocMin);
   EXPECT_EQ(session.time_s(), 1.0);
-  EXPECT_GT(drawn_j, 1.05 * limit_w);  // 22.6 kJ: beyond the limit by more than any rounding
+  EXPECT_LE(drawn_j, limit_w * (1.0 + 1e-9));  // held: the losses of 28 kW are not drawn
+  EXPECT_GT(drawn_j, 0.97 * limit_w);          // at the limit for most of the frame
+  EXPECT_GE(soc, kSocMin - 1e-9);
+  // The wheels paid the rest: the drives generated (their mechanical power is negative).
+  EXPECT_GT(session.state().energy_j(core::kEMotorRegen), 0.0);
   const std::string& reason = session.stop_reason();
-  EXPECT_TRUE(has(reason, "battery overloaded: from t = 0 s to 1 s the terminal gave ")) << reason;
-  EXPECT_TRUE(has(reason,
-                  "beyond the 19.7 kW that frame allowed (the charge left above "
-                  "battery.soc_min = 0.05)"))
-      << reason;
-  EXPECT_TRUE(has(reason, "a shorter solver.frame_s follows them")) << reason;
+  EXPECT_TRUE(has(reason, "battery")) << reason;  // empty, or the next frame's demand overloads
 }
 
-TEST(BatteryOverload, AFrameBeyondTheDischargeLimitStopsAsOverloaded) {
-  // 60 kWh behind a 20 kW limit: 18.8 kW at the start passes the check before the frame.
+TEST(BatteryOverload, AFrameBeyondTheDischargeLimitIsHeld) {
+  // 60 kWh behind a 20 kW limit: 18.8 kW at the start passes the check before the frame; the
+  // losses' growth past 20 kW within it is paid by the wheels, and the next frame's check (about
+  // 28 kW at zero torque) stops the run as overloaded.
   sim::HandlingMaps maps;
   sim::Session session(coasting_truck("limit",
                                       "  capacity_kwh: 60\n  max_discharge_power_kw: 20\n"
@@ -81,13 +83,17 @@ TEST(BatteryOverload, AFrameBeyondTheDischargeLimitStopsAsOverloaded) {
                                       "1.0"),
                        maps);
   run_to_end(session);
+  const double drawn_j = session.state().battery_j(core::kEDischarged);
+  std::printf("20 kW limit: drawn %.4f J in %g s\n", drawn_j, session.time_s());
   EXPECT_EQ(session.time_s(), 1.0);
-  EXPECT_GT(session.state().battery_j(core::kEDischarged), 1.05 * 20e3);
+  EXPECT_LE(drawn_j, 20e3 * (1.0 + 1e-9));
+  EXPECT_GT(drawn_j, 0.95 * 20e3);
   const std::string& reason = session.stop_reason();
   EXPECT_TRUE(has(reason,
-                  "beyond the 20 kW that frame allowed "
-                  "(battery.max_discharge_power_kw = 20)"))
+                  "battery overloaded: the auxiliary load and the motors' losses at zero "
+                  "torque need "))
       << reason;
+  EXPECT_TRUE(has(reason, "beyond battery.max_discharge_power_kw = 20")) << reason;
 }
 
 TEST(BatteryOverload, ShortFramesFollowTheLossesAndKeepTheStateOfChargeInItsBounds) {
