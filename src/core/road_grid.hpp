@@ -45,7 +45,8 @@ class RoadGrid {
     const RoadPoint& a = live_[i];
     const RoadPoint& b = live_[i + 1];
     return {a.curvature_per_m + w * (b.curvature_per_m - a.curvature_per_m),
-            a.grade + w * (b.grade - a.grade), a.mu + w * (b.mu - a.mu), a.f + w * (b.f - a.f)};
+            a.grade + w * (b.grade - a.grade), a.mu + w * (b.mu - a.mu), a.f + w * (b.f - a.f),
+            a.bank_rad + w * (b.bank_rad - a.bank_rad)};
   }
 
   const Route& route() const { return *route_; }
