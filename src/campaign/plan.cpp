@@ -157,7 +157,14 @@ Job job_at(const Plan& plan, std::size_t index) {
 io::Overrides job_overrides(const Plan& plan, const Job& j) {
   io::Overrides o = plan.set;
   if (!plan.roads.empty()) o.emplace_back("route.road", plan.roads[j.road]);
-  for (const auto& kv : plan.points[j.point].values) o.push_back(kv);
+  for (const auto& [key, value] : plan.points[j.point].values) {
+    bool relative = false;
+    for (const char* k : kPlanRelativeKeys) relative = relative || key == k;
+    if (relative && !plan.folder.empty() && !value.empty() && fs::path(value).is_relative())
+      o.emplace_back(key, (plan.folder / value).lexically_normal().string());
+    else
+      o.emplace_back(key, value);
+  }
   o.emplace_back("output.rate_hz", "0");
   return o;
 }
@@ -191,6 +198,8 @@ std::vector<std::vector<double>> latin_hypercube(const std::vector<LhsVariable>&
 std::vector<KeySource> read_plan_routes(io::MapReader& m, const io::YamlFile& doc, Plan& p) {
   io::Diagnostics& diag = m.diagnostics();
   p.file = doc.name;
+  std::error_code ec;
+  p.folder = fs::absolute(doc.dir.empty() ? fs::path(".") : doc.dir, ec);
   const std::string scenario = m.has("scenario") ? m.string("scenario") : std::string();
   if (!m.has("scenario"))
     m.problem("scenario", "no value (missing key)",

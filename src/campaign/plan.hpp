@@ -29,7 +29,10 @@ struct LhsVariable {
 struct Plan {
   std::string file;                     ///< as the user named it
   std::filesystem::path scenario_path;  ///< base scenario, resolved against the plan's folder
-  std::vector<std::uint64_t> seeds;     ///< routes, in the plan's order (no repeats)
+  /// The plan's folder, absolute: what a design's motor datasheet path is relative to
+  /// (kPlanRelativeKeys); empty for a plan not read from a file (paths then as --set takes them).
+  std::filesystem::path folder;
+  std::vector<std::uint64_t> seeds;  ///< routes, in the plan's order (no repeats)
   /// Road presets given as `route.road`, in order; empty: the base scenario's route.
   std::vector<std::string> roads;
   /// Names of the design keys (the columns of campaign.csv), in order.
@@ -59,8 +62,13 @@ struct Job {
 /// The job with number `index` (< plan.jobs()).
 Job job_at(const Plan& plan, std::size_t index);
 
+/// The design keys whose values are file paths relative to the plan's folder (docs/campaigns.md
+/// §1), not to the vehicle file as `--set` takes them: a motor datasheet.
+inline constexpr const char* kPlanRelativeKeys[] = {"vehicle.motor.datasheet"};
+
 /// The overrides that make job `j`'s scenario from the base scenario: the plan's `set:`, the
-/// road, the design point's keys, and `output.rate_hz: 0` (no per-job time series).
+/// road, the design point's keys (a relative path of kPlanRelativeKeys resolved against
+/// plan.folder), and `output.rate_hz: 0` (no per-job time series).
 io::Overrides job_overrides(const Plan& plan, const Job& j);
 
 /// Loads and validates a plan. Every design point's scenario is loaded once (its keys checked
