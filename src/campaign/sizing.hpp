@@ -18,6 +18,23 @@ namespace iwdsim::campaign {
 
 /// The free-variable name that scales the base vehicle's motor (docs/sizing.md "Plan files").
 inline constexpr const char* kMotorScale = "motor_scale";
+/// The key of a catalogue of motor datasheets (docs/sizing.md "Catalogue sizing").
+inline constexpr const char* kDatasheetKey = "vehicle.motor.datasheet";
+
+/// How a catalogue's datasheets are ordered for the search: the lightest, or the one of lowest
+/// rated (S1) power, first.
+enum class CatalogueOrder { mass, rated_power };
+
+/// One motor datasheet of a catalogue, with the figures it is ordered by.
+struct CatalogueEntry {
+  std::string path;      ///< as the plan writes it (relative to the plan's folder, or absolute)
+  std::string name;      ///< the datasheet's `name`
+  double mass_kg = 0.0;  ///< NaN when the datasheet gives no mass_kg [kg]
+  bool mass_includes_inverter = false;
+  /// max over ω of T_S1(ω)·ω of the datasheet's continuous (S1) curve [kW]; NaN without one.
+  double rated_power_kw = 0.0;
+  std::size_t plan_index = 0;  ///< its place in the plan's catalogue list (0-based)
+};
 
 /// Which statistic of a figure over the routes a target bounds.
 enum class Statistic { mean, p5, p50, p95, max, min };
@@ -37,11 +54,18 @@ struct Target {
   std::string describe() const;
 };
 
-/// A free variable: the minimised one has bounds and a tolerance, the swept one values.
+/// A free variable: the minimised one has bounds and a tolerance (or a catalogue), the swept one
+/// values.
 struct FreeVariable {
   std::string key;  ///< dotted scenario key path, or kMotorScale
   double min = 0.0, max = 0.0, tolerance = 0.0;
   std::vector<std::string> values;  ///< swept variable only: its values as YAML scalar text
+  /// The minimised variable of a catalogue sizing (key kDatasheetKey): the datasheets in the
+  /// order they are searched (by `order`, equal ones in the plan's order); a candidate's x is
+  /// its index here. Empty for a continuous variable.
+  std::vector<CatalogueEntry> catalogue;
+  CatalogueOrder order = CatalogueOrder::mass;
+  bool is_catalogue() const { return !catalogue.empty(); }
 };
 
 /// A validated sizing plan.
@@ -64,17 +88,20 @@ struct SizingPlan {
 SizingPlan load_sizing_plan(const std::filesystem::path& file);
 
 /// The scenario overrides of the candidate with the minimised variable at `x` (and the swept
-/// one at `swept_value` when the plan has one): keys in the plan's order, values as text.
+/// one at `swept_value` when the plan has one): keys in the plan's order, values as text. With
+/// a catalogue, x is the index of the datasheet in FreeVariable::catalogue, its path as the
+/// plan writes it (job_overrides resolves it against the plan's folder).
 DesignPoint candidate(const SizingPlan& plan, double x, const std::string* swept_value);
 
 /// One evaluated candidate.
 struct Evaluation {
-  double x = 0.0;              ///< the minimised variable
-  std::string stage;           ///< "grid", "bisection" or "refined" (docs/sizing.md "Algorithm")
-  std::size_t failed = 0;      ///< jobs that ended in a numerical failure (left out)
-  std::vector<double> values;  ///< each target's statistic (NaN: none)
-  std::vector<char> met;       ///< each target met (1) or not (0)
-  bool all_met = false;        ///< every target met
+  double x = 0.0;  ///< the minimised variable (a catalogue's: the datasheet's index)
+  /// "grid", "bisection" or "refined" (docs/sizing.md "Algorithm"); "catalogue" for a datasheet
+  std::string stage;
+  std::size_t failed = 0;                    ///< jobs that ended in a numerical failure (left out)
+  std::vector<double> values;                ///< each target's statistic (NaN: none)
+  std::vector<char> met;                     ///< each target met (1) or not (0)
+  bool all_met = false;                      ///< every target met
   std::vector<std::vector<double>> figures;  ///< [figure][route], routes in job order
 };
 
@@ -114,7 +141,8 @@ inline constexpr std::size_t kMaxEvaluations = 100;
 /// above it is refused when it is read.
 inline constexpr std::size_t kMaxSizingJobs = 1000000;
 
-/// Runs the search of docs/sizing.md "Algorithm" (sizing_search.cpp) for every case, each batch of
+/// Runs the search of docs/sizing.md "Algorithm" (a catalogue: "Catalogue sizing", each datasheet
+/// in order until one meets every target; sizing_search.cpp) for every case, each batch of
 /// candidates through run_jobs on `threads` threads sharing `maps`. `progress` (optional) gets a
 /// line after each batch. Deterministic: the same plan gives the same result, whatever `threads`.
 Sizing run_sizing(const SizingPlan& plan, int threads, sim::HandlingMaps& maps,

@@ -65,6 +65,12 @@ inline bool parse_number(const std::string& text, double& x) {
   return !text.empty() && r.ec == std::errc() && r.ptr == e && std::isfinite(x);
 }
 
+/// A candidate of the minimised variable as text: its number, or a catalogue's datasheet path.
+inline std::string value_text(const FreeVariable& f, double x) {
+  if (!f.is_catalogue()) return num(x);
+  return f.catalogue.at(static_cast<std::size_t>(x)).path;
+}
+
 /// The points of the first grid of the minimised variable: min, min + ¼(max − min), …, max.
 inline std::vector<double> first_grid(const FreeVariable& f) {
   std::vector<double> xs;

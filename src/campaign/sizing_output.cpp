@@ -11,6 +11,7 @@
 #include "campaign/job.hpp"
 #include "campaign/sizing.hpp"
 #include "campaign/sizing_internal.hpp"
+#include "io/csv.hpp"
 #include "io/diagnostics.hpp"
 
 namespace iwdsim::campaign {
@@ -26,8 +27,41 @@ std::string target_name(const SizingPlan& plan, std::size_t t) {
   return fmt::format("target {} ({})", t + 1, plan.targets[t].describe());
 }
 
+/// "60 kg, 21.3 kW rated (S1)" of a catalogue's datasheet ("no mass", "no S1 rating" where none).
+std::string datasheet_figures(const CatalogueEntry& e) {
+  return fmt::format("{}, {}",
+                     std::isfinite(e.mass_kg) ? num(e.mass_kg) + " kg" : std::string("no mass"),
+                     std::isfinite(e.rated_power_kw) ? num(e.rated_power_kw) + " kW rated (S1)"
+                                                     : std::string("no S1 rating"));
+}
+
+/// "../motors/honda-pm49.yaml (Honda …): 60 kg, 21.3 kW rated (S1)".
+std::string datasheet_text(const CatalogueEntry& e) {
+  return fmt::format("{} ({}): {}", e.path, e.name, datasheet_figures(e));
+}
+
 std::string with_prefix(const SizingPlan& plan, const SizingCase& c, const std::string& w) {
   return c.swept_value ? fmt::format("{} = {}: {}", plan.swept->key, *c.swept_value, w) : w;
+}
+
+/// A catalogue's datasheet in sizing.json: {path, name, mass_kg, mass_includes_inverter,
+/// rated_power_kw}.
+nlohmann::ordered_json datasheet_json(const CatalogueEntry& e) {
+  return {{"path", e.path},
+          {"name", e.name},
+          {"mass_kg", ojnum(e.mass_kg)},
+          {"mass_includes_inverter", e.mass_includes_inverter},
+          {"rated_power_kw", ojnum(e.rated_power_kw)}};
+}
+
+const CatalogueEntry& entry_of(const FreeVariable& f, double x) {
+  return f.catalogue.at(static_cast<std::size_t>(x));
+}
+
+/// A candidate of the minimised variable in sizing.json: its number, or a datasheet's path.
+nlohmann::ordered_json candidate_json(const FreeVariable& f, double x) {
+  if (f.is_catalogue()) return entry_of(f, x).path;
+  return ojnum(x);
 }
 
 /// One case of sizing.json (docs/sizing.md "Outputs", "Each case"); its warnings, prefixed, go
@@ -35,16 +69,25 @@ std::string with_prefix(const SizingPlan& plan, const SizingCase& c, const std::
 nlohmann::ordered_json case_json(const SizingPlan& plan, const SizingCase& c,
                                  nlohmann::ordered_json& warnings) {
   const auto& defs = figure_defs();
+  const FreeVariable& f = plan.minimised;
   nlohmann::ordered_json evals = nlohmann::ordered_json::array();
   for (const Evaluation& e : c.evaluations) {
     nlohmann::ordered_json tv = nlohmann::ordered_json::array();
     for (std::size_t t = 0; t < plan.targets.size(); ++t)
       tv.push_back({{"value", ojnum(e.values[t])}, {"met", e.met[t] != 0}});
-    evals.push_back({{"x", e.x},
-                     {"stage", e.stage},
-                     {"failed_jobs", e.failed},
-                     {"targets", tv},
-                     {"met", e.all_met}});
+    nlohmann::ordered_json ej = nlohmann::ordered_json::object();
+    if (f.is_catalogue()) {
+      ej["datasheet"] = entry_of(f, e.x).path;
+      ej["mass_kg"] = ojnum(entry_of(f, e.x).mass_kg);
+      ej["rated_power_kw"] = ojnum(entry_of(f, e.x).rated_power_kw);
+    } else {
+      ej["x"] = e.x;
+    }
+    ej["stage"] = e.stage;
+    ej["failed_jobs"] = e.failed;
+    ej["targets"] = tv;
+    ej["met"] = e.all_met;
+    evals.push_back(ej);
   }
   nlohmann::ordered_json binding = nlohmann::ordered_json::array();
   if (c.below) {
@@ -60,11 +103,11 @@ nlohmann::ordered_json case_json(const SizingPlan& plan, const SizingCase& c,
   }
   nlohmann::ordered_json best = nlohmann::ordered_json::array();
   for (std::size_t t = 0; t < plan.targets.size(); ++t)
-    best.push_back(
-        {{"target", t + 1},
-         {"met_somewhere", c.best[t].met_somewhere},
-         {"best", ojnum(c.best[t].value)},
-         {"at", std::isfinite(c.best[t].value) ? ojnum(c.best[t].x) : nlohmann::ordered_json()}});
+    best.push_back({{"target", t + 1},
+                    {"met_somewhere", c.best[t].met_somewhere},
+                    {"best", ojnum(c.best[t].value)},
+                    {"at", std::isfinite(c.best[t].value) ? candidate_json(f, c.best[t].x)
+                                                          : nlohmann::ordered_json()}});
   nlohmann::ordered_json at_answer = nlohmann::ordered_json();
   nlohmann::ordered_json targets_at = nlohmann::ordered_json();
   if (c.met) {
@@ -84,8 +127,8 @@ nlohmann::ordered_json case_json(const SizingPlan& plan, const SizingCase& c,
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   if (plan.swept) j["swept_value"] = *c.swept_value;
   j["met"] = c.met;
-  j["answer"] = c.met ? ojnum(c.answer) : nlohmann::ordered_json();
-  j["below"] = c.below ? ojnum(*c.below) : nlohmann::ordered_json();
+  j["answer"] = c.met ? candidate_json(f, c.answer) : nlohmann::ordered_json();
+  j["below"] = c.below ? candidate_json(f, *c.below) : nlohmann::ordered_json();
   j["targets_at_answer"] = targets_at;
   j["binding"] = binding;
   j["targets_best"] = best;
@@ -115,7 +158,16 @@ std::string sizing_json(const SizingPlan& plan, const Sizing& s) {
   if (plan.swept) swept = {{"key", plan.swept->key}, {"values", plan.swept->values}};
   nlohmann::ordered_json labels = nlohmann::ordered_json::object();
   for (const auto& d : defs) labels[d.column] = d.label;
-  const nlohmann::ordered_json j = {
+  nlohmann::ordered_json minimised = {
+      {"key", f.key}, {"min", f.min}, {"max", f.max}, {"tolerance", f.tolerance}};
+  if (f.is_catalogue()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const auto& e : f.catalogue) list.push_back(datasheet_json(e));
+    minimised = {{"key", f.key},
+                 {"order", f.order == CatalogueOrder::mass ? "mass" : "rated_power"},
+                 {"catalogue", list}};
+  }
+  nlohmann::ordered_json j = {
       {"format", "iwdsim-sizing"},
       {"format_version", 1},
       {"plan", fs::path(plan.routes.file).filename().string()},
@@ -123,25 +175,47 @@ std::string sizing_json(const SizingPlan& plan, const Sizing& s) {
       {"scenario", plan.routes.scenario_path.filename().string()},
       {"seeds", plan.routes.seeds},
       {"roads", plan.routes.roads},
-      {"minimised", {{"key", f.key}, {"min", f.min}, {"max", f.max}, {"tolerance", f.tolerance}}},
+      {"minimised", minimised},
       {"swept", swept},
       {"targets", targets},
       {"met", s.met},
-      {"smallest", s.smallest
-                       ? nlohmann::ordered_json{{"swept_value", *s.cases[*s.smallest].swept_value},
-                                                {"answer", s.cases[*s.smallest].answer}}
-                       : nlohmann::ordered_json()},
+      {"smallest",
+       s.smallest
+           ? nlohmann::ordered_json{{"swept_value", *s.cases[*s.smallest].swept_value},
+                                    {"answer", candidate_json(f, s.cases[*s.smallest].answer)}}
+           : nlohmann::ordered_json()},
       {"jobs", s.jobs},
       {"figures", labels},
       {"cases", cases},
       {"warnings", warnings}};
+  if (f.is_catalogue()) {
+    // The datasheet chosen: the case's answer, or with a swept variable the met case's first in
+    // the catalogue's order (the first swept value of equal ones); null when none is met.
+    const SizingCase* c = plan.swept ? (s.smallest ? &s.cases[*s.smallest] : nullptr)
+                                     : (s.cases.front().met ? &s.cases.front() : nullptr);
+    nlohmann::ordered_json chosen = nlohmann::ordered_json();
+    if (c) {
+      chosen = datasheet_json(entry_of(f, c->answer));
+      chosen["swept_key"] =
+          plan.swept ? nlohmann::ordered_json(plan.swept->key) : nlohmann::ordered_json();
+      chosen["swept_value"] =
+          c->swept_value ? nlohmann::ordered_json(*c->swept_value) : nlohmann::ordered_json();
+    }
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      out[it.key()] = it.value();
+      if (it.key() == "smallest") out["chosen"] = chosen;
+    }
+    j = out;
+  }
   return j.dump(1) + "\n";
 }
 
 std::string sizing_csv(const SizingPlan& plan, const Sizing& s) {
+  const FreeVariable& f = plan.minimised;
   std::string h = "evaluation,";
   if (plan.swept) h += plan.swept->key + ",";
-  h += "stage," + plan.minimised.key + ",jobs,failed_jobs";
+  h += "stage," + f.key + (f.is_catalogue() ? ",mass_kg,rated_power_kw" : "") + ",jobs,failed_jobs";
   for (std::size_t t = 0; t < plan.targets.size(); ++t)
     h += fmt::format(",target{0}_{1}_{2},target{0}_met", t + 1, plan.targets[t].figure,
                      statistic_column(plan.targets[t]));
@@ -151,7 +225,12 @@ std::string sizing_csv(const SizingPlan& plan, const Sizing& s) {
     for (const Evaluation& e : c.evaluations) {
       std::string row = fmt::format("{},", n++);
       if (plan.swept) row += *c.swept_value + ",";
-      row += fmt::format("{},{},{},{}", e.stage, num(e.x),
+      const std::string x = f.is_catalogue()
+                                ? fmt::format("{},{},{}", io::csv_field(entry_of(f, e.x).path),
+                                              csv_num(entry_of(f, e.x).mass_kg),
+                                              csv_num(entry_of(f, e.x).rated_power_kw))
+                                : num(e.x);
+      row += fmt::format("{},{},{},{}", e.stage, x,
                          e.figures.empty() ? 0 : e.figures.front().size(), e.failed);
       for (std::size_t t = 0; t < plan.targets.size(); ++t)
         row += fmt::format(",{},{}", csv_num(e.values[t]), e.met[t] ? 1 : 0);
@@ -163,8 +242,16 @@ std::string sizing_csv(const SizingPlan& plan, const Sizing& s) {
 std::string sizing_summary(const SizingPlan& plan, const Sizing& s) {
   const FreeVariable& f = plan.minimised;
   std::string o;
-  o += fmt::format("  minimised      {} in [{}, {}], tolerance {}\n", f.key, num(f.min), num(f.max),
-                   num(f.tolerance));
+  if (f.is_catalogue()) {
+    o += fmt::format("  catalogue      {}: {} datasheet{} in order of {}\n", f.key,
+                     f.catalogue.size(), f.catalogue.size() == 1 ? "" : "s",
+                     f.order == CatalogueOrder::mass ? "mass" : "rated power");
+    for (std::size_t k = 0; k < f.catalogue.size(); ++k)
+      o += fmt::format("                 {}. {}\n", k + 1, datasheet_text(f.catalogue[k]));
+  } else {
+    o += fmt::format("  minimised      {} in [{}, {}], tolerance {}\n", f.key, num(f.min),
+                     num(f.max), num(f.tolerance));
+  }
   if (plan.swept) {
     std::string vs;
     for (const auto& v : plan.swept->values) vs += (vs.empty() ? "" : ", ") + v;
@@ -185,9 +272,12 @@ std::string sizing_summary(const SizingPlan& plan, const Sizing& s) {
                                            : std::string("  answer         ");
     const std::string indent(17, ' ');
     if (c.met) {
-      o += head + fmt::format("{} = {}", f.key, num(c.answer));
+      o += head + fmt::format("{} = {}", f.key, value_text(f, c.answer));
+      if (f.is_catalogue())
+        o += fmt::format(" ({})",
+                         datasheet_figures(f.catalogue[static_cast<std::size_t>(c.answer)]));
       if (c.below) {
-        o += fmt::format(" (met; at {} it fails:", num(*c.below));
+        o += fmt::format(" (met; at {} it fails:", value_text(f, *c.below));
         const Evaluation* lo = nullptr;
         for (const auto& e : c.evaluations)
           if (e.x == *c.below) lo = &e;
@@ -198,33 +288,45 @@ std::string sizing_summary(const SizingPlan& plan, const Sizing& s) {
         }
         o += ")\n";
       } else {
-        o += " (met; the lower bound: every target is met there)\n";
+        o += f.is_catalogue() ? " (met; the first of the catalogue: every target is met there)\n"
+                              : " (met; the lower bound: every target is met there)\n";
       }
       const Evaluation& a = c.evaluations[c.answer_index];
       for (std::size_t t = 0; t < plan.targets.size(); ++t)
         o += fmt::format("{}{}: {}\n", indent, target_name(plan, t), csv_num(a.values[t]));
     } else {
-      o += head + fmt::format("none: no {} in [{}, {}] meets every target (met: false)\n", f.key,
-                              num(f.min), num(f.max));
+      o +=
+          head + (f.is_catalogue()
+                      ? fmt::format(
+                            "none: no {} of the catalogue meets every target (met: false)\n", f.key)
+                      : fmt::format("none: no {} in [{}, {}] meets every target (met: false)\n",
+                                    f.key, num(f.min), num(f.max)));
       for (std::size_t t = 0; t < plan.targets.size(); ++t) {
         const TargetBest& b = c.best[t];
-        o += fmt::format("{}{}: {}; best {}{}\n", indent, target_name(plan, t),
-                         b.met_somewhere ? "met at some candidates" : "met nowhere",
-                         csv_num(b.value),
-                         std::isfinite(b.value) ? fmt::format(" at {} = {}", f.key, num(b.x))
-                                                : std::string(" (no value)"));
+        o += fmt::format(
+            "{}{}: {}; best {}{}\n", indent, target_name(plan, t),
+            b.met_somewhere ? "met at some candidates" : "met nowhere", csv_num(b.value),
+            std::isfinite(b.value) ? fmt::format(" at {} = {}", f.key, value_text(f, b.x))
+                                   : std::string(" (no value)"));
       }
     }
   }
-  if (s.smallest)
+  if (s.smallest && f.is_catalogue()) {
+    const SizingCase& c = s.cases[*s.smallest];
+    o += fmt::format("  chosen         {} = {} ({}) at {} = {}\n", f.key, value_text(f, c.answer),
+                     datasheet_figures(f.catalogue[static_cast<std::size_t>(c.answer)]),
+                     plan.swept->key, *c.swept_value);
+  } else if (s.smallest) {
     o += fmt::format("  smallest       {} = {} at {} = {}\n", f.key,
                      num(s.cases[*s.smallest].answer), plan.swept->key,
                      *s.cases[*s.smallest].swept_value);
+  }
+  const std::string design =
+      f.is_catalogue() ? "datasheet of the catalogue" : "design within the bounds";
   if (!s.met)
     o += fmt::format("  met            false: {}\n",
-                     plan.swept ? "at some swept values no design within the bounds meets every "
-                                  "target"
-                                : "no design within the bounds meets every target");
+                     plan.swept ? "at some swept values no " + design + " meets every target"
+                                : "no " + design + " meets every target");
   return o;
 }
 

@@ -11,7 +11,9 @@
 #include "campaign/job.hpp"
 #include "campaign/sizing.hpp"
 #include "campaign/sizing_internal.hpp"
+#include "core/motor.hpp"
 #include "io/diagnostics.hpp"
+#include "io/motor_file.hpp"
 #include "io/scenario.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -85,7 +87,9 @@ std::vector<KeySource> sources_at(const FreeVariable& f, const io::MapReader& m,
 
 void add_overrides(const SizingPlan& plan, const FreeVariable& f, const std::string& text, double x,
                    DesignPoint& dp) {
-  if (f.key == kMotorScale) {
+  if (f.is_catalogue()) {
+    dp.values.emplace_back(f.key, value_text(f, x));
+  } else if (f.key == kMotorScale) {
     dp.values.emplace_back("vehicle.motor.max_torque_nm", num(x * plan.base_max_torque_nm));
     dp.values.emplace_back("vehicle.motor.max_power_kw", num(x * plan.base_max_power_kw));
   } else {
@@ -133,6 +137,121 @@ void read_minimised(io::MapReader& v, FreeVariable& f) {
   }
 }
 
+/// max over ω of T(ω)·ω of a piecewise-linear torque curve [W]: at a point, or inside a segment
+/// of falling torque, where T = a + bω makes the power aω + bω² largest at ω = −a/(2b).
+double curve_max_power_w(const core::TorqueCurve& c) {
+  double best = 0.0;
+  const auto& w = c.speed_radps;
+  const auto& t = c.torque_nm;
+  for (std::size_t i = 0; i < w.size(); ++i) best = std::max(best, w[i] * t[i]);
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const double b = (t[i + 1] - t[i]) / (w[i + 1] - w[i]);
+    const double a = t[i] - b * w[i];
+    if (!(b < 0.0)) continue;
+    const double ws = -a / (2.0 * b);
+    if (ws > w[i] && ws < w[i + 1]) best = std::max(best, a * ws + b * ws * ws);
+  }
+  return best;
+}
+
+const char* kCatalogueAllowed =
+    "a list of one or more motor datasheet files (docs/motors.md), each once, relative to the "
+    "plan's folder";
+
+/// One datasheet of a catalogue, read (its own problems told at its own lines); false when it
+/// could not be.
+bool read_catalogue_entry(io::MapReader& m, io::MapReader& v, const fs::path& folder, std::size_t j,
+                          std::set<std::string>& seen, CatalogueEntry& e) {
+  io::Diagnostics& diag = m.diagnostics();
+  const YAML::Node n = v.node("catalogue")[j];
+  const std::string ek = fmt::format("catalogue[{}]", j);
+  auto tell = [&](const std::string& found, const std::string& allowed) {
+    diag.add({m.file(), v.key_path(ek), v.line_of_path(ek), found, allowed});
+    return false;
+  };
+  if (!n.IsScalar()) return tell(io::describe_node(n), kCatalogueAllowed);
+  const std::string text = n.Scalar();
+  if (text.empty()) return tell("'' (an empty path)", kCatalogueAllowed);
+  const fs::path file = fs::path(text).is_absolute() ? fs::path(text) : folder / text;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    return tell(fmt::format("'{}' (no such file: {})", text, file.lexically_normal().string()),
+                kCatalogueAllowed);
+  const fs::path same = fs::weakly_canonical(file, ec);
+  if (!seen.insert((ec ? file.lexically_normal() : same).string()).second)
+    return tell(fmt::format("'{}', a datasheet named a second time", text), kCatalogueAllowed);
+  io::Diagnostics own;
+  const io::MotorDatasheet ds = io::read_motor_datasheet(file, own);
+  for (const io::Diagnostic& d : own.items()) diag.add(d);
+  if (!own.empty()) return false;
+  e.path = text;
+  e.name = ds.name;
+  e.mass_kg = ds.mass_kg > 0.0 ? ds.mass_kg : kNaN;
+  e.mass_includes_inverter = ds.mass_includes_inverter;
+  const core::TorqueCurve& s1 = ds.motor.ratings.continuous;
+  e.rated_power_kw = s1.empty() ? kNaN : curve_max_power_w(s1) / 1e3;
+  e.plan_index = j;
+  return true;
+}
+
+/// The minimised variable as a catalogue: `key: vehicle.motor.datasheet`, `catalogue: [PATHS]`,
+/// `order: mass | rated_power`; the datasheets read and put in the order of the search (equal
+/// ones in the plan's order).
+void read_catalogue(io::MapReader& m, io::MapReader& v, const fs::path& folder, FreeVariable& f) {
+  if (!f.key.empty() && f.key != kDatasheetKey)
+    v.problem("catalogue", fmt::format("a catalogue on key '{}'", f.key),
+              fmt::format("a catalogue only with key {} (its values are motor datasheets)",
+                          kDatasheetKey));
+  for (const char* k : {"min", "max", "tolerance"})
+    if (v.has(k)) {
+      v.problem(k, fmt::format("{} beside a catalogue", k),
+                "a catalogue variable { key, catalogue, order }: its candidates are the "
+                "datasheets");
+      v.accept(k);
+    }
+  const std::string order = v.string("order", "mass", {"mass", "rated_power"});
+  f.order = order == "rated_power" ? CatalogueOrder::rated_power : CatalogueOrder::mass;
+  const YAML::Node cn = v.node("catalogue");
+  if (!cn.IsSequence() || cn.size() == 0) {
+    v.problem("catalogue", cn.IsSequence() ? "an empty list" : io::describe_node(cn),
+              kCatalogueAllowed);
+    return;
+  }
+  if (cn.size() > kMaxEvaluations) {
+    v.problem(
+        "catalogue", fmt::format("a list of {} datasheets", cn.size()),
+        fmt::format("at most {} datasheets (the most candidates of one case)", kMaxEvaluations));
+    return;
+  }
+  const bool by_mass = f.order == CatalogueOrder::mass;
+  std::set<std::string> seen;
+  std::vector<CatalogueEntry> entries;
+  for (std::size_t j = 0; j < cn.size(); ++j) {
+    CatalogueEntry e;
+    if (!read_catalogue_entry(m, v, folder, j, seen, e)) continue;
+    const std::string ek = fmt::format("catalogue[{}]", j);
+    if (by_mass && !std::isfinite(e.mass_kg)) {
+      m.diagnostics().add({m.file(), v.key_path(ek), v.line_of_path(ek),
+                           fmt::format("'{}' (the datasheet gives no mass_kg)", e.path),
+                           "datasheets that each give mass_kg (order: mass), or order: "
+                           "rated_power"});
+    } else if (!by_mass && !std::isfinite(e.rated_power_kw)) {
+      m.diagnostics().add(
+          {m.file(), v.key_path(ek), v.line_of_path(ek),
+           fmt::format("'{}' (the datasheet gives no continuous_torque: no rated power)", e.path),
+           "datasheets that each give a continuous (S1) curve (order: rated_power), or order: "
+           "mass"});
+    } else {
+      entries.push_back(e);
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [by_mass](const CatalogueEntry& a, const CatalogueEntry& b) {
+                     return by_mass ? a.mass_kg < b.mass_kg : a.rated_power_kw < b.rated_power_kw;
+                   });
+  if (entries.size() == cn.size()) f.catalogue = entries;
+}
+
 /// The swept variable's values: scalars, each once (numbers > 0 for motor_scale).
 void read_swept_values(io::MapReader& m, io::MapReader& v, FreeVariable& f) {
   io::Diagnostics& diag = m.diagnostics();
@@ -165,18 +284,53 @@ void read_swept_values(io::MapReader& m, io::MapReader& v, FreeVariable& f) {
   }
 }
 
+/// The keys a catalogue plan's variables may not have (docs/sizing.md "Catalogue sizing"): the
+/// datasheet key without a catalogue or as the swept variable, motor_scale beside a catalogue,
+/// a catalogue on the swept variable. True when the variable is not read further.
+bool refused_with_catalogue(io::MapReader& v, std::size_t i, bool catalogue, FreeVariable& f) {
+  if (i == 1 && v.has("catalogue")) {
+    v.problem("catalogue", "a catalogue on the swept variable",
+              "a catalogue on the first free variable only (the swept one has values:)");
+    v.accept("catalogue");
+  }
+  if (f.key == kDatasheetKey && i == 0 && !catalogue) {
+    v.problem("key", fmt::format("'{}' without catalogue", f.key),
+              "catalogue: [DATASHEET, ...] beside it (docs/sizing.md \"Catalogue sizing\")");
+    for (const char* k : {"min", "max", "tolerance", "order"}) v.accept(k);
+    return true;
+  }
+  if (f.key == kDatasheetKey && i == 1) {
+    v.problem("key", fmt::format("'{}' as the swept variable", f.key),
+              "the datasheets as the first variable's catalogue: (the swept variable another "
+              "key, e.g. vehicle.gear.ratio)");
+    v.accept("values");
+    return true;
+  }
+  if (f.key == kMotorScale && i == 1 && catalogue) {
+    v.problem("key",
+              "'motor_scale' beside a catalogue (a datasheet motor's torque and power are its "
+              "datasheet's)",
+              "a swept key other than motor_scale, e.g. vehicle.gear.ratio");
+    v.accept("values");
+    return true;
+  }
+  return false;
+}
+
 /// Reads the free variables into `sp` (sp.minimised, sp.swept), problems into m's diagnostics.
-void read_free(io::MapReader& m, SizingPlan& sp) {
+/// True when the first variable has a catalogue.
+bool read_free(io::MapReader& m, SizingPlan& sp) {
   io::Diagnostics& diag = m.diagnostics();
   const YAML::Node fn = m.node("free");
   if (!fn.IsDefined() || fn.IsNull()) {
     m.problem("free", "no value (missing key)", kFreeAllowed);
-    return;
+    return false;
   }
   if (!fn.IsSequence() || fn.size() == 0) {
     m.problem("free", fn.IsSequence() ? "an empty list" : io::describe_node(fn), kFreeAllowed);
-    return;
+    return false;
   }
+  const bool catalogue = fn[0].IsMap() && fn[0]["catalogue"].IsDefined();
   for (std::size_t i = 2; i < fn.size(); ++i) {
     const std::string k = fmt::format("free[{}]", i);
     diag.add({m.file(), k, m.line_of_path(k),
@@ -192,8 +346,15 @@ void read_free(io::MapReader& m, SizingPlan& sp) {
     io::MapReader v(fn[i], m.file(), path, diag);
     FreeVariable f;
     read_free_key(v, f);
+    if (refused_with_catalogue(v, i, catalogue, f)) {
+      v.finish();
+      continue;
+    }
     if (i == 0) {
-      read_minimised(v, f);
+      if (catalogue)
+        read_catalogue(m, v, sp.routes.folder, f);
+      else
+        read_minimised(v, f);
       sp.minimised = f;
     } else {
       read_swept_values(m, v, f);
@@ -201,9 +362,10 @@ void read_free(io::MapReader& m, SizingPlan& sp) {
     }
     v.finish();
   }
+  return catalogue;
 }
 
-void read_targets(io::MapReader& m, SizingPlan& sp) {
+void read_targets(io::MapReader& m, SizingPlan& sp, bool catalogue) {
   io::Diagnostics& diag = m.diagnostics();
   const YAML::Node tn = m.node("targets");
   if (!tn.IsDefined() || tn.IsNull()) {
@@ -247,6 +409,10 @@ void read_targets(io::MapReader& m, SizingPlan& sp) {
       r.problem("bound", fmt::format("'ci95' with statistic '{}'", stat),
                 "point (a 95 % confidence bound is of the mean only: statistic mean)");
     t.monotone = monotone_named(r.string("monotone", "none", monotone_names()));
+    if (catalogue && t.monotone != Monotone::none)
+      r.problem("monotone", fmt::format("'{}' with a catalogue", monotone_name(t.monotone)),
+                "none (a catalogue is searched datasheet by datasheet, in order: no "
+                "monotonicity is assumed)");
     r.finish();
     sp.targets.push_back(t);
   }
@@ -263,14 +429,16 @@ std::optional<std::size_t> times(std::size_t a, std::size_t b) {
 void check_job_cap(const SizingPlan& sp, const io::MapReader& m, io::Diagnostics& diag) {
   const std::size_t cases = sp.swept ? std::max<std::size_t>(sp.swept->values.size(), 1) : 1;
   const std::size_t roads = std::max<std::size_t>(sp.routes.roads.size(), 1);
-  std::optional<std::size_t> n = times(cases, kMaxEvaluations);
+  const std::size_t candidates =
+      sp.minimised.is_catalogue() ? sp.minimised.catalogue.size() : kMaxEvaluations;
+  std::optional<std::size_t> n = times(cases, candidates);
   if (n) n = times(*n, roads);
   if (n) n = times(*n, sp.routes.seeds.size());
   if (n && *n <= kMaxSizingJobs) return;
   const std::string count = n ? fmt::format("{}", *n) : std::string("more than 2^64");
   diag.add({m.file(), "seeds", m.line_of("seeds"),
             fmt::format("up to {} jobs ({} case{} × {} candidates × {} road{} × {} seed{})", count,
-                        cases, cases == 1 ? "" : "s", kMaxEvaluations, roads, roads == 1 ? "" : "s",
+                        cases, cases == 1 ? "" : "s", candidates, roads, roads == 1 ? "" : "s",
                         sp.routes.seeds.size(), sp.routes.seeds.size() == 1 ? "" : "s"),
             fmt::format("at most {} jobs (swept values × {} candidates × roads × seeds)",
                         kMaxSizingJobs, kMaxEvaluations)});
@@ -350,6 +518,15 @@ void read_base_motor(SizingPlan& sp, const io::MapReader& m,
         io::load_scenario(sp.routes.scenario_path, sp.routes.set, sp.routes.seeds.front());
     sp.base_max_torque_nm = base.vehicle.motor.max_torque_nm;
     sp.base_max_power_kw = base.vehicle.motor.max_power_w / 1e3;
+    if (sp.minimised.is_catalogue() && !core::has_datasheet_envelope(base.vehicle.motor)) {
+      io::Diagnostics found;
+      found.add({m.file(), "free[0].key", m.line_of_path("free[0].key"),
+                 "a catalogue of datasheets for a base vehicle whose motor is given by its "
+                 "parameters (max_torque_nm, max_power_kw, …), which a datasheet may not meet",
+                 "a base scenario whose vehicle names a motor datasheet (docs/motors.md, \"In a "
+                 "vehicle\"), or a plan's set: without those keys"});
+      found.throw_if_any();
+    }
   } catch (const io::InputError& e) {
     io::Diagnostics found;
     relocate_problems(e, m, set_sources, found);
@@ -364,8 +541,13 @@ void read_base_motor(SizingPlan& sp, const io::MapReader& m,
 void check_candidates(SizingPlan& sp, const fs::path& file, const io::MapReader& m,
                       const std::vector<KeySource>& set_sources) {
   const FreeVariable& f = sp.minimised;
-  std::vector<double> xs = first_grid(f);
-  xs.push_back(f.min + (f.max - f.min) / 3.0);
+  std::vector<double> xs;
+  if (f.is_catalogue()) {
+    for (std::size_t k = 0; k < f.catalogue.size(); ++k) xs.push_back(static_cast<double>(k));
+  } else {
+    xs = first_grid(f);
+    xs.push_back(f.min + (f.max - f.min) / 3.0);
+  }
   Plan check = sp.routes;
   std::vector<std::vector<KeySource>> point_sources;
   const std::size_t cases = sp.swept ? sp.swept->values.size() : 1;
@@ -373,10 +555,13 @@ void check_candidates(SizingPlan& sp, const fs::path& file, const io::MapReader&
     for (double x : xs) {
       const std::string* sv = sp.swept ? &sp.swept->values[c] : nullptr;
       check.points.push_back(candidate(sp, x, sv));
-      std::vector<KeySource> src = sources_at(f, m,
-                                              x == f.min   ? "free[0].min"
-                                              : x == f.max ? "free[0].max"
-                                                           : "free[0].key");
+      const std::string where =
+          f.is_catalogue() ? fmt::format("free[0].catalogue[{}]",
+                                         f.catalogue[static_cast<std::size_t>(x)].plan_index)
+          : x == f.min     ? "free[0].min"
+          : x == f.max     ? "free[0].max"
+                           : "free[0].key";
+      std::vector<KeySource> src = sources_at(f, m, where);
       if (sp.swept) {
         const auto more = sources_at(*sp.swept, m, fmt::format("free[1].values[{}]", c));
         src.insert(src.end(), more.begin(), more.end());
@@ -426,8 +611,8 @@ SizingPlan load_sizing_plan(const fs::path& file) {
   }
   io::MapReader m(doc.root, doc.name, "", diag);
   const std::vector<KeySource> set_sources = read_plan_routes(m, doc, sp.routes);
-  read_free(m, sp);
-  read_targets(m, sp);
+  const bool catalogue = read_free(m, sp);
+  read_targets(m, sp, catalogue);
   m.finish();
   check_free_keys(sp, m, set_sources, diag);
   if (!sp.routes.seeds.empty()) check_job_cap(sp, m, diag);

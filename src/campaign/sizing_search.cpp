@@ -145,6 +145,12 @@ class CaseSearch {
   }
 
   SizingCase run() {
+    if (f_.is_catalogue()) {
+      search_catalogue();
+      note_best_values();
+      note_failed_jobs();
+      return std::move(c_);
+    }
     evaluate(first_grid(f_), "grid");
     check_declared_monotone();
     search();
@@ -248,6 +254,30 @@ class CaseSearch {
     return true;
   }
 
+  /// A catalogue (docs/sizing.md "Catalogue sizing"): each datasheet in the search order, one
+  /// batch each, until one meets every target; the one before it is `below`.
+  void search_catalogue() {
+    for (std::size_t k = 0; k < f_.catalogue.size(); ++k) {
+      const std::string why = evaluate({static_cast<double>(k)}, "catalogue");
+      if (!why.empty()) {
+        c_.warnings.push_back(why);
+        return;
+      }
+      const Evaluation& e = c_.evaluations.back();
+      if (!e.all_met) continue;
+      c_.met = true;
+      c_.answer = e.x;
+      c_.answer_index = c_.evaluations.size() - 1;
+      if (k > 0) {
+        const Evaluation& lo = c_.evaluations[c_.answer_index - 1];
+        c_.below = lo.x;
+        for (std::size_t t = 0; t < nt_; ++t)
+          if (!lo.met[t]) c_.binding.push_back(t);
+      }
+      return;
+    }
+  }
+
   void search() {
     const bool all_monotone =
         std::all_of(monotone_.begin(), monotone_.end(), [](char m) { return m != 0; });
@@ -309,7 +339,8 @@ class CaseSearch {
       if (e.failed > 0)
         c_.warnings.push_back(fmt::format(
             "at {} = {}: {} of {} jobs ended in a numerical failure; their figures are left out",
-            f_.key, num(e.x), e.failed, e.figures.empty() ? 0 : e.figures.front().size()));
+            f_.key, value_text(f_, e.x), e.failed,
+            e.figures.empty() ? 0 : e.figures.front().size()));
   }
 
   const SizingPlan& plan_;

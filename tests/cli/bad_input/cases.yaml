@@ -2587,3 +2587,50 @@ cases:
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 1e-300 }\n" }]
   expect: ["corpus/truck.yaml:6: solver.rtol: found 1e-300; allowed a number in [1e-10, 0.001]"]
+
+# ---------------------------------------------------------------------------------------------
+# catalogue sizing plans (docs/sizing.md "Catalogue sizing"): a list of motor datasheets as the
+# free variable, the truck with a datasheet motor (corpus/datasheet.yaml); refused at the plan's
+# line before any job runs
+
+- name: sizing_catalogue_datasheet_missing
+  class: located
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: datasheet.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle.motor.datasheet, catalogue: [motor.yaml, missing.yaml], order: rated_power }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].catalogue[1]: found 'missing.yaml' (no such file: ", "allowed a list of one or more motor datasheet files (docs/motors.md), each once, relative to the plan's folder"]
+
+- name: sizing_catalogue_empty
+  class: range
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: datasheet.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle.motor.datasheet, catalogue: [] }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].catalogue: found an empty list; allowed a list of one or more motor datasheet files"]
+
+- name: sizing_catalogue_order_unknown
+  class: range
+  kind: sizing_plan
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: datasheet.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle.motor.datasheet, catalogue: [motor.yaml], order: price }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].order: found 'price'"]
+
+- name: sizing_catalogue_on_a_key_not_a_datasheet
+  class: located
+  kind: sizing_plan
+  note: a catalogue's candidates are motor datasheets; a gear ratio is not one
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: datasheet.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle.gear.ratio, catalogue: [motor.yaml], order: rated_power }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:4: free[0].catalogue: found a catalogue on key 'vehicle.gear.ratio'; allowed a catalogue only with key vehicle.motor.datasheet"]
+
+- name: sizing_catalogue_with_motor_scale
+  class: located
+  kind: sizing_plan
+  note: a datasheet motor's torque and power are its datasheet's, which motor_scale would contradict
+  command: size corpus/size.yaml -o out
+  check: corpus/size.yaml
+  files: [{ path: corpus/size.yaml, text: "scenario: datasheet.yaml\nseeds: 1..2\nfree:\n  - { key: vehicle.motor.datasheet, catalogue: [motor.yaml], order: rated_power }\n  - { key: motor_scale, values: [0.5, 1] }\ntargets:\n  - { figure: distance_m, statistic: mean, at_least: 1 }\n" }]
+  expect: ["size.yaml:5: free[1].key: found 'motor_scale' beside a catalogue"]
