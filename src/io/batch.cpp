@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "io/analysis_output.hpp"
 #include "io/csv.hpp"
@@ -32,38 +33,58 @@ nlohmann::json write_run_outputs(const sim::Session& session, const sim::RunResu
   return j;
 }
 
+RunFolder::RunFolder(const fs::path& out_dir)
+    : out_dir_(out_dir), dir_(std::make_unique<ResultDir>(out_dir)) {}
+
+RunFolder::~RunFolder() = default;
+
+void RunFolder::record(sim::Session& session) {
+  const Scenario& s = session.scenario();
+  if (s.output.rate_hz <= 0) return;
+  recorder_ = std::make_unique<TimeseriesRecorder>(
+      dir_->path() / "timeseries.csv", session.model(), session.driver(),
+      std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s)));
+  session.add_observer(*recorder_);
+}
+
+nlohmann::json RunFolder::commit(
+    const sim::Session& session, const sim::RunResult& r,
+    const std::function<void(const std::filesystem::path&)>& before_commit) {
+  if (recorder_) recorder_->commit();
+  nlohmann::json j = write_run_outputs(session, r, dir_->path());
+  if (before_commit) before_commit(dir_->path());
+  dir_->commit(run_id("run", session.scenario()), "run");
+  return j;
+}
+
 BatchResult run_batch(const Scenario& s, const fs::path& out_dir, const BatchOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  ResultDir dir(out_dir);      // refused before anything runs
+  RunFolder folder(out_dir);   // refused before anything runs
   sim::HandlingMaps own_maps;  // used only when the caller gives none
-  sim::Session session(s, opt.handling_maps ? *opt.handling_maps : own_maps);
-  for (sim::FrameObserver* o : opt.observers) session.add_observer(*o);
-  std::unique_ptr<TimeseriesRecorder> recorder;
-  if (s.output.rate_hz > 0) {
-    recorder = std::make_unique<TimeseriesRecorder>(
-        dir.path() / "timeseries.csv", session.model(), session.driver(),
-        std::lround(1.0 / (s.output.rate_hz * s.solver.frame_s)));
-    session.add_observer(*recorder);
-  }
+  std::optional<sim::Session> session;
+  if (opt.make_driver)
+    session.emplace(s, opt.make_driver);
+  else
+    session.emplace(s, opt.handling_maps ? *opt.handling_maps : own_maps);
+  for (sim::FrameObserver* o : opt.observers) session->add_observer(*o);
+  folder.record(*session);
   auto last_progress = wall0;
-  while (!session.done()) {
-    session.step();
+  while (!session->done()) {
+    session->step();
     checkpoint("simulation");
+    if (opt.after_frame) opt.after_frame();
     if (opt.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - wall0 > std::chrono::seconds(1) &&
           now - last_progress > std::chrono::milliseconds(500)) {
         last_progress = now;
-        opt.progress({session.time_s(), session.state().distance_m(), session.progress()});
+        opt.progress({session->time_s(), session->state().distance_m(), session->progress()});
       }
     }
   }
-  sim::RunResult r = session.finish();
+  sim::RunResult r = session->finish();
   r.solver.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (recorder) recorder->commit();
-  nlohmann::json j = write_run_outputs(session, r, dir.path());
-  if (opt.before_commit) opt.before_commit(dir.path());
-  dir.commit(run_id("run", s), "run");
+  nlohmann::json j = folder.commit(*session, r, opt.before_commit);
   return {std::move(r), std::move(j), out_dir};
 }
 

@@ -64,6 +64,14 @@ int interrupt_signal() {
   return static_cast<int>(g_signal);
 }
 
+void request_interrupt(int signal) {
+  g_signal = signal;
+}
+
+void clear_interrupt() {
+  g_signal = 0;
+}
+
 void throw_if_interrupted() {
   if (g_signal != 0) throw Interrupted(static_cast<int>(g_signal));
 }

@@ -29,6 +29,13 @@ void install_interrupt_handlers();
 /// The signal received (SIGINT, SIGTERM), 0 when none.
 int interrupt_signal();
 
+/// For a host that handles the signals itself (the Python module: the interpreter's handler
+/// raises KeyboardInterrupt): the checkpoints then act as if `signal` had arrived, until
+/// clear_interrupt(). Installs no handler.
+void request_interrupt(int signal);
+/// Forgets a requested or received signal (the host has dealt with it), so later runs go on.
+void clear_interrupt();
+
 /// Throws Interrupted when a signal has arrived.
 void throw_if_interrupted();
 

@@ -442,12 +442,14 @@ void check_trace_length(MapReader& m, const Scenario& s) {
 
 }  // namespace
 
-Scenario load_scenario(const fs::path& file, const Overrides& overrides,
-                       std::optional<std::uint64_t> seed) {
-  Diagnostics diag;
-  YamlFile doc = load_yaml_file(file, diag);
+namespace {
+
+/// A scenario from its parsed document `doc` (problems of parsing already in `diag`), shown as
+/// `shown` (Scenario::file).
+Scenario scenario_from(YamlFile doc, Diagnostics& diag, const std::string& shown,
+                       const Overrides& overrides, std::optional<std::uint64_t> seed) {
   Scenario s;
-  s.file = file.string();
+  s.file = shown;
   if (!diag.empty()) throw InputError(diag);
   // Overrides of scenario keys other than the sub-documents.
   Overrides top;
@@ -587,6 +589,22 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
   if (!s.route) diag.add({doc.name, "route", m.line_of("route"), "no route", "a route"});
   diag.throw_if_any();
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& file, const Overrides& overrides,
+                       std::optional<std::uint64_t> seed) {
+  Diagnostics diag;
+  YamlFile doc = load_yaml_file(file, diag);
+  return scenario_from(std::move(doc), diag, file.string(), overrides, seed);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name, const fs::path& dir,
+                            const Overrides& overrides, std::optional<std::uint64_t> seed) {
+  Diagnostics diag;
+  YamlFile doc = load_yaml_string(text, name, diag, dir);
+  return scenario_from(std::move(doc), diag, name, overrides, seed);
 }
 
 std::string check_file(const fs::path& file) {

@@ -38,6 +38,13 @@ using sim::StopSpec;
 Scenario load_scenario(const std::filesystem::path& file, const Overrides& overrides,
                        std::optional<std::uint64_t> seed = std::nullopt);
 
+/// A scenario from YAML text (a script's scenario; the Python module's Scenario.from_dict), told
+/// in diagnostics as the file `name`, its relative paths resolved against `dir`; otherwise as
+/// load_scenario.
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::filesystem::path& dir, const Overrides& overrides,
+                            std::optional<std::uint64_t> seed = std::nullopt);
+
 /// Validates any iwdsim YAML file (scenario, vehicle or road, told apart by their keys);
 /// returns a one-line description of what it is. Throws InputError.
 std::string check_file(const std::filesystem::path& file);
