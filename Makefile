@@ -32,9 +32,13 @@ test: deps format-check
 	ctest --preset asan -j $(JOBS)
 	@echo "GUI-less Release build (IWDSIM_WINDOW=OFF: servers and campaigns build without SDL or OpenGL)"
 	cmake -S . -B build/nowindow -G Ninja -DCMAKE_BUILD_TYPE=Release -DIWDSIM_WERROR=ON \
-	  -DIWDSIM_WINDOW=OFF -DIWDSIM_BROWSER_TEST=OFF -DIWDSIM_BENCH=ON $(CMAKE_ARGS)
-	cmake --build build/nowindow -j $(JOBS) --target iwdsim test_sim iwdsim_benches
+	  -DIWDSIM_WINDOW=OFF -DIWDSIM_BROWSER_TEST=OFF -DIWDSIM_BENCH=ON \
+	  -DPython_EXECUTABLE=/usr/bin/python3 $(CMAKE_ARGS)
+	cmake --build build/nowindow -j $(JOBS) --target iwdsim test_sim iwdsim_benches iwdsim_python
 	./build/nowindow/tests/test_sim --gtest_filter='$(RELEASE_TESTS)'
+	@echo "Python module (docs/python.md): its tests, against this build's iwdsim"
+	PYTHONPATH=build/nowindow/python IWDSIM_EXE=build/nowindow/src/iwdsim \
+	  /usr/bin/python3 -m pytest python/tests -q -p no:cacheprovider
 	./build/nowindow/src/iwdsim run scenarios/demo-8x8-open-loop.yaml -o build/nowindow/demo > /dev/null
 	./build/nowindow/src/iwdsim drive scenarios/paper-8x8-soil.yaml 2>&1 | grep -q "built without the window"
 	@echo "Fuzz targets of the loaders (docs/fuzzing.md): clang, libFuzzer, $(FUZZ_SECONDS) s each"
@@ -77,6 +81,10 @@ demo: build
 	./build/release/src/iwdsim run $(DEMO_SCENARIO) -o $(DEMO_OUT)
 	@echo
 	@echo "report: $(abspath $(DEMO_OUT))/report.html (open it in a browser; it needs no network)"
+	@echo "Python (docs/python.md): PYTHONPATH=$(abspath build/release/python) /usr/bin/python3"
+	@echo "  >>> import iwdsim"
+	@echo "  >>> r = iwdsim.run(iwdsim.load_scenario('$(DEMO_SCENARIO)', overrides={'stop.distance_m': 200}))"
+	@echo "  >>> r.summary['energy']['kwh_per_km'], r.timeseries['speed_kmh'].max()"
 
 # Wall time of the paper run against an earlier commit, interleaved runs in one go:
 #   make bench-compare BASELINE=ea21ced [RUNS=11] [SCENARIO=...]
