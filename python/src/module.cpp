@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common.hpp"
+#include "core/motor.hpp"
 #include "core/simulator.hpp"
 #include "io/build_info.hpp"
 #include "io/diagnostics.hpp"
@@ -96,6 +97,23 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("frame_s", [](const sim::Scenario& s) { return s.solver.frame_s; })
       .def_property_readonly("output_rate_hz",
                              [](const sim::Scenario& s) { return s.output.rate_hz; })
+      .def_property_readonly(
+          "motor_max_speed_radps",
+          [](const sim::Scenario& s) { return s.vehicle.motor.max_speed_radps; },
+          "the motor's top speed omega_max [rad/s]")
+      .def(
+          "motor_torque_limit_nm",
+          [](const sim::Scenario& s, const py::array_t<double>& omega_radps, bool generating) {
+            // The envelope of docs/model.md §2.1 (core::motor_torque_limit_nm) at each speed.
+            const auto w = omega_radps.unchecked<1>();
+            py::array_t<double> out(w.shape(0));
+            auto o = out.mutable_unchecked<1>();
+            for (py::ssize_t i = 0; i < w.shape(0); ++i)
+              o(i) = core::motor_torque_limit_nm(s.vehicle.motor, w(i), generating);
+            return out;
+          },
+          py::arg("motor_speed_radps"), py::arg("generating") = false,
+          "the motor's torque limit [N m] at each motor speed [rad/s] (docs/model.md §2.1)")
       .def("__repr__", [](const sim::Scenario& s) {
         return "<iwdsim.Scenario " + s.file + ": " + s.vehicle.name + ", " + s.route_description +
                ">";
