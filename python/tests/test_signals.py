@@ -16,15 +16,17 @@ CHILD = textwrap.dedent("""
     import os, signal, sys, time
     import iwdsim
     what, out = sys.argv[1], sys.argv[2]
+    # 50 km: far longer than the test waits, in any build.
+    LONG = {"route.length_m": 50000, "stop.distance_m": 50000}
     print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, flush=True)
     try:
         if what == "run":
-            iwdsim.run(iwdsim.load_scenario(sys.argv[3]), out=out)
+            iwdsim.run(iwdsim.load_scenario(sys.argv[3], overrides=LONG), out=out)
         elif what == "campaign":
-            iwdsim.campaign({"scenario": sys.argv[3], "seeds": list(range(1, 200))}, jobs=2,
+            iwdsim.campaign({"scenario": sys.argv[3], "seeds": [1, 2], "set": LONG}, jobs=2,
                             out=out)
         else:
-            s = iwdsim.Session(iwdsim.load_scenario(sys.argv[3]))
+            s = iwdsim.Session(iwdsim.load_scenario(sys.argv[3], overrides=LONG))
             while not s.done:
                 s.step()
         print("finished", flush=True)
@@ -43,7 +45,7 @@ def test_sigint_raises_keyboard_interrupt(what, tmp_path):
     p = subprocess.Popen([sys.executable, "-c", CHILD, what, str(out), str(PAPER)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     assert p.stdout.readline().strip() == "True"  # Python's own handler, not the CLI's
-    time.sleep(2.5)  # into the run (the paper's 2 km take far longer)
+    time.sleep(2.5)  # into the run (its 50 km take far longer)
     p.send_signal(signal.SIGINT)
     try:
         stdout, stderr = p.communicate(timeout=120)
