@@ -24,7 +24,7 @@ RoadPoint TableRoute::at(double s) const {
   const RoadPoint& b = points_[i + 1];
   auto lerp = [w](double x, double y) { return x + w * (y - x); };
   return {lerp(a.curvature_per_m, b.curvature_per_m), lerp(a.grade, b.grade), lerp(a.mu, b.mu),
-          lerp(a.f, b.f)};
+          lerp(a.f, b.f), lerp(a.bank_rad, b.bank_rad)};
 }
 
 }  // namespace iwdsim::core
