@@ -55,6 +55,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)  # geoReference of OpenDRIVE files
 find_package(OpenSSL REQUIRED)  # SHA-256 of the result manifest (EVP)
 find_package(Boost REQUIRED)  # header-only: Student's t quantiles (Boost.Math) of campaigns
 if(IWDSIM_MPI)

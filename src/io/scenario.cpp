@@ -13,6 +13,7 @@
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
 #include "io/motor_file.hpp"
+#include "io/opendrive_file.hpp"
 #include "io/road_file.hpp"
 #include "io/route_csv.hpp"
 #include "io/trace_csv.hpp"
@@ -347,11 +348,23 @@ void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
 
 std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base, Scenario& s,
                                               std::optional<std::uint64_t> seed) {
-  const int kinds = r.has("constant") + r.has("file") + r.has("road");
+  const int kinds = r.has("constant") + r.has("file") + r.has("road") + r.has("opendrive");
   if (kinds != 1) {
     r.problem("", kinds == 0 ? "no route kind" : "more than one route kind",
-              "exactly one of constant, file, road");
+              "exactly one of constant, file, road, opendrive");
     return nullptr;
+  }
+  if (r.has("opendrive")) {  // docs/routes.md, "Importing OpenDRIVE"
+    MapReader o = r.map("opendrive");
+    if (!o.valid()) {
+      r.problem("opendrive", describe_node(r.node("opendrive")), "a mapping with file and road");
+      return nullptr;
+    }
+    auto od = read_opendrive_route(o, base, s.road_surface);
+    if (!od) return nullptr;
+    s.route_description = od->description;
+    if (od->mean_lane_width_m > 0.0) s.lane_width_m = od->mean_lane_width_m;
+    return od->route;
   }
   if (r.has("constant")) {
     MapReader c = r.map("constant");

@@ -207,13 +207,26 @@ double CubicProfile::at(double s_m, int deriv) const {
   return 2 * r.c + 6 * r.d * ds;
 }
 
+void OpenDriveRoad::close_headings(double max_gap_rad) {
+  closure_per_m.assign(plan.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < plan.size(); ++i) {
+    const double end = plan[i].at(plan[i].length_m()).heading_rad;
+    const double start = plan[i + 1].at(0.0).heading_rad;
+    const double gap = std::remainder(start - end, 2.0 * std::numbers::pi);
+    if (std::abs(gap) <= max_gap_rad && plan[i].length_m() > 0.0)
+      closure_per_m[i] = gap / plan[i].length_m();
+  }
+}
+
 PlanPose OpenDriveRoad::reference_at(double s_m) const {
   if (plan.empty()) return {};
   const double s = std::clamp(s_m, 0.0, length_m);
   auto it = std::upper_bound(plan.begin(), plan.end(), s,
                              [](double v, const PlanGeometry& g) { return v < g.s_m(); });
-  const PlanGeometry& g = it == plan.begin() ? plan.front() : *(it - 1);
-  return g.at(s - g.s_m());
+  const std::size_t i = it == plan.begin() ? 0 : static_cast<std::size_t>(it - plan.begin()) - 1;
+  PlanPose p = plan[i].at(s - plan[i].s_m());
+  if (i < closure_per_m.size()) p.curvature_per_m += closure_per_m[i];
+  return p;
 }
 
 const LaneSection& OpenDriveRoad::section_at(double s_m) const {

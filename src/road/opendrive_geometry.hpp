@@ -104,8 +104,16 @@ struct OpenDriveRoad {
   CubicProfile superelevation;     ///< roll φ(s) [rad], positive with the left side higher
   CubicProfile lane_offset;        ///< lateral shift of the centre lane [m], left positive
   std::vector<LaneSection> sections;
+  /// Curvature added over each plan record [1/m] (close_headings): one per record.
+  std::vector<double> closure_per_m;
 
-  /// The reference line at road s [m] (clamped to [0, length_m]).
+  /// Closes the heading gaps between plan records: where a record's end heading misses the next
+  /// record's start heading by Δψ (rounding in the file, or a fitted export) with |Δψ| <=
+  /// `max_gap_rad`, a constant curvature Δψ/ℓ is added over that record, so that the centre line
+  /// integrated from the curvature (the route) follows the file's headings. A larger gap is a
+  /// kink in the file and is left as it is.
+  void close_headings(double max_gap_rad = 0.05);
+  /// The reference line at road s [m] (clamped to [0, length_m]), its curvature with the closure.
   PlanPose reference_at(double s_m) const;
   /// The section in force at s [m].
   const LaneSection& section_at(double s_m) const;
