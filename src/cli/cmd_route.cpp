@@ -16,6 +16,7 @@
 #include "io/result_dir.hpp"
 #include "io/road_file.hpp"
 #include "io/route_export.hpp"
+#include "io/scenario.hpp"
 #include "road/route_geometry.hpp"
 #include "road/statistical_route.hpp"
 
@@ -24,8 +25,9 @@ namespace iwdsim::cli {
 namespace {
 
 struct RouteOptions {
-  std::string road, road_file, out, xodr;
+  std::string road, road_file, scenario, out, xodr;
   double length_m = 0.0, spacing_m = 1.0;
+  bool length_given = false;
   std::optional<std::string> seed;  // default 1; checked by parse_seed
 };
 
@@ -43,12 +45,8 @@ struct Sample {
   }
 };
 
-int run_route(const RouteOptions& o) {
-  io::Diagnostics diag;
-  if (o.road.empty() == o.road_file.empty())
-    diag.add({"command line", "--road", 0,
-              o.road.empty() ? "neither --road nor --road-file" : "both --road and --road-file",
-              "exactly one of --road PRESET or --road-file ROAD.yaml"});
+// The length and spacing options against their limits (io::kMaxRouteLength_m, kMaxRouteRows).
+void check_length_and_spacing(const RouteOptions& o, io::Diagnostics& diag) {
   // Bounded so that the command ends: the geometry is integrated every metre whatever the
   // spacing, and every row is written (io::kMaxRouteLength_m, io::kMaxRouteRows).
   // The allowed range in full, "finite" for a non-finite value: "a number > 0" would not say
@@ -70,6 +68,63 @@ int run_route(const RouteOptions& o) {
     diag.add({"command line", "--spacing-m", 0,
               fmt::format("{:g} (longer than the route, --length-m {:g})", o.spacing_m, o.length_m),
               fmt::format("a number in (0, {:g}]: at most the route's length", o.length_m)});
+}
+
+// `iwdsim route --scenario S.yaml`: the scenario's route (a file, a constant road, a generated
+// one, an OpenDRIVE import) written as the route CSV and, with --xodr, OpenDRIVE; --length-m
+// defaults to a finite route's length.
+int run_route_scenario(RouteOptions o) {
+  io::Diagnostics diag;
+  if (!o.road.empty() || !o.road_file.empty())
+    diag.add({"command line", "--scenario", 0, "--scenario with --road or --road-file",
+              "exactly one of --road PRESET, --road-file ROAD.yaml or --scenario S.yaml"});
+  diag.throw_if_any();
+  const io::Scenario s = io::load_scenario(o.scenario, {}, parse_seed(o.seed));
+  if (!o.length_given) {
+    if (!std::isfinite(s.route->length_m()))
+      diag.add({"command line", "--length-m", 0, "none, and the scenario's route is endless",
+                "--length-m L for an endless route"});
+    o.length_m = s.route->length_m();
+  }
+  diag.throw_if_any();
+  check_length_and_spacing(o, diag);
+  diag.throw_if_any();
+  io::check_output_file(o.out, "-o");
+  if (!o.xodr.empty()) io::check_output_file(o.xodr, "--xodr");
+  const core::Route& route = *s.route;
+  road::RouteGeometry geometry(route);
+  io::remove_stale_temps(o.out);
+  if (!o.xodr.empty()) io::remove_stale_temps(o.xodr);
+  io::write_route_csv(o.out, route, geometry, o.length_m, o.spacing_m);
+  io::checkpoint("between-files");
+  const road::PlanPoint end = geometry.at(o.length_m);
+  std::optional<io::XodrFit> fit;
+  if (!o.xodr.empty()) {
+    road::RouteGeometry fresh(route);
+    fit = io::write_route_xodr(o.xodr, route, fresh, o.length_m, {s.road_surface, s.lane_width_m});
+  }
+  fmt::print("route: scenario {} ({}), {:g} m -> {}\n", o.scenario, s.route_description, o.length_m,
+             o.out);
+  fmt::print("end point x {:.1f} m, y {:.1f} m, z {:.1f} m\n", end.x_m, end.y_m, end.z_m);
+  if (fit)
+    fmt::print(
+        "opendrive: {} plan-view records -> {}; max position error {:.3g} m (bound {:g} m)\n",
+        fit->records, o.xodr, fit->max_position_error_m, fit->tolerance_m);
+  return kExitOk;
+}
+
+int run_route(const RouteOptions& o) {
+  if (!o.scenario.empty()) return run_route_scenario(o);
+  io::Diagnostics diag;
+  if (o.road.empty() == o.road_file.empty())
+    diag.add({"command line", "--road", 0,
+              o.road.empty() ? "neither --road nor --road-file" : "both --road and --road-file",
+              "exactly one of --road PRESET or --road-file ROAD.yaml"});
+  if (!o.length_given)
+    diag.add({"command line", "--length-m", 0, "none", "--length-m L with --road or --road-file"});
+  else
+    check_length_and_spacing(o, diag);
+  diag.throw_if_any();
   diag.throw_if_any();
   const std::uint64_t seed = parse_seed(o.seed).value_or(1);
   io::check_output_file(o.out, "-o");
@@ -145,12 +200,20 @@ void register_route(CLI::App& app, int& status) {
   auto* road = cmd->add_option("--road", opts->road, "Road preset name (see roads/)");
   auto* file = cmd->add_option("--road-file", opts->road_file, "Road description YAML file");
   road->excludes(file);
-  cmd->add_option("--length-m", opts->length_m, "Route length [m]")->required();
+  auto* scen = cmd->add_option("--scenario", opts->scenario,
+                               "Scenario whose route to write (e.g. route: { opendrive: ... })");
+  scen->excludes(road);
+  scen->excludes(file);
+  cmd->add_option("--length-m", opts->length_m,
+                  "Route length [m] (with --scenario: the route's own length by default)");
   cmd->add_option("--seed", opts->seed, "Random seed (the route is reproducible from it)");
   cmd->add_option("-o,--output", opts->out, "Route CSV file to write")->required();
   cmd->add_option("--xodr", opts->xodr, "OpenDRIVE file of the geometry to write as well");
   cmd->add_option("--spacing-m", opts->spacing_m, "Row spacing of the CSV [m] (default: 1)");
-  cmd->callback([opts, &status] { status = guarded([&] { return run_route(*opts); }); });
+  cmd->callback([opts, cmd, &status] {
+    opts->length_given = cmd->count("--length-m") > 0;
+    status = guarded([&] { return run_route(*opts); });
+  });
 }
 
 }  // namespace iwdsim::cli
