@@ -586,7 +586,8 @@ std::optional<OpenDriveImport> read_opendrive_route(MapReader& m, const fs::path
     return std::nullopt;
   }
   req.file = fs::path(file).is_absolute() ? fs::path(file) : base / file;
-  req.shown = file;
+  req.shown = req.file.string();
+  req.named = file;
   RequestPlace where{m.file(), m.key_path("road"), m.line_of("road")};
   if (m.has("road") == m.has("roads")) {
     m.problem("", m.has("road") ? "both road and roads" : "neither road nor roads",

@@ -23,7 +23,8 @@ inline constexpr std::uintmax_t kMaxOpenDriveBytes = 64u << 20;
 /// What to take from an OpenDRIVE file.
 struct OpenDriveRequest {
   std::filesystem::path file;
-  std::string shown;               ///< the file as the user named it (diagnostics)
+  std::string shown;               ///< the file in diagnostics (as resolved)
+  std::string named;               ///< the file as the scenario names it (the description)
   std::vector<std::string> roads;  ///< ids of the roads in order (connecting roads optional)
   int lane = -1;                   ///< lane id on the first road, in its direction (0: reference)
   double mu = 0.8, f = 0.015;      ///< surface values given to every sample [-]

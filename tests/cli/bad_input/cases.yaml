@@ -2587,3 +2587,78 @@ cases:
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 1e-300 }\n" }]
   expect: ["corpus/truck.yaml:6: solver.rtol: found 1e-300; allowed a number in [1e-10, 0.001]"]
+
+# ---------------------------------------------------------------------------------------------
+# OpenDRIVE routes (route: { opendrive: ... }; corpus/xodr.yaml on corpus/road.xodr: road 1,
+# junction J with connecting road 10, road 2)
+
+- name: opendrive_malformed_xml
+  class: located
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/road.xodr, replace: [["</junction>", "</junktion>"]] }]
+  expect: ["corpus/road.xodr:21:", "found malformed XML (Start-end tags mismatch); allowed an OpenDRIVE file (XML)"]
+
+- name: opendrive_unknown_geometry_type
+  class: located
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/road.xodr, replace: [["<arc curvature=\"0.001\"/>", "<clothoid curvature=\"0.001\"/>"]] }]
+  expect: ["corpus/road.xodr:11: road[id=10].planView.geometry: found unknown geometry type 'clothoid'; allowed one of line, arc, spiral, poly3, paramPoly3"]
+
+- name: opendrive_missing_road
+  class: located
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/xodr.yaml, replace: [["roads: [1, 2]", "roads: [1, 3]"]] }]
+  expect: ["corpus/xodr.yaml:3: route.opendrive.roads: found road '3', which corpus/road.xodr does not have; allowed a road of the file: '1', '10', '2'"]
+
+- name: opendrive_ambiguous_junction
+  class: located
+  kind: opendrive
+  note: a second connecting road from road 1 to road 2; naming it (roads [1, 11, 2]) would resolve it
+  run: corpus/xodr.yaml
+  files:
+    - path: corpus/road.xodr
+      replace:
+        - ["<connection id=\"0\"", "<connection id=\"1\" incomingRoad=\"1\" connectingRoad=\"11\" contactPoint=\"start\"/>\n<connection id=\"0\""]
+        - ["<junction id=\"J\">", "<road id=\"11\" length=\"21\" junction=\"J\"><link><predecessor elementType=\"road\" elementId=\"1\" contactPoint=\"end\"/><successor elementType=\"road\" elementId=\"2\" contactPoint=\"start\"/></link><planView><geometry s=\"0\" x=\"100\" y=\"0\" hdg=\"0\" length=\"21\"><line/></geometry></planView></road>\n<junction id=\"J\">"]
+  expect: ["corpus/road.xodr:20: junction[id=J]: found an ambiguous junction: connecting roads '11', '10' each lead from road '1' to road '2'; allowed roads: naming one of them between '1' and '2'"]
+
+- name: opendrive_junction_loop
+  class: located
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files:
+    - { path: corpus/road.xodr, replace: [["<link><predecessor elementType=\"junction\" elementId=\"J\"/></link>", "<link><predecessor elementType=\"junction\" elementId=\"J\"/><successor elementType=\"road\" elementId=\"1\" contactPoint=\"start\"/></link>"]] }
+    - { path: corpus/xodr.yaml, replace: [["roads: [1, 2]", "roads: [1, 2, 1]"]] }
+  expect: ["corpus/road.xodr:15: road[id=2].link.successor: found a junction loop: road '1' comes again (1 -> 10 -> 2 -> 1); allowed a chain that takes each road once"]
+
+- name: opendrive_invalid_georeference
+  class: located
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/road.xodr, replace: [["<header/>", "<header><geoReference><![CDATA[+proj=nonsense +lat_0=50]]></geoReference></header>"]] }]
+  expect: ["corpus/road.xodr:3: header.geoReference: found '+proj=nonsense +lat_0=50', which PROJ refuses", "allowed a PROJ string or CRS that PROJ can build (proj_create), or no geoReference"]
+
+- name: opendrive_lane_missing
+  class: range
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/xodr.yaml, replace: [["lane: -1", "lane: -2"]] }]
+  expect: ["corpus/road.xodr:4: road[id=1].lanes.laneSection: found no lane -2 with width records in the section at s = 0; allowed a lane of the section: -1"]
+
+- name: opendrive_road_and_roads
+  class: range
+  kind: opendrive
+  run: corpus/xodr.yaml
+  files: [{ path: corpus/xodr.yaml, replace: [["roads: [1, 2]", "road: 1, roads: [1, 2]"]] }]
+  expect: ["corpus/xodr.yaml:3: route.opendrive: found both road and roads; allowed exactly one of road: ID or roads: [ID, ...]"]
+
+- name: opendrive_route_command
+  class: located
+  kind: opendrive
+  note: iwdsim route --scenario reads the OpenDRIVE file as a run does, and writes no CSV when it is refused
+  command: route --scenario corpus/xodr.yaml -o r.csv
+  files: [{ path: corpus/road.xodr, replace: [["length=\"80\"", "length=\"-80\""]] }]
+  expect: ["corpus/road.xodr:14: road[id=2].length: found -80; allowed a length in (0, 100000] m"]
