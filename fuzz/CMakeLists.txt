@@ -14,14 +14,15 @@ set(IWDSIM_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz target's ctest run
 
 # The loaders of files people write (yaml, csv), and of the files iwdsim writes and reads back
 # (state: campaign-state.json, record: rows/NNNNNNN.json, manifest: manifest.json, summary:
-# summary.json, read by the report).
+# summary.json, read by the report), and the OpenDRIVE reader (xodr).
 set(_libs_yaml iwdsim_io iwdsim_fuzz_input_map)
 set(_libs_csv iwdsim_io iwdsim_fuzz_input_map)
 set(_libs_state iwdsim_campaign)
 set(_libs_record iwdsim_campaign)
 set(_libs_manifest iwdsim_campaign)
 set(_libs_summary iwdsim_report)
-set(_kinds yaml csv state record manifest summary)
+set(_libs_xodr iwdsim_io)
+set(_kinds yaml csv state record manifest summary xodr)
 foreach(kind ${_kinds})
   add_executable(fuzz_${kind} fuzz_${kind}.cpp)
   target_link_libraries(fuzz_${kind} PRIVATE ${_libs_${kind}} iwdsim_warnings)
@@ -34,12 +35,14 @@ endforeach()
 set(_yaml_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/yaml" "${PROJECT_SOURCE_DIR}/vehicles"
   "${PROJECT_SOURCE_DIR}/roads" "${PROJECT_SOURCE_DIR}/scenarios" "${PROJECT_SOURCE_DIR}/inputs")
 set(_csv_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csv")
+set(_xodr_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/xodr" "${PROJECT_SOURCE_DIR}/roads/opendrive")
 foreach(kind state record manifest summary)
   set(_${kind}_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}")
   set(_${kind}_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
 endforeach()
 set(_yaml_dict "${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict")
 set(_csv_dict "${CMAKE_CURRENT_SOURCE_DIR}/csv.dict")
+set(_xodr_dict "${CMAKE_CURRENT_SOURCE_DIR}/xodr.dict")
 foreach(kind ${_kinds})
   add_test(NAME fuzz.${kind}
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run-fuzz.sh" "$<TARGET_FILE:fuzz_${kind}>"

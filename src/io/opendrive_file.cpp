@@ -13,6 +13,7 @@
 #include <map>
 #include <pugixml.hpp>
 #include <set>
+#include <stdexcept>
 
 #include "core/road_grid.hpp"
 #include "io/input_file.hpp"
@@ -512,8 +513,9 @@ std::string describe(const OpenDriveRequest& req, const std::vector<std::string>
   std::string roads;
   for (const std::string& id : chain) roads += (roads.empty() ? "" : " -> ") + id;
   std::string d =
-      fmt::format("opendrive {}, road{} {}, lane {}, {:.6g} m, mu {:g}, f {:g}", req.shown,
-                  chain.size() == 1 ? "" : "s", roads, req.lane, length_m, req.mu, req.f);
+      fmt::format("opendrive {}, road{} {}, lane {}, {:.6g} m, mu {:g}, f {:g}",
+                  req.named.empty() ? req.shown : req.named, chain.size() == 1 ? "" : "s", roads,
+                  req.lane, length_m, req.mu, req.f);
   if (!geo.empty()) d += ", geoReference " + geo;
   return d;
 }
@@ -556,7 +558,13 @@ std::optional<OpenDriveImport> read_opendrive_text(const std::string& text,
     parts.push_back({&s.e->road, s.reversed, s.reversed ? -req.lane : req.lane});
     out.chain.push_back(s.e->road.id);
   }
-  road::SampledChain sampled = road::sample_chain(parts, core::RoadGrid::kStep_m, req.mu, req.f);
+  road::SampledChain sampled;
+  try {
+    sampled = road::sample_chain(parts, core::RoadGrid::kStep_m, req.mu, req.f);
+  } catch (const std::domain_error& e) {
+    diag.add({req.shown, "", 0, e.what(), "a lane within the radius of every curve it follows"});
+    return std::nullopt;
+  }
   if (!check_finite(sampled, req.shown, diag)) return std::nullopt;
   double w = 0.0;
   for (double v : sampled.widths.lane_width_m) w += v;

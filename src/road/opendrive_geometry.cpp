@@ -280,7 +280,7 @@ double lerp_at(const std::vector<double>& s, const std::vector<double>& v, doubl
 
 // The lane centre at road s, in the road's direction: |P'| (= d s_lane / d s), its curvature.
 struct LaneLocal {
-  double stretch, curvature_per_m;
+  double stretch, curvature_per_m, g;  // g = 1 − k t
 };
 
 LaneLocal lane_local(const OpenDriveRoad& r, int lane, double s) {
@@ -298,7 +298,7 @@ LaneLocal lane_local(const OpenDriveRoad& r, int lane, double s) {
     dphi = (g * t2 - t1 * g1) / norm2;
   }
   const double stretch = std::sqrt(norm2);
-  return {stretch, (k + dphi) / stretch};
+  return {stretch, (k + dphi) / stretch, g};
 }
 
 }  // namespace
@@ -329,6 +329,10 @@ SampledChain sample_chain(const std::vector<ChainPart>& chain, double step_m, do
     for (int i = part == 0 ? 0 : 1; i <= n; ++i) {
       const double s = road_s(i);
       const LaneLocal l = lane_local(r, lane, s);
+      if (!(l.g > 0.0))  // the lane lies beyond the centre of curvature: no lane centre there
+        throw std::domain_error("road " + r.id + ", lane " + std::to_string(lane) + " at s = " +
+                                std::to_string(s) + " m lies beyond the centre of curvature (1 - k t = " +
+                                std::to_string(l.g) + ")");
       if (i > 0) {  // Simpson's rule for the lane's arc length over the step
         const double mid = lane_local(r, lane, 0.5 * (road_s(i - 1) + s)).stretch;
         s_lane += h * (prev_stretch + 4.0 * mid + l.stretch) / 6.0;

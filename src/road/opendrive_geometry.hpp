@@ -156,7 +156,9 @@ struct SampledChain {
 /// divides its length), the route's s being the arc length along the lane centre: curvature
 /// (k + φ')/|P'|, φ = atan2(t', 1 − k t), which is k/(1 − k t) for a constant offset t; grade
 /// dz/ds of the elevation over |P'|; bank the superelevation (sign turned on a reversed road, whose
-/// left is the road's right); μ and f given. Throws std::invalid_argument for an empty chain.
+/// left is the road's right); μ and f given. Throws std::invalid_argument for an empty chain,
+/// std::domain_error where the lane lies beyond the reference line's centre of curvature
+/// (1 − k t <= 0).
 SampledChain sample_chain(const std::vector<ChainPart>& chain, double step_m, double mu, double f);
 
 /// A route sampled from OpenDRIVE roads: the table route's functions, with the lane widths and
