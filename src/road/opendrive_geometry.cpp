@@ -330,9 +330,9 @@ SampledChain sample_chain(const std::vector<ChainPart>& chain, double step_m, do
       const double s = road_s(i);
       const LaneLocal l = lane_local(r, lane, s);
       if (!(l.g > 0.0))  // the lane lies beyond the centre of curvature: no lane centre there
-        throw std::domain_error("road " + r.id + ", lane " + std::to_string(lane) + " at s = " +
-                                std::to_string(s) + " m lies beyond the centre of curvature (1 - k t = " +
-                                std::to_string(l.g) + ")");
+        throw std::domain_error(
+            "road " + r.id + ", lane " + std::to_string(lane) + " at s = " + std::to_string(s) +
+            " m lies beyond the centre of curvature (1 - k t = " + std::to_string(l.g) + ")");
       if (i > 0) {  // Simpson's rule for the lane's arc length over the step
         const double mid = lane_local(r, lane, 0.5 * (road_s(i - 1) + s)).stretch;
         s_lane += h * (prev_stretch + 4.0 * mid + l.stretch) / 6.0;
