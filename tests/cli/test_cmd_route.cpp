@@ -135,3 +135,52 @@ TEST(CmdRoute, LengthBeyondTenThousandKilometresIsRefusedAtOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+// `iwdsim route --scenario`: an OpenDRIVE route (roads/opendrive/curve_r100.xodr on its reference
+// line: 500 m line, left arc of radius 100 m through 90°, 100 m line) written as route CSV; the
+// file's geometry is the truth: curvature 0.01 1/m on the arc, the end at (600, 200).
+TEST(CmdRoute, ScenarioWithAnOpenDriveRouteWritesItsRoute) {
+  const std::string scen = dir() + "/xodr-scenario.yaml";
+  std::ofstream(scen) << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/truck-4x4.yaml\n"
+                      << "route: { opendrive: { file: " << IWDSIM_SOURCE_DIR
+                      << "/roads/opendrive/curve_r100.xodr, road: 0, lane: 0 } }\n"
+                         "driver: { type: open_loop, h: [[0, 0.5]] }\n";
+  const std::string csv = test_csv();
+  const CliRun r = run("route --scenario " + scen + " -o " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("757.08 m"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string line, last;
+  std::getline(in, line);
+  EXPECT_EQ(line, "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad");
+  double k_arc = 0.0;
+  while (std::getline(in, line)) {
+    if (line.rfind("550,", 0) == 0) k_arc = std::stod(line.substr(line.find(',') + 1));
+    last = line;
+  }
+  EXPECT_NEAR(k_arc, 0.01, 1e-12);
+  std::vector<double> v;
+  std::stringstream ss(last);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 9u);
+  std::printf("curve_r100 end: s %.6f m, x %.6f m, y %.6f m (600, 200)\n", v[0], v[5], v[6]);
+  EXPECT_NEAR(v[0], 757.0796326794897, 1e-9);
+  // 0.12 m off (measured): the route is sampled every 0.5 m and linear between samples, so each
+  // of the file's two steps of curvature (line to arc, arc to line) is a ramp over one interval,
+  // which turns the heading by up to 0.0025 rad too little or too much (docs/routes.md §7).
+  EXPECT_NEAR(v[5], 600.0, 0.2);
+  EXPECT_NEAR(v[6], 200.0, 0.2);
+  // An endless route needs --length-m.
+  std::ofstream(scen) << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/truck-4x4.yaml\n"
+                      << "route: { road: gravel }\ndriver: { type: open_loop, h: [[0, 0.5]] }\n"
+                         "stop: { time_s: 1 }\n";
+  const CliRun e = run("route --scenario " + scen + " -o " + csv + ".2");
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("--length-m: found none, and the scenario's route is endless"),
+            std::string::npos)
+      << e.err;
+}
+
+}  // namespace
