@@ -57,6 +57,8 @@ find_package(fmt REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the result manifest (EVP)
 find_package(Boost REQUIRED)  # header-only: Student's t quantiles (Boost.Math) of campaigns
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)  # GPS tracks: projection, geodesics
 if(IWDSIM_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, from C++
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -6,7 +6,7 @@ iwdsim_library(iwdsim_driver driver iwdsim_core iwdsim_road)
 iwdsim_library(iwdsim_analysis analysis iwdsim_core)
 iwdsim_library(iwdsim_sim sim iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis fmt::fmt)
 iwdsim_library(iwdsim_io io iwdsim_sim iwdsim_core iwdsim_road iwdsim_driver iwdsim_analysis yaml-cpp
-  nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml OpenSSL::Crypto PkgConfig::PROJ)
 iwdsim_library(iwdsim_report report iwdsim_io iwdsim_analysis nlohmann_json::nlohmann_json fmt::fmt)
 include(${PROJECT_SOURCE_DIR}/cmake/report_js.cmake)  # echarts + report JS/CSS compiled in
 if(IWDSIM_WINDOW)

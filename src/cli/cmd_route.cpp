@@ -16,6 +16,7 @@
 #include "io/result_dir.hpp"
 #include "io/road_file.hpp"
 #include "io/route_export.hpp"
+#include "io/scenario.hpp"
 #include "road/route_geometry.hpp"
 #include "road/statistical_route.hpp"
 
@@ -24,8 +25,9 @@ namespace iwdsim::cli {
 namespace {
 
 struct RouteOptions {
-  std::string road, road_file, out, xodr;
+  std::string road, road_file, out, xodr, scenario;
   double length_m = 0.0, spacing_m = 1.0;
+  bool length_given = false;
   std::optional<std::string> seed;  // default 1; checked by parse_seed
 };
 
@@ -43,7 +45,39 @@ struct Sample {
   }
 };
 
+// `iwdsim route --scenario FILE`: the route of a scenario (any kind: constant, file, road, gps),
+// written as route CSV over its length (or --length-m, at most that).
+int run_scenario_route(RouteOptions o) {
+  const io::Scenario sc = io::load_scenario(o.scenario, {});
+  const core::Route& route = *sc.route;
+  io::Diagnostics diag;
+  const double len = route.length_m();
+  if (!o.length_given && !std::isfinite(len))
+    diag.add({"command line", "--length-m", 0, "no value (the scenario's route is endless)",
+              "a length for an endless route"});
+  if (!o.length_given) o.length_m = len;
+  if (!(o.length_m > 0.0 && o.length_m <= std::min(len, io::kMaxRouteLength_m)))
+    diag.add({"command line", "--length-m", 0, fmt::format("{:g}", o.length_m),
+              fmt::format("a number in (0, {:g}]: at most the route's length and 1e7 m",
+                          std::min(len, io::kMaxRouteLength_m))});
+  if (!(o.spacing_m > 0.0 && o.spacing_m <= o.length_m) ||
+      !(o.length_m / o.spacing_m + 2.0 <= io::kMaxRouteRows))
+    diag.add({"command line", "--spacing-m", 0, fmt::format("{:g}", o.spacing_m),
+              fmt::format("a number in (0, {:g}] giving at most {:g} rows", o.length_m,
+                          io::kMaxRouteRows)});
+  diag.throw_if_any();
+  io::check_output_file(o.out, "-o");
+  road::RouteGeometry geometry(route);
+  io::remove_stale_temps(o.out);
+  io::write_route_csv(o.out, route, geometry, o.length_m, o.spacing_m);
+  const road::PlanPoint end = geometry.at(o.length_m);
+  fmt::print("route: {}, {:g} m -> {}\nend point x {:.1f} m, y {:.1f} m, z {:.1f} m\n",
+             sc.route_description, o.length_m, o.out, end.x_m, end.y_m, end.z_m);
+  return kExitOk;
+}
+
 int run_route(const RouteOptions& o) {
+  if (!o.scenario.empty()) return run_scenario_route(o);
   io::Diagnostics diag;
   if (o.road.empty() == o.road_file.empty())
     diag.add({"command line", "--road", 0,
@@ -53,7 +87,10 @@ int run_route(const RouteOptions& o) {
   // spacing, and every row is written (io::kMaxRouteLength_m, io::kMaxRouteRows).
   // The allowed range in full, "finite" for a non-finite value: "a number > 0" would not say
   // why inf is refused.
-  if (!(o.length_m > 0.0 && o.length_m <= io::kMaxRouteLength_m))
+  if (!o.length_given)
+    diag.add({"command line", "--length-m", 0, "no value",
+              "a route length [m] (or --scenario FILE for a scenario's route)"});
+  else if (!(o.length_m > 0.0 && o.length_m <= io::kMaxRouteLength_m))
     diag.add({"command line", "--length-m", 0, fmt::format("{:g}", o.length_m),
               fmt::format("a {}number in (0, {:g}] (10 000 km)",
                           std::isfinite(o.length_m) ? "" : "finite ", io::kMaxRouteLength_m)});
@@ -145,12 +182,19 @@ void register_route(CLI::App& app, int& status) {
   auto* road = cmd->add_option("--road", opts->road, "Road preset name (see roads/)");
   auto* file = cmd->add_option("--road-file", opts->road_file, "Road description YAML file");
   road->excludes(file);
-  cmd->add_option("--length-m", opts->length_m, "Route length [m]")->required();
+  auto* scenario = cmd->add_option("--scenario", opts->scenario,
+                                   "Scenario whose route to write (e.g. route: { gps: ... })");
+  scenario->excludes(road)->excludes(file);
+  auto* length = cmd->add_option("--length-m", opts->length_m,
+                                 "Route length [m] (with --scenario: the route's by default)");
   cmd->add_option("--seed", opts->seed, "Random seed (the route is reproducible from it)");
   cmd->add_option("-o,--output", opts->out, "Route CSV file to write")->required();
   cmd->add_option("--xodr", opts->xodr, "OpenDRIVE file of the geometry to write as well");
   cmd->add_option("--spacing-m", opts->spacing_m, "Row spacing of the CSV [m] (default: 1)");
-  cmd->callback([opts, &status] { status = guarded([&] { return run_route(*opts); }); });
+  cmd->callback([opts, length, &status] {
+    opts->length_given = length->count() > 0;
+    status = guarded([&] { return run_route(*opts); });
+  });
 }
 
 }  // namespace iwdsim::cli

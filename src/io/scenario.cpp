@@ -12,6 +12,7 @@
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
+#include "io/gps_track.hpp"
 #include "io/motor_file.hpp"
 #include "io/road_file.hpp"
 #include "io/route_csv.hpp"
@@ -347,11 +348,24 @@ void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
 
 std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base, Scenario& s,
                                               std::optional<std::uint64_t> seed) {
-  const int kinds = r.has("constant") + r.has("file") + r.has("road");
+  const int kinds = r.has("constant") + r.has("file") + r.has("road") + r.has("gps");
   if (kinds != 1) {
     r.problem("", kinds == 0 ? "no route kind" : "more than one route kind",
-              "exactly one of constant, file, road");
+              "exactly one of constant, file, road, gps");
     return nullptr;
+  }
+  if (r.has("gps")) {  // a measured track (docs/routes.md §7)
+    MapReader g = r.map("gps");
+    const GpsRoute gps = read_gps_route(g, base);
+    if (!gps.route) return nullptr;
+    s.route_description = fmt::format(
+        "GPS track {}, {} points, {:.1f} m (as measured {:.1f} m), smoothing {} / {} samples, mu "
+        "{:g}, f {:g}",
+        g.string("file"), gps.points, gps.track.length_m, gps.track.raw_length_m,
+        gps.track.window_samples, gps.track.elevation_window_samples, gps.mu, gps.f);
+    s.road_surface = gps.surface;
+    if (gps.lane_width_m > 0.0) s.lane_width_m = gps.lane_width_m;
+    return gps.route;
   }
   if (r.has("constant")) {
     MapReader c = r.map("constant");
