@@ -43,9 +43,9 @@ const fs::path kTable = kSource / "tests" / "cli" / "bad_input" / "cases.yaml";
 const std::set<std::string> kClasses = {"limits",     "backward", "replay",  "located",
                                         "duplicates", "seed",     "set",     "range",
                                         "output",     "nonsense", "messages"};
-const std::set<std::string> kKinds = {"vehicle",    "road",        "scenario",       "route_csv",
-                                      "replay_csv", "trace_csv",   "loss_map",       "input_map",
-                                      "cli",        "sizing_plan", "motor_datasheet"};
+const std::set<std::string> kKinds = {"vehicle",    "road",        "scenario",        "route_csv",
+                                      "replay_csv", "trace_csv",   "loss_map",        "input_map",
+                                      "cli",        "sizing_plan", "motor_datasheet", "gps_track"};
 
 // One file (or folder, fifo, link) a case writes into its scratch folder, in table order.
 struct FileSpec {

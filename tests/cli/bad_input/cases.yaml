@@ -2587,3 +2587,91 @@ cases:
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 1e-300 }\n" }]
   expect: ["corpus/truck.yaml:6: solver.rtol: found 1e-300; allowed a number in [1e-10, 0.001]"]
+
+# ---------------------------------------------------------------------------------------------
+# GPS tracks (route: { gps: ... }, docs/routes.md §7): corpus/gps.yaml drives the truck on
+# corpus/track.gpx; each case breaks the track (or the scenario's gps mapping) in one way
+
+- name: gps_missing_elevation
+  class: located
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, replace: [["<trkpt lat=\"45.0000900\" lon=\"7.0000000\"><ele>300.1</ele></trkpt>", "<trkpt lat=\"45.0000900\" lon=\"7.0000000\"></trkpt>"]] }]
+  expect: ["track.gpx:6: ele: found no <ele> (elevation); allowed every point with its elevation [m]"]
+
+- name: gps_nan_elevation
+  class: located
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, replace: [["<ele>300.1</ele>", "<ele>NaN</ele>"]] }]
+  expect: ["track.gpx:6: ele: found nan; allowed a finite elevation [m]"]
+
+- name: gps_single_point
+  class: located
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, text: "<?xml version=\"1.0\"?>\n<gpx version=\"1.0\">\n<trk><trkseg>\n<trkpt lat=\"45\" lon=\"7\"><ele>300</ele></trkpt>\n</trkseg></trk>\n</gpx>\n" }]
+  expect: ["track.gpx:2: found a single point; allowed a track of at least 2 points"]
+
+- name: gps_zero_length
+  class: located
+  kind: gps_track
+  note: two fixes of a vehicle that never moved; duplicates are valid, a track of no length is not
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, text: "<?xml version=\"1.0\"?>\n<gpx version=\"1.0\">\n<trk><trkseg>\n<trkpt lat=\"45\" lon=\"7\"><ele>300</ele></trkpt>\n<trkpt lat=\"45\" lon=\"7\"><ele>301</ele></trkpt>\n</trkseg></trk>\n</gpx>\n" }]
+  expect: ["track.gpx:4: found a track 0 m long in plan; allowed a track 1 m (two steps of the road grid) to 2000 km long"]
+
+- name: gps_malformed_xml
+  class: located
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, replace: [["</trkseg></trk>", "</trkseg>"]] }]
+  expect: ["track.gpx:37: found malformed XML (Start-end tags mismatch); allowed a GPX 1.0 or 1.1 file"]
+
+- name: gps_latitude_out_of_range
+  class: range
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, replace: [["lat=\"45.0000900\"", "lat=\"95.0000900\""]] }]
+  expect: ["track.gpx:6: lat: found 95.00009; allowed a latitude in [-90, 90] degrees"]
+
+- name: gps_longitude_out_of_range
+  class: range
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/track.gpx, replace: [["lon=\"7.0000000\"><ele>300.1", "lon=\"187.0000000\"><ele>300.1"]] }]
+  expect: ["track.gpx:6: lon: found 187; allowed a longitude in [-180, 180] degrees"]
+
+- name: gps_too_many_points
+  class: limits
+  kind: gps_track
+  note: io::kMaxTrackPoints = 1 000 000; the point past it is named by its line (header + 1e6 rows)
+  run: corpus/gps.yaml
+  files:
+    - { path: corpus/gps.yaml, replace: [["file: track.gpx", "file: track.csv"]] }
+    - { path: corpus/track.csv, text: "lat,lon,ele\n" }
+    - { path: corpus/track.csv, repeat: "45,7,300\n", times: 1000001 }
+  expect: ["track.csv:1000002: found more than 1000000 points; allowed a track of 2 to 1000000 points (io::kMaxTrackPoints)"]
+
+- name: gps_csv_without_elevation
+  class: located
+  kind: gps_track
+  run: corpus/gps.yaml
+  files:
+    - { path: corpus/gps.yaml, replace: [["file: track.gpx", "file: track.csv"]] }
+    - { path: corpus/track.csv, text: "lat,lon,time\n45,7,08:00\n45.001,7,08:01\n" }
+  expect: ["track.csv:1: found no latitude, longitude or elevation column"]
+
+- name: gps_smoothing_window_zero
+  class: range
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/gps.yaml, replace: [["surface: secondary-paved", "surface: secondary-paved, smoothing: { window_m: 0 }"]] }]
+  expect: ["gps.yaml:3: route.gps.smoothing.window_m: found 0; allowed a number in [1, 2000]"]
+
+- name: gps_unknown_surface
+  class: range
+  kind: gps_track
+  run: corpus/gps.yaml
+  files: [{ path: corpus/gps.yaml, replace: [["surface: secondary-paved", "surface: moon-dust"]] }]
+  expect: ["gps.yaml:3: route.gps.surface: found unknown preset 'moon-dust'"]
