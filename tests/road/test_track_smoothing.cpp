@@ -94,7 +94,8 @@ TEST(TrackSmoothing, NoisyCircleRadius) {
   EXPECT_LT(worst, 0.02);
 }
 
-// The noise-free circle: curvature 1/R everywhere, the ends too (the end windows' fit).
+// The noise-free circle, a point every 5 m, defaults: curvature 1/R inside (the bias of a
+// degree-3 fit, −0.07 (W/2R)², and the 5 m chords), and near it at the ends (one-sided fits).
 TEST(TrackSmoothing, CleanCircleCurvature) {
   const double radius = 100.0;
   std::vector<TrackPoint> pts;
@@ -102,14 +103,20 @@ TEST(TrackSmoothing, CleanCircleCurvature) {
     const double a = -2 * kPi * i / 126;  // clockwise: turning right, k < 0
     pts.push_back({radius * std::cos(a), radius * std::sin(a), 0.0});
   }
-  const SmoothedTrack t = smooth_track(pts, SmoothingParams{});
-  double worst = 0.0;
-  for (const core::RoadPoint& q : t.road)
-    worst = std::max(worst, std::abs(q.curvature_per_m * radius + 1.0));
-  // The chords of 5 m cut the arcs: the polyline's own radius differs by (1 − cos(δ/2)), ~3e-4.
-  std::printf("max relative curvature error %.3g; length %.3f m (circle %.3f m)\n", worst,
-              t.length_m, 2 * kPi * radius);
-  EXPECT_LT(worst, 0.02);
+  const SmoothingParams p;
+  const SmoothedTrack t = smooth_track(pts, p);
+  double inside = 0.0, ends = 0.0;
+  for (std::size_t i = 0; i < t.s_m.size(); ++i) {
+    const double e = std::abs(t.road[i].curvature_per_m * radius + 1.0);
+    const bool in = t.s_m[i] > 0.5 * p.window_m && t.s_m[i] < t.length_m - 0.5 * p.window_m;
+    (in ? inside : ends) = std::max(in ? inside : ends, e);
+  }
+  std::printf(
+      "max relative curvature error %.3g inside, %.3g at the ends; length %.3f m "
+      "(circle %.3f m)\n",
+      inside, ends, t.length_m, 2 * kPi * radius);
+  EXPECT_LT(inside, 0.01);
+  EXPECT_LT(ends, 0.05);
   EXPECT_NEAR(t.length_m, 2 * kPi * radius, 0.01 * 2 * kPi * radius);
 }
 
