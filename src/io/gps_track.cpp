@@ -59,7 +59,7 @@ class LineIndex {
 int check_point(const GpsPoint& p, const std::string& file, Diagnostics& diag) {
   int problems = 0;
   auto bad = [&](const char* key, double v, const char* allowed) {
-    diag.add({file, key, p.line, fmt::format("{:g}", v), allowed});
+    diag.add({file, key, p.line, fmt::format("{}", v), allowed});  // as written (shortest)
     ++problems;
   };
   if (!(p.lat_deg >= -90.0 && p.lat_deg <= 90.0))
