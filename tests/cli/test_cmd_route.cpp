@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/csv.hpp"
 #include "io/route_export.hpp"
 
 namespace {
@@ -132,6 +133,43 @@ TEST(CmdRoute, LengthBeyondTenThousandKilometresIsRefusedAtOnce) {
   r = run("route --road soil-compacted --length-m 200000 --spacing-m 1e4 -o " + test_csv());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("21 rows"), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+// `route --scenario` writes a scenario's route as `route --road` writes a generated one: a GPS
+// route (docs/routes.md §7) at 0.5 m, the end row at the route's length; a constant road over
+// its length; an endless generated road only with --length-m.
+TEST(CmdRoute, ScenarioRoutesAreWrittenOverTheirLength) {
+  const std::string scen = std::string(IWDSIM_SOURCE_DIR) + "/scenarios/gps-paper-8x8-ride.yaml";
+  CliRun r = run("route --scenario " + scen + " --spacing-m 0.5 -o " + test_csv());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("GPS track"), std::string::npos) << r.out;
+  const iwdsim::io::CsvTable t = [] {
+    iwdsim::io::Diagnostics diag;
+    return iwdsim::io::read_csv(test_csv(), diag);
+  }();
+  const int s = t.column("s_m");
+  ASSERT_GE(s, 0);
+  ASSERT_GT(t.rows.size(), 14000u);
+  EXPECT_EQ(t.rows[1][static_cast<std::size_t>(s)], 0.5);
+  EXPECT_NEAR(t.rows.back()[static_cast<std::size_t>(s)], 7473.7, 0.1);  // docs/routes.md §7.5
+  std::ofstream(dir() + "/endless.yaml")
+      << "vehicle: " << IWDSIM_SOURCE_DIR << "/vehicles/truck-4x4.yaml\n"
+      << "route: { road: gravel }\ndriver: { type: open_loop, h: [[0, 0.5]] }\n"
+      << "stop: { time_s: 1 }\n";
+  r = run("route --scenario " + dir() + "/endless.yaml -o " + test_csv());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--length-m: found no value (the scenario's route is endless)"),
+            std::string::npos)
+      << r.err;
+  r = run("route --scenario " + dir() + "/endless.yaml --length-m 100 -o " + test_csv());
+  EXPECT_EQ(r.status, 0) << r.err;
+  r = run("route --road gravel -o " + test_csv());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--length-m: found no value"), std::string::npos) << r.err;
 }
 
 }  // namespace
