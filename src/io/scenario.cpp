@@ -12,6 +12,7 @@
 #include "driver/auto_driver.hpp"
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
+#include "io/gps_track.hpp"
 #include "io/motor_file.hpp"
 #include "io/opendrive_file.hpp"
 #include "io/road_file.hpp"
@@ -348,10 +349,11 @@ void read_replay(MapReader& d, const fs::path& base, DriverSpec& spec) {
 
 std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base, Scenario& s,
                                               std::optional<std::uint64_t> seed) {
-  const int kinds = r.has("constant") + r.has("file") + r.has("road") + r.has("opendrive");
+  const int kinds =
+      r.has("constant") + r.has("file") + r.has("road") + r.has("opendrive") + r.has("gps");
   if (kinds != 1) {
     r.problem("", kinds == 0 ? "no route kind" : "more than one route kind",
-              "exactly one of constant, file, road, opendrive");
+              "exactly one of constant, file, road, opendrive, gps");
     return nullptr;
   }
   if (r.has("opendrive")) {  // docs/routes.md, "Importing OpenDRIVE"
@@ -365,6 +367,19 @@ std::shared_ptr<const core::Route> read_route(MapReader& r, const fs::path& base
     s.route_description = od->description;
     if (od->mean_lane_width_m > 0.0) s.lane_width_m = od->mean_lane_width_m;
     return od->route;
+  }
+  if (r.has("gps")) {  // a measured track (docs/routes.md, "Importing GPS tracks")
+    MapReader g = r.map("gps");
+    const GpsRoute gps = read_gps_route(g, base);
+    if (!gps.route) return nullptr;
+    s.route_description = fmt::format(
+        "GPS track {}, {} points, {:.1f} m (as measured {:.1f} m), smoothing {} / {} samples, mu "
+        "{:g}, f {:g}",
+        g.string("file"), gps.points, gps.track.length_m, gps.track.raw_length_m,
+        gps.track.window_samples, gps.track.elevation_window_samples, gps.mu, gps.f);
+    s.road_surface = gps.surface;
+    if (gps.lane_width_m > 0.0) s.lane_width_m = gps.lane_width_m;
+    return gps.route;
   }
   if (r.has("constant")) {
     MapReader c = r.map("constant");
