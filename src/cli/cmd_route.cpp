@@ -116,15 +116,20 @@ int run_route(const RouteOptions& o) {
     fmt::print("{:<18} {:>12.5g} {:>12.5g} {:>12.5g} {:>12.5g}   {:>12.5g} {:>12.5g}\n", name,
                s.mean(), tm, s.std(), ts, s.min, s.max);
   };
-  line("curvature_per_m", k, 0.0, t.k_std_per_m);
-  line("grade", g, 0.0, t.grade_std);
+  line("curvature_per_m", k, t.k_mean_per_m, t.k_std_per_m);
+  line("grade", g, t.grade_mean, t.grade_std);
   line("mu", mu, t.mu_mean, t.mu_std);
   line("f", f, t.f_mean, t.f_std);
+  // An empirical grade is bounded by its table's ends.
+  const std::vector<double>& gq = def.grade.quantiles;
+  const double grade_limit = def.grade.marginal == road::LineMarginal::empirical
+                                 ? std::max(std::abs(gq.front()), std::abs(gq.back()))
+                                 : def.grade.max_abs_grade;
   fmt::print(
       "limits: |k| <= {:.5g} 1/m (R_min {:g} m), |grade| <= {:g}, mu in [{:g}, {:g}], f in "
       "[{:g}, {:g}]\n",
-      1.0 / def.curvature.min_radius_m, def.curvature.min_radius_m, def.grade.max_abs_grade,
-      def.mu.min, def.mu.max, def.f.min, def.f.max);
+      1.0 / def.curvature.min_radius_m, def.curvature.min_radius_m, grade_limit, def.mu.min,
+      def.mu.max, def.f.min, def.f.max);
   fmt::print("corr(mu, f) {:.3f} (target {:.3f}); end point x {:.1f} m, y {:.1f} m, z {:.1f} m\n",
              r_muf, def.mu_f_correlation, end.x_m, end.y_m, end.z_m);
   fmt::print(

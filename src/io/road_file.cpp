@@ -45,6 +45,21 @@ road::BoundedDef read_bounded(MapReader& parent, const std::string& key,
   return b;
 }
 
+// `marginal:` of curvature or grade (gaussian by default).
+road::LineMarginal read_line_marginal(MapReader& m) {
+  return m.string("marginal", "gaussian", {"gaussian", "empirical"}) == "empirical"
+             ? road::LineMarginal::empirical
+             : road::LineMarginal::gaussian;
+}
+
+// A quantile table (marginal: empirical): each value in the table's range; a table that failed
+// to read is {NaN}, which the checks across fields pass (docs/routes.md §5).
+std::vector<double> read_quantiles(MapReader& m, const std::string& key, Range range) {
+  std::vector<double> q = m.numbers(key, range, 2, road::kMaxQuantiles);
+  if (q.empty()) q.push_back(std::nan(""));
+  return q;
+}
+
 }  // namespace
 
 road::RoadDef read_road(MapReader& m) {
@@ -57,7 +72,10 @@ road::RoadDef read_road(MapReader& m) {
 
   MapReader k = m.map("curvature", true);
   if (m.has("curvature")) {
+    r.curvature.marginal = read_line_marginal(k);
     read_fields(k, road::curvature_params(), r.curvature);
+    if (r.curvature.marginal == road::LineMarginal::empirical)
+      r.curvature.quantiles_per_m = read_quantiles(k, "quantiles_per_m", Range::closed(-1.0, 1.0));
     r.curvature.correlation = read_correlation(k, "correlation");
     k.accept("source");
     k.finish();
@@ -66,8 +84,11 @@ road::RoadDef read_road(MapReader& m) {
   r.grade = {};
   if (m.has("grade")) {
     MapReader g = m.map("grade");
+    r.grade.marginal = read_line_marginal(g);
     read_fields(g, road::grade_params(), r.grade);
-    if (r.grade.sigma_grade > 0.0 || g.has("correlation"))
+    if (r.grade.marginal == road::LineMarginal::empirical)
+      r.grade.quantiles = read_quantiles(g, "quantiles", Range::open(-1.0, 1.0));
+    if (r.grade.live() || g.has("correlation"))
       r.grade.correlation = read_correlation(g, "correlation");
     g.accept("source");
     g.finish();

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 namespace iwdsim::road {
 
@@ -163,32 +164,40 @@ double MarginalTransform::variance() const {
   return w * w * a * b / ((a + b) * (a + b) * (a + b + 1.0));
 }
 
-double gaussian_correlation_for(const MarginalTransform& t1, const MarginalTransform& t2,
-                                double target) {
-  if (target == 0.0) return 0.0;
-  // Normalised Hermite coefficients d_n = E[T(Z) He_n(Z)] / sqrt(n!); then
-  // cov(T1(G1), T2(G2)) = Σ_{n>=1} d1_n d2_n ρ^n (Mehler's formula).
-  constexpr int kTerms = 40;
+template <class T>
+std::vector<double> hermite_coefficients(const T& transform, int terms) {
   constexpr int kCells = 4000;
   constexpr double kG = 9.0;
-  std::vector<double> d1(kTerms + 1, 0.0), d2(kTerms + 1, 0.0);
+  const auto nt = static_cast<std::size_t>(terms);
+  std::vector<double> d(nt + 1, 0.0), he(nt + 1);
   const double h = 2.0 * kG / kCells;
-  std::vector<double> he(kTerms + 1);
   for (int i = 0; i <= kCells; ++i) {
     const double g = -kG + i * h;
     const double simpson = (i == 0 || i == kCells) ? 1.0 : (i % 2 ? 4.0 : 2.0);
     const double w = simpson * h / 3.0 * std::exp(-0.5 * g * g) / std::sqrt(2.0 * kPi);
     he[0] = 1.0;
     he[1] = g;
-    for (int n = 1; n < kTerms; ++n)
+    for (std::size_t n = 1; n < nt; ++n)
       he[n + 1] = (g * he[n] - std::sqrt(static_cast<double>(n)) * he[n - 1]) /
                   std::sqrt(static_cast<double>(n + 1));
-    const double v1 = t1(g), v2 = t2(g);
-    for (int n = 1; n <= kTerms; ++n) {
-      d1[n] += w * v1 * he[n];
-      d2[n] += w * v2 * he[n];
-    }
+    const double v = transform(g);
+    d[0] += w * v;
+    for (std::size_t n = 1; n <= nt; ++n) d[n] += w * v * he[n];
   }
+  return d;
+}
+
+template std::vector<double> hermite_coefficients(const MarginalTransform&, int);
+template std::vector<double> hermite_coefficients(const QuantileTransform&, int);
+
+double gaussian_correlation_for(const MarginalTransform& t1, const MarginalTransform& t2,
+                                double target) {
+  if (target == 0.0) return 0.0;
+  // Normalised Hermite coefficients d_n = E[T(Z) He_n(Z)] / sqrt(n!); then
+  // cov(T1(G1), T2(G2)) = Σ_{n>=1} d1_n d2_n ρ^n (Mehler's formula).
+  constexpr int kTerms = 40;
+  const std::vector<double> d1 = hermite_coefficients(t1, kTerms);
+  const std::vector<double> d2 = hermite_coefficients(t2, kTerms);
   double var1 = 0.0, var2 = 0.0;
   for (int n = 1; n <= kTerms; ++n) {
     var1 += d1[n] * d1[n];
@@ -208,6 +217,35 @@ double gaussian_correlation_for(const MarginalTransform& t1, const MarginalTrans
     (corr(mid) < target ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+QuantileTransform::QuantileTransform(std::vector<double> quantiles) : q_(std::move(quantiles)) {
+  if (q_.size() < 2) throw std::invalid_argument("QuantileTransform: at least 2 quantiles");
+}
+
+double QuantileTransform::operator()(double g) const {
+  const double x = normal_cdf(g) * static_cast<double>(q_.size() - 1);
+  if (!(x > 0.0)) return q_.front();
+  if (x >= static_cast<double>(q_.size() - 1)) return q_.back();
+  const auto i = static_cast<std::size_t>(x);
+  const double w = x - static_cast<double>(i);
+  return q_[i] + w * (q_[i + 1] - q_[i]);
+}
+
+double QuantileTransform::mean() const {
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < q_.size(); ++i) sum += 0.5 * (q_[i] + q_[i + 1]);
+  return sum / static_cast<double>(q_.size() - 1);
+}
+
+double QuantileTransform::variance() const {
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i + 1 < q_.size(); ++i) {
+    const double a = q_[i], b = q_[i + 1];
+    sum2 += (a * a + a * b + b * b) / 3.0;
+  }
+  const double m = mean();
+  return std::max(0.0, sum2 / static_cast<double>(q_.size() - 1) - m * m);
 }
 
 }  // namespace iwdsim::road

@@ -81,6 +81,33 @@ class MarginalTransform {
   std::vector<double> table_;  // beta only: x at g = −8 + i/128
 };
 
+/// Memoryless transform of a unit Gaussian value through an empirical quantile function:
+/// Y = Q(Φ(g)), Q piecewise linear through the table q_i at probabilities p_i = i/(M−1)
+/// (docs/routes.md §2). A run of equal values (straights: k = 0) is a flat part of Q, so Y takes
+/// that value with the probability the run spans: the spike a Gaussian cannot give.
+class QuantileTransform {
+ public:
+  QuantileTransform() = default;
+  /// `quantiles`: M >= 2 non-decreasing values (road::check_across checks them).
+  explicit QuantileTransform(std::vector<double> quantiles);
+  double operator()(double g) const;
+  /// Mean and variance of Y in closed form: Q is linear on each cell [p_i, p_i+1] of width
+  /// h = 1/(M−1), so ∫Q dp = h(a + b)/2 and ∫Q² dp = h(a² + ab + b²)/3 there.
+  double mean() const;
+  double variance() const;
+  const std::vector<double>& quantiles() const { return q_; }
+
+ private:
+  std::vector<double> q_;
+};
+
+/// Normalised Hermite coefficients d_n = E[T(Z) He_n(Z)] / sqrt(n!), n = 0…terms, of a
+/// memoryless transform T of a standard normal Z (Simpson's rule on g ∈ [−9, 9], 4000 cells).
+/// Mehler's formula: for unit Gaussians of correlation ρ, cov(T1(G1), T2(G2)) = Σ_{n>=1} d1_n d2_n
+/// ρ^n (docs/routes.md §2).
+template <class T>
+std::vector<double> hermite_coefficients(const T& transform, int terms);
+
 /// Correlation ρ_G of two unit Gaussian processes for which the transformed values T1(G1),
 /// T2(G2) have Pearson correlation `target` (Hermite expansion of the transforms; for two
 /// uniform marginals this equals 2 sin(π·target/6)). `target` must be reachable, else clipped.

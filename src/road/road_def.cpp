@@ -2,6 +2,9 @@
 // before a route is drawn from it (docs/model.md §6.1, §6.2).
 #include "road/road_def.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace iwdsim::road {
 
 using core::ParamTable;
@@ -32,6 +35,21 @@ const ParamTable<RoadDef>& road_params() {
   return t;
 }
 
+namespace {
+bool curvature_gaussian(const CurvatureDef& k) {
+  return k.marginal == LineMarginal::gaussian;
+}
+bool curvature_empirical(const CurvatureDef& k) {
+  return k.marginal == LineMarginal::empirical;
+}
+bool grade_gaussian(const GradeDef& g) {
+  return g.marginal == LineMarginal::gaussian;
+}
+bool grade_empirical(const GradeDef& g) {
+  return g.marginal == LineMarginal::empirical;
+}
+}  // namespace
+
 const ParamTable<CurvatureDef>& curvature_params() {
   using D = CurvatureDef;
   // clang-format off
@@ -39,13 +57,18 @@ const ParamTable<CurvatureDef>& curvature_params() {
       // At most 1 1/m, the most any curvature may be (min_radius_m >= 1 m).
       {.key = "sigma_k_per_m", .unit = "1/m", .member = &D::sigma_k_per_m,
        .range = Range::closed(0.0, 1.0),
-       .doc = "σ_k, standard deviation of the curvature before the radius limit", .required = true},
+       .doc = "σ_k, standard deviation of the curvature before the radius limit (marginal: "
+              "gaussian)", .required = true, .when = curvature_gaussian},
       // At least 1 m: the centre line is integrated on 1 m nodes (RouteGeometry::kStep_m),
       // which turn by at most 1 rad each then, and route files and constant roads allow
       // |curvature| <= 1 1/m.
       {.key = "min_radius_m", .unit = "m", .member = &D::min_radius_m,
        .range = Range::closed(1.0, 1e7),
        .doc = "R_min: the curvature is clipped to ±1/R_min", .required = true},
+      {.key = "quantiles_per_m", .unit = "1/m", .member = &D::quantiles_per_m,
+       .range = Range::closed(-1.0, 1.0),
+       .doc = "quantiles of k at probabilities i/(M-1), non-decreasing, 2 to 10001 values "
+              "(marginal: empirical only)", .required = true, .when = curvature_empirical},
   };
   // clang-format on
   return t;
@@ -57,11 +80,15 @@ const ParamTable<GradeDef>& grade_params() {
   static const ParamTable<D> t = {
       // At most 1, the most |tan α| may be.
       {.key = "sigma_grade", .unit = "-", .member = &D::sigma_grade, .range = Range::closed(0.0, 1.0),
-       .doc = "standard deviation of tan α before the limit; without grade: a flat road",
-       .required = true},
+       .doc = "standard deviation of tan α before the limit; without grade: a flat road "
+              "(marginal: gaussian)", .required = true, .when = grade_gaussian},
       {.key = "max_abs_grade", .unit = "-", .member = &D::max_abs_grade,
        .range = Range::closed(0.0, 1.0), .doc = "limit of |tan α| (> 0 when sigma_grade > 0)",
-       .required = true},
+       .required = true, .when = grade_gaussian},
+      // Below 1 in magnitude, as a route file's grade column.
+      {.key = "quantiles", .unit = "-", .member = &D::quantiles, .range = Range::open(-1.0, 1.0),
+       .doc = "quantiles of tan α at probabilities i/(M-1), non-decreasing, 2 to 10001 values "
+              "(marginal: empirical only)", .required = true, .when = grade_empirical},
   };
   // clang-format on
   return t;
@@ -170,9 +197,46 @@ std::vector<core::ParamProblem> check(const RoadDef& r) {
   return p;
 }
 
+namespace {
+// A quantile table: every value read, 2 to kMaxQuantiles of them, non-decreasing, within ±limit.
+std::vector<core::ParamProblem> check_quantiles(const std::vector<double>& q,
+                                                const std::string& key, double limit) {
+  std::vector<core::ParamProblem> p;
+  for (double x : q)
+    if (std::isnan(x)) return p;  // failed to read: reported by the reader
+  if (q.size() < 2 || q.size() > kMaxQuantiles) {
+    p.push_back({key, std::to_string(q.size()) + " values",
+                 "a list of 2 to " + std::to_string(kMaxQuantiles) + " quantiles"});
+    return p;
+  }
+  for (std::size_t i = 1; i < q.size(); ++i)
+    if (q[i] < q[i - 1]) {
+      p.push_back({key + "[" + std::to_string(i) + "]",
+                   core::format_number(q[i]) + " (below " + key.substr(key.rfind('.') + 1) + "[" +
+                       std::to_string(i - 1) + "] = " + core::format_number(q[i - 1]) + ")",
+                   "a non-decreasing list (quantiles at probabilities i/(M-1))"});
+      break;
+    }
+  // The radius limit in the same units as the table, with room for the rounding of 1/R_min.
+  const double lo = q.front(), hi = q.back();
+  if (std::max(-lo, hi) > limit * (1.0 + 1e-12))
+    p.push_back({key, "a quantile of " + core::format_number(std::abs(lo) > hi ? lo : hi),
+                 "quantiles within ±" + core::format_number(limit)});
+  return p;
+}
+}  // namespace
+
 std::vector<core::ParamProblem> check_across(const RoadDef& r) {
   std::vector<core::ParamProblem> p;
-  if (r.grade.sigma_grade > 0.0 && !(r.grade.max_abs_grade > 0.0))
+  if (r.curvature.marginal == LineMarginal::empirical)
+    for (auto& q : check_quantiles(r.curvature.quantiles_per_m, "curvature.quantiles_per_m",
+                                   1.0 / r.curvature.min_radius_m))
+      p.push_back(std::move(q));
+  if (r.grade.marginal == LineMarginal::empirical)
+    for (auto& q : check_quantiles(r.grade.quantiles, "grade.quantiles", 1.0))
+      p.push_back(std::move(q));
+  if (r.grade.marginal == LineMarginal::gaussian && r.grade.sigma_grade > 0.0 &&
+      !(r.grade.max_abs_grade > 0.0))
     p.push_back({"grade.max_abs_grade", core::format_number(r.grade.max_abs_grade),
                  "a number > 0 when sigma_grade > 0"});
   check_bounds(r.mu, "friction", "mu", p);

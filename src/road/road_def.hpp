@@ -47,21 +47,45 @@ struct BoundedDef {
                              std::numeric_limits<double>::infinity(), 10.0};
 };
 
-/// Plan-view curvature k(s): zero-mean Gaussian harmonic process, limited to |k| <= 1/R_min.
+/// Marginal distribution of curvature or grade (docs/routes.md §2): a clipped zero-mean Gaussian
+/// (the default), or an empirical one, Y = Q(Φ(G)) with Q the piecewise-linear quantile function
+/// of a table measured on real roads (`iwdsim road fit`), whose spike at zero (straights, level
+/// stretches) a Gaussian cannot give.
+enum class LineMarginal {
+  gaussian,   ///< σ·G clipped to its limit
+  empirical,  ///< Q(Φ(G)), Q from a quantile table at probabilities i/(M−1), i = 0…M−1
+};
+
+/// Most values of a quantile table; at least 2 (its min and max).
+inline constexpr std::size_t kMaxQuantiles = 10001;
+
+/// Plan-view curvature k(s): zero-mean Gaussian harmonic process, limited to |k| <= 1/R_min, or
+/// an empirical marginal (`quantiles_per_m`) with the same correlation function.
 struct CurvatureDef {
-  /// Standard deviation σ_k of the Gaussian process before the radius limit [1/m].
+  /// Standard deviation σ_k of the Gaussian process before the radius limit [1/m] (gaussian).
   double sigma_k_per_m = 0.02;
   /// Minimum radius R_min [m]: k is clipped to [−1/R_min, 1/R_min].
   double min_radius_m = 30.0;
   CorrelationDef correlation{CorrelationModel::exponential_cosine, 80.0, 300.0, 25.0};
+  LineMarginal marginal = LineMarginal::gaussian;
+  /// Quantiles of k [1/m] at probabilities i/(M−1), non-decreasing, each |k| <= 1/R_min
+  /// (empirical only).
+  std::vector<double> quantiles_per_m{};
 };
 
-/// Longitudinal grade(s) = tan α: zero-mean Gaussian harmonic process, clipped to ±max_abs_grade.
+/// Longitudinal grade(s) = tan α: zero-mean Gaussian harmonic process, clipped to ±max_abs_grade,
+/// or an empirical marginal (`quantiles`).
 struct GradeDef {
   double sigma_grade = 0.0;    ///< standard deviation before clipping [-] (tan α); 0 = flat road
   double max_abs_grade = 0.0;  ///< |grade| limit [-]; ignored when sigma_grade = 0
   CorrelationDef correlation{CorrelationModel::exponential, 150.0,
                              std::numeric_limits<double>::infinity(), 30.0};
+  LineMarginal marginal = LineMarginal::gaussian;
+  /// Quantiles of tan α [-] at probabilities i/(M−1), non-decreasing, each in (−1, 1) (empirical
+  /// only).
+  std::vector<double> quantiles{};
+  /// Whether the road has a grade process at all (σ > 0, or an empirical table).
+  bool live() const { return marginal == LineMarginal::empirical || sigma_grade > 0.0; }
 };
 
 /// Width of a driving lane where nothing else is given [m]: the road files' default, and the lane

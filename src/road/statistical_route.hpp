@@ -11,10 +11,22 @@
 
 namespace iwdsim::road {
 
+/// What a road's routes share whatever their seed: the correlations of the Gaussian processes
+/// behind curvature and grade, corrected by Mehler's formula where their marginal is empirical
+/// (road::gaussian_correlation_for_marginal; tens of milliseconds), and the transforms. Made
+/// once for many routes of one road (the fit's 100 check routes).
+struct RoadPlan {
+  RoadDef road;
+  CorrelationDef k_gaussian, grade_gaussian;       ///< as the road's for a Gaussian marginal
+  QuantileTransform k_quantiles, grade_quantiles;  ///< empirical marginals only
+};
+/// The plan of `road` (which must be valid).
+RoadPlan plan_road(const RoadDef& road);
+
 /// A route drawn from a road type. Every function is closed-form in s, so a route of any length
 /// (or an endless one) costs no memory beyond 4·N harmonics and is reproducible from its seed.
-///   k(s)     = clip(σ_k G_k(s), ±1/R_min)
-///   grade(s) = clip(σ_g G_g(s), ±max_abs_grade)              (0 when σ_g = 0)
+///   k(s)     = clip(σ_k G_k(s), ±1/R_min)            or Q_k(Φ(G_k(s))) (empirical marginal)
+///   grade(s) = clip(σ_g G_g(s), ±max_abs_grade)      or Q_g(Φ(G_g(s))); 0 when σ_g = 0
 ///   μ(s)     = T_μ(G_μ(s))
 ///   f(s)     = T_f(ρ_G G_μ(s) + sqrt(1 − ρ_G²) G_f(s))      (ρ_G from mu_f_correlation)
 /// G_* are independent unit harmonic processes (streams 1…4 of the seed). Immutable; `at` is const
@@ -23,6 +35,8 @@ class StatisticalRoute final : public core::Route {
  public:
   /// `road` must be valid (io::read_road checks it); `length_m` > 0 or +inf (endless).
   StatisticalRoute(const RoadDef& road, std::uint64_t seed, double length_m);
+  /// The same from a plan made once (plan_road).
+  StatisticalRoute(const RoadPlan& plan, std::uint64_t seed, double length_m);
   core::RoadPoint at(double s_m) const override;
   double length_m() const override { return length_m_; }
 
@@ -42,6 +56,7 @@ class StatisticalRoute final : public core::Route {
   double length_m_;
   HarmonicProcess g_k_, g_grade_, g_mu_, g_f_;
   MarginalTransform t_mu_, t_f_;
+  QuantileTransform q_k_, q_grade_;  // empirical marginals only
   double k_max_ = 0.0, rho_g_ = 0.0, rho_c_ = 1.0;
 };
 
@@ -52,9 +67,11 @@ std::unique_ptr<core::Route> make_statistical_route(const RoadDef& road, std::ui
 /// Expected (ensemble) statistics of a road's route functions, in closed form, for reports and
 /// the `iwdsim route` summary.
 struct ExpectedStats {
-  double k_std_per_m;                     ///< std of k after the radius limit [1/m] (mean 0)
-  double grade_std;                       ///< std of grade after its limit [-] (mean 0)
+  double k_std_per_m;  ///< std of k after the radius limit, or of its quantile table [1/m]
+  double grade_std;    ///< std of grade after its limit, or of its quantile table [-]
   double mu_mean, mu_std, f_mean, f_std;  ///< [-]
+  double k_mean_per_m = 0.0;              ///< mean of k [1/m]: 0 but for an empirical table
+  double grade_mean = 0.0;                ///< mean of grade [-]: 0 but for an empirical table
 };
 ExpectedStats expected_stats(const RoadDef& road);
 /// Standard deviation of a zero-mean Gaussian of std `sigma` clipped to ±`limit`.
