@@ -25,6 +25,8 @@ enum ExitStatus : int {
 
 /// `iwdsim route`: typical route from road statistics to CSV / OpenDRIVE (cmd_route.cpp).
 void register_route(CLI::App& app, int& status);
+/// `iwdsim road fit FILE... -o ROAD.yaml`: road statistics from measured roads (cmd_road.cpp).
+void register_road(CLI::App& app, int& status);
 
 void register_run(CLI::App& app, int& status);
 /// `iwdsim campaign PLAN.yaml -o DIR` and `iwdsim campaign merge` (cmd_campaign.cpp).

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   iwdsim::cli::register_check(app, status);
   iwdsim::cli::register_report(app, status);
   iwdsim::cli::register_route(app, status);
+  iwdsim::cli::register_road(app, status);
   iwdsim::cli::register_campaign(app, status);
   iwdsim::cli::register_size(app, status);
 #ifdef IWDSIM_WINDOW
