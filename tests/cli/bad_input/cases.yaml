@@ -2587,3 +2587,50 @@ cases:
   kind: scenario
   files: [{ path: corpus/truck.yaml, append: "solver: { rtol: 1e-300 }\n" }]
   expect: ["corpus/truck.yaml:6: solver.rtol: found 1e-300; allowed a number in [1e-10, 0.001]"]
+
+# ---------------------------------------------------------------------------------------------
+# iwdsim road fit (docs/routes.md "Fitting road statistics") and the empirical marginals of a
+# road file
+
+- name: road_fit_no_input_files
+  class: nonsense
+  kind: cli
+  command: road fit -o fit.yaml --surface gravel
+  expect: ["error: command line: FILE: found no measured road; allowed one or more measured roads"]
+
+- name: road_fit_route_too_short
+  class: range
+  kind: route_csv
+  note: the autocorrelation is fitted up to --max-lag-m (500 m), and needs 4 times that
+  command: road fit corpus/route.csv -o fit.yaml --surface gravel
+  expect: ["error: command line: FILE: found 500 m of measured road; allowed at least 2000 m (4 × --max-lag-m 500)"]
+
+- name: road_fit_unknown_surface
+  class: range
+  kind: cli
+  command: road fit corpus/route.csv -o fit.yaml --surface moon-dust
+  expect: ["error: command line: --surface: found unknown preset 'moon-dust'; allowed one of gravel, highway-dry"]
+
+- name: road_fit_output_is_a_folder
+  class: output
+  kind: cli
+  command: road fit corpus/route.csv -o corpus --surface gravel
+  expect: ["found a folder (-o names a file)"]
+
+- name: road_quantiles_not_increasing
+  class: range
+  kind: road
+  note: an empirical marginal's table is a quantile function, so it may not decrease
+  command: route --road-file roads/fitted.yaml --length-m 100 -o r.csv
+  files:
+    - path: roads/fitted.yaml
+      text: |
+        name: fitted
+        curvature:
+          marginal: empirical
+          min_radius_m: 40
+          quantiles_per_m: [-0.02, -0.01, 0, 0.01, 0.005, 0.02]
+          correlation: { model: exponential, correlation_length_m: 50, cutoff_wavelength_m: 10 }
+        friction: { mu_min: 0.3, mu_max: 0.8, correlation: { model: exponential, correlation_length_m: 50, cutoff_wavelength_m: 10 } }
+        resistance: { f_min: 0.01, f_max: 0.02, correlation: { model: exponential, correlation_length_m: 50, cutoff_wavelength_m: 10 } }
+  expect: ["roads/fitted.yaml:5: curvature.quantiles_per_m[4]: found 0.005 (below quantiles_per_m[3] = 0.01); allowed a non-decreasing list"]
