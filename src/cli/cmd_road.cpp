@@ -152,7 +152,7 @@ int run_fit(const FitCommand& o) {
 }  // namespace
 
 void register_road(CLI::App& app, int& status) {
-  CLI::App* road = app.add_subcommand("road", "Road statistics: `road fit` from measured roads");
+  CLI::App* road = app.add_subcommand("road", "Fit road statistics to measured roads (`road fit`)");
   road->require_subcommand(1);
   auto o = std::make_shared<FitCommand>();
   CLI::App* fit = road->add_subcommand(

@@ -63,7 +63,7 @@ TEST(Version, HelpTextsSpeakInOneVoice) {
   const std::regex option_line(R"(^  ([-a-zA-Z][-a-zA-Z,]*)\b.*?\s{2,}(\S.*)$)");
   const std::regex name_only(R"(^  ([-a-zA-Z][-a-zA-Z,]*)\b(?: \S+)*$)");
   const std::regex text_only(R"(^ {8,}(\S.*)$)");
-  const std::regex verbs("^(Run|Find|Validate|Rebuild|Generate|Drive|List|Combine|Not) .*");
+  const std::regex verbs("^(Run|Find|Validate|Rebuild|Generate|Drive|List|Combine|Not|Fit) .*");
   std::vector<std::string> commands;
   std::smatch m;
   std::istringstream lines(top.out);
@@ -76,8 +76,23 @@ TEST(Version, HelpTextsSpeakInOneVoice) {
     }
   }
   EXPECT_GE(commands.size(), 6u) << top.out;
-  for (const auto& c : commands) {
+  // A command that only groups others (`road`, usage "... SUBCOMMAND") has its own checked
+  // instead.
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const std::string c = commands[i];
     const auto h = test::iwdsim(c + " --help", d);
+    if (h.out.find("[OPTIONS] SUBCOMMAND\n") != std::string::npos) {
+      std::istringstream subs(h.out);
+      bool in_subs = false;
+      for (std::string l; std::getline(subs, l);) {
+        if (l == "Subcommands:") in_subs = true;
+        if (in_subs && std::regex_match(l, m, command_line)) {
+          commands.push_back(c + " " + std::string(m[1]));
+          EXPECT_TRUE(std::regex_match(std::string(m[2]), verbs)) << l;
+        }
+      }
+      continue;
+    }
     std::istringstream in(h.out);
     std::string section, pending;
     std::size_t seen = 0;
