@@ -95,11 +95,15 @@ int run_fit(const FitCommand& o) {
   std::vector<const core::Route*> routes;
   std::vector<io::FitSource> sources;
   for (const std::string& f : o.files) {
-    auto r = io::load_measured_road(f, diag);
-    if (!r) continue;
-    sources.push_back({f, io::sha256_file(f), r->length_m() - r->s_m().front()});
-    routes.push_back(r.get());
-    roads.push_back(std::move(r));
+    auto file_roads = io::load_measured_roads(f, diag);
+    if (file_roads.empty()) continue;
+    double file_length_m = 0.0;
+    for (auto& r : file_roads) {
+      file_length_m += r->length_m() - r->s_m().front();
+      routes.push_back(r.get());
+      roads.push_back(std::move(r));
+    }
+    sources.push_back({f, io::sha256_file(f), file_length_m});
   }
   diag.throw_if_any();
   double length = 0.0;

@@ -115,14 +115,27 @@ TEST(MeasuredRoad, DispatchesOnTheExtension) {
       << "s_m,curvature_per_m,grade,mu,f\n0,0,0,0.5,0.02\n10,0.01,0,0.5,0.02\n";
   std::ofstream(dir / "r.kml") << "<kml/>";
   Diagnostics d;
-  const auto r = load_measured_road(dir / "r.CSV", d);
-  ASSERT_TRUE(r) << d.to_string();
-  EXPECT_EQ(r->length_m(), 10.0);
-  EXPECT_FALSE(load_measured_road(dir / "r.kml", d));
+  const auto r = load_measured_roads(dir / "r.CSV", d);
+  ASSERT_EQ(r.size(), 1u) << d.to_string();
+  EXPECT_EQ(r[0]->length_m(), 10.0);
+  EXPECT_TRUE(load_measured_roads(dir / "r.kml", d).empty());
   EXPECT_NE(d.to_string().find("found a file of extension '.kml'; allowed a measured road"),
             std::string::npos)
       << d.to_string();
   std::filesystem::remove_all(dir);
+}
+
+TEST(MeasuredRoad, ReadsGpsTracksAndOpenDriveRoads) {
+  // The shipped files (roads/gps, roads/opendrive): the track is one road of its smoothed
+  // length; curve_r100.xodr is one road of 500 + 50π + 100 m on its reference line.
+  Diagnostics d;
+  const std::filesystem::path src(IWDSIM_SOURCE_DIR);
+  const auto gpx = load_measured_roads(src / "roads/gps/strava-morning-ride.gpx", d);
+  ASSERT_EQ(gpx.size(), 1u) << d.to_string();
+  EXPECT_GT(gpx[0]->length_m(), 7000.0);
+  const auto xodr = load_measured_roads(src / "roads/opendrive/curve_r100.xodr", d);
+  ASSERT_EQ(xodr.size(), 1u) << d.to_string();
+  EXPECT_NEAR(xodr[0]->length_m(), 600.0 + 50.0 * 3.141592653589793, 1e-6);
 }
 
 }  // namespace
