@@ -261,7 +261,7 @@ RawMap read_map(MapReader& ds, const fs::path& dir, core::MotorDef& motor, bool&
 // `copper:` (docs/motors.md, "Copper share"): phase resistance and torque constant, or a copper
 // loss CSV on the map's grid; absent: the stall row's losses (at the same torque).
 void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::MotorDef& motor,
-                 std::vector<double>& copper) {
+                 std::vector<double>& copper, std::vector<fs::path>& files) {
   core::MotorLossDef& loss = motor.loss;
   if (!ds.has("copper")) {
     copper.clear();
@@ -285,6 +285,7 @@ void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::Mo
     RawMap cu;
     if (!f.empty())
       cu = read_map_csv(fs::path(f).is_absolute() ? fs::path(f) : dir / f, c.diagnostics());
+    if (cu.ok) files.push_back(cu.file);
     if (cu.ok && map.ok) {
       if (cu.speed_rpm != map.speed_rpm || cu.torque_nm != map.torque_nm)
         c.diagnostics().add({cu.file, c.key_path("loss_file"), 1, "axes other than the map's",
@@ -297,16 +298,16 @@ void read_copper(MapReader& ds, const fs::path& dir, const RawMap& map, core::Mo
 }
 
 // `thermal:` through the vehicle's cooling table (the same ranges and words): the four
-// network keys required, winding_limit_c optional.
+// network keys required, winding_limit_c and derate_start_c optional.
 std::optional<core::CoolingDef> read_thermal(MapReader& ds) {
   if (!ds.has("thermal")) return std::nullopt;
   MapReader t = ds.map("thermal");
   core::ParamTable<core::CoolingDef> table;
   for (auto p : core::cooling_params()) {
     const std::string k = p.key;
-    if (k == "winding_limit_c" || k == "winding_capacity_jpk" || k == "stator_capacity_jpk" ||
-        k == "r_winding_stator_kpw" || k == "r_stator_coolant_kpw") {
-      p.required = k != "winding_limit_c";
+    if (k == "winding_limit_c" || k == "derate_start_c" || k == "winding_capacity_jpk" ||
+        k == "stator_capacity_jpk" || k == "r_winding_stator_kpw" || k == "r_stator_coolant_kpw") {
+      p.required = k != "winding_limit_c" && k != "derate_start_c";
       table.push_back(p);
     }
   }
@@ -404,8 +405,10 @@ MotorDatasheet read_motor_datasheet(const fs::path& file, Diagnostics& diag) {
   }
   bool efficiency = false;
   RawMap map = read_map(ds, doc.dir, m, efficiency);
+  d.files.push_back(file);
+  if (map.ok && map.file != doc.name) d.files.push_back(map.file);  // a CSV map
   std::vector<double> copper;
-  read_copper(ds, doc.dir, map, m, copper);
+  read_copper(ds, doc.dir, map, m, copper, d.files);
   d.thermal = read_thermal(ds);
   ds.finish();
   if (diag.items().size() != before || !map.ok) return d;

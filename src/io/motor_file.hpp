@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/vehicle_params.hpp"
 #include "io/diagnostics.hpp"
@@ -25,6 +26,9 @@ struct MotorDatasheet {
   bool mass_includes_inverter = false;
   /// The thermal network's winding fields (winding_model on), when the file has `thermal:`.
   std::optional<core::CoolingDef> thermal;
+  /// The files read: the datasheet, then its map CSV and copper CSV when it names them (their
+  /// bytes go into the run id, io::run_id).
+  std::vector<std::filesystem::path> files;
 };
 
 /// Reads a datasheet; every problem (file:line, key path, found, allowed) goes to `diag`. What

@@ -13,6 +13,7 @@
 #include "driver/open_loop.hpp"
 #include "io/csv.hpp"
 #include "io/motor_file.hpp"
+#include "io/result_dir.hpp"
 #include "io/road_file.hpp"
 #include "io/route_csv.hpp"
 #include "io/trace_csv.hpp"
@@ -470,7 +471,14 @@ Scenario load_scenario(const fs::path& file, const Overrides& overrides,
     s.resolved = YAML::Dump(doc.root) + "\n--- # vehicle\n" + YAML::Dump(vdoc.file.root) + "\n";
   if (vdoc.file.root.IsDefined() && !vdoc.file.root.IsNull()) {
     MapReader v(vdoc.file.root, vdoc.file.name, "vehicle", diag);
-    if (v.valid()) s.vehicle = read_vehicle(v, vdoc.file.dir);
+    std::vector<fs::path> motor_files;
+    if (v.valid()) s.vehicle = read_vehicle(v, vdoc.file.dir, &motor_files);
+    // The bytes of a motor datasheet and of its CSV maps are inputs too: editing one changes
+    // the run id (io::run_id). A vehicle without datasheet adds nothing (its ids stay).
+    if (diag.empty())
+      for (std::size_t k = 0; k < motor_files.size(); ++k)
+        s.resolved +=
+            fmt::format("--- # motor file {} sha256 {}\n", k, sha256_file(motor_files[k]));
   }
   // A trace run needs neither a route (a straight road with the trace's grade) nor a stop (the
   // trace's end): docs/interface.md "Scenario files".

@@ -140,9 +140,10 @@ bool replaced_by_thermal(const std::string& key) {
 
 // `motor: { datasheet: PATH, ... }`: the datasheet (path relative to the vehicle file) sets the
 // motor; of the vehicle's motor keys only those it does not replace are read. Returns the
-// datasheet's thermal network, if any.
+// datasheet's thermal network, if any; its files go to `files` (when given).
 std::optional<core::CoolingDef> read_datasheet_motor(MapReader& motor, const fs::path& dir,
-                                                     core::MotorDef& def) {
+                                                     core::MotorDef& def,
+                                                     std::vector<fs::path>* files) {
   const std::string f = motor.string("datasheet");
   if (f.empty()) {
     if (motor.has("datasheet"))
@@ -153,6 +154,7 @@ std::optional<core::CoolingDef> read_datasheet_motor(MapReader& motor, const fs:
   const std::size_t before = motor.diagnostics().items().size();
   MotorDatasheet ds = read_motor_datasheet(path, motor.diagnostics());
   const bool read = motor.diagnostics().items().size() == before;
+  if (files) files->insert(files->end(), ds.files.begin(), ds.files.end());
   core::ParamTable<core::MotorDef> rest;
   for (auto p : core::motor_params()) {
     if (replaced_by_datasheet(p.key, ds)) {
@@ -180,7 +182,9 @@ std::optional<core::CoolingDef> read_datasheet_motor(MapReader& motor, const fs:
 }
 
 // The datasheet's thermal network into the vehicle's cooling (winding model on unless the
-// vehicle sets winding_model itself); a vehicle that gives the keys it replaces is refused.
+// vehicle sets winding_model itself); a vehicle that gives the keys it replaces is refused. The
+// derating start is the datasheet's (or its default) unless the vehicle's cooling sets
+// derate_start_c itself, which then wins (docs/motors.md, "In a vehicle").
 void apply_thermal(MapReader& m, const core::CoolingDef& thermal, core::CoolingDef& cooling) {
   const YAML::Node c = m.yaml()["cooling"];
   for (const auto& p : core::cooling_params())
@@ -195,11 +199,23 @@ void apply_thermal(MapReader& m, const core::CoolingDef& thermal, core::CoolingD
   cooling.r_winding_stator_kpw = thermal.r_winding_stator_kpw;
   cooling.r_stator_coolant_kpw = thermal.r_stator_coolant_kpw;
   cooling.winding_limit_c = thermal.winding_limit_c;
+  if (!(c.IsMap() && c["derate_start_c"].IsDefined()))
+    cooling.derate_start_c = thermal.derate_start_c;
+}
+
+// The datasheet's torque constant (copper.torque_constant_nmpa, when given) as the inverter's
+// k_t, unless the vehicle's inverter section sets torque_constant_nmpa itself, which then wins
+// (docs/motors.md, "In a vehicle").
+void apply_datasheet_torque_constant(MapReader& m, core::VehicleDef& v) {
+  const YAML::Node inv = m.yaml()["inverter"];
+  if (v.inverter.present && v.motor.loss.torque_constant_nmpa > 0.0 &&
+      !(inv.IsMap() && inv["torque_constant_nmpa"].IsDefined()))
+    v.inverter.torque_constant_nmpa = v.motor.loss.torque_constant_nmpa;
 }
 
 }  // namespace
 
-core::VehicleDef read_vehicle(MapReader& m, const fs::path& dir) {
+core::VehicleDef read_vehicle(MapReader& m, const fs::path& dir, std::vector<fs::path>* files) {
   core::VehicleDef v;  // every absent key keeps the struct's default
   v.name = m.string("name", v.name);
   // The sections open along the path of the part being read: a part's section is read from its
@@ -233,7 +249,7 @@ core::VehicleDef read_vehicle(MapReader& m, const fs::path& dir) {
       if constexpr (std::is_same_v<Def, core::MotorDef>) {
         if (section.has("datasheet")) {
           datasheet = true;
-          thermal = read_datasheet_motor(section, dir, def);
+          thermal = read_datasheet_motor(section, dir, def, files);
           return;
         }
         section.accept("datasheet");
@@ -246,6 +262,7 @@ core::VehicleDef read_vehicle(MapReader& m, const fs::path& dir) {
   leave_until("");
   m.finish();
   if (thermal) apply_thermal(m, *thermal, v.cooling);
+  if (datasheet) apply_datasheet_torque_constant(m, v);
   // The checks across fields (the fields themselves passed above), with the line of their key.
   if (m.diagnostics().empty())
     for (const auto& p : core::check(v))

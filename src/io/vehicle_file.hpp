@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "core/vehicle_params.hpp"
 #include "io/yaml_reader.hpp"
@@ -11,7 +12,9 @@ namespace iwdsim::io {
 
 /// Reads a vehicle mapping; every problem is recorded in m's diagnostics. `dir`: the folder a
 /// motor datasheet's path (`motor: { datasheet: PATH }`, docs/motors.md) is relative to, the
-/// vehicle file's.
-core::VehicleDef read_vehicle(MapReader& m, const std::filesystem::path& dir = {});
+/// vehicle file's. `files`, when given, gets the motor datasheet's files read (MotorDatasheet::
+/// files), for the run id.
+core::VehicleDef read_vehicle(MapReader& m, const std::filesystem::path& dir = {},
+                              std::vector<std::filesystem::path>* files = nullptr);
 
 }  // namespace iwdsim::io

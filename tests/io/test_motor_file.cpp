@@ -13,9 +13,14 @@
 #include "../cli/cli_fixture.hpp"
 #include "core/motor.hpp"
 #include "core/motor_loss.hpp"
+#include "core/route.hpp"
+#include "core/simulator.hpp"
+#include "core/thermal.hpp"
 #include "core/units.hpp"
+#include "core/vehicle_model.hpp"
 #include "io/batch.hpp"
 #include "io/motor_file.hpp"
+#include "io/result_dir.hpp"
 #include "io/scenario.hpp"
 #include "io/vehicle_file.hpp"
 
@@ -220,6 +225,122 @@ TEST(MotorFile, ThermalSectionTurnsTheWindingModelOn) {
   EXPECT_TRUE(def.cooling.winding_model);
   EXPECT_EQ(def.cooling.r_stator_coolant_kpw, 0.003);
   EXPECT_EQ(def.motor.max_torque_nm, 200.0);
+}
+
+// The paper-8x8 datasheet vehicle with the datasheet `text` in place of motors/paper-62kw.yaml and
+// `extra` appended to the vehicle file; the problems go to `diag`.
+core::VehicleDef datasheet_vehicle(const std::string& name, const std::string& text,
+                                   const std::string& extra, Diagnostics& diag) {
+  const fs::path f = small_map_file(name, text);
+  std::string v = test::read_text(kSource / "vehicles" / "paper-8x8-datasheet.yaml");
+  const std::string at = "../motors/paper-62kw.yaml";
+  v.replace(v.find(at), at.size(), f.string());
+  YamlFile y = load_yaml_string(v + extra, "v.yaml", diag, kSource / "vehicles");
+  MapReader m(y.root, y.name, "", diag);
+  return read_vehicle(m, y.dir);
+}
+
+// copper.torque_constant_nmpa of a datasheet is the inverter's k_t unless the vehicle's inverter
+// section sets its own, which wins (docs/motors.md, "In a vehicle").
+TEST(MotorFile, DatasheetTorqueConstantIsTheInvertersUnlessTheVehicleSetsIt) {
+  const std::string text = std::string(kSmallMap) +
+                           "copper:\n  reference_c: 20\n  phase_resistance_ohm: 0.012\n"
+                           "  torque_constant_nmpa: 0.9\n";
+  {
+    Diagnostics diag;
+    const core::VehicleDef v =
+        datasheet_vehicle("motor-kt", text, "inverter: { dc_voltage_v: 600 }\n", diag);
+    ASSERT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_EQ(v.inverter.torque_constant_nmpa, 0.9);
+    // 90 N·m: I = 100 A; (1.2 W/A + 0.003 Ω · 100 A + 0.003 · 600 V) · 100 A = 330 W.
+    EXPECT_NEAR(core::inverter_loss_w(v.inverter, 90.0), 330.0, 1e-9);
+  }
+  {
+    Diagnostics diag;
+    const core::VehicleDef v = datasheet_vehicle("motor-kt-vehicle", text,
+                                                 "inverter: { torque_constant_nmpa: 1.8 }\n", diag);
+    ASSERT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_EQ(v.inverter.torque_constant_nmpa, 1.8);
+    // 90 N·m: I = 50 A; (1.2 + 0.15 + 1.8) · 50 = 157.5 W.
+    EXPECT_NEAR(core::inverter_loss_w(v.inverter, 90.0), 157.5, 1e-9);
+  }
+  {  // A datasheet without a torque constant leaves the inverter's default.
+    Diagnostics diag;
+    const core::VehicleDef v =
+        datasheet_vehicle("motor-kt-none", kSmallMap, "inverter: { dc_voltage_v: 600 }\n", diag);
+    ASSERT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_EQ(v.inverter.torque_constant_nmpa, core::InverterDef{}.torque_constant_nmpa);
+  }
+}
+
+// thermal.derate_start_c of a datasheet sets where derating begins unless the vehicle's cooling
+// sets derate_start_c itself, which wins (docs/motors.md, "In a vehicle").
+TEST(MotorFile, DatasheetDerateStartUnlessTheVehicleSetsIt) {
+  const std::string text = std::string(kSmallMap) +
+                           "thermal:\n  winding_capacity_jpk: 4600\n  stator_capacity_jpk: 38500\n"
+                           "  r_winding_stator_kpw: 0.02\n  r_stator_coolant_kpw: 0.003\n"
+                           "  derate_start_c: 120\n";
+  {
+    Diagnostics diag;
+    const core::VehicleDef v = datasheet_vehicle("motor-derate", text, "", diag);
+    ASSERT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_EQ(v.cooling.derate_start_c, 120.0);
+    // Linear from 120 °C to the 155 °C limit: at 137.5 °C half.
+    EXPECT_NEAR(core::derate_factor(v.cooling, 137.5), 0.5, 1e-12);
+  }
+  {  // The vehicle's key wins: from 130 °C, at 142.5 °C half.
+    const fs::path f = small_map_file("motor-derate-own", text);
+    std::string v = test::read_text(kSource / "vehicles" / "paper-8x8-datasheet.yaml");
+    const std::string at = "../motors/paper-62kw.yaml";
+    v.replace(v.find(at), at.size(), f.string());
+    const std::string cool =
+        "cooling:                       # paper eq. (3) and docs/model.md §4 defaults\n";
+    ASSERT_NE(v.find(cool), std::string::npos);
+    v.replace(v.find(cool), cool.size(), "cooling:\n  derate_start_c: 130\n");
+    Diagnostics diag;
+    YamlFile y = load_yaml_string(v, "v.yaml", diag, kSource / "vehicles");
+    MapReader m(y.root, y.name, "", diag);
+    const core::VehicleDef def = read_vehicle(m, y.dir);
+    ASSERT_TRUE(diag.empty()) << diag.to_string();
+    EXPECT_EQ(def.cooling.derate_start_c, 130.0);
+    EXPECT_NEAR(core::derate_factor(def.cooling, 142.5), 0.5, 1e-12);
+  }
+}
+
+// The run id hashes the datasheet's bytes and its map CSV's: two runs that differ only in one
+// byte of the map get different ids; the same inputs give the same id.
+TEST(MotorFile, RunIdHashesTheDatasheetAndItsMap) {
+  const fs::path d = test::scratch("motor-run-id");
+  for (const char* f : {"westinghouse-ac75.yaml", "westinghouse-ac75-map.csv"})
+    fs::copy_file(kSource / "motors" / f, d / f, fs::copy_options::overwrite_existing);
+  std::string v = test::read_text(kSource / "vehicles" / "bolt-2017-ac75.yaml");
+  const std::string at = "../motors/westinghouse-ac75.yaml";
+  v.replace(v.find(at), at.size(), "westinghouse-ac75.yaml");
+  test::write_text(d / "v.yaml", v);
+  test::write_text(d / "s.yaml",
+                   "vehicle: v.yaml\n"
+                   "route: { constant: { length_m: 100, mu: 0.7, f: 0.0073, grade: 0 } }\n"
+                   "driver: { type: open_loop, h: [[0, 0.5]] }\nstop: { time_s: 1 }\n");
+  const std::string id0 = run_id("run", load_scenario(d / "s.yaml", {}));
+  EXPECT_EQ(run_id("run", load_scenario(d / "s.yaml", {})), id0);
+  // One byte of the map: 8008.39 -> 8008.38 in the first row, still a valid map.
+  std::string map = test::read_text(d / "westinghouse-ac75-map.csv");
+  const std::string cell = "\n0,8008.39,";
+  ASSERT_NE(map.find(cell), std::string::npos);
+  map.replace(map.find(cell), cell.size(), "\n0,8008.38,");
+  test::write_text(d / "westinghouse-ac75-map.csv", map);
+  const std::string id1 = run_id("run", load_scenario(d / "s.yaml", {}));
+  EXPECT_NE(id1, id0);
+  // One byte of the datasheet (its name), the map as it now is.
+  std::string ds = test::read_text(d / "westinghouse-ac75.yaml");
+  ds.replace(ds.find("name: "), 6, "name:  ");
+  test::write_text(d / "westinghouse-ac75.yaml", ds);
+  const std::string id2 = run_id("run", load_scenario(d / "s.yaml", {}));
+  EXPECT_NE(id2, id1);
+  EXPECT_NE(id2, id0);
+  // A vehicle without datasheet keeps the id it always had: the resolved YAML alone.
+  const sim::Scenario paper = load_scenario(kSource / "scenarios" / "paper-8x8-soil.yaml", {});
+  EXPECT_EQ(paper.resolved.find("--- # motor file"), std::string::npos);
 }
 
 }  // namespace
