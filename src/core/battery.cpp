@@ -6,6 +6,7 @@
 
 #include "core/motor_loss.hpp"
 #include "core/state_view.hpp"
+#include "core/vehicle_model.hpp"
 
 namespace iwdsim::core {
 
@@ -82,15 +83,15 @@ double battery_torque_factor(const VehicleDef& v, const BatteryLimits& limits, i
       [&v](int, double t, double w) { return motor_loss(v.motor, t, w).total_w; });
 }
 
-double battery_idle_demand_w(const VehicleDef& v, const StateView& y) {
+double battery_idle_demand_w(const VehicleModel& m, const StateView& y) {
+  const VehicleDef& v = m.def();
   double p = v.battery.auxiliary_power_w;
-  for (std::size_t a = 0; a < v.axles.size(); ++a) {
-    if (!v.axles[a].driven) continue;
-    for (int side = 0; side < 2; ++side) {
-      // Wheel 2a + side (vehicle_model.cpp: the wheels axle by axle, left then right).
-      const double w_motor = v.gear.ratio * y.wheel_omega_radps(static_cast<int>(2 * a) + side);
-      p += motor_electrical_power_w(0.0, w_motor, motor_loss(v.motor, 0.0, w_motor).total_w);
-    }
+  const std::vector<WheelInfo>& wheels = m.wheels();
+  for (std::size_t i = 0; i < wheels.size(); ++i) {
+    if (wheels[i].motor < 0) continue;
+    const double w_motor = v.gear.ratio * y.wheel_omega_radps(static_cast<int>(i));
+    p += motor_electrical_power_w(0.0, w_motor,
+                                  m.drive_loss_w(y.data(), wheels[i].motor, 0.0, w_motor));
   }
   return p;
 }

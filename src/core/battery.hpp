@@ -9,6 +9,7 @@
 namespace iwdsim::core {
 
 class StateView;
+class VehicleModel;
 
 /// One operating point of the battery.
 struct BatteryPower {
@@ -88,8 +89,9 @@ double battery_torque_factor(const VehicleDef& v, const BatteryLimits& limits, i
 }
 
 /// Terminal power the battery must give even when every motor torque is 0 [W]: the auxiliary
-/// load and the motors' losses at zero torque at the wheel speeds of `y` (the vehicle's
-/// battery power limits cannot scale them away).
-double battery_idle_demand_w(const VehicleDef& v, const StateView& y);
+/// load and the drive's losses at zero torque at the wheel speeds of `y`
+/// (VehicleModel::drive_loss_w: the copper share at the winding temperature, the inverter), which
+/// the vehicle's battery power limits cannot scale away.
+double battery_idle_demand_w(const VehicleModel& m, const StateView& y);
 
 }  // namespace iwdsim::core

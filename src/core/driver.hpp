@@ -28,6 +28,15 @@ struct Observation {
   const Route* route = nullptr;         ///< the road ahead (immutable)
 };
 
+/// The battery's voltage sag I·R the model holds over the frame that starts at `obs` [V]
+/// (FrameInputs::battery_sag_v): from the terminal power of obs.outputs, the model at the frame
+/// start under the inputs of the frame that ended, as the Simulator computes it; 0 without
+/// outputs or when the model does not use the battery's voltage.
+inline double frame_battery_sag_v(const Observation& obs) {
+  if (!obs.outputs || !obs.model->uses_battery_voltage()) return 0.0;
+  return obs.model->battery_sag_v(obs.state.data(), obs.outputs->battery_power_w);
+}
+
 class Driver {
  public:
   virtual ~Driver() = default;

@@ -316,13 +316,14 @@ Simulator::Simulator(const VehicleModel& model, const Route& route, SolverSettin
     for (int i = l.battery + 1; i < l.battery + kBatteryStates; ++i)
       abstol_[i] = 1e6 * settings_.atol;
   set_input(DriverInput{});
+  update_battery_sag();  // the first frame's: under zero inputs (core::Observation::outputs)
   prepared_ = false;
 }
 
 Simulator::~Simulator() = default;
 
 SimulatorState Simulator::snapshot() const {
-  return {t_, y_, last_step_s_, fi_, prepared_, road_, stats_};
+  return {t_, y_, last_step_s_, fi_, prepared_, battery_sag_v_, road_, stats_};
 }
 
 void Simulator::restore(const SimulatorState& s) {
@@ -335,12 +336,22 @@ void Simulator::restore(const SimulatorState& s) {
   fi_ = s.held;
   fi_.road = &road_;
   prepared_ = s.prepared;
+  battery_sag_v_ = s.battery_sag_v;
   stats_ = s.stats;
 }
 
 void Simulator::set_input(const DriverInput& input) {
   model_.prepare_frame(input, road_, y_.data(), settings_.frame_s, fi_);
+  fi_.battery_sag_v = battery_sag_v_;
   prepared_ = true;
+}
+
+void Simulator::update_battery_sag() {
+  if (!model_.uses_battery_voltage()) return;
+  Outputs out;
+  std::vector<double> d(y_.size(), 0.0);
+  model_.derivatives(fi_, y_.data(), d.data(), &out);
+  battery_sag_v_ = model_.battery_sag_v(y_.data(), out.battery_power_w);
 }
 
 void Simulator::evaluate(Outputs& out, std::vector<double>* ydot) const {
@@ -558,6 +569,7 @@ void Simulator::finish_frame(int flag, double t_reached, double t_end, const Dri
   }
   for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = NV_Ith_S(ark_->y, i);
   t_ = t_end;
+  update_battery_sag();  // the next frame's: at its start, under this frame's inputs
   stats_.sim_s = t_;
   ++stats_.frames;
   stats_.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

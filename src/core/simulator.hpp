@@ -107,6 +107,7 @@ struct SimulatorState {
   double last_step_s = 0.0;
   FrameInputs held;
   bool prepared = false;
+  double battery_sag_v = 0.0;  ///< the sag the next frame holds (FrameInputs::battery_sag_v) [V]
   RoadGrid road;
   SolverStats stats;
 };
@@ -195,6 +196,11 @@ class Simulator {
   RoadGrid road_;
   FrameInputs fi_;
   bool prepared_ = false;  // fi_ holds the inputs of the next frame already
+  // The battery's sag I·R the next frame holds [V] (FrameInputs::battery_sag_v): from the terminal
+  // power at the frame start under the inputs of the frame that ended (under zero inputs before
+  // the first), the value core::frame_battery_sag_v gives the drivers from their Observation.
+  double battery_sag_v_ = 0.0;
+  void update_battery_sag();
   SolverStats stats_;
   double last_step_s_ = 0.0;
   // The frame's first evaluation (ARKODE's f(t_n, y_n) after the reset) and the frame's end, to

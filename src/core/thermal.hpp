@@ -18,11 +18,16 @@ inline double copper_resistance_factor(const MotorLossDef& d, double winding_c) 
   return (kCopperInferredZeroC + winding_c) / (kCopperInferredZeroC + d.copper_reference_c);
 }
 
-/// Inverter loss [W] at motor torque T [N·m]: with I = |T|/k_t [A],
+/// Inverter loss [W] at motor torque T [N·m] and DC bus voltage V_dc [V]: with I = |T|/k_t [A],
 /// a·I + b·I² (conduction) + k_sw·V_dc·I (switching). Zero at zero torque; a stall has it.
-inline double inverter_loss_w(const InverterDef& d, double torque_nm) {
+inline double inverter_loss_w(const InverterDef& d, double torque_nm, double dc_voltage_v) {
   const double i = (torque_nm < 0.0 ? -torque_nm : torque_nm) / d.torque_constant_nmpa;
-  return (d.conduction_v + d.conduction_ohm * i + d.switching_factor * d.dc_voltage_v) * i;
+  return (d.conduction_v + d.conduction_ohm * i + d.switching_factor * dc_voltage_v) * i;
+}
+
+/// The same at the fixed key V_dc = inverter.dc_voltage_v (a vehicle without a battery voltage).
+inline double inverter_loss_w(const InverterDef& d, double torque_nm) {
+  return inverter_loss_w(d, torque_nm, d.dc_voltage_v);
 }
 
 /// Whether the vehicle's separate inverter model is on: an `inverter` section, and a loss model

@@ -88,15 +88,17 @@ double limited_control(const SlipLimiterDef& sl, double h, double slip_x) {
 
 // The drive's loss for motor `k` at torque t [N·m] and rotor speed w_m [rad/s] (docs/model.md
 // §2.3, §4.3): the motor's loss model, its copper share at the winding temperature (winding
-// model), and the separate inverter model's loss, which replaces the formula's own inverter terms
-// (a·P_0 + k_p |T ω|). Without winding model and inverter model: motor_loss itself.
+// model), and the separate inverter model's loss at DC bus voltage v_dc [V], which replaces the
+// formula's own inverter terms (a·P_0 + k_p |T ω|). Without winding model and inverter model:
+// motor_loss itself.
 struct DriveLoss {
   MotorLoss motor;          ///< the motor's part (total_w without the inverter)
   double inverter_w = 0.0;  ///< the inverter model's loss [W]
   double total_w = 0.0;     ///< motor + inverter [W]
 };
 
-DriveLoss drive_loss(const VehicleModel& m, const double* y, int k, double t, double w_m) {
+DriveLoss drive_loss(const VehicleModel& m, const double* y, int k, double t, double w_m,
+                     double v_dc) {
   const VehicleDef& d = m.def();
   DriveLoss out;
   out.motor = motor_loss(d.motor, t, w_m);
@@ -108,7 +110,7 @@ DriveLoss drive_loss(const VehicleModel& m, const double* y, int k, double t, do
   }
   if (m.inverter_model()) {
     out.motor.total_w = std::max(0.0, out.motor.total_w - out.motor.inverter_w);
-    out.inverter_w = inverter_loss_w(d.inverter, t);
+    out.inverter_w = inverter_loss_w(d.inverter, t, v_dc);
   }
   out.total_w = out.motor.total_w + out.inverter_w;
   return out;
@@ -163,24 +165,11 @@ int normal_loads(const VehicleModel& m, double cos_a, WheelWork& w) {
                             w.normal_n.data());
 }
 
-// The bus voltage over the data voltage of a datasheet motor's curves (docs/motors.md,
-// "Voltage"): with an internal-resistance battery, its open-circuit voltage at the state of
-// charge (the terminal voltage at no load) over data_voltage_v; 1 otherwise (no battery, a
-// round-trip battery, which has no voltage, a datasheet that states no voltage, or a motor
-// described by parameters).
-double bus_voltage_ratio(const VehicleModel& m, const double* y) {
-  const VehicleDef& d = m.def();
-  if (!has_datasheet_envelope(d.motor) || d.motor.ratings.data_voltage_v == 0.0 ||
-      m.layout().battery < 0 || d.battery.loss_model != BatteryDef::LossModel::kInternalResistance)
-    return 1.0;
-  return battery_ocv_v(d.battery, y[m.layout().battery + kSoc]) / d.motor.ratings.data_voltage_v;
-}
-
 // Battery limit (docs/model.md §8): every motor torque scaled by one factor k ∈ [0, 1] so that
 // the terminal power, motors and auxiliary, stays within the discharge and charge limits
 // (battery_torque_factor, the rule the drivers' brake blending uses too).
 void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const double* y,
-                          const WheelWork& w, double v_ratio, BatteryLimit& limit) {
+                          const WheelWork& w, double v_ratio, double v_dc, BatteryLimit& limit) {
   const VehicleDef& d = m.def();
   const int n = m.layout().n_wheels;
   const std::vector<WheelInfo>& wheel = m.wheels();
@@ -202,8 +191,9 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
     }
   const BatteryLimits limits{fi.battery_discharge_limit_w, fi.battery_charge_limit_w};
   limit.torque_scale = battery_torque_factor(
-      d, limits, n_motors, t_motor.data(), w_motor.data(),
-      [&](int j, double t, double w_m) { return drive_loss(m, y, motor_of[j], t, w_m).total_w; });
+      d, limits, n_motors, t_motor.data(), w_motor.data(), [&](int j, double t, double w_m) {
+        return drive_loss(m, y, motor_of[j], t, w_m, v_dc).total_w;
+      });
 }
 
 // Wheels and drive (docs/model.md §2, paper eq. (2)): motor torque through the slip limiter
@@ -211,8 +201,8 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
 // friction brakes, and the patch's turning moment (§3.4); ω̇ of every wheel, the forces and
 // moment on the body, and the powers of the drive.
 void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double* y, WheelWork& w,
-                      const BatteryLimit& limit, double v_ratio, WheelSums& sums, double* ydot,
-                      Outputs* out) {
+                      const BatteryLimit& limit, double v_ratio, double v_dc, WheelSums& sums,
+                      double* ydot, Outputs* out) {
   const VehicleDef& d = m.def();
   const TyreDef& tyre = d.tyre;
   const StateLayout& layout = m.layout();
@@ -238,7 +228,7 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
       }
       t_wheel = wheel_torque_nm(d.gear, t_motor, omega);
       const double w_m = d.gear.ratio * omega;
-      loss = drive_loss(m, y, wh.motor, t_motor, w_m);
+      loss = drive_loss(m, y, wh.motor, t_motor, w_m, v_dc);
       const double pm = t_motor * w_m;
       sums.motor_w += pm;
       sums.traction_w += std::max(pm, 0.0);
@@ -463,6 +453,10 @@ VehicleModel::VehicleModel(const VehicleDef& def, Environment env) : def_(def), 
       def_.wheel_inertia_kgm2 + def_.gear.ratio * def_.gear.ratio * def_.motor.rotor_inertia_kgm2;
   t_ambient_k_ = c_to_k(env_.ambient_c);
   inverter_model_ = inverter_model_on(def_);
+  uses_battery_voltage_ = def_.battery.present &&
+                          def_.battery.loss_model == BatteryDef::LossModel::kInternalResistance &&
+                          (inverter_model_ || (has_datasheet_envelope(def_.motor) &&
+                                               def_.motor.ratings.data_voltage_v != 0.0));
 
   layout_.n_wheels = static_cast<int>(wheels_.size());
   layout_.n_motors = motors;
@@ -557,13 +551,14 @@ void VehicleModel::derivatives(const FrameInputs& fi, const double* y, double* y
   const double sin_a = road_cg.grade * cos_a;
 
   WheelWork w;
-  tyre_forces(*this, fi, y, w);                        // docs/model.md §3.1–§3.2
-  const int lifted = normal_loads(*this, cos_a, w);    // §1.1
-  const double v_ratio = bus_voltage_ratio(*this, y);  // docs/motors.md "Voltage"
+  tyre_forces(*this, fi, y, w);                                    // docs/model.md §3.1–§3.2
+  const int lifted = normal_loads(*this, cos_a, w);                // §1.1
+  const double v_ratio = bus_voltage_ratio(y, fi.battery_sag_v);   // docs/motors.md "Voltage"
+  const double v_dc = inverter_dc_voltage_v(y, fi.battery_sag_v);  // §4.3
   BatteryLimit limit;
-  if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, v_ratio, limit);  // §8
+  if (layout_.battery >= 0) battery_torque_limit(*this, fi, y, w, v_ratio, v_dc, limit);  // §8
   WheelSums sums;
-  wheels_and_drive(*this, fi, y, w, limit, v_ratio, sums, ydot, out);          // §2, §3.3–§3.4
+  wheels_and_drive(*this, fi, y, w, limit, v_ratio, v_dc, sums, ydot, out);    // §2, §3.3–§3.4
   const BodyAcceleration body_acc = body_motion(*this, sums, sin_a, y, ydot);  // §1
   arc_length(fi, y, ydot);                                                     // §1
   const double q_rad =
@@ -611,6 +606,46 @@ void VehicleModel::wheel_stiff_terms(const FrameInputs& fi, const double* y, con
       diag[i] = (term(omega + dw) - wdot[i]) / dw;
     }
   }
+}
+
+double VehicleModel::drive_loss_w(const double* y, int motor, double torque_nm,
+                                  double omega_motor_radps, double battery_sag_v) const {
+  return drive_loss(*this, y, motor, torque_nm, omega_motor_radps,
+                    inverter_dc_voltage_v(y, battery_sag_v))
+      .total_w;
+}
+
+double VehicleModel::battery_sag_v(const double* y, double terminal_w) const {
+  if (!uses_battery_voltage_) return 0.0;
+  const double soc = y[layout_.battery + kSoc];
+  const BatteryPower p = battery_power(def_.battery, terminal_w, soc);
+  return def_.battery.internal_resistance_ohm * p.internal_w / battery_ocv_v(def_.battery, soc);
+}
+
+double VehicleModel::bus_voltage_v(const double* y, double battery_sag_v) const {
+  if (layout_.battery < 0 || def_.battery.loss_model != BatteryDef::LossModel::kInternalResistance)
+    return 0.0;
+  return battery_ocv_v(def_.battery, y[layout_.battery + kSoc]) - battery_sag_v;
+}
+
+// The bus voltage over the data voltage of a datasheet motor's curves (docs/motors.md,
+// "Voltage"): with an internal-resistance battery, its terminal voltage (open-circuit voltage at
+// the state of charge less the frame's held sag) over data_voltage_v; 1 otherwise (no battery, a
+// round-trip battery, which has no voltage, a datasheet that states no voltage, or a motor
+// described by parameters).
+double VehicleModel::bus_voltage_ratio(const double* y, double battery_sag_v) const {
+  if (!has_datasheet_envelope(def_.motor) || def_.motor.ratings.data_voltage_v == 0.0) return 1.0;
+  const double v = bus_voltage_v(y, battery_sag_v);
+  return v == 0.0 ? 1.0 : v / def_.motor.ratings.data_voltage_v;
+}
+
+double VehicleModel::inverter_dc_voltage_v(const double* y, double battery_sag_v) const {
+  const double v = bus_voltage_v(y, battery_sag_v);
+  return v == 0.0 ? def_.inverter.dc_voltage_v : v;
+}
+
+double VehicleModel::motor_derate(const double* y, int motor) const {
+  return iwdsim::core::motor_derate(*this, y, motor);
 }
 
 double VehicleModel::kinetic_energy_j(const double* y) const {

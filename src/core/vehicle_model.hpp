@@ -108,6 +108,11 @@ struct FrameInputs {
   /// Terminal power the battery may give over the frame [W]: its discharge limit, less where the
   /// charge left above soc_min is less (core::battery_frame_limits).
   double battery_discharge_limit_w = 0.0;
+  /// The battery's voltage sag I·R held over the frame [V] (docs/model.md §4.3, "Bus voltage"):
+  /// the current at the frame start under the inputs of the frame that ended
+  /// (VehicleModel::battery_sag_v); set by the Simulator after prepare_frame, 0 when the model
+  /// does not use the battery's voltage (VehicleModel::uses_battery_voltage).
+  double battery_sag_v = 0.0;
 };
 
 /// Per-wheel quantities of one evaluation, for recording (not needed to step).
@@ -176,6 +181,35 @@ class VehicleModel {
   void wheel_stiff_terms(const FrameInputs& fi, const double* y, const double* normal, double* wdot,
                          double* diag) const;
 
+  /// The drive's loss of motor `motor` at motor torque `torque_nm` and rotor speed
+  /// `omega_motor_radps` in state `y` [W] (docs/model.md §2.3, §4.3): the motor's loss model, its
+  /// copper share at the winding temperature of `y` (winding model), and the separate inverter
+  /// model's loss. The loss derivatives() charges the battery with; the drivers' brake blending
+  /// and the battery's idle demand use it too, so that they plan with the model's own.
+  /// `battery_sag_v`: the frame's held sag (FrameInputs::battery_sag_v), for the inverter's V_dc.
+  double drive_loss_w(const double* y, int motor, double torque_nm, double omega_motor_radps,
+                      double battery_sag_v = 0.0) const;
+
+  /// Whether the model reads the battery's terminal voltage: an internal-resistance battery, and
+  /// the inverter model on or a datasheet motor whose curves state their voltage.
+  bool uses_battery_voltage() const { return uses_battery_voltage_; }
+  /// The sag I·R of an internal-resistance battery giving terminal power `terminal_w` (> 0
+  /// discharging) at the state of charge of `y` [V], I = P_i / V_oc (core::battery_power); 0 when
+  /// the model does not use the battery's voltage.
+  double battery_sag_v(const double* y, double terminal_w) const;
+  /// The DC bus voltage of state `y` with the held sag [V]: V_oc(SOC) − sag with an
+  /// internal-resistance battery; 0 without one (no voltage known).
+  double bus_voltage_v(const double* y, double battery_sag_v) const;
+  /// V_bus/V_data of a datasheet motor's curves (docs/motors.md, "Voltage"): bus_voltage_v over
+  /// data_voltage_v; 1 without a battery voltage or a datasheet voltage.
+  double bus_voltage_ratio(const double* y, double battery_sag_v) const;
+  /// The inverter's V_dc [V]: bus_voltage_v with an internal-resistance battery, else the key
+  /// inverter.dc_voltage_v.
+  double inverter_dc_voltage_v(const double* y, double battery_sag_v) const;
+  /// Thermal derating factor of motor `motor`'s torque limit in state `y` (docs/model.md §4.3),
+  /// in [0, 1]; 1 without the winding model or with derating off.
+  double motor_derate(const double* y, int motor) const;
+
   /// Kinetic energy of body (translation and yaw) and wheels [J].
   double kinetic_energy_j(const double* y) const;
   /// Heat stored in coolant and motor nodes relative to 0 K [J].
@@ -192,6 +226,7 @@ class VehicleModel {
   double j_wheel_ = 0.0;
   double t_ambient_k_ = 0.0;
   bool inverter_model_ = false;
+  bool uses_battery_voltage_ = false;
 };
 
 }  // namespace iwdsim::core

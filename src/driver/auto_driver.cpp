@@ -375,7 +375,7 @@ double AutoDriver::steer_command(const core::Observation& obs, double v, const G
 core::DriverInput AutoDriver::pedal_command(const core::Observation& obs, double v,
                                             const GridPoint& here) {
   const SpeedTarget target = speed_target(v);
-  const ControlForces forces = control_forces(*obs.model, v);
+  const ControlForces forces = control_forces(obs, v);
   // The speed loop works on the signed forward speed: rolling back on a grade is not speed.
   const double v_long = obs.state.vx_mps();
   update_resistance(obs, forces, v_long);
@@ -413,12 +413,13 @@ AutoDriver::SpeedTarget AutoDriver::speed_target(double v) const {
 // the motor and gear models themselves (η driving, 1/η regenerating, the regeneration fading
 // near standstill; docs/model.md §2, §2.1), and the friction brakes' force at full demand
 // (f_brake_n_), on the equivalent mass of body and wheels (m_eff_kg_).
-AutoDriver::ControlForces AutoDriver::control_forces(const core::VehicleModel& m, double v) const {
+AutoDriver::ControlForces AutoDriver::control_forces(const core::Observation& obs, double v) const {
+  const core::VehicleModel& m = *obs.model;
   const core::VehicleDef& vd = m.def();
   const double r_w = vd.tyre.rolling_radius_m;
   const double omega_w = std::max(v, 0.1) / r_w;
   const auto wheel_force = [&](double h) {  // all motors at h, through the gear, at the wheels
-    const double t_motor = core::motor_torque_nm(vd.motor, vd.gear.ratio, h, omega_w);
+    const double t_motor = planned_motor_torque_nm(obs, h, omega_w);  // at the bus voltage
     return m.layout().n_motors * core::wheel_torque_nm(vd.gear, t_motor, omega_w) / r_w;
   };
   ControlForces f;

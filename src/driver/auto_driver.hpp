@@ -130,7 +130,7 @@ class AutoDriver final : public core::Driver {
     double accel_mps2(double h, double brake) const;  // what the controls give
   };
   SpeedTarget speed_target(double v_mps) const;
-  ControlForces control_forces(const core::VehicleModel& m, double v_mps) const;
+  ControlForces control_forces(const core::Observation& obs, double v_mps) const;
   void update_resistance(const core::Observation& obs, const ControlForces& forces,
                          double v_long_mps);
   double predicted_speed(const ControlForces& forces, double v_long_mps, double frame_s) const;

@@ -111,8 +111,8 @@ core::DriverInput TraceDriver::command(const core::Observation& obs) {
   // wheel speed (η driving, 1/η regenerating, regeneration fading near standstill; docs/model.md
   // §2.1), and the friction brakes' full force.
   const double omega_w = std::max(v, 0.1) / r_w;
-  const auto wheel_force = [&](double h) {
-    const double t_motor = core::motor_torque_nm(vd.motor, vd.gear.ratio, h, omega_w);
+  const auto wheel_force = [&](double h) {  // at the frame's bus voltage, as the model scales it
+    const double t_motor = planned_motor_torque_nm(obs, h, omega_w);
     return m.layout().n_motors * core::wheel_torque_nm(vd.gear, t_motor, omega_w) / r_w;
   };
   const double f_env = wheel_force(1.0), f_regen = -wheel_force(-1.0);

@@ -119,7 +119,7 @@ std::optional<std::string> BatteryEmptyStop::check(const StopContext& c) {
     return fmt::format("{}: state of charge {:.4f} at or below battery.soc_min = {:g}", kReason,
                        soc, b.soc_min);
   const core::BatteryLimits next = core::battery_frame_limits(b, soc, frame_s_);
-  const double idle_w = core::battery_idle_demand_w(*vehicle_, c.state);
+  const double idle_w = core::battery_idle_demand_w(*model_, c.state);
   if (idle_w <= next.discharge_w) {
     frame_limit_w_ = next.discharge_w;  // the limit VehicleModel::prepare_frame gives the frame
     frame_start_s_ = c.t_s;

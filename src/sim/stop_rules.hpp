@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/vehicle_model.hpp"
 #include "sim/frame.hpp"
 #include "sim/scenario.hpp"
 #include "sim/statistics.hpp"
@@ -109,7 +110,9 @@ class NoProgressStop final : public StopRule {
 class BatteryEmptyStop final : public StopRule {
  public:
   BatteryEmptyStop(std::shared_ptr<const core::VehicleDef> vehicle, double frame_s)
-      : vehicle_(std::move(vehicle)), frame_s_(frame_s) {}
+      : vehicle_(std::move(vehicle)),
+        model_(std::make_shared<const core::VehicleModel>(*vehicle_, core::Environment{})),
+        frame_s_(frame_s) {}
   std::optional<std::string> check(const StopContext& c) override;
   double fraction(const StopContext&) const override { return 0.0; }
   std::unique_ptr<StopRule> clone() const override {
@@ -131,6 +134,8 @@ class BatteryEmptyStop final : public StopRule {
   std::optional<std::string> frame_overload(const StopContext& c) const;
 
   std::shared_ptr<const core::VehicleDef> vehicle_;
+  /// The vehicle's model, for the drive's losses at zero torque (core::battery_idle_demand_w).
+  std::shared_ptr<const core::VehicleModel> model_;
   double frame_s_;
   double lowest_ = 1e300;
   double frame_limit_w_ = -1.0;  ///< discharge limit of the frame after the last check [W]

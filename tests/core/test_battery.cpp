@@ -10,6 +10,7 @@
 
 #include "core/battery.hpp"
 #include "core/state_view.hpp"
+#include "core/thermal.hpp"
 #include "sim_fixture.hpp"
 
 namespace iwdsim {
@@ -193,7 +194,7 @@ TEST(Battery, IdleDemandIsTheAuxiliaryLoadAndTheLossesAtZeroTorque) {
   const core::StateView y = r.sim->view();
   const double w = v.gear.ratio * y.wheel_omega_radps(0);
   const double per_motor = 0.15 * w * std::sqrt(w) + 4e-6 * w * w * w + 300.0;
-  const double idle = core::battery_idle_demand_w(v, y);
+  const double idle = core::battery_idle_demand_w(*r.model, y);
   std::printf("idle demand at %.3f rad/s: %.6f W (hand %.6f W)\n", w, idle, 2000.0 + 4 * per_motor);
   EXPECT_NEAR(w, 120.0, 1e-12);
   EXPECT_NEAR(idle, 2000.0 + 4.0 * per_motor, 1e-9);
@@ -233,4 +234,57 @@ TEST(Battery, StateOfChargeStaysAboveItsMinimumOnATinyBattery) {
 }
 
 }  // namespace
+// With an internal-resistance battery the inverter's switching loss uses the battery's terminal
+// voltage, V_oc − I·R with the current of the frame start under the inputs of the frame that
+// ended (docs/model.md §4.3, "Bus voltage"), not inverter.dc_voltage_v. The paper's 8x8 at
+// 10 m/s with an inverter: before the first frame the terminal gives the auxiliary load and the
+// idle losses (k_i ω^1.5 + k_w ω³ per motor; the formula's P_0 is the inverter's), I from the
+// battery's quadratic; at h = 0.5 a motor gives T = 0.5 · 62 500/ω, I_m = T/k_t, and the
+// inverter loses (a + b I_m + k_sw V_t) I_m.
+TEST(Battery, InverterSwitchesAtTheTerminalVoltageOfThePreviousFrame) {
+  core::VehicleDef v = core::paper_8x8();
+  v.inverter.present = true;
+  v.battery = resistance(0.2, 650.0);
+  v.battery.capacity_j = 3.6e8;
+  v.battery.soc_initial = 0.5;
+  v.battery.auxiliary_power_w = 2000.0;
+  test::Run r(v, {}, 10.0);
+  ASSERT_TRUE(r.model->uses_battery_voltage());
+  const double w = 10.0 * 10.0 / 0.63;  // rotor speed [rad/s]
+  const double p0 = 2000.0 + 8.0 * (0.15 * std::pow(w, 1.5) + 4.0e-6 * w * w * w);
+  const double i0 = (650.0 - std::sqrt(650.0 * 650.0 - 4.0 * 0.2 * p0)) / (2.0 * 0.2);
+  const double v_t = 650.0 - 0.2 * i0;
+  const double t = 0.5 * 62500.0 / w, im = t / 2.5;
+  const double p_inv = (1.2 + 0.003 * im + 0.003 * v_t) * im;
+  r.sim->set_input({0.5, 0.0, 0.0});
+  core::Outputs out;
+  r.sim->evaluate(out);
+  std::printf("V_t %.6f V (I %.6f A), inverter %.6f W (hand %.6f W; at the key's 600 V %.6f W)\n",
+              v_t, i0, out.wheel[0].inverter_loss_w, p_inv, core::inverter_loss_w(v.inverter, t));
+  EXPECT_NEAR(out.wheel[0].motor_torque_nm, t, 1e-9 * t);
+  EXPECT_NEAR(out.wheel[0].inverter_loss_w, p_inv, 1e-9 * p_inv);
+  // A frame later the sag is the current at the frame's end under its inputs (h = 0.5).
+  r.sim->step_frame({0.5, 0.0, 0.0});
+  r.sim->evaluate(out);  // the frame's inputs at its end: the terminal power of the sag
+  const core::StateView y = r.sim->view();
+  const double p1 = out.battery_power_w;
+  const double i1 = (650.0 - std::sqrt(650.0 * 650.0 - 4.0 * 0.2 * p1)) / (2.0 * 0.2);
+  r.sim->set_input({0.8, 0.0, 0.0});
+  r.sim->evaluate(out);
+  const double w1 = 10.0 * y.wheel_omega_radps(0);
+  const double t1 = 0.8 * 62500.0 / w1, im1 = t1 / 2.5;
+  const double p_inv1 = (1.2 + 0.003 * im1 + 0.003 * (650.0 - 0.2 * i1)) * im1;
+  EXPECT_GT(i1, 2.0 * i0);
+  EXPECT_NEAR(out.wheel[0].inverter_loss_w, p_inv1, 1e-9 * p_inv1);
+  // Without a battery voltage (round trip) the key's V_dc stays.
+  v.battery = round_trip(0.95);
+  v.battery.capacity_j = 3.6e8;
+  v.battery.max_discharge_power_w = 1e6;  // no battery cut
+  test::Run rt(v, {}, 10.0);
+  EXPECT_FALSE(rt.model->uses_battery_voltage());
+  rt.sim->set_input({0.5, 0.0, 0.0});
+  rt.sim->evaluate(out);
+  EXPECT_NEAR(out.wheel[0].inverter_loss_w, (1.2 + 0.003 * im + 0.003 * 600.0) * im, 1e-9 * p_inv);
+}
+
 }  // namespace iwdsim

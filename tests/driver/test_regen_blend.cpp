@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/battery.hpp"
 #include "core/driver.hpp"
 #include "core/simulator.hpp"
 #include "core/state_view.hpp"
@@ -18,6 +19,7 @@
 #include "driver/auto_driver.hpp"
 #include "driver/regen_blend.hpp"
 #include "io/diagnostics.hpp"
+#include "io/motor_file.hpp"
 #include "io/road_file.hpp"
 #include "road/statistical_route.hpp"
 #include "sim/handling_maps.hpp"
@@ -103,6 +105,99 @@ TEST(RegenBlend, WithAChargeLimitTheBatteryGetsThatLimitAndTheBrakesTheRest) {
   sim.evaluate(out);
   EXPECT_NEAR(out.battery_power_w, -50e3, 1e-3);
   EXPECT_GT(out.battery_torque_scale, 1.0 - 1e-9);
+}
+
+// With an inverter and a hot winding the blending plans with the model's own drive loss (docs/
+// model.md §4.3): copper at the winding temperature, the inverter instead of the formula's
+// a·P_0 + k_p |T ω|, and the derated torque. Hand: per motor at −x (x > 0), ω = 158.73 rad/s, the
+// terminal sees −x ω + k_c f_cu x² + k_i ω^1.5 + k_w ω³ + (a + k_sw V_dc) x/k_t + b x²/k_t², f_cu
+// = (234.5 + T_w)/(234.5 + 20); 8 of them and the auxiliary load give −50 kW, a quadratic in x.
+TEST(RegenBlend, WithAnInverterAndAHotWindingThePlannedLimitIsTheModels) {
+  core::VehicleDef v = eight_by_eight_with_battery(0.5, 50e3);
+  v.cooling.winding_model = true;
+  v.inverter.present = true;
+  const double t_w = 147.5;  // °C: derated to (155 − 147.5)/(155 − 140) = 0.5
+  const core::VehicleModel m(v, {});
+  ASSERT_TRUE(m.inverter_model());
+  std::vector<double> y = m.initial_state(kSpeed_mps);
+  for (int k = 0; k < m.layout().n_motors; ++k)
+    y[static_cast<std::size_t>(m.layout().winding + 2 * k)] = core::c_to_k(t_w);
+  const core::DriverInput foot{-0.6, 0.0, 0.1};
+  const core::Observation obs{0.0,     0.01, 0,      core::StateView(y.data(), m.layout()),
+                              nullptr, &m,   nullptr};
+  const core::DriverInput in = driver::blend_regeneration(obs, foot);
+  // By hand.
+  const double w_wheel = kSpeed_mps / 0.63, w = 10.0 * w_wheel;
+  const double s = w_wheel / std::sqrt(w_wheel * w_wheel + 1.0);
+  const double limit = 0.5 * 62500.0 / w;  // derated envelope
+  const double f_cu = (234.5 + t_w) / (234.5 + 20.0);
+  const double kt = 2.5, a = 1.2, b = 0.003, ksw = 0.003, vdc = 600.0;
+  const double qa = 0.012 * f_cu + b / (kt * kt);
+  const double qb = w - (a + ksw * vdc) / kt;
+  const double qc = 0.15 * std::pow(w, 1.5) + 4.0e-6 * w * w * w + (2000.0 + 50e3) / 8.0;
+  const double x = (qb - std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
+  const double h_hand = -x / (limit * s);
+  std::printf("inverter, winding %.1f C: h -0.6 -> %.9f (hand %.9f)\n", t_w, in.motor_command,
+              h_hand);
+  EXPECT_NEAR(in.motor_command, h_hand, 1e-9 * std::fabs(h_hand));
+  // The model's own factor under the foot's h is the one the blending planned: k = h'/h.
+  const core::ConstantRoute road({}, 1e6);
+  core::Simulator sim(m, road, {}, y);
+  sim.set_input(foot);
+  core::Outputs out;
+  sim.evaluate(out);
+  const double k_planned = in.motor_command / foot.motor_command;
+  EXPECT_NEAR(out.battery_torque_scale, k_planned, 1e-9 * k_planned);
+  // And under the blended h the model cuts nothing, the terminal power at the limit.
+  sim.set_input(in);
+  sim.evaluate(out);
+  EXPECT_GT(out.battery_torque_scale, 1.0 - 1e-9);
+  EXPECT_NEAR(out.battery_power_w, -50e3, 1e-3);
+  // The idle demand counts the drive's losses at zero torque as the model does: with the
+  // inverter model the formula's P_0 is the inverter's, gone at zero torque.
+  const double idle = core::battery_idle_demand_w(m, core::StateView(y.data(), m.layout()));
+  EXPECT_NEAR(idle, 2000.0 + 8.0 * (0.15 * std::pow(w, 1.5) + 4.0e-6 * w * w * w), 1e-9);
+}
+
+// The drivers plan with the envelope the model applies: a datasheet motor (motors/paper-62kw.yaml,
+// 650 V) on a 325 V battery, above base speed: the planned maximum torque is the model's at
+// h = 1, about half the data's (T = 62 500 r/ω, r = V_bus/V_data).
+TEST(RegenBlend, DriversPlanWithTheEnvelopeAtTheModelsBusVoltage) {
+  io::Diagnostics diag;
+  core::VehicleDef v = core::paper_8x8();
+  v.motor =
+      io::read_motor_datasheet(std::string(IWDSIM_SOURCE_DIR) + "/motors/paper-62kw.yaml", diag)
+          .motor;
+  ASSERT_TRUE(diag.empty()) << diag.to_string();
+  v.battery.present = true;
+  v.battery.loss_model = core::BatteryDef::LossModel::kInternalResistance;
+  v.battery.internal_resistance_ohm = 0.01;
+  v.battery.ocv_soc = {0.0, 1.0};
+  v.battery.ocv_v = {325.0, 325.0};
+  v.battery.max_discharge_power_w = 1.5e6;
+  v.battery.max_charge_power_w = 1.5e6;  // no battery cut: the envelope alone
+  v.battery.capacity_j = 3.6e8;
+  v.battery.soc_initial = 0.5;
+  v.battery.auxiliary_power_w = 20000.0;
+  const core::VehicleModel m(v, {});
+  const core::ConstantRoute road({}, 1e6);
+  core::Simulator sim(m, road, {}, m.initial_state(kSpeed_mps));
+  core::Outputs out;
+  sim.evaluate(out);  // what a driver observes at the first frame start
+  const core::Observation obs{0.0, 0.01, 0, sim.view(), &out, &m, nullptr};
+  const double w_wheel = kSpeed_mps / 0.63;
+  const double planned = driver::planned_motor_torque_nm(obs, 1.0, w_wheel);
+  const double planned_regen = driver::planned_motor_torque_nm(obs, -1.0, w_wheel);
+  sim.set_input({1.0, 0.0, 0.0});
+  core::Outputs model;
+  sim.evaluate(model);
+  std::printf("planned %.9f N·m, model %.9f N·m (at V_data %.6f)\n", planned,
+              model.wheel[0].motor_torque_nm, 62500.0 / (10.0 * w_wheel));
+  EXPECT_NEAR(planned, model.wheel[0].motor_torque_nm, 1e-9 * planned);
+  EXPECT_LT(planned, 0.51 * 62500.0 / (10.0 * w_wheel));
+  sim.set_input({-1.0, 0.0, 0.0});
+  sim.evaluate(model);
+  EXPECT_NEAR(planned_regen, model.wheel[0].motor_torque_nm, 1e-9 * std::fabs(planned_regen));
 }
 
 TEST(RegenBlend, LeavesThePedalsAloneWhereTheBatteryTakesEverythingOrThereIsNone) {

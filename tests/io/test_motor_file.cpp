@@ -343,5 +343,47 @@ TEST(MotorFile, RunIdHashesTheDatasheetAndItsMap) {
   EXPECT_EQ(paper.resolved.find("--- # motor file"), std::string::npos);
 }
 
+// The paper's 8x8 with its datasheet motor (motors/paper-62kw.yaml, data at 650 V) and an
+// internal-resistance battery of 325 V, half the data voltage, at 10 m/s.
+core::VehicleDef half_voltage_datasheet_vehicle() {
+  core::VehicleDef v = core::paper_8x8();
+  v.motor = read_ok(kSource / "motors" / "paper-62kw.yaml").motor;
+  v.battery.present = true;
+  v.battery.loss_model = core::BatteryDef::LossModel::kInternalResistance;
+  v.battery.internal_resistance_ohm = 0.01;
+  v.battery.ocv_soc = {0.0, 1.0};
+  v.battery.ocv_v = {325.0, 325.0};
+  v.battery.max_discharge_power_w = 1.5e6;
+  v.battery.capacity_j = 3.6e8;
+  v.battery.soc_initial = 0.5;
+  v.battery.auxiliary_power_w = 20000.0;
+  return v;
+}
+
+// Above base speed the envelope scales with the terminal voltage, V_oc − I·R with the current of
+// the frame start (docs/motors.md, "Voltage"): T = T_data(ω/r), r = (V_oc − I R)/V_data; on the
+// paper's curve above its corner T_data(ω) = 62 500/ω, so T = 62 500 r/ω.
+TEST(MotorFile, EnvelopeScalesWithTheTerminalVoltageWithItsSag) {
+  const core::VehicleDef v = half_voltage_datasheet_vehicle();
+  const core::VehicleModel m(v, {});
+  ASSERT_TRUE(m.uses_battery_voltage());
+  const core::ConstantRoute road({}, 1e6);
+  core::Simulator sim(m, road, {}, m.initial_state(10.0));
+  core::Outputs out;
+  sim.evaluate(out);  // zero inputs: the terminal power the first frame's sag comes from
+  const double p0 = out.battery_power_w;
+  const double i0 = (325.0 - std::sqrt(325.0 * 325.0 - 4.0 * 0.01 * p0)) / (2.0 * 0.01);
+  const double r = (325.0 - 0.01 * i0) / 650.0;
+  sim.set_input({1.0, 0.0, 0.0});
+  sim.evaluate(out);
+  const double w = 10.0 * 10.0 / 0.63;
+  const double hand = 62500.0 * r / w;
+  std::printf("P0 %.3f W, I %.6f A, V_bus/V_data %.9f: T %.6f N·m (hand %.6f; at V_oc %.6f)\n", p0,
+              i0, r, out.wheel[0].motor_torque_nm, hand, 62500.0 * 0.5 / w);
+  EXPECT_GT(i0, 50.0);  // the 20 kW auxiliary load alone: a sag of more than 0.5 V
+  EXPECT_NEAR(out.wheel[0].motor_torque_nm, hand, 1e-4 * hand);  // 25 rpm steps of the data
+  EXPECT_LT(out.wheel[0].motor_torque_nm, 62500.0 * 0.5 / w * (1.0 - 1e-3));
+}
+
 }  // namespace
 }  // namespace iwdsim::io
