@@ -73,6 +73,11 @@ void TimeseriesRecorder::write_row(const sim::FrameStart& f) {
         add(line_, core::k_to_c(y.winding_k(k)));
         add(line_, core::k_to_c(y.stator_k(k)));
       }
+    if (y.has_inverters())
+      for (int k = 0; k < y.n_motors(); ++k) {
+        add(line_, core::k_to_c(y.inverter_plate_k(k)));
+        add(line_, core::k_to_c(y.inverter_coolant_k(k)));
+      }
   }
   if (y.has_battery()) {
     add(line_, y.battery_soc());

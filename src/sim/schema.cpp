@@ -27,6 +27,10 @@ std::pair<std::string, std::string> wheel_column_parts(WheelColumn c) {
       return {"t_winding_", "_c"};
     case WheelColumn::kStator:
       return {"t_stator_", "_c"};
+    case WheelColumn::kInverterPlate:
+      return {"t_inverter_", "_c"};
+    case WheelColumn::kInverterCoolant:
+      return {"t_inverter_coolant_", "_c"};
   }
   return {"", ""};
 }
@@ -55,6 +59,12 @@ std::vector<std::string> timeseries_columns(const core::VehicleModel& model,
         if (w.motor >= 0) {
           c.push_back(wheel_column(WheelColumn::kWinding, w.name));
           c.push_back(wheel_column(WheelColumn::kStator, w.name));
+        }
+    if (l.inverter >= 0)
+      for (const auto& w : wheels)
+        if (w.motor >= 0) {
+          c.push_back(wheel_column(WheelColumn::kInverterPlate, w.name));
+          c.push_back(wheel_column(WheelColumn::kInverterCoolant, w.name));
         }
   }
   if (l.battery >= 0)

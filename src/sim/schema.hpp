@@ -47,9 +47,11 @@ enum class WheelColumn {
   kForceY,
   kSlip,
   kMotorLoss,
-  kCoolantOutlet,  ///< T2 of the wheel's motor (cooling loop)
-  kWinding,        ///< winding model
-  kStator,         ///< winding model
+  kCoolantOutlet,    ///< T2 of the wheel's motor (cooling loop)
+  kWinding,          ///< winding model
+  kStator,           ///< winding model
+  kInverterPlate,    ///< inverter model: the cold plate (docs/model.md §4.3)
+  kInverterCoolant,  ///< inverter model: the inverter's coolant node
 };
 /// `{prefix, suffix}` of a wheel column ("motor_torque_", "_nm").
 std::pair<std::string, std::string> wheel_column_parts(WheelColumn c);
