@@ -45,7 +45,8 @@ std::vector<std::shared_ptr<const core::TableRoute>> load_measured_roads(
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".csv") {
-    if (auto r = read_route_csv(file, diag)) return {r};
+    std::shared_ptr<const core::TableRoute> r = read_route_csv(file, diag);
+    if (r) return {r};
     return {};
   }
   if (ext == ".gpx") {

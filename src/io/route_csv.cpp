@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "io/csv.hpp"
 
 namespace iwdsim::io {
@@ -13,6 +15,7 @@ std::unique_ptr<core::TableRoute> read_route_csv(const std::filesystem::path& fi
   const std::string name = file.string();
   const char* cols[] = {"s_m", "curvature_per_m", "grade", "mu", "f"};
   int idx[5];
+  int bank = -1;
   std::vector<double> s;
   std::vector<core::RoadPoint> pts;
   // Streamed (io::read_csv_rows): only the five road columns of each row are kept.
@@ -30,11 +33,22 @@ std::unique_ptr<core::TableRoute> read_route_csv(const std::filesystem::path& fi
             ok = false;
           }
         }
+        bank = -1;  // optional: the bank angle of an imported road (docs/model.md §6.3)
+        for (std::size_t i = 0; i < header.size(); ++i)
+          if (header[i] == "bank_rad") bank = static_cast<int>(i);
         return ok;
       },
       [&](const std::vector<double>& row, int ln) {
         core::RoadPoint p{row[idx[1]], row[idx[2]], row[idx[3]], row[idx[4]]};
         bool ok = true;
+        if (bank >= 0) {
+          p.bank_rad = row[static_cast<std::size_t>(bank)];
+          if (!(std::abs(p.bank_rad) <= kMaxRouteBank_rad)) {
+            local.add({name, "bank_rad", ln, fmt::format("{:g}", p.bank_rad),
+                       fmt::format("a number in [-{0:g}, {0:g}] (rad)", kMaxRouteBank_rad)});
+            ok = false;
+          }
+        }
         if (!s.empty() && !(row[idx[0]] > s.back())) {
           local.add({name, "s_m", ln, fmt::format("{:g} after {:g}", row[idx[0]], s.back()),
                      "strictly increasing s_m"});

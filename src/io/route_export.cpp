@@ -14,6 +14,7 @@
 
 #include "io/interrupt.hpp"
 #include "io/result_dir.hpp"
+#include "road/opendrive_geometry.hpp"
 
 namespace iwdsim::io {
 
@@ -99,6 +100,15 @@ XodrRoad parse_road(const pugi::xml_node& rd) {
 
 }  // namespace
 
+bool route_has_bank(const core::Route& route) {
+  const core::TableRoute* table = dynamic_cast<const core::TableRoute*>(&route);
+  if (const auto* laned = dynamic_cast<const road::LanedRoute*>(&route)) table = &laned->table();
+  if (!table) return false;  // constant and generated roads are flat across
+  for (const core::RoadPoint& p : table->points())
+    if (p.bank_rad != 0.0) return true;
+  return false;
+}
+
 void write_route_csv(const fs::path& file, const core::Route& route, road::RouteGeometry& geometry,
                      double length_m, double spacing_m) {
   if (!(length_m > 0.0) || !(length_m <= kMaxRouteLength_m) || !(spacing_m > 0.0) ||
@@ -113,8 +123,10 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
     if (!os) throw std::runtime_error("cannot write " + tmp.string());
     fmt::memory_buffer out;
+    const bool banked = route_has_bank(route);
     fmt::format_to(std::back_inserter(out),
-                   "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad\n");
+                   "s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad{}\n",
+                   banked ? ",bank_rad" : "");
     const auto flush = [&] {
       os.write(out.data(), static_cast<std::streamsize>(out.size()));
       out.clear();
@@ -135,8 +147,10 @@ void write_route_csv(const fs::path& file, const core::Route& route, road::Route
               "{}: line {} (s_m = {:g}), column {}: found {}; allowed a finite number (the "
               "road's statistics give no finite route here); no route file was written",
               file.string(), rows + 1, s, kColumns[c], v[c]));
-      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}\n", s, p.curvature_per_m,
+      fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{}", s, p.curvature_per_m,
                      p.grade, p.mu, p.f, g.x_m, g.y_m, g.z_m, g.heading_rad);
+      if (banked) fmt::format_to(std::back_inserter(out), ",{}", p.bank_rad);
+      out.push_back('\n');
       if (out.size() > (1u << 16)) flush();
       geometry.forget_before(s - 2.0);
     };

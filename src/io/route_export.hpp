@@ -27,8 +27,13 @@ class NonFiniteRouteValue : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Whether the route has a bank angle anywhere (a tabulated route, e.g. an OpenDRIVE import,
+/// with a nonzero RoadPoint::bank_rad): route files then carry a `bank_rad` column.
+bool route_has_bank(const core::Route& route);
+
 /// Writes rows s = 0, spacing, 2·spacing, … and s = length_m with the columns
-/// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad` (docs/model.md §6.3). Written to
+/// `s_m,curvature_per_m,grade,mu,f,x_m,y_m,z_m,heading_rad`, and `bank_rad` [rad] when
+/// route_has_bank (docs/model.md §6.3). Written to
 /// a private temporary name and renamed, so no half-written file is left. `length_m` in (0,
 /// kMaxRouteLength_m], `spacing_m` > 0 [m] with at most kMaxRouteRows rows (std::invalid_argument
 /// otherwise). Streams in constant memory: `geometry` forgets the nodes it has written

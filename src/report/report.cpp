@@ -274,9 +274,27 @@ json read_route(const std::filesystem::path& file, const ReportOptions& opt) {
   const double s_end = at(rows.back(), "s_m"), s0 = at(rows.front(), "s_m");
   MinMaxDecimator k(s0, s_end, opt.profile_buckets);
   for (const auto& r : rows) k.add(at(r, "s_m"), at(r, "curvature_per_m"));
-  return {{"present", true},  {"has_xy", has_xy}, {"s", s}, {"x", x},
-          {"y", y},           {"mu", mu},         {"f", f}, {"curvature", k.to_json(4)},
-          {"length_m", s_end}};
+  json out = {{"present", true},  {"has_xy", has_xy}, {"s", s}, {"x", x},
+              {"y", y},           {"mu", mu},         {"f", f}, {"curvature", k.to_json(4)},
+              {"length_m", s_end}};
+  // The profile (docs/report.md §3): elevation and grade, and the bank angle of a banked road.
+  MinMaxDecimator grade(s0, s_end, opt.profile_buckets);
+  for (const auto& r : rows) grade.add(at(r, "s_m"), at(r, "grade"));
+  out["grade"] = grade.to_json(4);
+  if (col.count("z_m")) {
+    json z = json::array();
+    for (std::size_t i = 0; i < rows.size(); i += stride) {
+      if (i + stride >= rows.size()) i = rows.size() - 1;
+      z.push_back(io::json_significant(at(rows[i], "z_m"), 6));
+    }
+    out["z"] = z;
+  }
+  if (col.count("bank_rad")) {
+    MinMaxDecimator bank(s0, s_end, opt.profile_buckets);
+    for (const auto& r : rows) bank.add(at(r, "s_m"), at(r, "bank_rad"));
+    out["bank"] = bank.to_json(4);
+  }
+  return out;
 }
 
 /// The value at `path` below `j`, nullopt when a key on the way is absent; a value on the way
@@ -643,6 +661,7 @@ std::string build_html(const std::filesystem::path& run_dir, const io::JsonDocum
   fig("route-mu", "Route plan view coloured by μ<sub>max</sub>", "paper Figure 5");
   fig("route-f", "Route plan view coloured by rolling resistance f", "paper Figure 5");
   fig("curvature", "Curvature, μ and f along the route", "paper Figure 5");
+  fig("profile", "Elevation, grade and bank along the route", "docs/model.md §1");
   fig("speed", "Speed and running average speed", "paper Figure 7");
   if (summary.has(sk::kDriveQuality))  // a trace run: how well it followed its trace
     fig("trace", "Trace, EPA speed-tolerance band and driven speed", "SAE J2951",

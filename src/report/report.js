@@ -81,6 +81,24 @@
     }, k.length + 2 * R.s.length);
   }
 
+  // The road's profile: elevation (from route.csv's z_m), grade and, on a banked road, the
+  // bank angle, both on the right axis.
+  function profile() {
+    if (!R.present || !R.z) return noData('profile', 'route.csv has no elevation');
+    const series = [
+      { name: 'elevation z', type: 'line', showSymbol: false, data: R.s.map((s, i) => [s, R.z[i]]) },
+      { name: 'grade', type: 'line', yAxisIndex: 1, showSymbol: false, data: pairs(R.grade) },
+    ];
+    if (R.bank) series.push({ name: 'bank φ [rad]', type: 'line', yAxisIndex: 1, showSymbol: false, data: pairs(R.bank) });
+    make('profile', {
+      legend: { top: 5 },
+      xAxis: { type: 'value', name: 's [m]' },
+      yAxis: [{ type: 'value', name: 'z [m]', scale: true }, { type: 'value', name: 'grade, φ [-, rad]', scale: true }],
+      dataZoom: zoom,
+      series,
+    }, series.reduce((n, x) => n + x.data.length, 0));
+  }
+
   function timeChart(id, yName, series, extra) {
     let n = 0;
     const ser = series.map((s) => { n += s.data.length; return Object.assign({ type: 'line', showSymbol: false }, s); });
@@ -234,7 +252,7 @@
   const steps = [
     () => routeMap('route-mu', 'mu', 'μ', ['#a50026', '#f46d43', '#fdae61', '#fee08b', '#a6d96a', '#1a9850']),
     () => routeMap('route-f', 'f', 'f', ['#1a9850', '#a6d96a', '#fee08b', '#fdae61', '#f46d43', '#a50026']),
-    curvature, speed, trace, battery,
+    curvature, profile, speed, trace, battery,
     () => perWheel('torque', 'motor_torque', 'T [N·m]'),
     () => perWheel('rotor', 'motor_speed', 'n [rpm]'),
     coolant, heatmap,

@@ -33,9 +33,9 @@ TEST(Report, IsOneOfflineFileWithEveryFigureAndTable) {
   EXPECT_FALSE(fs::exists(dir / "report.html.tmp"));
   const std::string html = slurp(dir / "report.html");
   for (const char* id :
-       {"chart-route-mu", "chart-route-f", "chart-curvature", "chart-speed", "chart-torque",
-        "chart-rotor", "chart-coolant", "chart-heatmap", "table-motors", "table-window-torque",
-        "table-window-loss", "table-cooling"})
+       {"chart-route-mu", "chart-route-f", "chart-curvature", "chart-profile", "chart-speed",
+        "chart-torque", "chart-rotor", "chart-coolant", "chart-heatmap", "table-motors",
+        "table-window-torque", "table-window-loss", "table-cooling"})
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
   EXPECT_NE(html.find("default-src 'none'"), std::string::npos);  // CSP: the page may fetch nothing
   for (const char* ref : {"<script src", "<link", "@import", "url(http"})
