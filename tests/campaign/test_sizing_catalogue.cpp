@@ -4,6 +4,7 @@
 // datasheets, its paths relative to the plan. Short routes (200 m of the paper's soil road, 2
 // seeds) keep it fast.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -80,7 +81,8 @@ std::string catalogue_plan(double limit, const std::string& more_free = "") {
 class CatalogueAgainstRuns : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const fs::path d = test::scratch("sizing-catalogue-runs");
+    // A folder of this process's own: ctest runs the suite's tests as processes side by side.
+    const fs::path d = test::scratch(fmt::format("sizing-catalogue-runs-{}", ::getpid()));
     for (const auto& m : kMotors) {
       io::Diagnostics diag;
       const io::MotorDatasheet ds = io::read_motor_datasheet(kSource / "motors" / m, diag);

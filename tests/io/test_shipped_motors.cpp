@@ -298,9 +298,9 @@ TEST(ShippedMotors, DatasheetWithoutDataVoltageLoadsAsUnknownAndZeroIsRefused) {
 // The Bolt with AC75 datasheet motors and an internal-resistance battery whose open-circuit
 // voltage is 320 V at every state of charge, with no power limit that binds, flooring it for
 // 12 s (a 60 m/s target, above its top speed). With data_voltage_v 320 the bus over data voltage
-// is exactly 1, so a datasheet without data_voltage_v (unknown: no scaling) must give the same
-// run to the bit; with 640 V (ratio 0.5) the field-weakening part of the curve moves to half the
-// speed, and the car is slower (measured: 258 m instead of 287 m).
+// is 1 at no load and below 1 as the 0.05 Ω sags under the current, so a datasheet without
+// data_voltage_v (unknown: no scaling) runs a little further; with 640 V (ratio 0.5) the
+// field-weakening part of the curve moves to half the speed, and the car is far slower.
 TEST(ShippedMotors, UnknownDataVoltageLeavesThePeakCurveUnscaled) {
   const std::filesystem::path dir = test::scratch("shipped-motors-voltage-run");
   std::filesystem::copy_file(kMotors / "westinghouse-ac75-map.csv",
@@ -345,11 +345,14 @@ TEST(ShippedMotors, UnknownDataVoltageLeavesThePeakCurveUnscaled) {
   const auto at_data = run("v320", line);
   const auto unknown = run("unknown", "");
   const auto half = run("v640", "data_voltage_v: 640\n");
+  // At the data voltage the terminal voltage still sags under load (V_oc − I·R, docs/motors.md
+  // "Voltage"), so the known-voltage motor is a little slower than the unscaled one (280.5 m
+  // against 286.6 m measured); at twice the voltage far slower.
   for (const char* k : {"distance_m", "average_speed_kmh"}) {
     ASSERT_TRUE(at_data.contains(k)) << k;
-    EXPECT_EQ(unknown[k], at_data[k]) << k;
+    EXPECT_GT(unknown[k].get<double>(), at_data[k].get<double>()) << k;
+    EXPECT_LT(unknown[k].get<double>(), 1.05 * at_data[k].get<double>()) << k;
   }
-  EXPECT_EQ(unknown["battery"], at_data["battery"]);
   EXPECT_LT(half["distance_m"].get<double>(), 0.95 * at_data["distance_m"].get<double>());
 }
 
