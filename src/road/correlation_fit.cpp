@@ -86,7 +86,7 @@ CorrelationDef def_of(CorrelationModel model, const std::array<double, 2>& x, do
 }  // namespace
 
 CutoffCorrelation::CutoffCorrelation(double cutoff_wavelength_m, std::vector<double> lags_m)
-    : cutoff_wavelength_m_(cutoff_wavelength_m), lags_(std::move(lags_m)) {
+    : lags_(std::move(lags_m)) {
   const double wc = 2.0 * kPi / cutoff_wavelength_m;
   edges_.resize(kCells + 1);
   for (int i = 0; i <= kCells; ++i) edges_[i] = wc * i / kCells;

@@ -24,7 +24,6 @@ class CutoffCorrelation {
   const std::vector<double>& lags_m() const { return lags_; }
 
  private:
-  double cutoff_wavelength_m_;
   std::vector<double> lags_, edges_, cos_;  // cos_[l * cells + i] = cos(ω̄_i τ_l)
 };
 
