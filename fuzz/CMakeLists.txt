@@ -32,7 +32,7 @@ foreach(kind ${_kinds})
 endforeach()
 
 # One short run of each target (make test): new inputs into the build tree, seeds read from the
-# repository; one at a time, so that each has the core it is timed on.
+# repository; two at a time on two cores (ctest -j 2), each on a core of its own.
 set(_yaml_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/yaml" "${PROJECT_SOURCE_DIR}/vehicles"
   "${PROJECT_SOURCE_DIR}/roads" "${PROJECT_SOURCE_DIR}/scenarios" "${PROJECT_SOURCE_DIR}/inputs")
 set(_csv_seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csv")
@@ -52,5 +52,5 @@ foreach(kind ${_kinds})
       "${IWDSIM_FUZZ_SECONDS}" "${CMAKE_CURRENT_BINARY_DIR}/run-${kind}"
       "${_${kind}_dict}" ${_${kind}_seeds})
   math(EXPR _timeout "${IWDSIM_FUZZ_SECONDS} + 120")
-  set_tests_properties(fuzz.${kind} PROPERTIES TIMEOUT ${_timeout} RUN_SERIAL TRUE)
+  set_tests_properties(fuzz.${kind} PROPERTIES TIMEOUT ${_timeout})
 endforeach()
