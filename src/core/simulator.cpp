@@ -491,16 +491,32 @@ void Simulator::ensure_integrator() {
   ERKStepSetInterpolantDegree(ark_->mem, 1);
 }
 
+namespace {
+
+// Whether the input held (as prepare_frame clamped it) is `input`: then the frame needs no new
+// preparation.
+bool holds(const DriverInput& held, const DriverInput& input) {
+  if (held.motor_command != std::clamp(input.motor_command, -1.0, 1.0) ||
+      held.steer_wheel_rad != input.steer_wheel_rad ||
+      held.brake != std::clamp(input.brake, 0.0, 1.0) ||
+      held.n_wheel_commands != input.n_wheel_commands)
+    return false;
+  for (int i = 0; i < input.n_wheel_commands; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (held.wheel_command[k] != std::clamp(input.wheel_command[k], -1.0, 1.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 // One frame by either method: the input held over it (docs/model.md §5), the integrator
 // restarted at the frame start, evolved to the frame's end by RKF45 or by ARKStep, and the
 // frame finished.
 void Simulator::step_frame(const DriverInput& input) {
   const auto wall0 = std::chrono::steady_clock::now();
   const DriverInput& held = fi_.driver;
-  if (!prepared_ || held.motor_command != std::clamp(input.motor_command, -1.0, 1.0) ||
-      held.steer_wheel_rad != input.steer_wheel_rad ||
-      held.brake != std::clamp(input.brake, 0.0, 1.0))
-    set_input(input);
+  if (!prepared_ || !holds(held, input)) set_input(input);
   prepared_ = false;
   ensure_integrator();
   // Inputs change at frame boundaries, so the right-hand side is discontinuous there: restart

@@ -235,7 +235,8 @@ void battery_torque_limit(const VehicleModel& m, const FrameInputs& fi, const do
       const double omega = y[m.layout().wheels + i];
       t_cmd[i] = motor_torque_nm(
           d.motor, d.gear.ratio,
-          limited_control(d.slip_limiter, fi.driver.motor_command, w.slip_x[i]), omega, v_ratio);
+          limited_control(d.slip_limiter, fi.driver.motor_command_of(i), w.slip_x[i]), omega,
+          v_ratio);
       const double derate = motor_derate(m, y, wheel[i].motor);
       if (derate != 1.0) t_cmd[i] *= derate;
       motor_of[n_motors] = wheel[i].motor;
@@ -261,7 +262,6 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
   const TyreDef& tyre = d.tyre;
   const StateLayout& layout = m.layout();
   const double r = y[kYawRate], rd = tyre.rolling_radius_m;
-  const double h = fi.driver.motor_command;
   for (int i = 0; i < layout.n_wheels; ++i) {
     const WheelInfo& wh = m.wheels()[i];
     const double omega = y[layout.wheels + i];
@@ -271,7 +271,7 @@ void wheels_and_drive(const VehicleModel& m, const FrameInputs& fi, const double
     double h_i = 0.0, t_motor = 0.0, t_wheel = 0.0, derate = 1.0;
     DriveLoss loss;
     if (wh.motor >= 0) {
-      h_i = limited_control(d.slip_limiter, h, w.slip_x[i]);
+      h_i = limited_control(d.slip_limiter, fi.driver.motor_command_of(i), w.slip_x[i]);
       derate = motor_derate(m, y, wh.motor);  // §4.3
       if (limit.hold) {
         t_motor = limit.t_hold_nm[i];
@@ -565,9 +565,18 @@ std::vector<double> VehicleModel::initial_state(double speed_mps) const {
 
 void VehicleModel::prepare_frame(const DriverInput& in, RoadGrid& road, const double* y,
                                  double frame_s, FrameInputs& fi) const {
+  if (in.n_wheel_commands != 0 && in.n_wheel_commands != layout_.n_wheels)
+    throw std::invalid_argument("per-wheel motor commands: found " +
+                                std::to_string(in.n_wheel_commands) + "; allowed 0 or " +
+                                std::to_string(layout_.n_wheels) + " (one per wheel)");
   fi.driver = in;
   fi.driver.motor_command = std::clamp(in.motor_command, -1.0, 1.0);
   fi.driver.brake = std::clamp(in.brake, 0.0, 1.0);
+  if (in.n_wheel_commands != 0) {
+    for (int i = 0; i < layout_.n_wheels; ++i)
+      fi.driver.wheel_command[static_cast<std::size_t>(i)] =
+          std::clamp(in.wheel_command[static_cast<std::size_t>(i)], -1.0, 1.0);
+  }
   fi.road = &road;
   const auto axles = steer_angles(steering_, in.steer_wheel_rad);
   for (int i = 0; i < layout_.n_wheels; ++i) {

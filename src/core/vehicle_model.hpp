@@ -25,6 +25,17 @@ struct DriverInput {
       0.0;  ///< motor control h ∈ [−1, 1] (paper eq. (2)); < 0 brakes regeneratively
   double steer_wheel_rad = 0.0;  ///< steering-wheel angle δ_sw [rad], positive turns left
   double brake = 0.0;            ///< friction brake demand ∈ [0, 1]
+  /// Per-wheel motor commands h_i ∈ [−1, 1] in wheel order (1L, 1R, 2L, …; VehicleModel::
+  /// wheels()), used in place of motor_command for every wheel's motor when n_wheel_commands > 0
+  /// (docs/model.md §2.2, "Per-wheel commands"); then n_wheel_commands is the vehicle's number of
+  /// wheels (an undriven wheel's entry is not used). 0: every motor takes motor_command.
+  int n_wheel_commands = 0;
+  std::array<double, kMaxWheels> wheel_command{};
+
+  /// The command of wheel i's motor before its slip limiter.
+  double motor_command_of(int i) const {
+    return n_wheel_commands > 0 ? wheel_command[static_cast<std::size_t>(i)] : motor_command;
+  }
 };
 
 /// Conditions around the vehicle.

@@ -101,7 +101,7 @@ TEST(Steering, RangeOfTheFirstSteeredAxle) {
 }
 
 TEST(PedalLaw, FromDriverInputInvertsTheLaw) {
-  for (const core::DriverInput in :
+  for (const core::DriverInput& in :
        {core::DriverInput{0.7, 0.3, 0.0}, core::DriverInput{-0.4, -1.2, 0.0},
         core::DriverInput{-1.0, kRange, 0.35}, core::DriverInput{0.0, 0.0, 0.0}}) {
     const auto back = to_driver_input(from_driver_input(in, {}, kRange), {}, kRange);
