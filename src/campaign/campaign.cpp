@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "campaign/own_files.hpp"
@@ -50,7 +51,7 @@ const std::vector<std::string> kResultFiles = {"campaign.csv", "campaign.json", 
   throw io::InputError(d);
 }
 
-nlohmann::json state_of(const Plan& plan, std::optional<Shard> shard) {
+nlohmann::json state_of(const Plan& plan, std::optional<Shard> shard, const std::string& driver) {
   nlohmann::json s = {{"format", kStateFormat},
                       {"format_version", 1},
                       {"plan", fs::absolute(plan.file).lexically_normal().string()},
@@ -58,6 +59,7 @@ nlohmann::json state_of(const Plan& plan, std::optional<Shard> shard) {
                       {"build_id", build_id()},
                       {"jobs", plan.jobs()}};
   s["shard"] = shard ? nlohmann::json::array({shard->index, shard->count}) : nlohmann::json();
+  if (!driver.empty()) s["driver"] = driver;  // only a caller's driver: others keep their bytes
   return s;
 }
 
@@ -88,6 +90,13 @@ CampaignState state_from(const io::JsonDocument& doc) {
     if (i < 1) in[0].refuse(in[0].describe(), "a shard number from 1 to N");
     s.shard = Shard{static_cast<int>(i), static_cast<int>(n)};
   }
+  if (const auto d = j.optional_member("driver")) {
+    s.driver = d->string();
+    if (s.driver.empty() || s.driver.size() > kMaxDriverText)
+      d->refuse(d->describe(), fmt::format("the description of the campaign's driver (1 to {} "
+                                           "characters)",
+                                           kMaxDriverText));
+  }
   return s;
 }
 
@@ -103,6 +112,11 @@ namespace {
 
 std::string shard_text(std::optional<Shard> s) {
   return s ? fmt::format("{}/{}", s->index, s->count) : std::string("none (the whole campaign)");
+}
+
+std::string driver_text(const std::string& driver) {
+  return driver.empty() ? std::string("the scenario's driver")
+                        : fmt::format("the driver '{}'", driver);
 }
 
 /// The job number of a record's file name (NNNNNNN.json), or nullopt.
@@ -186,8 +200,9 @@ const std::string& build_id() {
   return id;
 }
 
-CampaignDir::CampaignDir(const Plan& plan, const fs::path& dir, std::optional<Shard> shard)
-    : plan_(plan), dir_(dir), shard_(shard) {
+CampaignDir::CampaignDir(const Plan& plan, const fs::path& dir, std::optional<Shard> shard,
+                         const std::string& driver)
+    : plan_(plan), dir_(dir), shard_(shard), driver_(driver) {
   for (std::size_t k = 0; k < plan.jobs(); ++k)
     if (!shard || shard->owns(k)) jobs_.push_back(k);
   done_.assign(plan.jobs(), false);
@@ -204,7 +219,7 @@ CampaignDir::CampaignDir(const Plan& plan, const fs::path& dir, std::optional<Sh
     create_folder(dir);
     lock_ = std::make_unique<io::ResultLock>(dir, dir.string());
     create_folder(dir / "rows");
-    io::write_file_atomic(dir / kStateFile, state_of(plan, shard).dump(2) + "\n");
+    io::write_file_atomic(dir / kStateFile, state_of(plan, shard, driver_).dump(2) + "\n");
     return;
   }
   lock_ = std::make_unique<io::ResultLock>(dir, dir.string());
@@ -241,6 +256,11 @@ void CampaignDir::resume_checks() {
            fmt::format("a campaign folder of shard {} (this run: {})", shard_text(have.shard),
                        shard_text(shard_)),
            "the same --shard as when it was started");
+  if (have.driver != driver_)
+    refuse(dir_,
+           fmt::format("a campaign started with {} (this run: {})", driver_text(have.driver),
+                       driver_text(driver_)),
+           "the driver it was started with, or a new folder");
   const fs::path rows = dir_ / "rows";
   const std::string rows_kind = not_regular(rows);
   if (rows_kind == "absent") {
@@ -349,18 +369,21 @@ void JobRecorder::record(const JobResult& r) {
 
 void JobRecorder::finish(const Plan& plan) {
   io::throw_if_interrupted();
-  if (!opt_.shard) write_outputs(plan, {folder_.path()}, folder_.path());
+  if (!opt_.shard) write_outputs(plan, {folder_.path()}, folder_.path(), opt_.driver);
 }
 
 void run_campaign(const Plan& plan, const fs::path& dir, const CampaignOptions& opt) {
-  CampaignDir folder(plan, dir, opt.shard);
+  if (static_cast<bool>(opt.make_driver) == opt.driver.empty())
+    throw std::invalid_argument(
+        "run_campaign: a driver factory needs its description, and a description its factory");
+  CampaignDir folder(plan, dir, opt.shard, opt.driver);
   JobRecorder jobs(folder, opt);
   sim::HandlingMaps maps;  // one per vehicle, shared by every thread
   if (opt.keep_runs) create_folder(dir / "runs");
   const std::vector<std::size_t>& todo = jobs.todo();
   parallel_for(todo.size(), opt.threads, [&](std::size_t i) {
     jobs.record(run_job(plan, job_at(plan, todo[i]), maps,
-                        opt.keep_runs ? folder.run_dir(todo[i]) : fs::path()));
+                        opt.keep_runs ? folder.run_dir(todo[i]) : fs::path(), opt.make_driver));
   });
   jobs.finish(plan);
 }
@@ -415,8 +438,8 @@ nlohmann::ordered_json verdict_shares(const std::vector<std::string>& criteria,
 
 }  // namespace
 
-void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
-                   const fs::path& out) {
+void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs, const fs::path& out,
+                   const std::string& driver) {
   const auto& defs = figure_defs();
   const std::size_t per_point = plan.routes_per_point();
   io::AtomicFile csv(out / "campaign.csv");
@@ -512,8 +535,9 @@ void write_outputs(const Plan& plan, const std::vector<fs::path>& record_dirs,
                               {"design_keys", plan.design_keys},
                               {"roads", plan.roads},
                               {"seeds", plan.seeds},
-                              {"handling_maps", plan.handling_maps},
-                              {"figures", labels}};
+                              {"handling_maps", plan.handling_maps}};
+  if (!driver.empty()) j["driver"] = driver;  // only a caller's driver: others keep their bytes
+  j["figures"] = std::move(labels);
   if (!criteria.empty()) j["verdict_criteria"] = criteria;  // only a rated motor's campaign
   j["design_points"] = std::move(points);
   io::AtomicFile js(out / "campaign.json");
@@ -578,6 +602,11 @@ void check_shards(const std::vector<fs::path>& shards, const std::vector<Campaig
     if (st.build_id != build_id())
       refuse(d, "a shard run by another build of iwdsim", "shards of this build");
     if (!st.shard) refuse(d, "a whole campaign, not a shard", "folders of --shard I/N runs");
+    if (st.driver != states.front().driver)
+      refuse(d,
+             fmt::format("a shard run with {} (the first: {})", driver_text(st.driver),
+                         driver_text(states.front().driver)),
+             "shards of one driver");
     if (st.jobs != plan.jobs())
       refuse(d / kStateFile,
              fmt::format("jobs: {} (the plan has {}; the file was changed)", st.jobs, plan.jobs()),
@@ -623,7 +652,7 @@ void merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
   create_folder(out);
   io::ResultLock lock(out, out.string());
   remove_temps(out, kResultFiles, false);
-  write_outputs(plan, shards, out);
+  write_outputs(plan, shards, out, states.front().driver);
 }
 
 }  // namespace iwdsim::campaign

@@ -55,6 +55,13 @@ struct CampaignOptions {
   bool keep_runs = false;  ///< also every job's full outputs in DIR/runs/NNNNNN
   std::optional<Shard> shard;
   std::function<void(const CampaignProgress&)> progress;  ///< after each job, from one thread
+  /// Makes every job's driver instead of the scenario's (a script's own: the Python module's),
+  /// on the job's thread; empty: the scenario's driver, as `iwdsim campaign` runs.
+  JobDriverFactory make_driver;
+  /// What make_driver makes (e.g. "python Cruise"); required with it, empty without. The folder's
+  /// campaign-state.json records it and a resume must give the same (docs/campaigns.md §3);
+  /// campaign.json says it.
+  std::string driver;
 };
 
 /// The build's identity, set at build time (io::build_id(), src/io/build_info.hpp). A folder
@@ -67,6 +74,7 @@ struct CampaignState {
   std::string plan, plan_hash, build_id;
   std::size_t jobs = 0;
   std::optional<Shard> shard;
+  std::string driver;  ///< a caller's driver (CampaignOptions::driver); empty: the scenario's
 };
 
 /// Reads DIR/campaign-state.json as input (campaign/own_files.hpp: a regular file of at most
@@ -79,12 +87,13 @@ CampaignState state_from(const io::JsonDocument& doc);
 /// state_from): the entry point of fuzz/fuzz_state.cpp.
 CampaignState state_from_text(const std::string& text, const std::string& shown);
 
-/// A campaign's folder, opened for this plan (and shard), locked while open. Refuses (io::
-/// InputError, exit status 2) a folder that iwdsim campaign did not start, or one started with
-/// another plan, another build or another shard.
+/// A campaign's folder, opened for this plan (and shard, and caller's driver), locked while open.
+/// Refuses (io::InputError, exit status 2) a folder that iwdsim campaign did not start, or one
+/// started with another plan, another build, another shard or another driver.
 class CampaignDir {
  public:
-  CampaignDir(const Plan& plan, const std::filesystem::path& dir, std::optional<Shard> shard);
+  CampaignDir(const Plan& plan, const std::filesystem::path& dir, std::optional<Shard> shard,
+              const std::string& driver = {});
   ~CampaignDir();
   CampaignDir(const CampaignDir&) = delete;
   CampaignDir& operator=(const CampaignDir&) = delete;
@@ -105,6 +114,7 @@ class CampaignDir {
   const Plan& plan_;
   std::filesystem::path dir_;
   std::optional<Shard> shard_;
+  std::string driver_;
   std::unique_ptr<io::ResultLock> lock_;
   std::vector<std::size_t> jobs_;
   std::vector<bool> done_;  ///< per job of the plan: its record is in rows/
@@ -145,9 +155,10 @@ void run_campaign(const Plan& plan, const std::filesystem::path& dir, const Camp
 
 /// Writes campaign.csv, campaign.json, timing.csv and report.html into `out` from the job records
 /// in `record_dirs` (one campaign folder, or the shards of one), every job exactly once, read
-/// and summed in job order. Throws io::InputError when a job is missing.
+/// and summed in job order; campaign.json names `driver` when not empty (a caller's driver).
+/// Throws io::InputError when a job is missing.
 void write_outputs(const Plan& plan, const std::vector<std::filesystem::path>& record_dirs,
-                   const std::filesystem::path& out);
+                   const std::filesystem::path& out, const std::string& driver = {});
 
 /// `iwdsim campaign merge`: checks that the shard folders belong to one plan and build and
 /// together hold every job, then writes the files of one run into `out`. The plan is read

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/units.hpp"
@@ -109,7 +110,7 @@ const std::vector<FigureDef>& figure_defs() {
 }
 
 JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
-                  const std::filesystem::path& keep_dir) {
+                  const std::filesystem::path& keep_dir, const JobDriverFactory& make_driver) {
   const auto t0 = std::chrono::steady_clock::now();
   JobResult out;
   out.index = j.index;
@@ -117,10 +118,24 @@ JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
   if (!keep_dir.empty()) o.pop_back();  // the base scenario's output rate: a full run's files
   const io::Scenario s = io::load_scenario(plan.scenario_path, o, j.seed);
   WindingPeak winding;
+  // The session's factory of the caller's driver, which notes what the driver says it is.
+  sim::Session::DriverFactory factory;
+  if (make_driver)
+    factory = [&](const core::VehicleModel& model,
+                  const std::shared_ptr<const core::Route>& route) {
+      std::unique_ptr<core::Driver> d = make_driver(s, model, route);
+      out.driver = d->describe();
+      return d;
+    };
   try {
     sim::RunResult r;
     if (keep_dir.empty()) {
-      sim::Session session(s, maps);
+      std::optional<sim::Session> made;
+      if (factory)
+        made.emplace(s, factory);
+      else
+        made.emplace(s, maps);
+      sim::Session& session = *made;
       session.add_observer(winding);
       while (!session.done()) {
         session.step();
@@ -132,6 +147,7 @@ JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
       opt.handling_maps = &maps;
       opt.before_commit = [](const std::filesystem::path& dir) { report::write_report(dir); };
       opt.observers.push_back(&winding);
+      opt.make_driver = factory;
       r = io::run_batch(s, keep_dir, opt).result;
     }
     out.figures = figures_of(r, winding.max_k);
@@ -204,6 +220,7 @@ nlohmann::json to_record(const JobResult& r) {
                    {"meets", meets == kNotJudged ? nlohmann::json() : nlohmann::json(meets)}});
     rec["verdict"] = std::move(v);
   }
+  if (!r.driver.empty()) rec["driver"] = r.driver;  // only a caller's driver: others keep bytes
   return rec;
 }
 
@@ -244,6 +261,13 @@ JobResult from_record(const io::JsonValue& j) {
       const int meets = m.json().is_null() ? kNotJudged : static_cast<int>(m.integer(0, 1));
       r.verdict.emplace_back(std::move(k), meets);
     }
+  if (const auto d = j.optional_member("driver")) {
+    r.driver = d->string();
+    if (r.driver.empty() || r.driver.size() > kMaxDriverText)
+      d->refuse(d->describe(), fmt::format("the description of the job's driver (1 to {} "
+                                           "characters)",
+                                           kMaxDriverText));
+  }
   return r;
 }
 

@@ -2,6 +2,8 @@
 // job's route and design point, run in-process, summarised into one row of campaign.csv.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -11,6 +13,7 @@
 #include "campaign/own_files.hpp"
 #include "campaign/plan.hpp"
 #include "sim/handling_maps.hpp"
+#include "sim/session.hpp"
 
 namespace iwdsim::campaign {
 
@@ -38,19 +41,33 @@ struct JobResult {
   /// the verdict's order: (summary.json key, kMeets / kFails / kNotJudged). Empty when the
   /// motor has no ratings, or the job failed.
   std::vector<std::pair<std::string, int>> verdict;
+  /// What drove the job when a JobDriverFactory made its driver (core::Driver::describe(), e.g.
+  /// "python Cruise"); empty for the scenario's driver.
+  std::string driver;
 };
 
 /// A criterion's verdict in JobResult::verdict.
 inline constexpr int kMeets = 1, kFails = 0, kNotJudged = -1;
 /// The most criteria a record may hold (a datasheet has at most a few short-time curves).
 inline constexpr std::size_t kMaxRecordCriteria = 64;
+/// The longest description of a caller's driver a record or a folder's state may hold.
+inline constexpr std::size_t kMaxDriverText = 1000;
+
+/// Makes the driver of one job's session instead of its scenario's (a script's own: the Python
+/// module's), from the job's scenario and its session's model and route; called once per job, on
+/// the job's thread.
+using JobDriverFactory = std::function<std::unique_ptr<core::Driver>(
+    const sim::Scenario&, const core::VehicleModel&, const std::shared_ptr<const core::Route>&)>;
 
 /// Runs job `j` of `plan`: one session on the calling thread, with the vehicle's handling map
 /// from `maps`. With `keep_dir` non-empty, also writes the run's full outputs there (as
-/// `iwdsim run` would, at the base scenario's output rate). A numerical failure is a result
-/// (stop_reason numerical_failure), not an exception; io::Interrupted passes through.
+/// `iwdsim run` would, at the base scenario's output rate). With `make_driver`, the session's
+/// driver is made by it (and JobResult::driver tells it). A numerical failure is a result
+/// (stop_reason numerical_failure), not an exception; io::Interrupted and the driver's own
+/// exceptions pass through.
 JobResult run_job(const Plan& plan, const Job& j, sim::HandlingMaps& maps,
-                  const std::filesystem::path& keep_dir = {});
+                  const std::filesystem::path& keep_dir = {},
+                  const JobDriverFactory& make_driver = {});
 
 /// The header of campaign.csv for `plan`; after stop_reason one column verdict_KEY per criterion
 /// of `criteria` (none for a motor without ratings).
