@@ -176,13 +176,36 @@ def _plan_file(plan, base_dir, tmp):
     return path
 
 
-def campaign(plan, jobs=1, out=None, base_dir=None, keep_runs=False):
+def _job_rows(jobs):
+    """The rows of a job table ({column: array}) as dicts {column: value}, in job order."""
+    n = len(next(iter(jobs.values()))) if jobs else 0
+    return [{k: (float(v[i]) if v.dtype == float else v[i]) for k, v in jobs.items()}
+            for i in range(n)]
+
+
+def campaign(plan, jobs=1, out=None, base_dir=None, keep_runs=False, driver=None,
+             objective=None):
     """Runs a campaign plan (a file path, or a dict of the plan file's keys whose `scenario` is
     relative to `base_dir`, default the working folder) on `jobs` threads, as `iwdsim campaign
     PLAN -o OUT -j JOBS` does, with the GIL released while the jobs run. Without `out`, in a
-    temporary folder removed once read. Returns a CampaignResult."""
+    temporary folder removed once read.
+
+    `driver`: a callable (a class, a function) called once per job with the job's Scenario, under
+    the GIL on the job's thread, returning that job's own driver (an object with
+    input(observation)), which drives instead of the scenario's. The folder records
+    "python NAME" (NAME the callable's __name__) and is resumed only with a driver of that name.
+    `objective`: a callable called after the jobs, in job order, with each job's row of
+    campaign.csv as a dict {column: value}, returning a number; the values are
+    `jobs["objective"]`. Returns a CampaignResult."""
+    if objective is not None and not callable(objective):
+        raise TypeError("objective: found %r; allowed a callable taking a job's row (a dict) "
+                        "and returning a number" % (objective,))
     with tempfile.TemporaryDirectory(prefix="iwdsim-campaign-") as tmp:
         path = _plan_file(plan, base_dir, tmp) if isinstance(plan, dict) else os.fspath(plan)
         folder = os.fspath(out) if out is not None else os.path.join(tmp, "campaign")
-        _iwdsim._campaign(path, folder, int(jobs), bool(keep_runs))
-        return CampaignResult._from_folder(folder, None if out is None else folder)
+        _iwdsim._campaign(path, folder, int(jobs), bool(keep_runs), driver)
+        result = CampaignResult._from_folder(folder, None if out is None else folder)
+    if objective is not None:
+        result.jobs["objective"] = np.array(
+            [float(objective(row)) for row in _job_rows(result.jobs)], dtype=float)
+    return result

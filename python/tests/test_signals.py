@@ -1,5 +1,6 @@
 """The module installs no signal handler: Ctrl-C (SIGINT) raises KeyboardInterrupt in Python, in
-the middle of a C++ run, a session and a campaign, and leaves no result folder behind."""
+the middle of a C++ run, a session and a campaign (with a Python driver too), and leaves no
+result folder behind."""
 
 import os
 import signal
@@ -25,6 +26,14 @@ CHILD = textwrap.dedent("""
         elif what == "campaign":
             iwdsim.campaign({"scenario": sys.argv[3], "seeds": [1, 2], "set": LONG}, jobs=2,
                             out=out)
+        elif what == "campaign_python_driver":
+            class Crawl:
+                def __init__(self, scenario):
+                    pass
+                def input(self, obs):
+                    return {"motor_command": 0.3}
+            iwdsim.campaign({"scenario": sys.argv[3], "seeds": [1, 2], "set": LONG}, jobs=2,
+                            out=out, driver=Crawl)
         else:
             s = iwdsim.Session(iwdsim.load_scenario(sys.argv[3], overrides=LONG))
             while not s.done:
@@ -38,7 +47,7 @@ CHILD = textwrap.dedent("""
 """)
 
 
-@pytest.mark.parametrize("what", ["run", "session", "campaign"])
+@pytest.mark.parametrize("what", ["run", "session", "campaign", "campaign_python_driver"])
 def test_sigint_raises_keyboard_interrupt(what, tmp_path):
     out = tmp_path / "out"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
