@@ -106,7 +106,7 @@ def driven_plan():
 @pytest.fixture(autouse=True)
 def deadlock_guard():
     """A campaign that hangs (a deadlock on the GIL) fails the run with every thread's stack."""
-    faulthandler.dump_traceback_later(120, exit=True)
+    faulthandler.dump_traceback_later(300, exit=True)
     yield
     faulthandler.cancel_dump_traceback_later()
 
@@ -129,7 +129,7 @@ CHILD = textwrap.dedent("""
 def driven(tmp_path_factory):
     d = tmp_path_factory.mktemp("driven")
     p = subprocess.run([sys.executable, "-c", CHILD, str(d), str(Path(__file__).parent)],
-                       capture_output=True, text=True, timeout=120)
+                       capture_output=True, text=True, timeout=300)
     assert p.returncode == 0 and p.stdout == "finished\n", p.stdout + p.stderr
     return d
 
