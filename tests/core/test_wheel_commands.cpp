@@ -58,8 +58,8 @@ TEST(WheelCommands, EachMotorTakesItsOwnCommandByHand) {
   const core::DriverInput in = per_wheel({1.0, 0.5, 0.25, 0.75, 0.0, 0.6, 0.9, 0.1});
   const Evaluated e = rolling(def, in);
   const core::VehicleModel model(def, core::Environment{});
-  const double j_w = def.wheel_inertia_kgm2 + def.gear.ratio * def.gear.ratio *
-                                                  def.motor.rotor_inertia_kgm2;
+  const double j_w =
+      def.wheel_inertia_kgm2 + def.gear.ratio * def.gear.ratio * def.motor.rotor_inertia_kgm2;
   const int w0 = model.layout().wheels;
   double worst = 0.0;
   for (int i = 0; i < 8; ++i) {
@@ -72,8 +72,8 @@ TEST(WheelCommands, EachMotorTakesItsOwnCommandByHand) {
   EXPECT_LT(worst, 1e-9);
   for (int axle = 0; axle < 4; ++axle) {
     const auto l = static_cast<std::size_t>(2 * axle), r = l + 1;
-    const double lhs = j_w * (e.ydot[static_cast<std::size_t>(w0) + l] -
-                              e.ydot[static_cast<std::size_t>(w0) + r]);
+    const double lhs =
+        j_w * (e.ydot[static_cast<std::size_t>(w0) + l] - e.ydot[static_cast<std::size_t>(w0) + r]);
     const double rhs = def.gear.ratio * def.gear.efficiency * def.motor.max_torque_nm *
                        (in.wheel_command[l] - in.wheel_command[r]);
     std::printf("axle %d: J_w (w'_L - w'_R) = %.9f N m, hand %.9f N m\n", axle + 1, lhs, rhs);
