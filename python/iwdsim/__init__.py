@@ -33,11 +33,16 @@ data_dir = _data
 from ._iwdsim import (  # noqa: E402
     InputError,
     NumericalError,
+    Observation,
     Scenario,
     Snapshot,
     build_id,
     version,
 )
+import collections.abc as _abc  # noqa: E402
+
+_abc.Mapping.register(Observation)  # a read-only mapping, as a driver reads it
+
 from ._api import (  # noqa: E402
     CampaignResult,
     Result,
@@ -51,6 +56,7 @@ __all__ = [
     "CampaignResult",
     "InputError",
     "NumericalError",
+    "Observation",
     "Result",
     "Scenario",
     "Session",

@@ -34,11 +34,13 @@ py::dict state_dict(const core::StateView& y);
 
 /// A driver input from Python: a mapping or an object with any of motor_command,
 /// steer_wheel_rad, brake (the core's names, core::DriverInput; absent ones 0), each checked
-/// against the driver inputs' rule (docs/interface.md "Errors"). Throws py::value_error.
-core::DriverInput input_from(py::handle h);
-/// The same from keyword values, each may be None (0).
+/// against the driver inputs' rule (docs/interface.md "Errors"), or wheel_commands in place of
+/// motor_command: `n_wheels` numbers in [−1, 1] (docs/model.md §2.2). Throws py::value_error.
+core::DriverInput input_from(py::handle h, int n_wheels);
+/// The same from keyword values, each may be None (0; wheel_commands None: the single command).
 core::DriverInput input_from(const py::object& motor_command, const py::object& steer_wheel_rad,
-                             const py::object& brake);
+                             const py::object& brake, const py::object& wheel_commands,
+                             int n_wheels);
 py::dict input_dict(const core::DriverInput& in);
 
 /// A Python object with `input(observation)` as a session's driver. Takes the GIL for each
@@ -55,6 +57,38 @@ class PyDriver final : public core::Driver {
 
  private:
   py::object obj_;
+  py::object method_;  // obj_.input, looked up once
+  py::object wheels_;  // the wheel names, made at the first frame
+};
+
+/// What a Python driver's input() gets (iwdsim.Observation, docs/python.md "Python drivers"): a
+/// read-only mapping with the keys of Session.observation, holding copies of the frame start's
+/// state, outputs and road, whose sections ("state", "outputs", "route") are built as Python
+/// objects when first read (a driver pays for what it reads, not for every array of the
+/// vehicle). It may be kept after the frame: it refers to no memory of the session.
+class PyObservation {
+ public:
+  PyObservation(const core::Observation& o, py::object wheel_names);
+  /// The entry `key` (KeyError if it is none of keys()).
+  py::object get(const std::string& key);
+  bool has(const std::string& key) const;
+  std::vector<std::string> keys() const;
+  /// Every entry, as Session.observation gives it.
+  py::dict to_dict();
+
+ private:
+  double t_s_ = 0.0, frame_s_ = 0.0;
+  long frame_ = 0;
+  std::vector<double> y_;
+  core::StateLayout layout_;
+  bool has_outputs_ = false;
+  int n_wheels_ = 0;
+  core::Outputs outputs_;
+  bool has_route_ = false;
+  double s_m_ = 0.0, length_m_ = 0.0;
+  core::RoadPoint road_;
+  py::object wheels_;               // the wheel names (a list, shared by a driver's observations)
+  py::object state_, out_, route_;  // built on first read
 };
 
 /// The session's driver factory for a Python driver `obj` (None: an empty factory, the scenario's

@@ -23,8 +23,7 @@ py::array_t<double> per_wheel(const core::Outputs& out, int n, F f) {
   return array_of(v);
 }
 
-py::dict outputs_dict(const core::Outputs& out, const core::VehicleModel& model) {
-  const int n = static_cast<int>(model.wheels().size());
+py::dict outputs_dict(const core::Outputs& out, int n) {
   py::dict d;
   using W = core::WheelOutputs;
   d["fz_n"] = per_wheel(out, n, [](const W& w) { return w.fz_n; });
@@ -54,6 +53,7 @@ py::dict outputs_dict(const core::Outputs& out, const core::VehicleModel& model)
 }
 
 double number_of(py::handle v, const char* name) {
+  if (PyFloat_CheckExact(v.ptr())) return PyFloat_AS_DOUBLE(v.ptr());  // the common case, fast
   if (v.is_none()) return 0.0;
   try {
     return v.cast<double>();
@@ -122,66 +122,187 @@ py::dict state_dict(const core::StateView& y) {
   return d;
 }
 
+namespace {
+
+py::dict route_dict(double s, double length_m, const core::RoadPoint& p) {
+  py::dict r;
+  r["s_m"] = s;
+  r["length_m"] = length_m;
+  r["curvature_per_m"] = p.curvature_per_m;
+  r["grade"] = p.grade;
+  r["mu"] = p.mu;
+  r["f"] = p.f;
+  r["bank_rad"] = p.bank_rad;
+  return r;
+}
+
+py::list wheel_names(const core::VehicleModel& m) {
+  py::list names;
+  for (const auto& w : m.wheels()) names.append(w.name);
+  return names;
+}
+
+}  // namespace
+
 py::dict observation_dict(const core::Observation& o) {
   py::dict d;
   d["t_s"] = o.t_s;
   d["frame_s"] = o.frame_s;
   d["frame"] = o.frame;
   d["state"] = state_dict(o.state);
-  if (o.outputs && o.model) d["outputs"] = outputs_dict(*o.outputs, *o.model);
+  if (o.outputs && o.model)
+    d["outputs"] = outputs_dict(*o.outputs, static_cast<int>(o.model->wheels().size()));
   if (o.route) {
     const double s = o.state.distance_m();
-    const core::RoadPoint p = o.route->at(s);
-    py::dict r;
-    r["s_m"] = s;
-    r["length_m"] = o.route->length_m();
-    r["curvature_per_m"] = p.curvature_per_m;
-    r["grade"] = p.grade;
-    r["mu"] = p.mu;
-    r["f"] = p.f;
-    r["bank_rad"] = p.bank_rad;
-    d["route"] = r;
+    d["route"] = route_dict(s, o.route->length_m(), o.route->at(s));
   }
-  if (o.model) {
-    py::list names;
-    for (const auto& w : o.model->wheels()) names.append(w.name);
-    d["wheels"] = names;
-  }
+  if (o.model) d["wheels"] = wheel_names(*o.model);
   return d;
 }
 
-core::DriverInput input_from(py::handle h) {
-  static const char* const kNames[] = {"motor_command", "steer_wheel_rad", "brake"};
+PyObservation::PyObservation(const core::Observation& o, py::object wheel_names)
+    : t_s_(o.t_s),
+      frame_s_(o.frame_s),
+      frame_(o.frame),
+      y_(o.state.data(), o.state.data() + o.state.layout().size),
+      layout_(o.state.layout()),
+      wheels_(std::move(wheel_names)) {
+  if (o.outputs && o.model) {
+    has_outputs_ = true;
+    n_wheels_ = static_cast<int>(o.model->wheels().size());
+    outputs_ = *o.outputs;
+  }
+  if (o.route) {
+    has_route_ = true;
+    s_m_ = o.state.distance_m();
+    length_m_ = o.route->length_m();
+    road_ = o.route->at(s_m_);
+  }
+}
+
+bool PyObservation::has(const std::string& key) const {
+  if (key == "t_s" || key == "frame_s" || key == "frame" || key == "state") return true;
+  if (key == "outputs") return has_outputs_;
+  if (key == "route") return has_route_;
+  if (key == "wheels") return !wheels_.is_none();
+  return false;
+}
+
+std::vector<std::string> PyObservation::keys() const {
+  std::vector<std::string> k;
+  for (const char* key : {"t_s", "frame_s", "frame", "state", "outputs", "route", "wheels"})
+    if (has(key)) k.emplace_back(key);
+  return k;
+}
+
+py::object PyObservation::get(const std::string& key) {
+  if (key == "t_s") return py::float_(t_s_);
+  if (key == "frame_s") return py::float_(frame_s_);
+  if (key == "frame") return py::int_(frame_);
+  if (key == "state") {
+    if (!state_) state_ = state_dict(core::StateView(y_.data(), layout_));
+    return state_;
+  }
+  if (key == "outputs" && has_outputs_) {
+    if (!out_) out_ = outputs_dict(outputs_, n_wheels_);
+    return out_;
+  }
+  if (key == "route" && has_route_) {
+    if (!route_) route_ = route_dict(s_m_, length_m_, road_);
+    return route_;
+  }
+  if (key == "wheels" && !wheels_.is_none()) return wheels_;
+  throw py::key_error(key);
+}
+
+py::dict PyObservation::to_dict() {
+  py::dict d;
+  for (const std::string& k : keys()) d[py::str(k)] = get(k);
+  return d;
+}
+
+namespace {
+
+/// Per-wheel commands from a sequence of `n_wheels` numbers, each in [−1, 1]; the single command
+/// becomes their mean (the inputs' column h, docs/model.md §2.2).
+void wheel_commands_into(py::handle v, int n_wheels, core::DriverInput& in) {
+  const char* name = "wheel_commands";
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+    throw py::value_error(std::string(name) + ": found " + py::repr(v).cast<std::string>() +
+                          "; allowed a sequence of " + std::to_string(n_wheels) +
+                          " numbers, one per wheel (1L, 1R, 2L, ...)");
+  const auto seq = py::reinterpret_borrow<py::sequence>(v);
+  if (static_cast<int>(seq.size()) != n_wheels)
+    throw py::value_error(std::string(name) + ": found " + std::to_string(seq.size()) +
+                          " numbers; allowed " + std::to_string(n_wheels) +
+                          ", one per wheel (1L, 1R, 2L, ...)");
+  double sum = 0.0;
+  for (int i = 0; i < n_wheels; ++i) {
+    const std::string item = std::string(name) + "[" + std::to_string(i) + "]";
+    const double h = number_of(seq[static_cast<std::size_t>(i)], item.c_str());
+    check_range(h, item.c_str(), -1.0, 1.0);
+    in.wheel_command[static_cast<std::size_t>(i)] = h;
+    sum += h;
+  }
+  in.n_wheel_commands = n_wheels;
+  in.motor_command = sum / n_wheels;
+}
+
+}  // namespace
+
+core::DriverInput input_from(py::handle h, int n_wheels) {
+  static const char* const kNames[] = {"motor_command", "steer_wheel_rad", "brake",
+                                       "wheel_commands"};
   double v[3] = {0.0, 0.0, 0.0};
+  bool given[4] = {false, false, false, false};
+  py::object wheels;
+  const auto take = [&](int i, py::handle value) {
+    given[i] = !value.is_none();
+    if (i == 3)
+      wheels = py::reinterpret_borrow<py::object>(value);
+    else
+      v[i] = number_of(value, kNames[i]);
+  };
   if (py::isinstance<py::dict>(h)) {
     for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(h)) {
       const std::string k = py::str(key);
       int i = 0;
-      while (i < 3 && k != kNames[i]) ++i;
-      if (i == 3)
+      while (i < 4 && k != kNames[i]) ++i;
+      if (i == 4)
         throw py::value_error("driver input: found the key '" + k +
-                              "'; allowed motor_command, steer_wheel_rad, brake");
-      v[i] = number_of(value, kNames[i]);
+                              "'; allowed motor_command, steer_wheel_rad, brake, wheel_commands");
+      take(i, value);
     }
   } else {
     int found = 0;
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 4; ++i)
       if (py::hasattr(h, kNames[i])) {
-        v[i] = number_of(h.attr(kNames[i]), kNames[i]);
+        take(i, h.attr(kNames[i]));
         ++found;
       }
     if (found == 0)
       throw py::value_error("driver input: found " + py::repr(h).cast<std::string>() +
                             "; allowed a dict (or an object) of motor_command, "
-                            "steer_wheel_rad, brake");
+                            "steer_wheel_rad, brake, wheel_commands");
   }
-  return checked(v[0], v[1], v[2]);
+  if (given[0] && given[3])
+    throw py::value_error(
+        "driver input: found both motor_command and wheel_commands; allowed one of them");
+  core::DriverInput in = checked(v[0], v[1], v[2]);
+  if (given[3]) wheel_commands_into(wheels, n_wheels, in);
+  return in;
 }
 
 core::DriverInput input_from(const py::object& motor_command, const py::object& steer_wheel_rad,
-                             const py::object& brake) {
-  return checked(number_of(motor_command, "motor_command"),
-                 number_of(steer_wheel_rad, "steer_wheel_rad"), number_of(brake, "brake"));
+                             const py::object& brake, const py::object& wheel_commands,
+                             int n_wheels) {
+  if (!motor_command.is_none() && !wheel_commands.is_none())
+    throw py::value_error("step: found both motor_command and wheel_commands; allowed one of them");
+  core::DriverInput in =
+      checked(number_of(motor_command, "motor_command"),
+              number_of(steer_wheel_rad, "steer_wheel_rad"), number_of(brake, "brake"));
+  if (!wheel_commands.is_none()) wheel_commands_into(wheel_commands, n_wheels, in);
+  return in;
 }
 
 py::dict input_dict(const core::DriverInput& in) {
@@ -189,24 +310,33 @@ py::dict input_dict(const core::DriverInput& in) {
   d["motor_command"] = in.motor_command;
   d["steer_wheel_rad"] = in.steer_wheel_rad;
   d["brake"] = in.brake;
+  if (in.n_wheel_commands > 0)
+    d["wheel_commands"] = array_of(std::vector<double>(
+        in.wheel_command.begin(), in.wheel_command.begin() + in.n_wheel_commands));
   return d;
 }
 
-PyDriver::PyDriver(py::object obj) : obj_(std::move(obj)) {}
+PyDriver::PyDriver(py::object obj) : obj_(std::move(obj)), method_(obj_.attr("input")) {}
 
 PyDriver::~PyDriver() {
   if (!Py_IsInitialized()) {
     obj_.release();  // the interpreter is gone: nothing to give back
+    method_.release();
+    wheels_.release();
     return;
   }
   py::gil_scoped_acquire gil;
+  method_ = py::object();
+  wheels_ = py::object();
   obj_ = py::object();
 }
 
 core::DriverInput PyDriver::command(const core::Observation& obs) {
   py::gil_scoped_acquire gil;
-  const py::object answer = obj_.attr("input")(observation_dict(obs));
-  return input_from(answer);
+  if (!wheels_ && obs.model) wheels_ = wheel_names(*obs.model);
+  const py::object answer =
+      method_(py::cast(PyObservation(obs, wheels_ ? wheels_ : py::object(py::none()))));
+  return input_from(answer, obs.model ? obs.model->layout().n_wheels : 0);
 }
 
 std::string PyDriver::describe() const {

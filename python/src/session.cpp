@@ -14,6 +14,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The handling maps of every session and run of the module, shared as a campaign's jobs share
+/// theirs: sessions of one vehicle measure its map once. Bounded (sim::HandlingMaps: at most
+/// kDefaultCapacity distinct vehicles, the least recently requested dropped first).
+sim::HandlingMaps& module_maps() {
+  static sim::HandlingMaps maps;
+  return maps;
+}
+
 /// A batch run refuses a person at the controls, as `iwdsim run` does (src/cli/cmd_run.cpp).
 void refuse_human(const sim::Scenario& s) {
   if (s.driver.type != sim::DriverKind::kHuman) return;
@@ -40,8 +48,7 @@ py::dict run_into(const std::shared_ptr<sim::Scenario>& s, const std::string& ou
                   const py::object& driver, bool report) {
   if (driver.is_none()) refuse_human(*s);
   io::BatchOptions opt;
-  sim::HandlingMaps maps;
-  opt.handling_maps = &maps;
+  opt.handling_maps = &module_maps();
   opt.make_driver = driver_factory(driver);
   SignalPoller poll;
   opt.after_frame = [&poll] { poll(); };
@@ -50,7 +57,7 @@ py::dict run_into(const std::shared_ptr<sim::Scenario>& s, const std::string& ou
   return result_dict(r.summary, r.result);
 }
 
-/// A session held for Python: its handling maps and result folder outlive it.
+/// A session held for Python: its result folder outlives it.
 class PySession {
  public:
   PySession(std::shared_ptr<sim::Scenario> s, const py::object& driver, const py::object& out)
@@ -59,7 +66,7 @@ class PySession {
     const sim::Session::DriverFactory make = driver_factory(driver);
     without_gil([&] {
       session_ = make ? std::make_unique<sim::Session>(*scenario_, make)
-                      : std::make_unique<sim::Session>(*scenario_, maps_);
+                      : std::make_unique<sim::Session>(*scenario_, module_maps());
       return 0;
     });
     if (folder_) folder_->record(*session_);
@@ -71,22 +78,53 @@ class PySession {
 
   sim::Session& session() { return *session_; }
 
-  void step(const py::object& h, const py::object& steer, const py::object& brake) {
+  void step(const py::object& h, const py::object& steer, const py::object& brake,
+            const py::object& wheels) {
     if (session_->done())
       throw py::value_error("the session has ended (" + session_->stop_reason() +
                             "): restore a snapshot to go on");
-    if (h.is_none() && steer.is_none() && brake.is_none()) {
+    if (h.is_none() && steer.is_none() && brake.is_none() && wheels.is_none()) {
       without_gil([&] {
         session_->step();
         return 0;
       });
       return;
     }
-    const core::DriverInput in = input_from(h, steer, brake);
+    const core::DriverInput in =
+        input_from(h, steer, brake, wheels, session_->simulator().model().layout().n_wheels);
     without_gil([&] {
       session_->step(in);
       return 0;
     });
+  }
+
+  /// step(*args, **kwargs) by the names of step() (the keyword arguments read without
+  /// pybind11's per-name lookups: a frame's step is a few microseconds).
+  void step_args(const py::args& args, const py::kwargs& kwargs) {
+    static const char* const kNames[] = {"motor_command", "steer_wheel_rad", "brake",
+                                         "wheel_commands"};
+    const std::string allowed = "allowed motor_command, steer_wheel_rad, brake, wheel_commands";
+    if (args.size() > 4)
+      throw py::type_error("step: found " + std::to_string(args.size()) + " positional inputs; " +
+                           allowed);
+    PyObject* v[4] = {nullptr, nullptr, nullptr, nullptr};
+    for (std::size_t i = 0; i < args.size(); ++i) v[i] = args[i].ptr();
+    PyObject *key = nullptr, *value = nullptr;
+    Py_ssize_t pos = 0;
+    while (kwargs && PyDict_Next(kwargs.ptr(), &pos, &key, &value)) {
+      int i = 0;
+      while (i < 4 && PyUnicode_CompareWithASCIIString(key, kNames[i]) != 0) ++i;
+      if (i == 4)
+        throw py::type_error("step: found the input '" + py::str(key).cast<std::string>() + "'; " +
+                             allowed);
+      if (v[i])
+        throw py::type_error(std::string("step: found ") + kNames[i] + " twice; allowed once");
+      v[i] = value;
+    }
+    const auto obj = [](PyObject* p) {
+      return p ? py::reinterpret_borrow<py::object>(p) : py::object(py::none());
+    };
+    step(obj(v[0]), obj(v[1]), obj(v[2]), obj(v[3]));
   }
 
   py::dict finish() {
@@ -113,7 +151,6 @@ class PySession {
  private:
   std::shared_ptr<sim::Scenario> scenario_;
   py::object driver_;
-  sim::HandlingMaps maps_;
   std::unique_ptr<io::RunFolder> folder_;  // before the session: its recorder outlives it
   std::unique_ptr<sim::Session> session_;
   bool committed_ = false;
@@ -129,8 +166,44 @@ struct PySnapshot {
 }  // namespace
 
 void bind_session(py::module_& m) {
+  m.def(
+      "_handling_maps_held", [] { return module_maps().measured(); },
+      "how many vehicles' handling maps the module holds (at most its capacity)");
+  m.def(
+      "_handling_maps_capacity", [] { return module_maps().capacity(); },
+      "how many vehicles' handling maps the module holds at most");
   m.def("_run", &run_into, py::arg("scenario"), py::arg("out"), py::arg("driver") = py::none(),
         py::arg("report") = true);
+  py::class_<PyObservation>(m, "Observation",
+                            "What a Python driver's input() gets: a read-only mapping with the "
+                            "keys of Session.observation, each section built when first read")
+      .def("__getitem__", &PyObservation::get, py::arg("key"))
+      .def("__contains__", &PyObservation::has, py::arg("key"))
+      .def("__len__", [](const PyObservation& o) { return o.keys().size(); })
+      .def("__iter__", [](const PyObservation& o) { return py::iter(py::cast(o.keys())); })
+      .def("keys", &PyObservation::keys)
+      .def("values",
+           [](PyObservation& o) {
+             py::list v;
+             for (const auto& k : o.keys()) v.append(o.get(k));
+             return v;
+           })
+      .def("items",
+           [](PyObservation& o) {
+             py::list v;
+             for (const auto& k : o.keys()) v.append(py::make_tuple(k, o.get(k)));
+             return v;
+           })
+      .def(
+          "get",
+          [](PyObservation& o, const std::string& k, const py::object& otherwise) {
+            return o.has(k) ? o.get(k) : otherwise;
+          },
+          py::arg("key"), py::arg("default") = py::none())
+      .def("to_dict", &PyObservation::to_dict, "every entry as a dict (Session.observation's)")
+      .def("__repr__", [](PyObservation& o) {
+        return "<iwdsim.Observation at t = " + py::repr(o.get("t_s")).cast<std::string>() + " s>";
+      });
   py::class_<PySnapshot>(m, "Snapshot", "Everything of a session that decides what comes next")
       .def_readonly("t_s", &PySnapshot::t_s)
       .def_readonly("frames", &PySnapshot::frames)
@@ -140,8 +213,9 @@ void bind_session(py::module_& m) {
   py::class_<PySession>(m, "_Session")
       .def(py::init<std::shared_ptr<sim::Scenario>, py::object, py::object>(), py::arg("scenario"),
            py::arg("driver") = py::none(), py::arg("out") = py::none())
-      .def("step", &PySession::step, py::arg("motor_command") = py::none(),
-           py::arg("steer_wheel_rad") = py::none(), py::arg("brake") = py::none())
+      .def("step", &PySession::step_args,
+           "step(motor_command=None, steer_wheel_rad=None, brake=None, wheel_commands=None): one "
+           "frame, with the session's driver when no input is given (docs/python.md)")
       .def_property_readonly(
           "observation", [](PySession& p) { return observation_dict(p.session().observation()); })
       .def("state_view",
@@ -159,6 +233,19 @@ void bind_session(py::module_& m) {
       .def("restore", [](PySession& p, const PySnapshot& s) { p.session().restore(s.snap); })
       .def("_finish", &PySession::finish)
       .def_property_readonly("_committed", &PySession::committed)
+      .def(
+          "_step_frames",
+          [](PySession& p, long n) {
+            // The benchmark's reference (python/bench/bench_step.py): n frames with the
+            // session's driver stepped in C++, as a loop of step() from Python steps them.
+            long k = 0;
+            without_gil([&] {
+              for (; k < n && !p.session().done(); ++k) p.session().step();
+              return 0;
+            });
+            return k;
+          },
+          py::arg("n"))
       .def_property_readonly("done", [](PySession& p) { return p.session().done(); })
       .def_property_readonly("stop_reason", [](PySession& p) { return p.session().stop_reason(); })
       .def_property_readonly("time_s", [](PySession& p) { return p.session().time_s(); })

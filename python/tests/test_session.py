@@ -210,3 +210,44 @@ def test_bad_driver_answer_is_a_value_error():
     with pytest.raises(TypeError):
         iwdsim.Session(short(), driver=object())
     assert sys.getrefcount(s) >= 1
+
+
+def test_per_wheel_commands_drive_each_motor_and_equal_ones_are_the_single_command():
+    # Equal commands per wheel give the single command's states bit for bit (docs/model.md §2.2).
+    a, b = iwdsim.Session(short()), iwdsim.Session(short())
+    for _ in range(50):
+        a.step(motor_command=0.4, steer_wheel_rad=0.2)
+        b.step(wheel_commands=[0.4] * 8, steer_wheel_rad=0.2)
+    assert np.array_equal(a.state_view(), b.state_view())
+    assert b.last_input["motor_command"] == pytest.approx(0.4, abs=1e-15)
+    assert list(b.last_input["wheel_commands"]) == [0.4] * 8
+    # Different ones: below the corner speed and the slip limit, M_i = h_i M_max (eq. (2)).
+    s = iwdsim.Session(short())
+    h = [0.8, 0.2, 0.6, 0.4, 0.5, 0.5, 0.3, 0.7]
+    s.step(wheel_commands=h)
+    assert s.last_input["motor_command"] == pytest.approx(sum(h) / 8, abs=1e-15)
+    out = s.observation["outputs"]
+    m_max = iwdsim.load_scenario(PAPER).motor_torque_limit_nm(np.array([0.0]))[0]
+    assert np.allclose(out["motor_torque_nm"], m_max * np.array(h), rtol=1e-6)
+    assert np.array_equal(out["h"], np.array(h))
+
+
+def test_per_wheel_commands_rule():
+    s = iwdsim.Session(short())
+    with pytest.raises(ValueError, match=r"wheel_commands: found 3 numbers; allowed 8"):
+        s.step(wheel_commands=[0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match=r"wheel_commands\[2\]: found 1.5; allowed a number in"):
+        s.step(wheel_commands=[0.1, 0.2, 1.5, 0, 0, 0, 0, 0])
+    with pytest.raises(ValueError, match="both motor_command and wheel_commands"):
+        s.step(motor_command=0.1, wheel_commands=[0.1] * 8)
+
+    class Vectoring:
+        def input(self, obs):
+            n = len(obs["wheels"])
+            return {"wheel_commands": [0.5 if w.endswith("R") else 0.3 for w in obs["wheels"]]
+                    if n else []}
+
+    d = iwdsim.Session(short(), driver=Vectoring())
+    d.step()
+    assert list(d.last_input["wheel_commands"]) == [0.3, 0.5] * 4
+    assert s.frames == 0  # the refused steps took no frame
