@@ -10,7 +10,7 @@ CMAKE_ARGS ?=
 # Seconds of each loader fuzz target's run in `make test` (docs/fuzzing.md).
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build test test-debug test-asan bench bench-campaign bench-compare bench-solver bench-drive-soak validation demo format format-check clean
+.PHONY: all deps build test test-debug test-asan bench bench-python bench-campaign bench-compare bench-solver bench-drive-soak validation demo format format-check clean
 
 all: build
 
@@ -63,6 +63,12 @@ bench: build
 	./build/release/bench/bench_vehicle
 	./build/release/bench/bench_route
 	./build/release/bench/bench_solver
+
+# What a step costs from Python over C++ (docs/python.md, "What a step costs"): make bench-python
+bench-python: PRESET = release
+bench-python: build
+	cmake --build --preset release -j $(JOBS) --target iwdsim_python
+	PYTHONPATH=build/release/python /usr/bin/python3 python/bench/bench_step.py
 
 # Real-time soak of `iwdsim drive` on llvmpipe (docs/drive.md): make bench-drive-soak [SOAK_S=600]
 SOAK_S ?= 600
