@@ -12,6 +12,7 @@ from conftest import DEMO, PAPER, REPO
 sys.path.insert(0, str(REPO / "examples" / "python"))
 import operating_points  # noqa: E402
 import size_coolant_flow  # noqa: E402
+import torque_vectoring  # noqa: E402
 
 
 def test_envelope_is_the_paper_motors():
@@ -42,3 +43,14 @@ def test_coolant_flow_sized_by_brentq_meets_its_limit():
     q = size_coolant_flow.size_flow(limit, *args, xtol=0.5)
     assert 5.0 < q < 120.0
     assert size_coolant_flow.hottest_outlet_c(q, *args) == pytest.approx(limit, abs=0.05 * (hot - cool))
+
+
+def test_torque_vectoring_keeps_the_8x8_on_the_bend_that_the_equal_split_leaves():
+    # A fixed steering-wheel angle round a 40 m bend at 30 km/h, 130 m (docs/python.md).
+    rows = dict(torque_vectoring.main(["--length-m", "150"]))
+    eq, tv = rows["equal split"], rows["torque vectoring"]
+    assert eq["max_abs_offset_m"] > 10.0             # the equal split leaves the bend
+    assert tv["max_abs_offset_m"] < 0.5 * eq["max_abs_offset_m"]
+    assert tv["rms_yaw_rate_error_radps"] < 0.5 * eq["rms_yaw_rate_error_radps"]
+    # Braking the inner wheels while driving the outer ones costs energy.
+    assert tv["energy_kwh_per_km"] > eq["energy_kwh_per_km"]
