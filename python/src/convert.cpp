@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "io/diagnostics.hpp"
 #include "io/interrupt.hpp"
 
 namespace iwdsim::python {
@@ -393,7 +394,13 @@ void drop_pending_signal() {
 io::Overrides overrides_from(const py::dict& d) {
   io::Overrides o;
   const py::object dumps = py::module_::import("json").attr("dumps");
+  io::Diagnostics empty;
   for (const auto& [key, value] : d) {
+    if (py::str(key).cast<std::string>().empty()) {
+      empty.add({"load_scenario", "overrides", 0, "no key ('')",
+                 "KEY.PATH: value, as --set KEY.PATH=VALUE takes it"});
+      continue;
+    }
     std::string text;
     if (py::isinstance<py::bool_>(value))
       text = value.cast<bool>() ? "true" : "false";
@@ -405,6 +412,7 @@ io::Overrides overrides_from(const py::dict& d) {
       text = dumps(value).cast<std::string>();
     o.emplace_back(py::str(key).cast<std::string>(), text);
   }
+  if (!empty.empty()) throw io::InputError(empty);
   return o;
 }
 

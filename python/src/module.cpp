@@ -82,6 +82,25 @@ void bind_errors(py::module_& m) {
   });
 }
 
+namespace {
+
+/// The seed argument of load_scenario: None, or a whole number in a route seed's range, as
+/// `--seed` takes it (src/cli/cmd_run.cpp parse_seed); anything else is io::InputError.
+std::optional<std::uint64_t> seed_from(const py::object& v) {
+  if (v.is_none()) return std::nullopt;
+  if (py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v)) {
+    const py::int_ n = v.cast<py::int_>();
+    if (n >= py::int_(0) && n <= py::int_(io::kMaxSeed)) return v.cast<std::uint64_t>();
+  }
+  io::Diagnostics d;
+  d.add(
+      {"load_scenario", "seed", 0, py::repr(v).cast<std::string>(),
+       "a whole number in [0, " + std::to_string(io::kMaxSeed) + "] (as a scenario's route.seed)"});
+  throw io::InputError(d);
+}
+
+}  // namespace
+
 void bind_scenario(py::module_& m) {
   py::class_<sim::Scenario, std::shared_ptr<sim::Scenario>>(
       m, "Scenario", "A validated scenario (sim::Scenario): iwdsim.load_scenario, from_dict")
@@ -120,8 +139,9 @@ void bind_scenario(py::module_& m) {
       });
   m.def(
       "_load_scenario",
-      [](const std::string& path, const py::dict& overrides, std::optional<std::uint64_t> seed) {
+      [](const std::string& path, const py::dict& overrides, const py::object& seed_arg) {
         const io::Overrides o = overrides_from(overrides);
+        const std::optional<std::uint64_t> seed = seed_from(seed_arg);
         py::gil_scoped_release nogil;
         return std::make_shared<sim::Scenario>(io::load_scenario(path, o, seed));
       },

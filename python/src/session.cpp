@@ -5,6 +5,7 @@
 #include "common.hpp"
 #include "io/batch.hpp"
 #include "io/diagnostics.hpp"
+#include "io/output_path.hpp"
 #include "io/summary.hpp"
 #include "report/report.hpp"
 
@@ -47,6 +48,7 @@ py::dict result_dict(const nlohmann::json& summary, const sim::RunResult& r) {
 py::dict run_into(const std::shared_ptr<sim::Scenario>& s, const std::string& out,
                   const py::object& driver, bool report) {
   if (driver.is_none()) refuse_human(*s);
+  io::check_output_folder(out);  // before the simulation, as `iwdsim run` checks it
   io::BatchOptions opt;
   opt.handling_maps = &module_maps();
   opt.make_driver = driver_factory(driver);
@@ -62,7 +64,11 @@ class PySession {
  public:
   PySession(std::shared_ptr<sim::Scenario> s, const py::object& driver, const py::object& out)
       : scenario_(std::move(s)), driver_(driver) {
-    if (!out.is_none()) folder_ = std::make_unique<io::RunFolder>(py::str(out).cast<std::string>());
+    if (!out.is_none()) {
+      const std::string dir = py::str(out).cast<std::string>();
+      io::check_output_folder(dir);  // before the simulation, as `iwdsim run` checks it
+      folder_ = std::make_unique<io::RunFolder>(dir);
+    }
     const sim::Session::DriverFactory make = driver_factory(driver);
     without_gil([&] {
       session_ = make ? std::make_unique<sim::Session>(*scenario_, make)

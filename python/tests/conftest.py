@@ -21,7 +21,7 @@ def cli_path():
     beside build/<preset>/python/iwdsim)."""
     given = os.environ.get("IWDSIM_EXE")
     if given:
-        return Path(given)
+        return Path(given).resolve()
     return Path(iwdsim.__file__).resolve().parents[2] / "src" / "iwdsim"
 
 
