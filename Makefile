@@ -21,8 +21,8 @@ build: deps
 	cmake --preset $(PRESET) $(CMAKE_ARGS)
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
-# One sanitised build runs every test (ASan + UBSan at -O2: it catches what a Debug build would,
-# and runs faster). Then the GUI-less Release build, which also runs the tests that need an
+# One sanitised build runs every test (ASan + UBSan at -O1 with line tables, CMakePresets.json: it
+# catches what a Debug build would, runs faster, and compiles in half the time of -O2 -g). Then the GUI-less Release build, which also runs the tests that need an
 # unsanitised, optimised process (RELEASE_TESTS: the pinned hash of the paper run), and builds
 # the benchmarks; then the loaders' fuzz targets.
 RELEASE_TESTS ?= Session.PaperRunTimeseriesHasThePinnedHash
