@@ -218,6 +218,8 @@ void read_lanes(XmlReader& x, const pugi::xml_node& rd, RoadEntry& e) {
         }
         if (!lane.child("width") && lane.child("border")) borders.insert(id);
         ls.widths[id] = read_cubics(x, lane, "width", "sOffset", ls.s_m, lp);
+        if (!road::drivable_lane_type(lane.attribute("type").as_string("driving")))
+          ls.not_drivable.insert(id);
       }
     if (!borders.empty()) e.border_lanes.emplace_back(ls.s_m, borders);
     e.road.sections.push_back(std::move(ls));

@@ -256,6 +256,39 @@ double OpenDriveRoad::road_width_m(double s_m) const {
   return w;
 }
 
+bool drivable_lane_type(const std::string& type) {
+  static const std::set<std::string> kDrivable = {
+      "driving", "shoulder", "parking", "stop",    "restricted",     "bidirectional",
+      "entry",   "exit",     "onRamp",  "offRamp", "connectingRamp", "slipLane"};
+  return kDrivable.count(type) > 0;
+}
+
+namespace {
+
+// The offset t of the outer edge on `side` (+1 left, −1 right): the lanes from the centre
+// outwards while they are drivable.
+double edge_t(const OpenDriveRoad& r, double s_m, int side) {
+  double t = r.lane_offset.at(s_m);
+  if (r.sections.empty()) return t;
+  const LaneSection& sec = r.section_at(s_m);
+  for (int k = side;; k += side) {
+    const auto w = sec.widths.find(k);
+    if (w == sec.widths.end() || sec.not_drivable.count(k)) break;
+    t += side * w->second.at(s_m);
+  }
+  return t;
+}
+
+}  // namespace
+
+double OpenDriveRoad::left_edge_t(double s_m) const {
+  return edge_t(*this, s_m, 1);
+}
+
+double OpenDriveRoad::right_edge_t(double s_m) const {
+  return edge_t(*this, s_m, -1);
+}
+
 PlanPose OpenDriveRoad::lane_point(int lane, double s_m) const {
   PlanPose p = reference_at(s_m);
   const double t = lane_centre_t(lane, s_m), dt = lane_centre_t(lane, s_m, 1);
@@ -311,6 +344,14 @@ double LaneWidths::road_width_at(double s) const {
   return lerp_at(s_m, road_width_m, s);
 }
 
+double LaneWidths::left_at(double s) const {
+  return lerp_at(s_m, left_m, s);
+}
+
+double LaneWidths::right_at(double s) const {
+  return lerp_at(s_m, right_m, s);
+}
+
 SampledChain sample_chain(const std::vector<ChainPart>& chain, double step_m, double mu, double f) {
   if (chain.empty() || !(step_m > 0.0))
     throw std::invalid_argument("sample_chain: an empty chain or a step <= 0");
@@ -350,6 +391,10 @@ SampledChain sample_chain(const std::vector<ChainPart>& chain, double step_m, do
       out.widths.s_m.push_back(s_lane);
       out.widths.lane_width_m.push_back(r.lane_width_m(lane, s));
       out.widths.road_width_m.push_back(r.road_width_m(s));
+      const double t_c = r.lane_centre_t(lane, s);
+      const double to_left = r.left_edge_t(s) - t_c, to_right = t_c - r.right_edge_t(s);
+      out.widths.left_m.push_back(chain[part].reversed ? to_right : to_left);
+      out.widths.right_m.push_back(chain[part].reversed ? to_left : to_right);
       PlanPose q = r.lane_point(lane, s);
       if (chain[part].reversed) q.heading_rad += std::numbers::pi;
       q.curvature_per_m = p.curvature_per_m;

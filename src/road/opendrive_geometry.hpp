@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,7 +94,13 @@ struct CubicProfile {
 struct LaneSection {
   double s_m = 0.0;
   std::map<int, CubicProfile> widths;
+  std::set<int> not_drivable;  ///< lanes whose type is no road surface (drivable_lane_type)
 };
+
+/// Whether an OpenDRIVE lane `type` is road surface a vehicle may be on: driving, shoulder,
+/// parking, stop, restricted, bidirectional, entry, exit, onRamp, offRamp, connectingRamp,
+/// slipLane (not border, sidewalk, walking, curb, median, biking, rail, tram, none, ...).
+bool drivable_lane_type(const std::string& type);
 
 /// One OpenDRIVE road as iwdsim uses it.
 struct OpenDriveRoad {
@@ -124,6 +131,11 @@ struct OpenDriveRoad {
   double lane_width_m(int lane, double s_m) const;
   /// Sum of the widths of every lane at s [m].
   double road_width_m(double s_m) const;
+  /// Lateral offsets t of the road's outer edges at s [m]: the left (lanes > 0) and the right
+  /// (lanes < 0), the reference line shifted by the lane offset and by the lanes outwards from
+  /// it up to the first that is not drivable (a border, a sidewalk).
+  double left_edge_t(double s_m) const;
+  double right_edge_t(double s_m) const;
   /// Plan point of lane `lane`'s centre at road s [m].
   PlanPose lane_point(int lane, double s_m) const;
 };
@@ -141,8 +153,13 @@ struct LaneWidths {
   std::vector<double> s_m;           ///< route arc length [m]
   std::vector<double> lane_width_m;  ///< width of the followed lane [m]
   std::vector<double> road_width_m;  ///< sum of the widths of the road's lanes [m]
+  /// From the followed lane's centre to the road's outer edge on the driver's left and right
+  /// (the road's own left and right swapped on a reversed road) [m], >= 0 on a valid lane.
+  std::vector<double> left_m, right_m;
   double lane_width_at(double s_m) const;
   double road_width_at(double s_m) const;
+  double left_at(double s_m) const;
+  double right_at(double s_m) const;
 };
 
 /// A route sampled from a chain of roads: the road functions on the samples and the lane widths.

@@ -9,7 +9,7 @@ namespace iwdsim::sim {
 
 std::vector<std::string> run_warnings(const RunResult& r, const RunTally& t,
                                       const std::vector<std::string>& wheel_names,
-                                      double half_road_width_m) {
+                                      const RoadEdges& edges) {
   std::vector<std::string> out;
   // A NaN balance is a failed check too (!(x <= limit)).
   if (!(std::fabs(r.energy.relative_error) <= kMaxBalanceError))
@@ -37,12 +37,18 @@ std::vector<std::string> run_warnings(const RunResult& r, const RunTally& t,
             "manoeuvre",
             wheel_names[i], 100.0 * share, t.lifted_s[i], t.time_s, 100.0 * kMaxLiftedShare));
     }
-    if (t.off_road_s > kMaxOffRoadS)
+    if (t.off_road_s > kMaxOffRoadS && !edges.lanes)
       out.push_back(fmt::format(
           "vehicle off the road: its centre of mass was more than {:g} m (half the road's "
           "width: two lanes of lane_width_m) from the route's centre line for {:.2f} s, more "
           "than {:g} s; largest offset {:.2f} m",
-          half_road_width_m, t.off_road_s, kMaxOffRoadS, t.max_offset_m));
+          edges.half_width_m, t.off_road_s, kMaxOffRoadS, t.max_offset_m));
+    else if (t.off_road_s > kMaxOffRoadS)
+      out.push_back(fmt::format(
+          "vehicle off the road: its centre of mass was beyond the road's edges (the widths of "
+          "its lanes in the OpenDRIVE file) for {:.2f} s, more than {:g} s; largest offset "
+          "{:.2f} m from the followed lane's centre",
+          t.off_road_s, kMaxOffRoadS, t.max_offset_m));
   }
   return out;
 }

@@ -5,9 +5,11 @@
 // them, so `iwdsim run` and `iwdsim drive` check alike.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "road/opendrive_geometry.hpp"
 #include "sim/run_result.hpp"
 
 namespace iwdsim::sim {
@@ -19,9 +21,21 @@ namespace iwdsim::sim {
 inline constexpr double kMaxBalanceError = 1e-3;
 /// Largest share of the run's time a wheel may carry no load (fz <= 0) without a warning [-].
 inline constexpr double kMaxLiftedShare = 0.05;
-/// Longest time the centre of mass may be further from the route's centre line than half the
-/// road's width (two lanes of `lane_width_m`, one each way) without a warning [s].
+/// Longest time the centre of mass may be off the road (RoadEdges) without a warning [s].
 inline constexpr double kMaxOffRoadS = 1.0;
+
+/// Where the road ends on either side of the route's line: one lane of `half_width_m` each
+/// side (two lanes of lane_width_m, one each way), or an imported road's own edges along the
+/// route (`lanes`, owned by the route: road::LanedRoute of an OpenDRIVE file).
+struct RoadEdges {
+  double half_width_m = 0.0;
+  const road::LaneWidths* lanes = nullptr;
+  /// Whether a centre of mass `lateral_m` left of the line at route s [m] is off the road.
+  bool beyond(double s_m, double lateral_m) const {
+    if (!lanes) return std::fabs(lateral_m) > half_width_m;
+    return lateral_m > lanes->left_at(s_m) || -lateral_m > lanes->right_at(s_m);
+  }
+};
 
 /// What the checks count frame by frame (RunStatistics keeps it: it is part of a snapshot).
 struct RunTally {
@@ -35,11 +49,11 @@ struct RunTally {
   double route_s_m = 0.0, at_distance_m = 0.0;
 };
 
-/// The warnings of a run: its result, its tally, the wheel names (in the tally's order) and half
-/// the road's width [m]. Empty when every check passes.
+/// The warnings of a run: its result, its tally, the wheel names (in the tally's order) and the
+/// road's edges. Empty when every check passes.
 std::vector<std::string> run_warnings(const RunResult& r, const RunTally& tally,
                                       const std::vector<std::string>& wheel_names,
-                                      double half_road_width_m);
+                                      const RoadEdges& edges);
 
 /// The warnings as the command line shows them: "warning: ...\n" each (on stderr).
 std::string warning_lines(const std::vector<std::string>& warnings);

@@ -71,10 +71,9 @@ Session::Session(const Scenario& s, const DriverFactory& make)
   y0_ = sim_->state();
   stops_ = make_stop_rules(s);
   driver_ = make(*model_, route_);
-  // The road is two lanes of lane_width_m, one each way: half its width is one lane's.
   stats_ = std::make_unique<RunStatistics>(
       *model_, analysis::make_config(s.vehicle, s.environment.ambient_c), sim_->view(),
-      s.lane_width_m);
+      road_edges());
   // A trace run keeps the driven speed on the 10 Hz basis of its drive-quality metrics.
   if (s.driver.trace) stats_->log_speed(analysis::kDriveQualityPeriod_s, sim_->view());
   geometry_ = std::make_unique<road::RouteGeometry>(*route_);
@@ -98,6 +97,16 @@ core::Observation Session::observation() const {
   o.model = model_.get();
   o.route = route_.get();
   return o;
+}
+
+RoadEdges Session::road_edges() const {
+  // Two lanes of lane_width_m, one each way: half the road's width is one lane's; an imported
+  // road has its own lanes along the route.
+  RoadEdges e;
+  e.half_width_m = scenario_.lane_width_m;
+  if (const auto* laned = dynamic_cast<const road::LanedRoute*>(route_.get()))
+    e.lanes = &laned->widths();
+  return e;
 }
 
 void Session::step() {
@@ -257,7 +266,7 @@ RunResult Session::finish() {
   // The run's own checks (sim/run_checks.hpp), the same for every front end.
   std::vector<std::string> wheels;
   for (const auto& w : model_->wheels()) wheels.push_back(w.name);
-  r.warnings = run_warnings(r, stats_->tally(), wheels, scenario_.lane_width_m);
+  r.warnings = run_warnings(r, stats_->tally(), wheels, road_edges());
   if (scenario_.driver.trace) {
     // SAE J2951's road load with the test mass (docs/model.md §7.2): A = f m g with the road's
     // rolling resistance at the start, B = 0, C = ½ ρ C_dA; m_e with the wheels' inertia.

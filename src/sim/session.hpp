@@ -90,6 +90,8 @@ class Session {
   double wall_s() const { return wall_s_; }
 
  private:
+  /// Where the road ends on either side of the route's line (the run's off-road check).
+  RoadEdges road_edges() const;
   StopContext stop_context() const;
   /// Shows the observers the frame that starts now (`event`: on_frame_start or on_finish).
   void notify_frame_start(void (FrameObserver::*event)(const FrameStart&));

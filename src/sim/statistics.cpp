@@ -26,8 +26,8 @@ void fill_state(const iwdsim::core::StateView& y, iwdsim::analysis::FrameSample&
 }  // namespace
 
 RunStatistics::RunStatistics(const core::VehicleModel& model, const analysis::Config& config,
-                             const core::StateView& initial, double half_road_width_m)
-    : duty_(config), half_road_width_m_(half_road_width_m) {
+                             const core::StateView& initial, RoadEdges edges)
+    : duty_(config), edges_(edges) {
   const int n_motors = model.layout().n_motors;
   sample_.motors.resize(static_cast<std::size_t>(n_motors));
   sample_.t2_c.resize(static_cast<std::size_t>(n_motors));
@@ -68,7 +68,7 @@ void RunStatistics::add(const FrameEnd& f) {
     if (!(f.outputs->wheel[i].fz_n > 0.0)) tally_.lifted_s[i] += f.frame_s;
   const double off = std::fabs(f.lateral_offset_m);
   tally_.max_offset_m = std::max(tally_.max_offset_m, off);
-  if (off > half_road_width_m_) tally_.off_road_s += f.frame_s;
+  if (edges_.beyond(f.route_s_m, f.lateral_offset_m)) tally_.off_road_s += f.frame_s;
   tally_.route_s_m = f.route_s_m;
   tally_.at_distance_m = y.distance_m();
   fill_state(y, sample_);

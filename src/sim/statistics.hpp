@@ -14,10 +14,10 @@ namespace iwdsim::sim {
 class RunStatistics {
  public:
   /// `initial`: the state the run starts from, the analysis's first sample of the temperatures
-  /// and the speed (a run of no frame reports it). `half_road_width_m`: how far the centre of
-  /// mass may be from the centre line before it is off the road (the run's checks, RunTally).
+  /// and the speed (a run of no frame reports it). `edges`: where the road ends on either side
+  /// of the route's line (the run's checks, RunTally).
   RunStatistics(const core::VehicleModel& model, const analysis::Config& config,
-                const core::StateView& initial, double half_road_width_m);
+                const core::StateView& initial, RoadEdges edges);
 
   /// Adds one completed frame.
   void add(const FrameEnd& frame);
@@ -45,7 +45,7 @@ class RunStatistics {
   analysis::FrameSample sample_;
   std::vector<int> motor_of_wheel_;
   RunTally tally_;
-  double half_road_width_m_ = 0.0;
+  RoadEdges edges_;
   long frames_ = 0;
   std::vector<double> speed_log_;
   double log_period_s_ = 0.0, last_t_s_ = 0.0, last_vx_mps_ = 0.0;

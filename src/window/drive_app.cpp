@@ -456,12 +456,18 @@ Picture DriveLoop::make_picture() {
 void DriveLoop::place_vehicle(Picture& pic) {
   const core::StateView y = session_.state();
   const double hint_s_m = route_s_m_ > 0 ? route_s_m_ : y.distance_m();
-  route_s_m_ = centre_line_.project(y.x_m(), y.y_m(), hint_s_m, 30.0).s_m;
+  const road::RouteGeometry::Projection on = centre_line_.project(y.x_m(), y.y_m(), hint_s_m, 30.0);
+  route_s_m_ = on.s_m;
   pic.route_s_m = route_s_m_;
   VehiclePose& pose = pic.pose;
-  pose.position = {y.x_m(), y.y_m(), centre_line_.at(route_s_m_).z_m};
+  const core::RoadPoint road_here = scenario_.route->at(route_s_m_);
+  // On the road's surface where the vehicle is: its height across a banked road, pitched by the
+  // grade and rolled by the bank (docs/model.md §1; left side higher for φ > 0).
+  pose.position = {y.x_m(), y.y_m(),
+                   centre_line_.at(route_s_m_).z_m + on.lateral_m * std::tan(road_here.bank_rad)};
   pose.yaw_rad = y.yaw_rad();
-  pose.pitch_rad = std::atan(scenario_.route->at(route_s_m_).grade);
+  pose.pitch_rad = std::atan(road_here.grade);
+  pose.roll_rad = road_here.bank_rad;
   const core::Outputs& out = session_.outputs();
   const double dt_s = session_.time_s() - last_picture_t_s_;
   last_picture_t_s_ = session_.time_s();
@@ -477,6 +483,7 @@ void DriveLoop::place_vehicle(Picture& pic) {
     g.position = {gx, gy, centre_line_.at(gs).z_m};
     g.yaw_rad = gyaw;
     g.pitch_rad = std::atan(scenario_.route->at(gs).grade);
+    g.roll_rad = scenario_.route->at(gs).bank_rad;
   }
 }
 

@@ -100,6 +100,7 @@ glm::dmat4 body_to_world(const VehiclePose& v) {
   glm::dmat4 m = glm::translate(glm::dmat4(1.0), v.position);
   m = glm::rotate(m, v.yaw_rad, glm::dvec3(0, 0, 1));
   m = glm::rotate(m, -v.pitch_rad, glm::dvec3(0, 1, 0));
+  if (v.roll_rad != 0.0) m = glm::rotate(m, v.roll_rad, glm::dvec3(1, 0, 0));
   return m;
 }
 

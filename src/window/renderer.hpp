@@ -18,8 +18,9 @@ const char* camera_name(CameraMode m);
 
 /// Where the vehicle is and what its wheels do, for drawing.
 struct VehiclePose {
-  glm::dvec3 position{0.0};  ///< centre of mass on the ground, world frame [m]
-  double yaw_rad = 0.0, pitch_rad = 0.0;
+  glm::dvec3 position{0.0};               ///< centre of mass on the ground, world frame [m]
+  double yaw_rad = 0.0, pitch_rad = 0.0;  ///< heading; nose up on a climb
+  double roll_rad = 0.0;                  ///< about the heading, left side up for > 0
   std::vector<double> wheel_steer_rad, wheel_spin_rad;
 };
 

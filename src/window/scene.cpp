@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "road/opendrive_geometry.hpp"
+
 namespace iwdsim::window {
 
 namespace {
@@ -66,7 +68,10 @@ glm::vec3 surface_colour(const std::string& surface, double mu, float& wet) {
 }
 
 RoadScene::RoadScene(const core::Route& route, RoadLook look)
-    : route_(route), look_(std::move(look)), geometry_(route) {}
+    : route_(route),
+      look_(std::move(look)),
+      geometry_(route),
+      laned_(dynamic_cast<const road::LanedRoute*>(&route)) {}
 
 bool RoadScene::update(double s_m) {
   const double s = std::max(s_m, 0.0);
@@ -81,11 +86,31 @@ bool RoadScene::update(double s_m) {
   return true;
 }
 
+RoadScene::CrossSection RoadScene::cross_section(double s_m) const {
+  CrossSection c;
+  c.tan_bank = std::tan(route_.at(s_m).bank_rad);
+  if (laned_) {
+    // An imported road: its own lanes around the followed one, whose borders are marked where
+    // another lane lies beyond them.
+    const road::LaneWidths& w = laned_->widths();
+    c.left_m = std::max(w.left_at(s_m), 0.5);
+    c.right_m = std::max(w.right_at(s_m), 0.5);
+    const double half = 0.5 * w.lane_width_at(s_m);
+    c.n_marks = 0;
+    if (c.left_m - half > 0.5) c.marks[c.n_marks++] = half;
+    if (c.right_m - half > 0.5) c.marks[c.n_marks++] = -half;
+  } else {
+    c.left_m = c.right_m = look_.lane_width_m;  // one lane each side of the centre line
+    c.marks[0] = 0.0;
+    c.n_marks = 1;
+  }
+  return c;
+}
+
 void RoadScene::build(double s_from, double s_to) {
   verts_.clear();
   const road::PlanPoint o = geometry_.at(s_from);
   origin_ = {o.x_m, o.y_m, o.z_m};
-  const double w = look_.lane_width_m;  // half width: one lane each side
   const bool paved = look_.surface != "soil" && look_.surface != "gravel";
   struct Section {
     glm::dvec3 c;   // centre, relative to origin
@@ -93,6 +118,7 @@ void RoadScene::build(double s_from, double s_to) {
     glm::vec3 col;  // surface colour
     float wet;
     double s;
+    CrossSection x;
   };
   std::vector<Section> sec;
   for (double s = s_from; s <= s_to + 1e-9; s += look_.step_m) {
@@ -102,58 +128,82 @@ void RoadScene::build(double s_from, double s_to) {
     x.n = {-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0};
     x.col = surface_colour(look_.surface, route_.at(s).mu, x.wet);
     x.s = s;
+    x.x = cross_section(s);
     sec.push_back(x);
   }
+  // A point `lateral` [m] left of the centre line, `dz` above the surface there: the surface
+  // tilted by the bank (docs/model.md §1, φ > 0 with the left side higher) across the road, and
+  // the verges hung from its edges.
   const auto at = [](const Section& x, double lateral, double dz) {
-    const glm::dvec3 p = x.c + lateral * x.n + glm::dvec3(0, 0, dz);
+    const double lifted = std::clamp(lateral, -x.x.right_m, x.x.left_m) * x.x.tan_bank;
+    const glm::dvec3 p = x.c + lateral * x.n + glm::dvec3(0, 0, dz + lifted);
     return glm::vec3(p);
+  };
+  // Lateral position `beyond` [m] outside the edge on `side` (+1 left, −1 right).
+  const auto edge = [](const Section& x, double side, double beyond) {
+    return side > 0 ? x.x.left_m + beyond : -(x.x.right_m + beyond);
   };
   const glm::vec3 shoulder(0.50f, 0.47f, 0.40f), grass(0.30f, 0.45f, 0.20f),
       grass_far(0.34f, 0.48f, 0.24f), line(0.92f, 0.92f, 0.88f);
   for (std::size_t i = 0; i + 1 < sec.size(); ++i) {
     const Section& a = sec[i];
     const Section& b = sec[i + 1];
-    // Lanes (two strips so the colour can follow μ across the section).
-    quad(verts_, at(a, -w, 0), at(b, -w, 0), at(b, 0, 0), at(a, 0, 0), a.col, a.wet);
-    quad(verts_, at(a, 0, 0), at(b, 0, 0), at(b, w, 0), at(a, w, 0), a.col, a.wet);
+    const double al = a.x.left_m, ar = a.x.right_m, bl = b.x.left_m, br = b.x.right_m;
+    // The surface (two strips so the colour can follow μ across the section).
+    quad(verts_, at(a, -ar, 0), at(b, -br, 0), at(b, 0, 0), at(a, 0, 0), a.col, a.wet);
+    quad(verts_, at(a, 0, 0), at(b, 0, 0), at(b, bl, 0), at(a, al, 0), a.col, a.wet);
     if (paved) {
-      // Edge lines, and a dashed centre line (3 m of line, 9 m gap).
+      // Edge lines, and dashed lane lines (3 m of line, 9 m gap).
       const double e = 0.15, z = 0.01;
-      quad(verts_, at(a, w - 0.3 - e, z), at(b, w - 0.3 - e, z), at(b, w - 0.3, z),
-           at(a, w - 0.3, z), line);
-      quad(verts_, at(a, -w + 0.3, z), at(b, -w + 0.3, z), at(b, -w + 0.3 + e, z),
-           at(a, -w + 0.3 + e, z), line);
+      quad(verts_, at(a, al - 0.3 - e, z), at(b, bl - 0.3 - e, z), at(b, bl - 0.3, z),
+           at(a, al - 0.3, z), line);
+      quad(verts_, at(a, -ar + 0.3, z), at(b, -br + 0.3, z), at(b, -br + 0.3 + e, z),
+           at(a, -ar + 0.3 + e, z), line);
       if (std::fmod(a.s, 12.0) < 3.0)
-        quad(verts_, at(a, -e / 2, z), at(b, -e / 2, z), at(b, e / 2, z), at(a, e / 2, z), line);
+        for (int k = 0; k < std::min(a.x.n_marks, b.x.n_marks); ++k) {
+          const double ma = a.x.marks[static_cast<std::size_t>(k)];
+          const double mb = b.x.marks[static_cast<std::size_t>(k)];
+          quad(verts_, at(a, ma - e / 2, z), at(b, mb - e / 2, z), at(b, mb + e / 2, z),
+               at(a, ma + e / 2, z), line);
+        }
     } else {
       // Wheel ruts: darker, glossier strips where traffic has compacted the road.
       const glm::vec3 rut = a.col * 0.78f;
-      for (const double y : {-w + 0.9, -0.9, 0.9, w - 0.9})
-        quad(verts_, at(a, y - 0.3, 0.005), at(b, y - 0.3, 0.005), at(b, y + 0.3, 0.005),
-             at(a, y + 0.3, 0.005), rut, std::min(1.0f, a.wet + 0.15f));
+      for (const double side : {-1.0, 1.0})
+        for (const double from_edge : {0.9, -1.0}) {  // near the edge, and near the middle
+          const double ya = from_edge > 0 ? edge(a, side, -0.9) : side * 0.9;
+          const double yb = from_edge > 0 ? edge(b, side, -0.9) : side * 0.9;
+          quad(verts_, at(a, ya - 0.3, 0.005), at(b, yb - 0.3, 0.005), at(b, yb + 0.3, 0.005),
+               at(a, ya + 0.3, 0.005), rut, std::min(1.0f, a.wet + 0.15f));
+        }
     }
     // Shoulders 0.8 m, verges sloping 0.6 m down over 4 m, then grass out to 80 m.
     for (const double side : {-1.0, 1.0}) {
       const auto q = [&](double l0, double z0, double l1, double z1, glm::vec3 c) {
+        const glm::vec3 a0 = at(a, edge(a, side, l0), z0), b0 = at(b, edge(b, side, l0), z0);
+        const glm::vec3 a1 = at(a, edge(a, side, l1), z1), b1 = at(b, edge(b, side, l1), z1);
         if (side > 0)
-          quad(verts_, at(a, l0, z0), at(b, l0, z0), at(b, l1, z1), at(a, l1, z1), c);
+          quad(verts_, a0, b0, b1, a1, c);
         else
-          quad(verts_, at(a, -l1, z1), at(b, -l1, z1), at(b, -l0, z0), at(a, -l0, z0), c);
+          quad(verts_, a1, b1, b0, a0, c);
       };
-      q(w, 0.0, w + 0.8, -0.05, shoulder);
-      q(w + 0.8, -0.05, w + 4.8, -0.65, grass);
-      q(w + 4.8, -0.65, w + 80.0, -0.9, grass_far);
+      q(0.0, 0.0, 0.8, -0.05, shoulder);
+      q(0.8, -0.05, 4.8, -0.65, grass);
+      q(4.8, -0.65, 80.0, -0.9, grass_far);
     }
   }
   // Posts at fixed spacing on both sides: white with a black band and a reflector.
   const double first = std::ceil(s_from / look_.post_spacing_m) * look_.post_spacing_m;
   for (double s = first; s <= s_to; s += look_.post_spacing_m) {
     const road::PlanPoint p = geometry_.at(s);
+    const CrossSection x = cross_section(s);
     const glm::dvec3 c{p.x_m - origin_.x, p.y_m - origin_.y, p.z_m - origin_.z};
     const glm::dvec3 n{-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0};
     const glm::dvec3 t{std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0};
     for (const double side : {-1.0, 1.0}) {
-      const glm::dvec3 base = c + side * (w + 1.6) * n;
+      const double out = side > 0 ? x.left_m : x.right_m;
+      const glm::dvec3 base =
+          c + side * (out + 1.6) * n + glm::dvec3(0, 0, side * out * x.tan_bank);
       const auto post = [&](double z0, double z1, double half, glm::vec3 col) {
         const glm::vec3 lo = glm::vec3(base - half * t - half * n + glm::dvec3(0, 0, z0));
         const glm::vec3 dx = glm::vec3(2.0 * half * t), dy = glm::vec3(2.0 * half * n);
@@ -173,6 +223,11 @@ void RoadScene::build(double s_from, double s_to) {
   }
   built_from_ = s_from;
   built_to_ = s_to;
+}
+
+double RoadScene::surface_z_m(double s_m, double lateral_m) {
+  const CrossSection x = cross_section(s_m);
+  return geometry_.at(s_m).z_m + std::clamp(lateral_m, -x.right_m, x.left_m) * x.tan_bank;
 }
 
 VehicleMeshes vehicle_meshes(const core::VehicleModel& model) {

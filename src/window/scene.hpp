@@ -1,9 +1,11 @@
 // What the window draws (docs/drive.md): the road as a 3D ribbon from the route geometry
-// (elevation included) with its lanes, markings or ruts, shoulders, verges and roadside posts,
-// told apart by surface and friction; the vehicle (body, cab, wheels turning and steering).
-// Geometry is built in doubles relative to a local origin, then stored as floats.
+// (elevation and bank included; an imported road's own lane widths) with its lanes, markings or
+// ruts, shoulders, verges and roadside posts, told apart by surface and friction; the vehicle
+// (body, cab, wheels turning and steering). Geometry is built in doubles relative to a local
+// origin, then stored as floats.
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -14,6 +16,10 @@
 #include "road/route_geometry.hpp"
 #include "sim/scenario.hpp"
 #include "window/gl_util.hpp"
+
+namespace iwdsim::road {
+class LanedRoute;
+}
 
 namespace iwdsim::window {
 
@@ -49,12 +55,28 @@ class RoadScene {
   const RoadLook& look() const { return look_; }
   /// Half the width of the ribbon's driving surface: one lane [m].
   double half_width_m() const { return look_.lane_width_m; }
+  /// Height of the road surface at `s_m`, `lateral_m` left of the centre line (the bank tilts
+  /// it across the road) [m], world frame.
+  double surface_z_m(double s_m, double lateral_m);
+
+  /// The road's cross-section at s: how far the surface reaches left and right of the route's
+  /// line [m], where its lane lines are [m, left positive], and the bank's tangent.
+  struct CrossSection {
+    double left_m = 0.0, right_m = 0.0;
+    std::array<double, 2> marks{};
+    int n_marks = 0;
+    double tan_bank = 0.0;
+  };
+  /// An imported road (road::LanedRoute) gives its lanes' widths; any other two lanes of
+  /// RoadLook::lane_width_m about the centre line.
+  CrossSection cross_section(double s_m) const;
 
  private:
   void build(double s_from, double s_to);
   const core::Route& route_;
   RoadLook look_;
   road::RouteGeometry geometry_;
+  const road::LanedRoute* laned_ = nullptr;  // the route, when imported from OpenDRIVE
   std::vector<Vertex> verts_;
   glm::dvec3 origin_{0.0};
   double built_from_ = 1.0, built_to_ = 0.0;

@@ -46,10 +46,10 @@ TEST(RunChecks, BalancesBeyondTheThresholdAreWarnedAndNaNToo) {
   sim::RunResult r;
   r.energy.relative_error = 0.9 * sim::kMaxBalanceError;
   r.heat = sim::HeatBalance{};
-  EXPECT_TRUE(sim::run_warnings(r, {}, {}, 3.5).empty());
+  EXPECT_TRUE(sim::run_warnings(r, {}, {}, sim::RoadEdges{3.5}).empty());
   r.energy.relative_error = -0.19;  // what atol 1e30 left unsaid
   r.heat->relative_error = std::nan("");
-  const auto w = sim::run_warnings(r, {}, {}, 3.5);
+  const auto w = sim::run_warnings(r, {}, {}, sim::RoadEdges{3.5});
   ASSERT_EQ(w.size(), 2u) << all(w);
   EXPECT_EQ(w[0],
             "energy balance error -0.19 (energy.balance_error) beyond 0.001: the energy figures "
@@ -91,4 +91,33 @@ TEST(RunChecks, TheAutomaticDriverOnAWindingRoadGetsNone) {
                   "driver: { type: auto }\nstop: { distance_m: 300 }\noutput: { rate_hz: 0 }\n");
   EXPECT_TRUE(r.warnings.empty()) << all(r.warnings);
   EXPECT_LT(std::fabs(r.energy.relative_error), 1e-5);
+}
+
+// An imported road's edges (docs/routes.md §7): the followed lane's centre may be off the
+// road's middle, so the road ends at its own distances left and right, linear between samples.
+TEST(RunChecks, AnImportedRoadEndsAtItsOwnEdges) {
+  road::LaneWidths w;
+  w.s_m = {0.0, 100.0};
+  w.lane_width_m = {3.0, 3.0};
+  w.road_width_m = {9.0, 11.0};
+  w.left_m = {1.5, 3.5};  // at s = 50: 2.5 m to the left edge
+  w.right_m = {7.5, 7.5};
+  sim::RoadEdges e;
+  e.half_width_m = 3.5;
+  e.lanes = &w;
+  EXPECT_FALSE(e.beyond(50.0, 2.4));
+  EXPECT_TRUE(e.beyond(50.0, 2.6));
+  EXPECT_FALSE(e.beyond(50.0, -7.4));  // more than one lane to the right: still on the road
+  EXPECT_TRUE(e.beyond(50.0, -7.6));
+  EXPECT_TRUE(sim::RoadEdges{3.5}.beyond(50.0, -3.6));  // two lanes about the line otherwise
+  sim::RunTally t;
+  t.time_s = 10.0;
+  t.off_road_s = 2.0;
+  t.max_offset_m = 8.0;
+  const auto warned = sim::run_warnings(sim::RunResult{}, t, {}, e);
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("beyond the road's edges (the widths of its lanes in the OpenDRIVE "
+                           "file) for 2.00 s"),
+            std::string::npos)
+      << warned[0];
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "../cli/cli_fixture.hpp"
 #include "io/scenario.hpp"
@@ -78,4 +79,64 @@ TEST(Scene, RibbonHasThreeAndAHalfMetreLanesWithoutTheKey) {
   window::RoadScene scene(*s.route, window::road_look(s));
   scene.update(100.0);
   EXPECT_NEAR(built_half_width_m(scene), 3.5, 1e-5);
+}
+
+// An imported road (docs/drive.md, "The road"): the ribbon follows the file's own lanes about
+// the followed lane and tilts by its superelevation. A straight road of 200 m: on the left a
+// 3 m driving lane, a 1 m shoulder and a 5 m border; on the right a 3.5 m driving lane and a
+// 2 m border; superelevation 0.04 rad. Followed: lane −1, whose centre is 1.75 m right of the
+// reference line, so the road surface reaches 3 + 1 + 1.75 = 5.75 m to its left and
+// 3.5 − 1.75 = 1.75 m to its right (the borders are not road); the lane line between lanes −1
+// and 1 lies 1.75 m to its left.
+TEST(Scene, ImportedRoadHasItsOwnLanesAndBank) {
+  const fs::path d = test::scratch("scene-opendrive");
+  const auto lane = [](int id, const char* type, double w) {
+    return fmt::format(
+        R"(<lane id="{}" type="{}"><width sOffset="0" a="{}" b="0" c="0" d="0"/></lane>)", id, type,
+        w);
+  };
+  test::write_text(d / "road.xodr",
+                   "<?xml version=\"1.0\"?>\n<OpenDRIVE>\n<header/>\n"
+                   "<road id=\"1\" length=\"200\" junction=\"-1\">\n<link/>\n"
+                   "<planView><geometry s=\"0\" x=\"0\" y=\"0\" hdg=\"0\" length=\"200\"><line/>"
+                   "</geometry></planView>\n"
+                   "<lateralProfile><superelevation s=\"0\" a=\"0.04\" b=\"0\" c=\"0\" d=\"0\"/>"
+                   "</lateralProfile>\n<lanes><laneSection s=\"0\"><left>" +
+                       lane(3, "border", 5.0) + lane(2, "shoulder", 1.0) + lane(1, "driving", 3.0) +
+                       "</left><right>" + lane(-1, "driving", 3.5) + lane(-2, "border", 2.0) +
+                       "</right></laneSection></lanes>\n</road>\n</OpenDRIVE>\n");
+  test::write_text(d / "scenario.yaml", fmt::format(R"(
+vehicle: {}/vehicles/paper-8x8.yaml
+route: {{ opendrive: {{ file: road.xodr, road: "1", lane: -1, surface: highway-dry }} }}
+driver: {{ type: open_loop }}
+stop: {{ distance_m: 150 }}
+)",
+                                                    IWDSIM_SOURCE_DIR));
+  const sim::Scenario s = io::load_scenario(d / "scenario.yaml", {});
+  window::RoadScene scene(*s.route, window::road_look(s));
+  const window::RoadScene::CrossSection x = scene.cross_section(100.0);
+  const double tan_bank = std::tan(0.04);
+  std::printf("cross-section at 100 m: left %.12f m, right %.12f m, tan(bank) %.15f\n", x.left_m,
+              x.right_m, x.tan_bank);
+  EXPECT_NEAR(x.left_m, 5.75, 1e-9);
+  EXPECT_NEAR(x.right_m, 1.75, 1e-9);
+  ASSERT_EQ(x.n_marks, 1);
+  EXPECT_NEAR(x.marks[0], 1.75, 1e-9);
+  EXPECT_NEAR(x.tan_bank, tan_bank, 1e-12);
+  // The surface rises to the left (φ > 0), up to the road's edge, level beyond it.
+  const double z0 = scene.surface_z_m(100.0, 0.0);
+  EXPECT_NEAR(scene.surface_z_m(100.0, 2.0) - z0, 2.0 * tan_bank, 1e-9);
+  EXPECT_NEAR(scene.surface_z_m(100.0, 10.0) - z0, 5.75 * tan_bank, 1e-9);
+  EXPECT_NEAR(scene.surface_z_m(100.0, -10.0) - z0, -1.75 * tan_bank, 1e-9);
+  // The mesh as built: its road-surface edge points lie at the lanes' edges and heights.
+  ASSERT_TRUE(scene.update(100.0));
+  bool left_edge = false, right_edge = false;
+  for (const window::Vertex& v : scene.vertices()) {
+    left_edge |= std::abs(v.y - 5.75f) < 1e-4f &&
+                 std::abs(v.z - 5.75f * static_cast<float>(tan_bank)) < 1e-4f;
+    right_edge |= std::abs(v.y + 1.75f) < 1e-4f &&
+                  std::abs(v.z + 1.75f * static_cast<float>(tan_bank)) < 1e-4f;
+  }
+  EXPECT_TRUE(left_edge);
+  EXPECT_TRUE(right_edge);
 }
