@@ -161,7 +161,8 @@ void register_road(CLI::App& app, int& status) {
   auto o = std::make_shared<FitCommand>();
   CLI::App* fit = road->add_subcommand(
       "fit", "Fit road statistics (marginals, correlation functions) to measured roads");
-  fit->add_option("FILE", o->files, "Measured roads (route CSV, .csv)");
+  fit->add_option("FILE", o->files,
+                  "Measured roads: route CSV (.csv), GPS track (.gpx), OpenDRIVE (.xodr)");
   fit->add_option("-o,--output", o->out, "Road file to write (.yaml)")->required();
   fit->add_option("--surface", o->surface, "Road preset whose friction and resistance to use");
   fit->add_option("--mu-min", o->mu_min, "Lowest maximum friction [-] (instead of the preset's)");
