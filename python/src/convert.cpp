@@ -146,19 +146,9 @@ py::list wheel_names(const core::VehicleModel& m) {
 }  // namespace
 
 py::dict observation_dict(const core::Observation& o) {
-  py::dict d;
-  d["t_s"] = o.t_s;
-  d["frame_s"] = o.frame_s;
-  d["frame"] = o.frame;
-  d["state"] = state_dict(o.state);
-  if (o.outputs && o.model)
-    d["outputs"] = outputs_dict(*o.outputs, static_cast<int>(o.model->wheels().size()));
-  if (o.route) {
-    const double s = o.state.distance_m();
-    d["route"] = route_dict(s, o.route->length_m(), o.route->at(s));
-  }
-  if (o.model) d["wheels"] = wheel_names(*o.model);
-  return d;
+  // The mapping a Python driver gets, every section built: one builder for both.
+  py::object names = o.model ? py::object(wheel_names(*o.model)) : py::object(py::none());
+  return PyObservation(o, std::move(names)).to_dict();
 }
 
 PyObservation::PyObservation(const core::Observation& o, py::object wheel_names)

@@ -243,9 +243,7 @@ def test_per_wheel_commands_rule():
 
     class Vectoring:
         def input(self, obs):
-            n = len(obs["wheels"])
-            return {"wheel_commands": [0.5 if w.endswith("R") else 0.3 for w in obs["wheels"]]
-                    if n else []}
+            return {"wheel_commands": [0.5 if w.endswith("R") else 0.3 for w in obs["wheels"]]}
 
     d = iwdsim.Session(short(), driver=Vectoring())
     d.step()

@@ -87,8 +87,12 @@ bool RoadScene::update(double s_m) {
 }
 
 RoadScene::CrossSection RoadScene::cross_section(double s_m) const {
+  return cross_section(s_m, route_.at(s_m).bank_rad);
+}
+
+RoadScene::CrossSection RoadScene::cross_section(double s_m, double bank_rad) const {
   CrossSection c;
-  c.tan_bank = std::tan(route_.at(s_m).bank_rad);
+  c.tan_bank = std::tan(bank_rad);
   if (laned_) {
     // An imported road: its own lanes around the followed one, whose borders are marked where
     // another lane lies beyond them.
@@ -126,9 +130,10 @@ void RoadScene::build(double s_from, double s_to) {
     Section x;
     x.c = {p.x_m - origin_.x, p.y_m - origin_.y, p.z_m - origin_.z};
     x.n = {-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0};
-    x.col = surface_colour(look_.surface, route_.at(s).mu, x.wet);
+    const core::RoadPoint road = route_.at(s);
+    x.col = surface_colour(look_.surface, road.mu, x.wet);
     x.s = s;
-    x.x = cross_section(s);
+    x.x = cross_section(s, road.bank_rad);
     sec.push_back(x);
   }
   // A point `lateral` [m] left of the centre line, `dz` above the surface there: the surface

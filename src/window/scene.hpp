@@ -72,6 +72,7 @@ class RoadScene {
   CrossSection cross_section(double s_m) const;
 
  private:
+  CrossSection cross_section(double s_m, double bank_rad) const;  // with the road's bank there
   void build(double s_from, double s_to);
   const core::Route& route_;
   RoadLook look_;
